@@ -1,0 +1,110 @@
+"""Adds a scene's objects to a MultibodyPlant as free rigid bodies.
+
+Each object becomes one body whose body frame is the object frame O (origin at the centre of
+its bottom face). Its geometries carry: proximity properties with the class's friction,
+illustration colour, and perception properties whose ``("label", "id")`` is
+``RenderLabel(class id)`` so that label images hold DESIGN.md class ids.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.geometry import (
+    Box,
+    Convex,
+    Cylinder,
+    GeometryInstance,
+    IllustrationProperties,
+    Mesh,
+    PerceptionProperties,
+    RenderLabel,
+    Rgba,
+)
+from pydrake.math import RigidTransform
+from pydrake.multibody.math import SpatialVelocity
+from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
+from pydrake.multibody.tree import BodyIndex, SpatialInertia, UnitInertia
+
+from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog, ObjectClass, Part
+from msdm_drake.scene.scene_file import Scene
+
+
+def _shape(part: Part):
+    if part.kind == "box":
+        return Box(*part.size)
+    return Cylinder(part.size[0] / 2, part.size[2])
+
+
+def _spatial_inertia(cls: ObjectClass, scale: float) -> SpatialInertia:
+    """Mass properties about the body origin, expressed in O (uniform density)."""
+    parts = cls.scaled_parts(scale)
+    total_volume = sum(p.volume() for p in parts)
+    mass = cls.mass * scale**3
+    M = SpatialInertia.Zero()
+    for p in parts:
+        m = mass * p.volume() / total_volume
+        if p.kind == "box":
+            G = UnitInertia.SolidBox(*p.size)
+        else:
+            G = UnitInertia.SolidCylinder(p.size[0] / 2, p.size[2], [0, 0, 1])
+        Mp = SpatialInertia(m, np.zeros(3), G)
+        M += Mp.Shift(-np.asarray(p.xyz))
+    return M
+
+
+def object_body_name(i: int, class_name: str) -> str:
+    """Name of the body of scene object ``i``."""
+    return f"object{i:02d}_{class_name}"
+
+
+def add_scene_objects(
+    plant: MultibodyPlant, scene: Scene, catalog: Catalog = DEFAULT_CATALOG
+) -> list[BodyIndex]:
+    """Adds every scene object as a free body (call before ``plant.Finalize()``).
+
+    Returns the body indices in scene order. Poses are set later with
+    :func:`set_object_poses`.
+    """
+    bodies = []
+    for i, obj in enumerate(scene.objects):
+        cls = catalog.by_name(obj.class_name)
+        instance = plant.AddModelInstance(object_body_name(i, cls.name))
+        body = plant.AddRigidBody(
+            object_body_name(i, cls.name), instance, _spatial_inertia(cls, obj.scale)
+        )
+        friction = CoulombFriction(cls.friction, cls.friction)
+        rgba = Rgba(*cls.color)
+        if cls.mesh is not None:
+            shapes = [(RigidTransform(), Mesh(str(cls.mesh), obj.scale),
+                       Convex(str(cls.mesh), obj.scale))]
+        else:
+            shapes = [(RigidTransform(p.xyz), _shape(p), _shape(p))
+                      for p in cls.scaled_parts(obj.scale)]
+        for k, (X_OG, visual, collision) in enumerate(shapes):
+            plant.RegisterCollisionGeometry(body, X_OG, collision, f"collision{k}", friction)
+            gi = GeometryInstance(X_OG, visual, f"visual{k}")
+            illustration = IllustrationProperties()
+            illustration.AddProperty("phong", "diffuse", rgba)
+            gi.set_illustration_properties(illustration)
+            perception = PerceptionProperties()
+            perception.AddProperty("phong", "diffuse", rgba)
+            perception.AddProperty("label", "id", RenderLabel(cls.id))
+            gi.set_perception_properties(perception)
+            plant.RegisterVisualGeometry(body, gi)
+        bodies.append(body.index())
+    return bodies
+
+
+def set_object_poses(plant, plant_context, bodies, scene: Scene, X_WS: RigidTransform) -> None:
+    """Puts each object at its scene pose (``X_WO = X_WS X_SO``), at rest."""
+    for index, obj in zip(bodies, scene.objects):
+        body = plant.get_body(index)
+        plant.SetFreeBodyPose(plant_context, body, X_WS.multiply(obj.X_SO))
+        plant.SetFreeBodySpatialVelocity(plant_context, body, SpatialVelocity.Zero())
+
+
+def object_poses_in_shelf(plant, plant_context, bodies, X_WS: RigidTransform):
+    """Current poses ``X_SO`` of the given bodies."""
+    X_SW = X_WS.inverse()
+    return [X_SW.multiply(plant.EvalBodyPoseInWorld(plant_context, plant.get_body(b)))
+            for b in bodies]

@@ -1,0 +1,182 @@
+"""Scene files (``msdm-scene/1``): read, write and validate.
+
+A scene lists the objects on the shelf board with poses in the shelf frame S (DESIGN.md):
+
+.. code-block:: yaml
+
+    format: msdm-scene/1
+    name: behind_the_cracker_box        # optional
+    objects:
+      - class: cracker_box               # a catalog class name
+        xyz: [0.05, 0.08, 0.0]           # m, in S; object origin = centre of its bottom face
+        rpy_deg: [0, 0, 15]              # roll, pitch, yaw, degrees
+        scale: 1.0                       # optional, default 1.0
+
+Every problem is a :class:`MsdmError` whose one-line message names the file, the object
+(index and class) and the problem.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+from pydrake.math import RigidTransform, RollPitchYaw
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
+
+SCENE_FORMAT = "msdm-scene/1"
+#: Allowed range of an object's scale factor.
+SCALE_RANGE = (0.5, 1.5)
+_OBJECT_KEYS = {"class", "xyz", "rpy_deg", "scale"}
+_SCENE_KEYS = {"format", "name", "objects"}
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One object of a scene.
+
+    Attributes:
+        class_name: catalog class name.
+        xyz: position of the object origin (centre of its bottom face) in S, metres.
+        rpy_deg: roll, pitch, yaw of the object frame O in S, degrees.
+        scale: uniform scale factor of the catalog geometry.
+    """
+
+    class_name: str
+    xyz: tuple[float, float, float]
+    rpy_deg: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    scale: float = 1.0
+
+    @property
+    def X_SO(self) -> RigidTransform:
+        """Pose of the object frame O in the shelf frame S."""
+        return RigidTransform(RollPitchYaw(np.deg2rad(self.rpy_deg)), np.array(self.xyz))
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A shelf scene: a name and its objects."""
+
+    objects: tuple[SceneObject, ...] = field(default_factory=tuple)
+    name: str = ""
+
+    def describe(self, i: int) -> str:
+        """How messages name object ``i``."""
+        return f"object {i} ({self.objects[i].class_name})"
+
+
+def _vector(value, what: str, where: str) -> tuple[float, float, float]:
+    if not isinstance(value, (list, tuple)) or len(value) != 3:
+        raise MsdmError(f"{where}: {what} must be a list of 3 numbers, got {value!r}")
+    out = []
+    for v in value:
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise MsdmError(f"{where}: {what} must be 3 finite numbers, got {value!r}")
+        out.append(float(v))
+    return tuple(out)
+
+
+def scene_from_dict(data, source: str = "scene", catalog: Catalog = DEFAULT_CATALOG) -> Scene:
+    """Builds a :class:`Scene` from parsed YAML, checking types and keys (not geometry)."""
+    if not isinstance(data, dict):
+        raise MsdmError(f"{source}: expected a mapping with 'format' and 'objects', "
+                        f"got {type(data).__name__}")
+    unknown = set(map(str, data)) - _SCENE_KEYS
+    if unknown:
+        raise MsdmError(f"{source}: unknown key(s) {sorted(unknown)}")
+    if data.get("format") != SCENE_FORMAT:
+        raise MsdmError(f"{source}: format must be {SCENE_FORMAT!r}, got {data.get('format')!r}")
+    name = data.get("name", "")
+    if name is None:
+        name = ""
+    if not isinstance(name, str):
+        raise MsdmError(f"{source}: name must be a string, got {name!r}")
+    raw_objects = data.get("objects")
+    if raw_objects is None:
+        raw_objects = []
+    if not isinstance(raw_objects, list):
+        raise MsdmError(f"{source}: objects must be a list, got {type(raw_objects).__name__}")
+    objects = []
+    for i, o in enumerate(raw_objects):
+        where = f"{source}: object {i}"
+        if not isinstance(o, dict):
+            raise MsdmError(f"{where}: expected a mapping with class, xyz, rpy_deg, got {o!r}")
+        unknown = set(map(str, o)) - _OBJECT_KEYS
+        if unknown:
+            raise MsdmError(f"{where}: unknown key(s) {sorted(unknown)}")
+        cls = o.get("class")
+        if not isinstance(cls, str):
+            raise MsdmError(f"{where}: class must be a class name, got {cls!r}")
+        where = f"{source}: object {i} ({cls})"
+        try:
+            catalog.by_name(cls)
+        except MsdmError as e:
+            raise MsdmError(f"{where}: {e}") from None
+        if "xyz" not in o:
+            raise MsdmError(f"{where}: missing xyz")
+        xyz = _vector(o["xyz"], "xyz", where)
+        rpy = _vector(o.get("rpy_deg", [0, 0, 0]), "rpy_deg", where)
+        scale = o.get("scale", 1.0)
+        if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not (
+            SCALE_RANGE[0] <= scale <= SCALE_RANGE[1]
+        ):
+            raise MsdmError(f"{where}: scale must be a number in [{SCALE_RANGE[0]}, "
+                            f"{SCALE_RANGE[1]}], got {scale!r}")
+        objects.append(SceneObject(cls, xyz, rpy, float(scale)))
+    return Scene(tuple(objects), name)
+
+
+def scene_to_dict(scene: Scene) -> dict:
+    """The YAML-ready mapping of a scene (rounded to 0.1 mm and 0.01 degree)."""
+    data = {"format": SCENE_FORMAT}
+    if scene.name:
+        data["name"] = scene.name
+    data["objects"] = [
+        {
+            "class": o.class_name,
+            "xyz": [round(v, 4) for v in o.xyz],
+            "rpy_deg": [round(v, 2) for v in o.rpy_deg],
+            "scale": round(o.scale, 4),
+        }
+        for o in scene.objects
+    ]
+    return data
+
+
+def load_scene(path: str | Path, catalog: Catalog = DEFAULT_CATALOG, check_geometry=True) -> Scene:
+    """Reads and validates a scene file; raises :class:`MsdmError` naming the problem."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise MsdmError(f"{path}: no such scene file") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise MsdmError(f"{path}: cannot read scene file ({e.__class__.__name__})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        at = f" at line {mark.line + 1}" if mark is not None else ""
+        raise MsdmError(f"{path}: not valid YAML{at}") from None
+    if data is None:
+        raise MsdmError(f"{path}: empty scene file")
+    scene = scene_from_dict(data, str(path), catalog)
+    if check_geometry:
+        from msdm_drake.scene.scene_geometry import check_scene_geometry
+
+        check_scene_geometry(scene, catalog, source=str(path))
+    return scene
+
+
+def save_scene(scene: Scene, path: str | Path) -> None:
+    """Writes a scene file atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(yaml.safe_dump(scene_to_dict(scene), sort_keys=False), encoding="utf-8")
+    tmp.replace(path)

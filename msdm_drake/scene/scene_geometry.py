@@ -1,0 +1,96 @@
+"""Geometric validity of a scene: every object inside the shelf, no two interpenetrating."""
+
+from __future__ import annotations
+
+import numpy as np
+from pydrake.math import RigidTransform
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog, ObjectClass
+from msdm_drake.scene.objects import add_scene_objects, set_object_poses
+from msdm_drake.scene.scene_file import Scene, SceneObject
+from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
+
+#: Slack on the shelf bounds, metres (objects may touch walls and board).
+BOUNDS_TOLERANCE = 0.002
+#: Penetration depth above which two objects interpenetrate, metres.
+PENETRATION_TOLERANCE = 0.001
+
+
+def hull_points_O(cls: ObjectClass, scale: float = 1.0, n_circle: int = 32) -> np.ndarray:
+    """Points on the outer surface that bound the object (box corners, cylinder rims), in O."""
+    if cls.mesh is not None:
+        import trimesh
+
+        return np.asarray(trimesh.load(cls.mesh, force="mesh").vertices) * scale
+    pts = []
+    angles = np.linspace(0, 2 * np.pi, n_circle, endpoint=False)
+    for p in cls.scaled_parts(scale):
+        c, (dx, dy, dz) = np.asarray(p.xyz), p.size
+        if p.kind == "box":
+            offs = np.array([[sx * dx, sy * dy, sz * dz] for sx in (-.5, .5) for sy in (-.5, .5)
+                             for sz in (-.5, .5)])
+        else:
+            ring = np.stack([dx / 2 * np.cos(angles), dx / 2 * np.sin(angles)], axis=1)
+            offs = np.concatenate([np.c_[ring, np.full(n_circle, -dz / 2)],
+                                   np.c_[ring, np.full(n_circle, dz / 2)]])
+        pts.append(c + offs)
+    return np.concatenate(pts)
+
+
+def object_bounds_S(obj: SceneObject, catalog: Catalog = DEFAULT_CATALOG):
+    """Axis-aligned bounds (lower, upper) of an object in S, metres."""
+    cls = catalog.by_name(obj.class_name)
+    p_S = obj.X_SO.multiply(hull_points_O(cls, obj.scale).T).T
+    return p_S.min(axis=0), p_S.max(axis=0)
+
+
+def find_geometry_problems(scene: Scene, catalog: Catalog = DEFAULT_CATALOG) -> list[str]:
+    """Every geometric problem of the scene, one message each (empty when valid)."""
+    problems = []
+    for i, obj in enumerate(scene.objects):
+        lo, hi = object_bounds_S(obj, catalog)
+        below, above = WORKSPACE_MIN - lo, hi - WORKSPACE_MAX
+        if np.any(below > BOUNDS_TOLERANCE) or np.any(above > BOUNDS_TOLERANCE):
+            axis = "xyz"[int(np.argmax(np.maximum(below, above)))]
+            problems.append(f"{scene.describe(i)}: outside the shelf along {axis} "
+                            f"(extends over [{lo.round(3).tolist()}, {hi.round(3).tolist()}] m)")
+    for i, j, depth in penetrating_pairs(scene, catalog):
+        problems.append(f"{scene.describe(i)} and {scene.describe(j)}: interpenetrate by "
+                        f"{depth * 1000:.1f} mm")
+    return problems
+
+
+def penetrating_pairs(scene: Scene, catalog: Catalog = DEFAULT_CATALOG):
+    """Pairs ``(i, j, depth)`` of objects that interpenetrate by more than the tolerance."""
+    if len(scene.objects) < 2:
+        return []
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
+    bodies = add_scene_objects(plant, scene, catalog)
+    plant.Finalize()
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    plant_context = plant.GetMyContextFromRoot(context)
+    set_object_poses(plant, plant_context, bodies, scene, RigidTransform())
+    query = plant.get_geometry_query_input_port().Eval(plant_context)
+    inspector = query.inspector()
+    body_to_object = {b: i for i, b in enumerate(bodies)}
+    worst: dict[tuple[int, int], float] = {}
+    for pair in query.ComputePointPairPenetration():
+        a = plant.GetBodyFromFrameId(inspector.GetFrameId(pair.id_A)).index()
+        b = plant.GetBodyFromFrameId(inspector.GetFrameId(pair.id_B)).index()
+        if pair.depth > PENETRATION_TOLERANCE:
+            key = tuple(sorted((body_to_object[a], body_to_object[b])))
+            worst[key] = max(worst.get(key, 0.0), pair.depth)
+    return [(i, j, d) for (i, j), d in sorted(worst.items())]
+
+
+def check_scene_geometry(scene: Scene, catalog: Catalog = DEFAULT_CATALOG, source="scene"):
+    """Raises :class:`MsdmError` with the first geometric problem of the scene."""
+    problems = find_geometry_problems(scene, catalog)
+    if problems:
+        more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+        raise MsdmError(f"{source}: {problems[0]}{more}")

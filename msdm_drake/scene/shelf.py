@@ -1,0 +1,88 @@
+"""The shelf: board, side walls, back wall and top, welded to the world.
+
+Frame S (DESIGN.md): origin at the centre of the board's front edge on the board's top
+surface; x to the right, y into the shelf, z up. The clear interior is
+x in [-0.4, 0.4] m, y in [0, 0.4] m, z in [0, 0.4] m; the boards are outside that box.
+
+The world frame W is the UR5's base frame (z up). The shelf stands in front of the robot, its
+opening facing it: S is W translated by :data:`DEFAULT_X_WS`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.geometry import (
+    Box,
+    GeometryInstance,
+    IllustrationProperties,
+    PerceptionProperties,
+    RenderLabel,
+    Rgba,
+)
+from pydrake.math import RigidTransform
+from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
+
+#: Board and wall thickness, metres.
+THICKNESS = 0.02
+#: Interior width (x), depth (y) and clear height (z), metres.
+INTERIOR = (0.8, 0.4, 0.4)
+#: Lower corner of the clear interior (the mapped workspace) in S, metres.
+WORKSPACE_MIN = np.array([-INTERIOR[0] / 2, 0.0, 0.0])
+#: Upper corner of the clear interior in S, metres.
+WORKSPACE_MAX = np.array([INTERIOR[0] / 2, INTERIOR[1], INTERIOR[2]])
+#: Friction of the shelf's wood against objects.
+SHELF_FRICTION = 0.5
+#: Label image value of everything that is not an object (shelf, robot, background).
+BACKGROUND_LABEL = RenderLabel(0)
+_WOOD = Rgba(0.72, 0.58, 0.42, 1.0)
+
+
+@dataclass(frozen=True)
+class ShelfPlacement:
+    """Where the shelf frame S sits in the world (robot base) frame W.
+
+    Attributes:
+        xyz: position of S's origin in W, metres (x right, y away from the robot, z up).
+    """
+
+    xyz: tuple[float, float, float] = (0.0, 0.55, 0.0)
+
+    @property
+    def X_WS(self) -> RigidTransform:
+        return RigidTransform(np.array(self.xyz))
+
+
+def shelf_boxes() -> list[tuple[str, tuple[float, float, float], tuple[float, float, float]]]:
+    """The shelf's boards as ``(name, size, centre in S)``, metres."""
+    w, d, h, t = *INTERIOR, THICKNESS
+    return [
+        ("board", (w + 2 * t, d + t, t), (0.0, (d + t) / 2, -t / 2)),
+        ("top", (w + 2 * t, d + t, t), (0.0, (d + t) / 2, h + t / 2)),
+        ("left_wall", (t, d + t, h), (-(w + t) / 2, (d + t) / 2, h / 2)),
+        ("right_wall", (t, d + t, h), ((w + t) / 2, (d + t) / 2, h / 2)),
+        ("back_wall", (w, t, h), (0.0, d + t / 2, h / 2)),
+        ("legs", (w + 2 * t, d + t, 0.4), (0.0, (d + t) / 2, -t - 0.2)),
+    ]
+
+
+def add_shelf(plant: MultibodyPlant, X_WS: RigidTransform):
+    """Welds the shelf into the plant's world body (before ``Finalize``).
+
+    Its geometries have the background label.
+    """
+    world = plant.world_body()
+    friction = CoulombFriction(SHELF_FRICTION, SHELF_FRICTION)
+    for name, size, centre in shelf_boxes():
+        X_WG = X_WS.multiply(RigidTransform(np.array(centre)))
+        plant.RegisterCollisionGeometry(world, X_WG, Box(*size), f"shelf_{name}", friction)
+        gi = GeometryInstance(X_WG, Box(*size), f"shelf_{name}_visual")
+        illustration = IllustrationProperties()
+        illustration.AddProperty("phong", "diffuse", _WOOD)
+        gi.set_illustration_properties(illustration)
+        perception = PerceptionProperties()
+        perception.AddProperty("phong", "diffuse", _WOOD)
+        perception.AddProperty("label", "id", BACKGROUND_LABEL)
+        gi.set_perception_properties(perception)
+        plant.RegisterVisualGeometry(world, gi)
