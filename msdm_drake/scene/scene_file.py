@@ -75,10 +75,18 @@ def _vector(value, what: str, where: str) -> tuple[float, float, float]:
         raise MsdmError(f"{where}: {what} must be a list of 3 numbers, got {value!r}")
     out = []
     for v in value:
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not _finite(v):
             raise MsdmError(f"{where}: {what} must be 3 finite numbers, got {value!r}")
         out.append(float(v))
     return tuple(out)
+
+
+def _finite(v: int | float) -> bool:
+    """Whether ``v`` is a finite float (an int too large for a float is not)."""
+    try:
+        return math.isfinite(float(v))
+    except OverflowError:
+        return False
 
 
 def scene_from_dict(data, source: str = "scene", catalog: Catalog = DEFAULT_CATALOG) -> Scene:
@@ -139,8 +147,8 @@ def scene_to_dict(scene: Scene) -> dict:
     data["objects"] = [
         {
             "class": o.class_name,
-            "xyz": [round(v, 4) for v in o.xyz],
-            "rpy_deg": [round(v, 2) for v in o.rpy_deg],
+            "xyz": [round(v, 4) + 0.0 for v in o.xyz],
+            "rpy_deg": [round(v, 2) + 0.0 for v in o.rpy_deg],
             "scale": round(o.scale, 4),
         }
         for o in scene.objects
@@ -163,6 +171,8 @@ def load_scene(path: str | Path, catalog: Catalog = DEFAULT_CATALOG, check_geome
         mark = getattr(e, "problem_mark", None)
         at = f" at line {mark.line + 1}" if mark is not None else ""
         raise MsdmError(f"{path}: not valid YAML{at}") from None
+    except RecursionError:
+        raise MsdmError(f"{path}: YAML nested too deeply") from None
     if data is None:
         raise MsdmError(f"{path}: empty scene file")
     scene = scene_from_dict(data, str(path), catalog)
@@ -178,5 +188,6 @@ def save_scene(scene: Scene, path: str | Path) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(yaml.safe_dump(scene_to_dict(scene), sort_keys=False), encoding="utf-8")
+    tmp.write_text(yaml.safe_dump(scene_to_dict(scene), sort_keys=False,
+                                  default_flow_style=None), encoding="utf-8")
     tmp.replace(path)
