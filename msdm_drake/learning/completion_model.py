@@ -1,0 +1,156 @@
+"""``CompletionModel``: the map-completion network v_o behind a numpy Belief interface.
+
+``update(belief, evidence) -> Belief`` runs ``CompletionNet`` (see ``networks``) without
+gradients in float32 on the CPU. The object is a plain Python member of a Drake system,
+never part of its state; only the returned ``Belief`` (numpy) goes into state.
+
+The plain twin returns the same ``Belief`` type, its probabilities times fixed pseudo-counts
+(``alpha + beta = networks.PLAIN_OCC_PSEUDO_COUNT = 2``, semantic total ``NUM_CLASSES``), so
+its mean is the network's probability and its concentration says nothing.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+
+import numpy as np
+import torch
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.networks import (
+    BeliefTensors,
+    CompletionNet,
+    CompletionNetConfig,
+    EvidenceTensors,
+)
+from msdm_drake.learning.weights import load_weights, save_weights
+from msdm_drake.mapping.belief import NUM_CLASSES, Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.naive_update import Evidence
+
+#: ``kind`` of a completion model's weights file.
+MODEL_KIND = "completion"
+#: Architecture name recorded in the weights config.
+ARCHITECTURE = "unet2d-height-channels"
+
+
+class CompletionModel:
+    """v_o(belief_{t-1}, evidence_t) -> belief_t on one grid.
+
+    Attributes:
+        net: the torch module (train it directly; ``update`` uses it as it is).
+        voxel_size: the grid's voxel edge, metres.
+    """
+
+    def __init__(self, net: CompletionNet, voxel_size: float):
+        grid = VoxelGrid(voxel_size)
+        if grid.shape != net.config.shape:
+            raise MsdmError(f"network grid {net.config.shape} does not match voxel size "
+                            f"{voxel_size} m (grid {grid.shape})")
+        self.net = net
+        self.voxel_size = float(voxel_size)
+
+    @classmethod
+    def create(cls, grid: VoxelGrid, *, evidential: bool = True, base_channels: int = 32,
+               levels: int = 3) -> CompletionModel:
+        """A freshly initialised model (seed torch first for reproducible weights)."""
+        config = CompletionNetConfig(shape=grid.shape, num_classes=NUM_CLASSES,
+                                     base_channels=base_channels, levels=levels,
+                                     evidential=evidential)
+        return cls(CompletionNet(config), grid.voxel_size)
+
+    @property
+    def evidential(self) -> bool:
+        """True for Beta/Dirichlet outputs, False for the plain (probability) twin."""
+        return self.net.config.evidential
+
+    @property
+    def grid(self) -> VoxelGrid:
+        return VoxelGrid(self.voxel_size)
+
+    def weights_config(self) -> dict:
+        """The config stored in the weights file (see ``weights``)."""
+        cfg = self.net.config
+        return {"kind": MODEL_KIND, "voxel_size": self.voxel_size, "shape": list(cfg.shape),
+                "num_classes": cfg.num_classes, "evidential": cfg.evidential,
+                "architecture": {"name": ARCHITECTURE, "base_channels": cfg.base_channels,
+                                 "levels": cfg.levels}}
+
+    def save(self, path: str | os.PathLike, card: dict) -> dict:
+        """Write the weights file and its model card (``card`` adds the trainer's fields)."""
+        state = {k: v.detach().clone() for k, v in self.net.state_dict().items()}
+        return save_weights(path, state, self.weights_config(), card)
+
+    @classmethod
+    def load(cls, path: str | os.PathLike, grid: VoxelGrid | None = None,
+             evidential: bool | None = None) -> CompletionModel:
+        """Load verified weights; refuse (``MsdmError``) another grid or model kind.
+
+        Args:
+            path: the weights file (its model card lies beside it).
+            grid: the grid the caller maps on; checked when given.
+            evidential: the model kind the caller wants (True evidential, False plain);
+                checked when given.
+        """
+        wf = load_weights(path, kind=MODEL_KIND,
+                          voxel_size=None if grid is None else grid.voxel_size,
+                          shape=None if grid is None else grid.shape, num_classes=NUM_CLASSES)
+        cfg = wf.config
+        arch = cfg.get("architecture", {})
+        if arch.get("name") != ARCHITECTURE:
+            raise MsdmError(f"weights file {path} has architecture {arch.get('name')!r}, "
+                            f"not {ARCHITECTURE!r}")
+        if evidential is not None and bool(cfg.get("evidential")) != evidential:
+            want, got = ("evidential", "plain") if evidential else ("plain", "evidential")
+            raise MsdmError(f"weights file {path} holds a {got} completion model, not {want}")
+        try:
+            net_config = CompletionNetConfig.from_dict({**arch, **cfg})
+            net = CompletionNet(net_config)
+            net.load_state_dict(wf.state_dict)
+        except (KeyError, TypeError, ValueError, RuntimeError) as e:
+            reason = str(e).strip().splitlines()[0]
+            raise MsdmError(f"weights file {path} does not fit its architecture ({reason})") from e
+        return cls(net, float(cfg["voxel_size"]))
+
+    def update(self, belief: Belief, evidence: Evidence) -> Belief:
+        """The posterior belief after one observation's evidence (numpy float32 in and out)."""
+        return self.update_batch([belief], [evidence])[0]
+
+    def update_batch(self, beliefs: Sequence[Belief],
+                     evidences: Sequence[Evidence]) -> list[Belief]:
+        """``update`` for several (belief, evidence) pairs in one network pass."""
+        if len(beliefs) != len(evidences) or not beliefs:
+            raise MsdmError(f"update_batch needs as many beliefs as evidences (>= 1), got "
+                            f"{len(beliefs)} and {len(evidences)}")
+        shape = self.net.config.shape
+        sem_shape = shape[:2] + (self.net.config.num_classes,)
+        for b, e in zip(beliefs, evidences):
+            if abs(b.voxel_size - self.voxel_size) > 1e-9:
+                raise MsdmError(f"belief voxel size {b.voxel_size} m differs from the "
+                                f"completion model's {self.voxel_size} m")
+            for name, a, want in (
+                ("belief alpha", b.alpha, shape), ("belief beta", b.beta, shape),
+                ("belief sem", b.sem, sem_shape), ("evidence hits", e.hits, shape),
+                ("evidence free", e.free, shape), ("evidence sem", e.sem, sem_shape),
+            ):
+                if a.shape != want:
+                    raise MsdmError(f"{name}: shape {a.shape} does not fit the completion "
+                                    f"model's grid {want}")
+
+        def stack(arrays):
+            return torch.from_numpy(np.stack([np.asarray(a, np.float32) for a in arrays]))
+
+        belief_t = BeliefTensors(stack(b.alpha for b in beliefs), stack(b.beta for b in beliefs),
+                                 stack(b.sem for b in beliefs))
+        evidence_t = EvidenceTensors(stack(e.hits for e in evidences),
+                                     stack(e.free for e in evidences),
+                                     stack(e.sem for e in evidences))
+        with torch.no_grad():
+            out = self.net(belief_t, evidence_t).belief
+
+        def array(t):
+            return np.ascontiguousarray(t.numpy(), dtype=np.float32)
+
+        return [Belief(alpha=array(out.alpha[i]), beta=array(out.beta[i]), sem=array(out.sem[i]),
+                       voxel_size=self.voxel_size) for i in range(len(beliefs))]

@@ -1,0 +1,285 @@
+"""The map dataset (format ``msdm-maps/1``): reader, torch Dataset and shard writer.
+
+Layout of a dataset directory::
+
+    manifest.json      {"format": "msdm-maps/1",
+                        "voxel_size": 0.01,            # m
+                        "shape": [80, 40, 40],         # grid voxels X, Y, Z
+                        "num_classes": 15,             # semantic labels, background included
+                        "num_views": 24,               # V, views stored per scene
+                        "shards": ["scene_00000.npz", ...]}   # one per scene, relative names
+    scene_00000.npz    one scene (np.savez_compressed), arrays in the grid's [x, y, z] order:
+        gt_occ  uint8   (X, Y, Z)     1 where the voxel centre is inside an object
+        gt_sem  uint8   (X, Y)        class of the highest occupied voxel, 0 if none
+        hits    float16 (V, X, Y, Z)  per view: naive occupied evidence (counts) of that view
+        free    float16 (V, X, Y, Z)  per view: naive free evidence (counts)
+        sem     float16 (V, X, Y, K)  per view: semantic evidence (counts) per column and class
+        views   int16   (V,)          the candidate-view index each row was taken from
+
+The per-view evidence is what the naive update of one observation adds to a prior of zero
+(``naive_update.Evidence`` of that view alone). Write shards with ``write_map_shard`` and the
+manifest with ``write_manifest`` (both atomic: a temporary file, then ``os.replace``), so an
+interrupted generator never leaves a half-written file under a final name.
+
+``MapDataset`` yields, per scene, a random sequence of ``l`` views, ``l`` uniform in
+``[1, min(max_views, V)]``, drawn without replacement from a generator seeded by
+``(seed, epoch, scene index)``; with ``augment`` it mirrors the scene in x (x -> -x in S, a
+flip of the x axis of every array) with probability 1/2. Scenes are split into train and
+validation sets by a seeded permutation (``split_scenes``).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import zipfile
+import zlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from msdm_drake.errors import MsdmError
+
+MAPS_FORMAT = "msdm-maps/1"
+MANIFEST_NAME = "manifest.json"
+_FLOAT16_MAX = float(np.finfo(np.float16).max)
+
+
+@dataclass(frozen=True)
+class MapManifest:
+    """The parsed ``manifest.json`` of a map dataset."""
+
+    directory: Path
+    voxel_size: float
+    shape: tuple[int, int, int]
+    num_classes: int
+    num_views: int
+    shards: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class MapSequence:
+    """One training item: a scene's ground truth and ``l`` views of evidence (float32 tensors).
+
+    Attributes:
+        gt_occ: (X, Y, Z) 0/1.
+        gt_sem: (X, Y) int64 class ids.
+        hits, free: (l, X, Y, Z) counts.
+        sem: (l, X, Y, K) counts.
+        scene: index of the scene in the manifest.
+    """
+
+    gt_occ: torch.Tensor
+    gt_sem: torch.Tensor
+    hits: torch.Tensor
+    free: torch.Tensor
+    sem: torch.Tensor
+    scene: int
+
+
+@dataclass(frozen=True)
+class MapBatch:
+    """A batch of sequences padded to the longest one, batch first.
+
+    Attributes:
+        gt_occ: (B, X, Y, Z); gt_sem: (B, X, Y) int64.
+        hits, free: (B, L, X, Y, Z); sem: (B, L, X, Y, K); zero after a sequence ends.
+        valid: (B, L) bool, True for the real steps of each sequence.
+    """
+
+    gt_occ: torch.Tensor
+    gt_sem: torch.Tensor
+    hits: torch.Tensor
+    free: torch.Tensor
+    sem: torch.Tensor
+    valid: torch.Tensor
+
+
+def write_manifest(directory: str | os.PathLike, *, voxel_size: float,
+                   shape: tuple[int, int, int], num_classes: int, num_views: int,
+                   shards: list[str]) -> Path:
+    """Write ``directory/manifest.json`` atomically; return its path."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    manifest = {"format": MAPS_FORMAT, "voxel_size": float(voxel_size),
+                "shape": [int(n) for n in shape], "num_classes": int(num_classes),
+                "num_views": int(num_views), "shards": [str(s) for s in shards]}
+    path = directory / MANIFEST_NAME
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(manifest, indent=2) + "\n")
+    os.replace(tmp, path)
+    return path
+
+
+def write_map_shard(path: str | os.PathLike, *, gt_occ: np.ndarray, gt_sem: np.ndarray,
+                    hits: np.ndarray, free: np.ndarray, sem: np.ndarray,
+                    views: np.ndarray) -> Path:
+    """Write one scene's shard (format in the module docstring) atomically; return its path.
+
+    Evidence is clipped to the float16 range. Shapes must agree with each other.
+    """
+    path = Path(path)
+    if path.suffix != ".npz":
+        raise MsdmError(f"map shard {path} must end in .npz")
+    gt_occ, gt_sem = np.asarray(gt_occ), np.asarray(gt_sem)
+    hits, free, sem, views = map(np.asarray, (hits, free, sem, views))
+    if gt_occ.ndim != 3 or views.ndim != 1:
+        raise MsdmError(f"map shard {path}: gt_occ must be (X, Y, Z) and views (V,), "
+                        f"not {gt_occ.shape} and {views.shape}")
+    x, y, z = gt_occ.shape
+    v = views.shape[0]
+    expected = {"gt_sem": (x, y), "hits": (v, x, y, z), "free": (v, x, y, z),
+                "views": (v,)}
+    for name, arr in (("gt_sem", gt_sem), ("hits", hits), ("free", free), ("views", views)):
+        if arr.shape != expected[name]:
+            raise MsdmError(f"map shard {path}: {name} has shape {arr.shape}, "
+                            f"expected {expected[name]}")
+    if sem.ndim != 4 or sem.shape[:3] != (v, x, y):
+        raise MsdmError(f"map shard {path}: sem has shape {sem.shape}, expected ({v}, {x}, {y}, K)")
+
+    def f16(a):
+        return np.clip(a, 0.0, _FLOAT16_MAX).astype(np.float16)
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as f:
+        np.savez_compressed(f, gt_occ=gt_occ.astype(np.uint8), gt_sem=gt_sem.astype(np.uint8),
+                            hits=f16(hits), free=f16(free), sem=f16(sem),
+                            views=views.astype(np.int16))
+    os.replace(tmp, path)
+    return path
+
+
+def read_manifest(directory: str | os.PathLike) -> MapManifest:
+    """Parse and check ``directory/manifest.json``; every shard it names must exist."""
+    directory = Path(directory)
+    path = directory / MANIFEST_NAME
+    if not path.is_file():
+        raise MsdmError(f"map dataset {directory} has no {MANIFEST_NAME}")
+    try:
+        m = json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise MsdmError(f"{path} is not valid JSON ({e})") from e
+    if not isinstance(m, dict) or m.get("format") != MAPS_FORMAT:
+        raise MsdmError(f"{path} is not an {MAPS_FORMAT} manifest")
+    try:
+        manifest = MapManifest(
+            directory=directory, voxel_size=float(m["voxel_size"]),
+            shape=tuple(int(n) for n in m["shape"]), num_classes=int(m["num_classes"]),
+            num_views=int(m["num_views"]), shards=tuple(str(s) for s in m["shards"]))
+    except (KeyError, TypeError, ValueError) as e:
+        raise MsdmError(f"{path} lacks or mistypes a field ({e})") from e
+    if len(manifest.shape) != 3 or manifest.num_views < 1 or not manifest.shards:
+        raise MsdmError(f"{path} needs a 3-D shape, num_views >= 1 and at least one shard")
+    for name in manifest.shards:
+        if not (directory / name).is_file():
+            raise MsdmError(f"{path} names shard {name}, which does not exist")
+    return manifest
+
+
+def split_scenes(num_scenes: int, val_fraction: float, seed: int) -> tuple[list[int], list[int]]:
+    """Scene indices (train, val) from a seeded permutation; at least one of each when
+    ``0 < val_fraction < 1`` and there are two or more scenes."""
+    order = np.random.default_rng(seed).permutation(num_scenes)
+    n_val = int(round(num_scenes * val_fraction))
+    if 0.0 < val_fraction < 1.0 and num_scenes >= 2:
+        n_val = min(max(n_val, 1), num_scenes - 1)
+    return sorted(order[n_val:].tolist()), sorted(order[:n_val].tolist())
+
+
+class MapDataset(Dataset):
+    """Sequences of views per scene (see the module docstring); items are ``MapSequence``."""
+
+    def __init__(self, directory: str | os.PathLike, scenes: list[int] | None = None, *,
+                 max_views: int = 10, seed: int = 0, augment: bool = False):
+        """
+        Args:
+            directory: the dataset directory (holding ``manifest.json``).
+            scenes: manifest indices of the scenes to serve (all when None).
+            max_views: the longest sequence, ``l <= min(max_views, V)``.
+            seed: seeds the view sequences and mirroring together with epoch and scene.
+            augment: mirror x with probability 1/2.
+        """
+        self.manifest = read_manifest(directory)
+        n = len(self.manifest.shards)
+        self.scenes = list(range(n)) if scenes is None else list(scenes)
+        if any(not 0 <= s < n for s in self.scenes):
+            raise MsdmError(f"map dataset {directory} has {n} scenes; asked for {self.scenes}")
+        self.max_views = max_views
+        self.seed = seed
+        self.augment = augment
+        self.epoch = 0
+
+    def set_epoch(self, epoch: int) -> None:
+        """Draw the sequences of ``epoch`` (each epoch sees new sequences)."""
+        self.epoch = epoch
+
+    def __len__(self) -> int:
+        return len(self.scenes)
+
+    def __getitem__(self, i: int) -> MapSequence:
+        scene = self.scenes[i]
+        arrays = self._load(scene)
+        num_views = arrays["views"].shape[0]
+        rng = np.random.default_rng([self.seed, self.epoch, scene])
+        length = int(rng.integers(1, min(self.max_views, num_views) + 1))
+        chosen = rng.choice(num_views, size=length, replace=False)
+        mirror = self.augment and bool(rng.integers(2))
+
+        def tensor(a: np.ndarray, x_axis: int, dtype=torch.float32) -> torch.Tensor:
+            a = np.flip(a, axis=x_axis) if mirror else a
+            return torch.from_numpy(np.ascontiguousarray(a)).to(dtype)
+
+        return MapSequence(
+            gt_occ=tensor(arrays["gt_occ"], 0),
+            gt_sem=tensor(arrays["gt_sem"], 0, torch.int64),
+            hits=tensor(arrays["hits"][chosen], 1),
+            free=tensor(arrays["free"][chosen], 1),
+            sem=tensor(arrays["sem"][chosen], 1),
+            scene=scene,
+        )
+
+    def _load(self, scene: int) -> dict[str, np.ndarray]:
+        """The arrays of one shard, checked against the manifest."""
+        m = self.manifest
+        path = m.directory / m.shards[scene]
+        try:
+            with np.load(path, allow_pickle=False) as npz:
+                arrays = {k: npz[k] for k in ("gt_occ", "gt_sem", "hits", "free", "sem", "views")}
+        except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error) as e:
+            raise MsdmError(f"map shard {path} is unreadable or incomplete ({e})") from e
+        x, y, z = m.shape
+        v = arrays["views"].shape[0]
+        expected = {"gt_occ": (x, y, z), "gt_sem": (x, y), "hits": (v, x, y, z),
+                    "free": (v, x, y, z), "sem": (v, x, y, m.num_classes)}
+        for name, shape in expected.items():
+            if arrays[name].shape != shape:
+                raise MsdmError(f"map shard {path}: {name} has shape {arrays[name].shape}, "
+                                f"the manifest implies {shape}")
+        if v < 1:
+            raise MsdmError(f"map shard {path} holds no views")
+        return arrays
+
+
+def collate_sequences(items: list[MapSequence]) -> MapBatch:
+    """Stack ``MapSequence`` items into a ``MapBatch``, zero-padding shorter sequences."""
+    longest = max(item.hits.shape[0] for item in items)
+
+    def padded(name: str) -> torch.Tensor:
+        out = []
+        for item in items:
+            a = getattr(item, name)
+            out.append(torch.cat((a, a.new_zeros((longest - a.shape[0],) + a.shape[1:]))))
+        return torch.stack(out)
+
+    valid = torch.zeros(len(items), longest, dtype=torch.bool)
+    for b, item in enumerate(items):
+        valid[b, : item.hits.shape[0]] = True
+    return MapBatch(
+        gt_occ=torch.stack([item.gt_occ for item in items]),
+        gt_sem=torch.stack([item.gt_sem for item in items]),
+        hits=padded("hits"), free=padded("free"), sem=padded("sem"), valid=valid,
+    )

@@ -1,0 +1,215 @@
+"""The map-completion network v_o: a 2D U-Net over the top-down plane, height bins as channels.
+
+Why 2D: the map is a shallow box (80 x 40 x 40 voxels at 1 cm) and objects stand on the board,
+so treating the z bins as channels of a 2D U-Net over (x, y) (the authors' choice, after
+Georgakis et al.) keeps every convolution 2D. On this 2-core CPU a 3D U-Net at 80 x 40 x 40 took
+0.43 s per inference and 4.7 s per training step (NOTES.md); the 2D network runs in tens of ms.
+
+Tensors (batch first, then the numpy ``[x, y, z]`` / ``[x, y]`` order of the grid):
+  belief    alpha, beta  (B, X, Y, Z) Beta occupancy (> 0);  sem (B, X, Y, K) Dirichlet (> 0)
+  evidence  hits, free   (B, X, Y, Z) counts (>= 0);         sem (B, X, Y, K) counts (>= 0)
+
+Input encoding, ``in_channels = 4 Z + 2 K + 1`` channels over (X, Y):
+  p_occ = alpha / (alpha + beta) and log(alpha + beta) per z bin; semantic probabilities and
+  log total semantic concentration; log1p(hits), log1p(free) per z bin; log1p(semantic counts).
+
+Outputs (the posterior belief):
+  evidential  alpha, beta = softplus(.) + 1 per z bin, semantic alphas = softplus(.) + 1.
+  plain twin  occupancy and class logits; as a belief, the probabilities times a fixed
+              pseudo-count: alpha = 2 p, beta = 2 (1 - p) (the total of the uniform prior
+              Beta(1, 1)) and sem = K p (the total of the uniform prior Dir(1)). The belief's
+              mean is the network's probability and its concentration carries no information.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import NamedTuple
+
+import torch
+import torch.nn.functional as F
+from torch import Tensor, nn
+
+from msdm_drake.mapping.belief import NUM_CLASSES
+
+#: Total Beta concentration alpha + beta of a plain-twin occupancy belief.
+PLAIN_OCC_PSEUDO_COUNT = 2.0
+#: Smallest probability a plain-twin belief holds, so every concentration stays above
+#: ``belief.MIN_CONCENTRATION`` (1e-3): alpha, beta >= 2e-3 and sem >= 0.015.
+_PLAIN_MIN_PROB = 1e-3
+
+
+class BeliefTensors(NamedTuple):
+    """A batch of beliefs: ``alpha``, ``beta`` (B, X, Y, Z); ``sem`` (B, X, Y, K); all > 0."""
+
+    alpha: Tensor
+    beta: Tensor
+    sem: Tensor
+
+
+class EvidenceTensors(NamedTuple):
+    """A batch of observation evidence: ``hits``, ``free`` (B, X, Y, Z); ``sem`` (B, X, Y, K)."""
+
+    hits: Tensor
+    free: Tensor
+    sem: Tensor
+
+
+class NetOutput(NamedTuple):
+    """The posterior belief and, for the plain twin only, the logits it came from.
+
+    ``occ_logits`` (B, X, Y, Z) and ``sem_logits`` (B, X, Y, K) are ``None`` when evidential.
+    """
+
+    belief: BeliefTensors
+    occ_logits: Tensor | None
+    sem_logits: Tensor | None
+
+
+@dataclass(frozen=True)
+class CompletionNetConfig:
+    """Architecture of v_o; channel counts follow from the grid.
+
+    Attributes:
+        shape: grid voxels (X, Y, Z), e.g. (80, 40, 40) at 1 cm, (160, 80, 80) at 5 mm.
+        num_classes: semantic labels K, background included.
+        base_channels: feature channels at full resolution; doubled at each level.
+        levels: number of 2x downsamplings (X and Y are padded to a multiple of 2**levels).
+        evidential: True for Beta/Dirichlet outputs, False for the plain twin (logits).
+    """
+
+    shape: tuple[int, int, int]
+    num_classes: int = NUM_CLASSES
+    base_channels: int = 32
+    levels: int = 3
+    evidential: bool = True
+
+    @property
+    def in_channels(self) -> int:
+        return 4 * self.shape[2] + 2 * self.num_classes + 1
+
+    @property
+    def out_channels(self) -> int:
+        return (2 if self.evidential else 1) * self.shape[2] + self.num_classes
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["shape"] = list(self.shape)
+        return d
+
+    @staticmethod
+    def from_dict(d: dict) -> CompletionNetConfig:
+        return CompletionNetConfig(
+            shape=tuple(int(n) for n in d["shape"]),
+            num_classes=int(d["num_classes"]),
+            base_channels=int(d["base_channels"]),
+            levels=int(d["levels"]),
+            evidential=bool(d["evidential"]),
+        )
+
+
+def prior_belief(batch: int, shape: tuple[int, int, int], num_classes: int = NUM_CLASSES,
+                 device: torch.device | str = "cpu") -> BeliefTensors:
+    """The uninformed prior: alpha = beta = 1 per voxel, sem = 1 per class and column."""
+    x, y, z = shape
+    return BeliefTensors(
+        alpha=torch.ones(batch, x, y, z, device=device),
+        beta=torch.ones(batch, x, y, z, device=device),
+        sem=torch.ones(batch, x, y, num_classes, device=device),
+    )
+
+
+def encode_inputs(belief: BeliefTensors, evidence: EvidenceTensors) -> Tensor:
+    """The network input (B, 4 Z + 2 K + 1, X, Y) described in the module docstring."""
+    occ_total = belief.alpha + belief.beta
+    sem_total = belief.sem.sum(dim=-1, keepdim=True)
+    channels_last = torch.cat(
+        (
+            belief.alpha / occ_total,
+            torch.log(occ_total),
+            belief.sem / sem_total,
+            torch.log(sem_total),
+            torch.log1p(evidence.hits),
+            torch.log1p(evidence.free),
+            torch.log1p(evidence.sem),
+        ),
+        dim=-1,
+    )
+    return channels_last.permute(0, 3, 1, 2)
+
+
+def _block(c_in: int, c_out: int) -> nn.Sequential:
+    """Two 3x3 convolutions, each followed by GroupNorm and ReLU."""
+    groups = min(8, c_out)
+    return nn.Sequential(
+        nn.Conv2d(c_in, c_out, 3, padding=1, bias=False),
+        nn.GroupNorm(groups, c_out),
+        nn.ReLU(inplace=True),
+        nn.Conv2d(c_out, c_out, 3, padding=1, bias=False),
+        nn.GroupNorm(groups, c_out),
+        nn.ReLU(inplace=True),
+    )
+
+
+class CompletionNet(nn.Module):
+    """v_o(belief_{t-1}, evidence_t) -> belief_t, a 2D U-Net with height bins as channels.
+
+    GroupNorm (not BatchNorm) keeps a single-map inference identical to training. The 1x1
+    output head sees the decoder features and the encoded input (a long skip), so per-z-bin
+    evidence reaches the output without passing through ``base_channels`` features.
+    """
+
+    def __init__(self, config: CompletionNetConfig):
+        super().__init__()
+        self.config = config
+        widths = [config.base_channels * 2**level for level in range(config.levels + 1)]
+        self.encoders = nn.ModuleList(
+            [_block(config.in_channels, widths[0])]
+            + [_block(widths[i - 1], widths[i]) for i in range(1, len(widths))]
+        )
+        self.upsamplers = nn.ModuleList(
+            [nn.ConvTranspose2d(widths[i], widths[i - 1], 2, stride=2)
+             for i in range(len(widths) - 1, 0, -1)]
+        )
+        self.decoders = nn.ModuleList(
+            [_block(2 * widths[i - 1], widths[i - 1]) for i in range(len(widths) - 1, 0, -1)]
+        )
+        self.head = nn.Conv2d(widths[0] + config.in_channels, config.out_channels, 1)
+
+    def forward(self, belief: BeliefTensors, evidence: EvidenceTensors) -> NetOutput:
+        cfg = self.config
+        x_in = encode_inputs(belief, evidence)
+        nx, ny = x_in.shape[-2:]
+        if (nx, ny, belief.alpha.shape[-1]) != cfg.shape:
+            raise ValueError(f"grid {(nx, ny, belief.alpha.shape[-1])} != network {cfg.shape}")
+        multiple = 2**cfg.levels
+        pad_x, pad_y = -nx % multiple, -ny % multiple
+        x = F.pad(x_in, (0, pad_y, 0, pad_x))
+        skips = []
+        for level, encoder in enumerate(self.encoders):
+            if level > 0:
+                x = F.max_pool2d(x, 2)
+            x = encoder(x)
+            skips.append(x)
+        for upsample, decoder, skip in zip(self.upsamplers, self.decoders, reversed(skips[:-1])):
+            x = decoder(torch.cat((upsample(x), skip), dim=1))
+        out = self.head(torch.cat((x[..., :nx, :ny], x_in), dim=1)).permute(0, 2, 3, 1)
+        return self._to_belief(out)
+
+    def _to_belief(self, out: Tensor) -> NetOutput:
+        """Split the (B, X, Y, out_channels) head output into a belief (and logits)."""
+        nz, k = self.config.shape[2], self.config.num_classes
+        if self.config.evidential:
+            ev = F.softplus(out) + 1.0
+            belief = BeliefTensors(alpha=ev[..., :nz], beta=ev[..., nz:2 * nz],
+                                   sem=ev[..., 2 * nz:])
+            return NetOutput(belief, None, None)
+        occ_logits, sem_logits = out[..., :nz], out[..., nz:]
+        p_occ = torch.sigmoid(occ_logits).clamp(_PLAIN_MIN_PROB, 1.0 - _PLAIN_MIN_PROB)
+        p_sem = torch.softmax(sem_logits, dim=-1).clamp_min(_PLAIN_MIN_PROB)
+        belief = BeliefTensors(
+            alpha=PLAIN_OCC_PSEUDO_COUNT * p_occ,
+            beta=PLAIN_OCC_PSEUDO_COUNT * (1.0 - p_occ),
+            sem=k * p_sem,
+        )
+        return NetOutput(belief, occ_logits, sem_logits)

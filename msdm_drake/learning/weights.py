@@ -1,0 +1,172 @@
+"""Safe weight files and their model cards.
+
+A weights file ``NAME.pt`` is ``torch.save`` of a dict (tensors and plain Python values only)::
+
+    {"format": "msdm-weights", "format_version": 1,
+     "config": {"kind": "completion", "voxel_size": 0.01, "shape": [80, 40, 40],
+                "num_classes": 15, "evidential": true, "architecture": {...}},
+     "state_dict": {...}}
+
+It is always read with ``torch.load(weights_only=True)``, which unpickles no code. Next to it,
+``NAME.json`` is the model card: ``format: msdm-model-card/1``, ``weights_file`` (the file
+name), ``sha256`` of the weights file, ``config`` (a copy of the above), and whatever the
+trainer adds (data size, training time, validation metrics).
+
+``load_weights`` refuses with an ``MsdmError`` naming the file and the problem: a missing
+weights file or card, a checksum mismatch (truncated or modified file), an unreadable or
+corrupt file, another format version, another model kind, another grid (voxel size or
+shape) or another number of classes than the caller expects.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import torch
+
+from msdm_drake.errors import MsdmError
+
+WEIGHTS_FORMAT = "msdm-weights"
+WEIGHTS_FORMAT_VERSION = 1
+CARD_FORMAT = "msdm-model-card/1"
+
+
+@dataclass(frozen=True)
+class WeightFile:
+    """A verified weights file: its ``config``, ``state_dict`` and model ``card``."""
+
+    path: Path
+    config: dict
+    state_dict: dict
+    card: dict
+
+
+def card_path(weights_path: str | os.PathLike) -> Path:
+    """The model card of a weights file: same stem, ``.json``."""
+    return Path(weights_path).with_suffix(".json")
+
+
+def sha256_of(path: str | os.PathLike) -> str:
+    """Hex SHA-256 of a file's bytes."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            digest.update(chunk)
+    return digest.hexdigest()
+
+
+def atomic_torch_save(obj: object, path: str | os.PathLike) -> None:
+    """``torch.save`` to a temporary file beside ``path``, then rename it into place."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save(obj, tmp)
+    os.replace(tmp, path)
+
+
+def safe_torch_load(path: str | os.PathLike, what: str) -> object:
+    """``torch.load(weights_only=True)``; ``MsdmError`` naming ``what`` if unreadable."""
+    path = Path(path)
+    if not path.is_file():
+        raise MsdmError(f"{what} {path} does not exist")
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as e:  # torch raises many kinds for truncated, corrupt or unsafe files
+        reason = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise MsdmError(f"{what} {path} is corrupt or not a torch weights file ({reason})") from e
+
+
+def save_weights(path: str | os.PathLike, state_dict: dict, config: dict, card: dict) -> dict:
+    """Write ``path`` (weights) and its model card atomically; return the card as written.
+
+    Args:
+        path: the weights file, conventionally ``*.pt``.
+        state_dict: the model's tensors.
+        config: must hold ``kind``, ``voxel_size`` (m), ``shape`` (X, Y, Z) and ``num_classes``;
+            everything a loader needs to rebuild the model (architecture, evidential flag).
+        card: the trainer's fields (data, training, metrics); JSON-serialisable.
+    """
+    for key in ("kind", "voxel_size", "shape", "num_classes"):
+        if key not in config:
+            raise ValueError(f"weights config needs {key!r}")
+    path = Path(path)
+    atomic_torch_save(
+        {"format": WEIGHTS_FORMAT, "format_version": WEIGHTS_FORMAT_VERSION,
+         "config": config, "state_dict": state_dict},
+        path,
+    )
+    full_card = {**card, "format": CARD_FORMAT, "weights_file": path.name,
+                 "sha256": sha256_of(path), "config": config}
+    out = card_path(path)
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_text(json.dumps(full_card, indent=2, sort_keys=True) + "\n")
+    os.replace(tmp, out)
+    return full_card
+
+
+def load_weights(
+    path: str | os.PathLike,
+    *,
+    kind: str,
+    voxel_size: float | None = None,
+    shape: tuple[int, int, int] | None = None,
+    num_classes: int | None = None,
+) -> WeightFile:
+    """Read and verify a weights file and its card; see the module docstring for refusals.
+
+    ``voxel_size`` (m), ``shape`` and ``num_classes`` are checked only when given.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise MsdmError(f"weights file {path} does not exist")
+    card = _read_card(path)
+    if card.get("sha256") != sha256_of(path):
+        raise MsdmError(
+            f"weights file {path} does not match the sha256 in {card_path(path).name} "
+            "(file truncated or modified)"
+        )
+    payload = safe_torch_load(path, "weights file")
+    if not isinstance(payload, dict) or payload.get("format") != WEIGHTS_FORMAT:
+        raise MsdmError(f"weights file {path} is not an msdm weights file")
+    if payload.get("format_version") != WEIGHTS_FORMAT_VERSION:
+        raise MsdmError(
+            f"weights file {path} has format version {payload.get('format_version')}, "
+            f"this version reads {WEIGHTS_FORMAT_VERSION}"
+        )
+    config, state_dict = payload.get("config"), payload.get("state_dict")
+    if not isinstance(config, dict) or not isinstance(state_dict, dict):
+        raise MsdmError(f"weights file {path} lacks its config or state_dict")
+    if config.get("kind") != kind:
+        raise MsdmError(f"weights file {path} holds a {config.get('kind')!r} model, not {kind!r}")
+    if voxel_size is not None and abs(float(config.get("voxel_size", -1.0)) - voxel_size) > 1e-9:
+        raise MsdmError(
+            f"weights file {path} was trained at voxel size {config.get('voxel_size')} m, "
+            f"not {voxel_size} m"
+        )
+    if shape is not None and tuple(config.get("shape", ())) != tuple(shape):
+        raise MsdmError(
+            f"weights file {path} was trained on grid {tuple(config.get('shape', ()))}, "
+            f"not {tuple(shape)}"
+        )
+    if num_classes is not None and config.get("num_classes") != num_classes:
+        raise MsdmError(
+            f"weights file {path} predicts {config.get('num_classes')} classes, not {num_classes}"
+        )
+    return WeightFile(path=path, config=config, state_dict=state_dict, card=card)
+
+
+def _read_card(weights_path: Path) -> dict:
+    cpath = card_path(weights_path)
+    if not cpath.is_file():
+        raise MsdmError(f"model card {cpath} of weights file {weights_path} does not exist")
+    try:
+        card = json.loads(cpath.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise MsdmError(f"model card {cpath} is not valid JSON ({e})") from e
+    if not isinstance(card, dict) or card.get("format") != CARD_FORMAT:
+        raise MsdmError(f"model card {cpath} is not an {CARD_FORMAT} card")
+    return card

@@ -1,0 +1,268 @@
+"""Map dataset, training of v_o (loss, files, resume, determinism) and weight-file refusals."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+from pydrake.common.yaml import yaml_load_typed
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.map_dataset import (
+    MapDataset,
+    collate_sequences,
+    read_manifest,
+    split_scenes,
+    write_manifest,
+    write_map_shard,
+)
+from msdm_drake.learning.train_completion import CompletionTrainConfig, train_completion
+from msdm_drake.learning.weights import card_path, load_weights, save_weights
+from msdm_drake.mapping.belief import NUM_CLASSES
+from msdm_drake.mapping.grid import VoxelGrid
+
+GRID = VoxelGrid(0.02)  # 40 x 20 x 20
+NUM_VIEWS = 6
+
+
+def _scene(rng):
+    """Boxes standing on the board, and per-view evidence of the columns each view sees."""
+    nx, ny, nz = GRID.shape
+    occ = np.zeros(GRID.shape, np.uint8)
+    sem = np.zeros((nx, ny), np.uint8)
+    for _ in range(rng.integers(1, 4)):
+        x0, y0 = rng.integers(0, nx - 8), rng.integers(0, ny - 6)
+        w, d, h = rng.integers(3, 8), rng.integers(3, 6), rng.integers(3, nz - 4)
+        occ[x0:x0 + w, y0:y0 + d, :h] = 1
+        sem[x0:x0 + w, y0:y0 + d] = rng.integers(1, NUM_CLASSES)
+    top = np.where(occ.any(2), nz - 1 - np.argmax(occ[:, :, ::-1], axis=2), -1)
+    z = np.arange(nz)
+    hits = np.zeros((NUM_VIEWS,) + GRID.shape, np.float32)
+    free = np.zeros_like(hits)
+    votes = np.zeros((NUM_VIEWS, nx, ny, NUM_CLASSES), np.float32)
+    for v in range(NUM_VIEWS):
+        seen = rng.random((nx, ny)) < 0.4
+        hits[v] = seen[..., None] & (z[None, None] == top[..., None])
+        free[v] = seen[..., None] & (z[None, None] > top[..., None])
+        votes[v][seen, sem[seen]] = 1.0
+    return dict(gt_occ=occ, gt_sem=sem, hits=hits, free=free, sem=votes,
+                views=np.arange(NUM_VIEWS))
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory):
+    root = tmp_path_factory.mktemp("maps")
+    rng = np.random.default_rng(0)
+    names = [f"scene_{i:05d}.npz" for i in range(8)]
+    for name in names:
+        write_map_shard(root / name, **_scene(rng))
+    write_manifest(root, voxel_size=GRID.voxel_size, shape=GRID.shape, num_classes=NUM_CLASSES,
+                   num_views=NUM_VIEWS, shards=names)
+    return root
+
+
+def _config(dataset, out, **kw):
+    base = dict(data_dir=str(dataset), out_file=str(out), epochs=2, lr=3e-3, batch_size=2,
+                seed=0, anneal_epochs=0, base_channels=8, levels=2, val_fraction=0.25,
+                max_views=4, progress=False)
+    return CompletionTrainConfig(**{**base, **kw})
+
+
+# --- dataset -------------------------------------------------------------------------------
+
+def test_shard_round_trip_and_atomic_write(dataset):
+    m = read_manifest(dataset)
+    assert m.shape == GRID.shape and m.num_views == NUM_VIEWS and len(m.shards) == 8
+    assert not list(dataset.glob("*.tmp"))
+    with np.load(dataset / m.shards[0]) as npz:
+        assert npz["hits"].dtype == np.float16 and npz["gt_occ"].dtype == np.uint8
+        assert npz["sem"].shape == (NUM_VIEWS,) + GRID.shape[:2] + (NUM_CLASSES,)
+    with pytest.raises(MsdmError, match="hits has shape"):
+        s = _scene(np.random.default_rng(1))
+        s["hits"] = s["hits"][:, :-1]
+        write_map_shard(dataset / "bad.npz", **s)
+
+
+def test_sequences_are_seeded_without_replacement_and_mirrored(dataset):
+    plain = MapDataset(dataset, max_views=10, seed=3)
+    lengths = set()
+    for epoch in range(4):
+        plain.set_epoch(epoch)
+        for i in range(len(plain)):
+            item = plain[i]
+            lengths.add(item.hits.shape[0])
+            assert 1 <= item.hits.shape[0] <= NUM_VIEWS
+    assert len(lengths) > 1
+    again = MapDataset(dataset, max_views=10, seed=3)
+    again.set_epoch(3)
+    torch.testing.assert_close(again[2].hits, plain[2].hits)
+    # Views without replacement: every chosen row of evidence is distinct.
+    item = plain[0]
+    rows = {tuple(np.flatnonzero(h.numpy())) for h in item.hits}
+    assert len(rows) == item.hits.shape[0]
+    mirrored = MapDataset(dataset, max_views=10, seed=3, augment=True)
+    flips = 0
+    for epoch in range(4):
+        plain.set_epoch(epoch)
+        mirrored.set_epoch(epoch)
+        for i in range(len(plain)):
+            a, b = plain[i], mirrored[i]
+            if torch.equal(a.gt_occ, b.gt_occ):
+                torch.testing.assert_close(a.hits, b.hits)
+                continue
+            flips += 1
+            torch.testing.assert_close(b.gt_occ, a.gt_occ.flip(0))
+            torch.testing.assert_close(b.gt_sem, a.gt_sem.flip(0))
+            torch.testing.assert_close(b.hits, a.hits.flip(1))
+            torch.testing.assert_close(b.free, a.free.flip(1))
+            torch.testing.assert_close(b.sem, a.sem.flip(1))
+    assert flips > 0
+    batch = collate_sequences([plain[0], plain[1]])
+    assert batch.valid.sum(1).tolist() == [plain[0].hits.shape[0], plain[1].hits.shape[0]]
+
+
+def test_bad_datasets_are_refused(tmp_path):
+    with pytest.raises(MsdmError, match="has no manifest.json"):
+        read_manifest(tmp_path)
+    write_manifest(tmp_path, voxel_size=0.02, shape=GRID.shape, num_classes=NUM_CLASSES,
+                   num_views=NUM_VIEWS, shards=["a.npz"])
+    with pytest.raises(MsdmError, match="names shard a.npz, which does not exist"):
+        read_manifest(tmp_path)
+    (tmp_path / "a.npz").write_bytes(b"garbage")
+    with pytest.raises(MsdmError, match="a.npz is unreadable"):
+        MapDataset(tmp_path)[0]
+
+
+def test_split_is_by_scene_and_seeded():
+    train, val = split_scenes(10, 0.2, seed=5)
+    assert len(val) == 2 and sorted(train + val) == list(range(10))
+    assert split_scenes(10, 0.2, seed=5) == (train, val)
+    assert len(split_scenes(3, 0.1, seed=0)[1]) == 1
+
+
+# --- training ------------------------------------------------------------------------------
+
+def test_training_writes_files_and_loss_decreases(dataset, tmp_path):
+    out = tmp_path / "completion.pt"
+    metrics = train_completion(_config(dataset, out))
+    assert metrics["epochs_completed"] == 2 and len(metrics["history"]) == 2
+    first, last = metrics["history"]
+    assert last["train_loss"] < first["train_loss"]
+    assert 0.0 <= last["val_occ_iou"] <= 1.0 and 0.0 <= last["val_occ_ece"] <= 1.0
+    assert out.is_file() and card_path(out).is_file() and out.with_suffix(".ckpt").is_file()
+    card = json.loads(card_path(out).read_text())
+    assert card["grid"] == {"voxel_size": 0.02, "shape": [40, 20, 20]}
+    assert card["data"]["train_scenes"] == 6 and card["data"]["val_scenes"] == 2
+    assert card["metrics"]["val_occ_iou"] == pytest.approx(last["val_occ_iou"])
+    model = CompletionModel.load(out, GRID, evidential=True)
+    assert model.evidential
+
+
+def test_resume_continues_at_the_right_epoch_and_is_deterministic(dataset, tmp_path):
+    straight = train_completion(_config(dataset, tmp_path / "a.pt"))
+    first = train_completion(_config(dataset, tmp_path / "b.pt", epochs=1))
+    assert first["epochs_completed"] == 1
+    resumed = train_completion(_config(dataset, tmp_path / "b.pt", epochs=2))
+    assert [h["epoch"] for h in resumed["history"]] == [1, 2]
+    assert resumed["history"] == straight["history"]
+    a = CompletionModel.load(tmp_path / "a.pt").net.state_dict()
+    b = CompletionModel.load(tmp_path / "b.pt").net.state_dict()
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    with pytest.raises(MsdmError, match="checkpoint .* lr"):
+        train_completion(_config(dataset, tmp_path / "b.pt", epochs=3, lr=1e-4))
+
+
+def test_time_limit_stops_after_an_epoch_and_still_writes_weights(dataset, tmp_path):
+    out = tmp_path / "short.pt"
+    metrics = train_completion(_config(dataset, out, epochs=3, max_minutes=1e-6))
+    assert metrics["epochs_completed"] == 1 and metrics["stopped_early"]
+    assert json.loads(card_path(out).read_text())["training"]["stopped_early"]
+
+
+def test_plain_twin_trains(dataset, tmp_path):
+    out = tmp_path / "plain.pt"
+    metrics = train_completion(_config(dataset, out, epochs=1, plain=True))
+    assert np.isfinite(metrics["val_loss"])
+    assert not CompletionModel.load(out, GRID).evidential
+    with pytest.raises(MsdmError, match="plain completion model, not evidential"):
+        CompletionModel.load(out, GRID, evidential=True)
+
+
+def test_config_loads_from_yaml(tmp_path):
+    cfg = yaml_load_typed(schema=CompletionTrainConfig,
+                          data="data_dir: maps\nepochs: 3\nplain: true\nlr: 0.0005\n")
+    assert (cfg.data_dir, cfg.epochs, cfg.plain, cfg.lr) == ("maps", 3, True, 5e-4)
+    assert cfg.checkpoint().name == "completion.ckpt"
+
+
+# --- weight files --------------------------------------------------------------------------
+
+@pytest.fixture()
+def saved(tmp_path):
+    torch.manual_seed(0)
+    model = CompletionModel.create(GRID, base_channels=4, levels=1)
+    path = tmp_path / "m.pt"
+    model.save(path, {"metrics": {"val_occ_iou": 0.5}})
+    return path
+
+
+def test_weights_round_trip(saved):
+    card = json.loads(card_path(saved).read_text())
+    assert card["weights_file"] == "m.pt" and len(card["sha256"]) == 64
+    assert card["config"]["shape"] == [40, 20, 20] and card["metrics"]["val_occ_iou"] == 0.5
+    model = CompletionModel.load(saved, GRID)
+    assert model.net.config.base_channels == 4 and model.voxel_size == 0.02
+
+
+def test_refuses_missing_files(saved, tmp_path):
+    with pytest.raises(MsdmError, match="nope.pt does not exist"):
+        CompletionModel.load(tmp_path / "nope.pt")
+    card_path(saved).unlink()
+    with pytest.raises(MsdmError, match="model card .*m.json .* does not exist"):
+        CompletionModel.load(saved)
+
+
+def test_refuses_truncated_or_modified_file(saved):
+    data = saved.read_bytes()
+    saved.write_bytes(data[: len(data) // 2])
+    with pytest.raises(MsdmError, match="m.pt does not match the sha256"):
+        CompletionModel.load(saved)
+
+
+def test_refuses_checksum_mismatch(saved):
+    card = json.loads(card_path(saved).read_text())
+    card["sha256"] = "0" * 64
+    card_path(saved).write_text(json.dumps(card))
+    with pytest.raises(MsdmError, match="sha256"):
+        CompletionModel.load(saved)
+
+
+def test_refuses_corrupt_file_even_with_matching_card(saved):
+    import hashlib
+
+    saved.write_bytes(b"not a torch file at all")
+    card = json.loads(card_path(saved).read_text())
+    card["sha256"] = hashlib.sha256(saved.read_bytes()).hexdigest()
+    card_path(saved).write_text(json.dumps(card))
+    with pytest.raises(MsdmError, match="m.pt is corrupt"):
+        CompletionModel.load(saved)
+
+
+def test_refuses_wrong_grid(saved):
+    with pytest.raises(MsdmError, match="voxel size 0.02 m, not 0.01 m"):
+        CompletionModel.load(saved, VoxelGrid(0.01))
+    with pytest.raises(MsdmError, match=r"grid \(40, 20, 20\), not \(40, 20, 10\)"):
+        load_weights(saved, kind="completion", shape=(40, 20, 10))
+
+
+def test_refuses_wrong_classes_and_kind(tmp_path):
+    config = {"kind": "completion", "voxel_size": 0.02, "shape": [40, 20, 20],
+              "num_classes": 14, "evidential": True}
+    save_weights(tmp_path / "c.pt", {"w": torch.zeros(1)}, config, {})
+    with pytest.raises(MsdmError, match="predicts 14 classes, not 15"):
+        CompletionModel.load(tmp_path / "c.pt")
+    save_weights(tmp_path / "push.pt", {"w": torch.zeros(1)},
+                 {**config, "kind": "push", "num_classes": 15}, {})
+    with pytest.raises(MsdmError, match="holds a 'push' model, not 'completion'"):
+        CompletionModel.load(tmp_path / "push.pt")

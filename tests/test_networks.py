@@ -1,0 +1,104 @@
+"""The completion network v_o and its numpy wrapper: shapes, valid beliefs, grids."""
+
+import numpy as np
+import pytest
+import torch
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.networks import (
+    PLAIN_OCC_PSEUDO_COUNT,
+    CompletionNet,
+    CompletionNetConfig,
+    EvidenceTensors,
+    prior_belief,
+)
+from msdm_drake.mapping.belief import NUM_CLASSES, Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.naive_update import Evidence
+
+
+def _evidence(batch, shape, seed=0):
+    g = torch.Generator().manual_seed(seed)
+    x, y, z = shape
+    return EvidenceTensors(
+        hits=(torch.rand(batch, x, y, z, generator=g) > 0.9).float(),
+        free=(torch.rand(batch, x, y, z, generator=g) > 0.5).float(),
+        sem=(torch.rand(batch, x, y, NUM_CLASSES, generator=g) > 0.9).float(),
+    )
+
+
+@pytest.mark.parametrize("voxel_size", [0.01, 0.005, 0.02])
+def test_evidential_shapes_and_alphas_at_least_one(voxel_size):
+    shape = VoxelGrid(voxel_size).shape
+    torch.manual_seed(0)
+    cfg = CompletionNetConfig(shape=shape, base_channels=8, levels=3)
+    assert cfg.in_channels == 4 * shape[2] + 2 * NUM_CLASSES + 1
+    assert cfg.out_channels == 2 * shape[2] + NUM_CLASSES
+    net = CompletionNet(cfg)
+    with torch.no_grad():
+        out = net(prior_belief(2, shape), _evidence(2, shape))
+    assert out.occ_logits is None and out.sem_logits is None
+    assert out.belief.alpha.shape == out.belief.beta.shape == (2,) + shape
+    assert out.belief.sem.shape == (2,) + shape[:2] + (NUM_CLASSES,)
+    for t in out.belief:
+        assert torch.isfinite(t).all() and (t >= 1.0).all()
+
+
+def test_plain_twin_belief_is_probability_times_pseudo_count():
+    shape = VoxelGrid(0.02).shape
+    torch.manual_seed(0)
+    net = CompletionNet(CompletionNetConfig(shape=shape, base_channels=8, levels=2,
+                                            evidential=False))
+    with torch.no_grad():
+        out = net(prior_belief(1, shape), _evidence(1, shape))
+    b = out.belief
+    torch.testing.assert_close(b.alpha / (b.alpha + b.beta), torch.sigmoid(out.occ_logits))
+    torch.testing.assert_close(b.alpha + b.beta,
+                               torch.full_like(b.alpha, PLAIN_OCC_PSEUDO_COUNT))
+    torch.testing.assert_close(b.sem / b.sem.sum(-1, keepdim=True),
+                               torch.softmax(out.sem_logits, -1), atol=1e-5, rtol=1e-4)
+
+
+def test_wrong_grid_is_rejected():
+    net = CompletionNet(CompletionNetConfig(shape=(40, 20, 20), base_channels=4, levels=1))
+    with pytest.raises(ValueError):
+        net(prior_belief(1, (40, 20, 10)), _evidence(1, (40, 20, 10)))
+
+
+def _numpy_evidence(grid, seed):
+    e = _evidence(1, grid.shape, seed)
+    return Evidence(hits=e.hits[0].numpy(), free=e.free[0].numpy(), sem=e.sem[0].numpy())
+
+
+@pytest.mark.parametrize("evidential", [True, False])
+def test_completion_model_update_returns_valid_belief(evidential):
+    grid = VoxelGrid(0.01)
+    torch.manual_seed(0)
+    model = CompletionModel.create(grid, evidential=evidential, base_channels=8, levels=3)
+    assert model.evidential is evidential
+    prior = Belief.prior(grid)
+    posterior = model.update(prior, _numpy_evidence(grid, 1))
+    assert isinstance(posterior, Belief) and posterior.voxel_size == grid.voxel_size
+    posterior.validate()  # float32, right shapes, finite, above the concentration floor
+    if evidential:
+        assert posterior.alpha.min() >= 1 and posterior.sem.min() >= 1
+    second = model.update(posterior, _numpy_evidence(grid, 2))
+    batch = model.update_batch([prior, posterior],
+                               [_numpy_evidence(grid, 1), _numpy_evidence(grid, 2)])
+    np.testing.assert_allclose(batch[0].alpha, posterior.alpha, rtol=1e-5, atol=1e-5)
+    np.testing.assert_allclose(batch[1].sem, second.sem, rtol=1e-5, atol=1e-5)
+
+
+def test_completion_model_refuses_mismatched_inputs():
+    grid = VoxelGrid(0.02)
+    model = CompletionModel.create(grid, base_channels=4, levels=1)
+    wrong = Belief.prior(VoxelGrid(0.01))
+    with pytest.raises(MsdmError, match="voxel size"):
+        model.update(wrong, _numpy_evidence(VoxelGrid(0.01), 0))
+    ev = _numpy_evidence(grid, 0)
+    ev.hits = ev.hits[:, :, :5]
+    with pytest.raises(MsdmError, match="evidence hits"):
+        model.update(Belief.prior(grid), ev)
+    with pytest.raises(MsdmError, match="as many beliefs"):
+        model.update_batch([Belief.prior(grid)], [])
