@@ -53,17 +53,51 @@ def _scene_show(args) -> None:
 
 
 def _views(args) -> None:
-    from msdm_drake.scene.views import default_views
+    from msdm_drake.scene.station import StationConfig
+    from msdm_drake.scene.views import load_views
 
-    views = default_views()
-    records = views.records()
+    config = StationConfig()
+    views = load_views(config.placement, config.views)
+    records = []
+    for k, name in enumerate(views.names):
+        X_SC = views.X_SC(k)
+        records.append({"index": k, "name": name, "q": views.q[k].round(6).tolist(),
+                        "camera_xyz_S": X_SC.translation().round(4).tolist(),
+                        "view_direction_S": X_SC.rotation().col(2).round(4).tolist()})
     if args.json:
         print(json.dumps(records))
         return
     for r in records:
         x, y, z = r["camera_xyz_S"]
-        print(f"view {r['index']:2d}  camera at ({x:+.3f}, {y:+.3f}, {z:+.3f}) m in S  "
-              f"q = {[round(v, 3) for v in r['q']]}")
+        print(f"view {r['index']:2d} {r['name']:<18s} camera at ({x:+.3f}, {y:+.3f}, {z:+.3f}) m "
+              f"in S, q = {[round(v, 3) for v in r['q']]}")
+
+
+def _generate_maps(args) -> None:
+    from msdm_drake.data.generate_maps import MapGenerationJob, generate_maps
+
+    if args.scenes < 1 or args.workers < 1:
+        raise MsdmError(f"--scenes and --workers must be >= 1, got {args.scenes}, {args.workers}")
+    out = generate_maps(MapGenerationJob(out=args.out, scenes=args.scenes, seed=args.seed,
+                                         voxel_size=args.voxel, workers=args.workers))
+    print(f"{out}: {args.scenes} scenes")
+
+
+def _train_completion(args) -> None:
+    from msdm_drake.config_files import load_config
+    from msdm_drake.learning.train_completion import CompletionTrainConfig, train_completion
+
+    config = CompletionTrainConfig()
+    if args.config:
+        config = load_config(args.config, CompletionTrainConfig, defaults=config)
+    config.data_dir = args.data
+    config.out_file = args.out
+    config.plain = args.plain or config.plain
+    for name in ("epochs", "max_minutes", "seed", "batch_size"):
+        if getattr(args, name) is not None:
+            setattr(config, name, getattr(args, name))
+    result = train_completion(config)
+    print(json.dumps({k: v for k, v in result.items() if k != "history"}))
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -89,9 +123,33 @@ def build_parser() -> argparse.ArgumentParser:
                    "serve until Ctrl-C)")
     p.set_defaults(func=_scene_show)
 
-    p = sub.add_parser("views", help="list the candidate views")
+    p = sub.add_parser("views", help="list the candidate views (camera poses in S, arm q)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_views)
+    generate = sub.add_parser("generate", help="generate training data (resumable)")
+    generate_sub = generate.add_subparsers(dest="generate_command", required=True,
+                                           parser_class=_Parser)
+    p = generate_sub.add_parser("maps", help="map-completion dataset (msdm-maps/1)")
+    p.add_argument("--scenes", type=int, required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--seed", type=int, default=0, help="seed of scene 0 (scene i: seed + i)")
+    p.add_argument("--voxel", type=float, default=0.01, help="voxel size, m")
+    p.set_defaults(func=_generate_maps)
+
+    train = sub.add_parser("train", help="train the learned models")
+    train_sub = train.add_subparsers(dest="train_command", required=True, parser_class=_Parser)
+    p = train_sub.add_parser("completion", help="train v_o (map completion); resumes from its "
+                             "checkpoint")
+    p.add_argument("--data", required=True, help="msdm-maps/1 dataset directory")
+    p.add_argument("--out", required=True, help="weights file to write (card: same stem .json)")
+    p.add_argument("--plain", action="store_true", help="train the non-evidential twin")
+    p.add_argument("--config", help="YAML of CompletionTrainConfig fields")
+    p.add_argument("--epochs", type=int)
+    p.add_argument("--max-minutes", type=float, dest="max_minutes")
+    p.add_argument("--seed", type=int)
+    p.add_argument("--batch-size", type=int, dest="batch_size")
+    p.set_defaults(func=_train_completion)
     return parser
 
 

@@ -47,7 +47,7 @@ class ShelfPlacement:
         xyz: position of S's origin in W, metres (x right, y away from the robot, z up).
     """
 
-    xyz: tuple[float, float, float] = (0.0, 0.55, 0.0)
+    xyz: tuple[float, float, float] = (0.0, 0.6, 0.0)
 
     @property
     def X_WS(self) -> RigidTransform:

@@ -1,0 +1,112 @@
+"""``msdm generate maps``: the map-completion dataset (format ``msdm-maps/1``).
+
+Per scene ``i`` (kind alternating random / structured, seed ``seed + i``): sample and settle the
+scene, compute its ground truth on the grid, observe it from every candidate view with the
+station (camera moved kinematically) and store each view's naive evidence from a prior of
+zero (:func:`~msdm_drake.mapping.naive_update.observation_evidence`), one shard per scene
+(:func:`~msdm_drake.learning.map_dataset.write_map_shard`).
+
+Interrupting loses nothing: shards are written atomically under their final name only when
+complete, the manifest is rewritten (atomically) after every shard, and a rerun skips the
+shards that exist. The same arguments give the same dataset, with any number of workers.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from msdm_drake.learning.map_dataset import write_manifest, write_map_shard
+from msdm_drake.mapping.belief import NUM_CLASSES
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.ground_truth import ground_truth
+from msdm_drake.mapping.naive_update import observation_evidence
+from msdm_drake.scene.settle import sample_settled_scene
+from msdm_drake.scene.station import ShelfStation
+
+
+@dataclass(frozen=True)
+class MapGenerationJob:
+    """What to generate.
+
+    Attributes:
+        out: dataset directory.
+        scenes: number of scenes.
+        seed: seed of scene 0 (scene ``i`` uses ``seed + i``).
+        voxel_size: grid voxel size, metres.
+        workers: processes (each renders with its own station).
+    """
+
+    out: str
+    scenes: int
+    seed: int = 0
+    voxel_size: float = 0.01
+    workers: int = 1
+
+
+def shard_name(i: int) -> str:
+    return f"scene_{i:05d}.npz"
+
+
+def scene_kind(i: int) -> str:
+    """Scene ``i``'s kind: even indices random, odd structured."""
+    return "random" if i % 2 == 0 else "structured"
+
+
+_station: ShelfStation | None = None
+
+
+def _generate_one(args: tuple[int, int, float, str]) -> str:
+    i, seed, voxel_size, out = args
+    global _station
+    grid = VoxelGrid(voxel_size)
+    scene = sample_settled_scene(scene_kind(i), seed + i).scene
+    if _station is None:
+        _station = ShelfStation(scene)
+    else:
+        _station.set_scene(scene)
+    gt = ground_truth(scene, grid)
+    views = np.arange(len(_station.views))
+    evidence = [observation_evidence(grid, _station.observe(int(k))) for k in views]
+    write_map_shard(Path(out) / shard_name(i), gt_occ=gt.occupancy, gt_sem=gt.semantic,
+                    hits=np.stack([e.hits for e in evidence]),
+                    free=np.stack([e.free for e in evidence]),
+                    sem=np.stack([e.sem for e in evidence]), views=views)
+    return shard_name(i)
+
+
+def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:
+    """Generates (or completes) the dataset; returns its directory."""
+    out = Path(job.out)
+    out.mkdir(parents=True, exist_ok=True)
+    grid = VoxelGrid(job.voxel_size)
+    num_views = len(ShelfStation().views)
+    done = sorted(shard_name(i) for i in range(job.scenes) if (out / shard_name(i)).exists())
+    todo = [(i, job.seed, job.voxel_size, str(out)) for i in range(job.scenes)
+            if not (out / shard_name(i)).exists()]
+
+    def record(name: str) -> None:
+        done.append(name)
+        write_manifest(out, voxel_size=job.voxel_size, shape=grid.shape,
+                       num_classes=NUM_CLASSES, num_views=num_views, shards=sorted(done))
+
+    bar = tqdm(total=job.scenes, initial=len(done), desc="scenes", disable=not progress)
+    if job.workers <= 1:
+        for args in todo:
+            record(_generate_one(args))
+            bar.update()
+    else:
+        with multiprocessing.get_context("spawn").Pool(job.workers) as pool:
+            for name in pool.imap_unordered(_generate_one, todo):
+                record(name)
+                bar.update()
+    bar.close()
+    if not todo:
+        record_all = sorted(done)
+        write_manifest(out, voxel_size=job.voxel_size, shape=grid.shape,
+                       num_classes=NUM_CLASSES, num_views=num_views, shards=record_all)
+    return out

@@ -1,0 +1,316 @@
+"""ShelfStation: the simulated world as one Drake Diagram, and fast kinematic observations.
+
+The diagram holds a discrete MultibodyPlant (SAP solver, hydroelastic contact with every
+geometry compliant — the contact used by ``settle``, so pushed boxes slide instead of
+rocking on single points), its SceneGraph with a headless RenderEngineVtk, the shelf (at
+``X_WS``), the UR5 + gripper (:mod:`~msdm_drake.scene.robot`), the scene's objects and the
+wrist RgbdSensor (:mod:`~msdm_drake.scene.camera`) fixed to the gripper body at the
+``camera`` frame.
+
+Arm control: every arm joint has a PD-controlled ``JointActuator`` (the plant's implicit PD,
+stable at any gain with SAP), driven by the ``ur5.desired_state`` input ``[q_d, v_d]``, and
+the arm's gravity is disabled — an ideal gravity-compensated joint position controller. With
+the input disconnected the controllers are disarmed and the arm holds still (no gravity).
+
+.. pydrake_system::
+
+    name: ShelfStation.diagram
+    input_ports:
+    - ur5.desired_state
+    output_ports:
+    - depth_image
+    - label_image
+    - color_image
+    - X_WC
+    - ur5.state
+    - query_object
+    - body_poses
+
+- ``depth_image``: ImageDepth32F, metres along z_C; ``inf`` beyond ``depth_max``, 0 nearer
+  than ``depth_min``.
+- ``label_image``: ImageLabel16I, ``RenderLabel`` = class id (``label_mode="class"``) or
+  object index + 1 (``"object"``); 0 for shelf and robot; Drake's reserved values (kEmpty, ...)
+  where no geometry is hit.
+- ``X_WC``: RigidTransform, camera frame C in W (C: x right, y down, z forward).
+- ``ur5.state``: ``[q, v]`` of the six arm joints, rad and rad/s.
+- ``ur5.desired_state``: ``[q_d, v_d]``, same layout.
+
+:meth:`ShelfStation.observe` is the batch path: it sets the arm configuration kinematically
+in one reused context and renders, without simulating.
+"""
+
+# No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.geometry import RenderLabel, SceneGraphConfig
+from pydrake.math import RigidTransform
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
+from pydrake.multibody.tree import PdControllerGains
+from pydrake.systems.framework import DiagramBuilder, LeafSystem
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.scene.camera import (
+    WristCameraConfig,
+    add_renderer,
+    clean_labels,
+    make_wrist_sensor,
+    set_body_label,
+)
+from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
+from msdm_drake.scene.objects import add_scene_objects, object_poses_in_shelf, set_object_poses
+from msdm_drake.scene.observation import Observation
+from msdm_drake.scene.robot import X_TOOL0_CAMERA, add_ur5_with_gripper
+from msdm_drake.scene.scene_file import Scene
+from msdm_drake.scene.shelf import ShelfPlacement, add_shelf
+from msdm_drake.scene.views import CandidateViews, ViewSetConfig, load_views
+
+LABEL_MODES = ("class", "object")
+
+
+@dataclass
+class StationConfig:
+    """Everything a :class:`ShelfStation` is built from (load with ``yaml_load_typed``).
+
+    Attributes:
+        shelf_xyz: position of the shelf frame S in W, metres (:class:`ShelfPlacement`).
+        camera: the wrist camera.
+        views: the candidate view grid.
+        time_step: discrete plant step, seconds.
+        hydroelastic_modulus: of every (compliant) geometry, Pa.
+        resolution_hint: hydroelastic mesh resolution of curved shapes, metres.
+        arm_kp: PD stiffness per arm joint, N·m/rad (q order of ``UR5_JOINT_NAMES``).
+        arm_kd: PD damping per arm joint, N·m·s/rad.
+        label_mode: ``"class"`` (label image = class ids) or ``"object"`` (object index + 1).
+    """
+
+    shelf_xyz: list[float] = field(default_factory=lambda: list(ShelfPlacement().xyz))
+    camera: WristCameraConfig = field(default_factory=WristCameraConfig)
+    views: ViewSetConfig = field(default_factory=ViewSetConfig)
+    time_step: float = 0.002
+    hydroelastic_modulus: float = 1e7
+    resolution_hint: float = 0.01
+    arm_kp: list[float] = field(default_factory=lambda: [2000.0, 2000.0, 1000.0, 200.0,
+                                                         200.0, 100.0])
+    arm_kd: list[float] = field(default_factory=lambda: [150.0, 150.0, 80.0, 10.0, 10.0, 5.0])
+    label_mode: str = "class"
+
+    @property
+    def placement(self) -> ShelfPlacement:
+        return ShelfPlacement(tuple(float(v) for v in self.shelf_xyz))
+
+
+class FramePoseSystem(LeafSystem):
+    """Pose X_WF of a plant frame F from the plant's body poses.
+
+    .. pydrake_system::
+
+        name: FramePoseSystem
+        input_ports:
+        - body_poses
+        output_ports:
+        - X_WC
+
+    ``body_poses`` is the plant's ``body_poses`` output; the output (named ``output_name``)
+    is a RigidTransform.
+    """
+
+    def __init__(self, frame, output_name: str = "X_WC"):
+        super().__init__()
+        self._body_index = int(frame.body().index())
+        self._X_BF = frame.GetFixedPoseInBodyFrame()
+        self._poses = self.DeclareAbstractInputPort(
+            "body_poses", AbstractValue.Make([RigidTransform()]))
+        self.DeclareAbstractOutputPort(output_name, lambda: AbstractValue.Make(RigidTransform()),
+                                       self._calc)
+
+    def _calc(self, context, output) -> None:
+        X_WB = self._poses.Eval(context)[self._body_index]
+        output.set_value(X_WB.multiply(self._X_BF))
+
+
+class ShelfStation:
+    """The shelf, the UR5 with its wrist camera and a scene's objects (module docstring).
+
+    ``diagram`` is the Drake Diagram (rebuilt by :meth:`set_scene`); the station keeps one
+    context of it for :meth:`observe` and friends. To use the diagram inside a larger one,
+    add ``station.diagram`` to that builder and work with that diagram's context.
+    """
+
+    def __init__(self, scene: Scene = Scene(), config: StationConfig | None = None,
+                 catalog: Catalog = DEFAULT_CATALOG):
+        self.config = config or StationConfig()
+        if self.config.label_mode not in LABEL_MODES:
+            raise MsdmError(f"station config: label_mode must be one of {LABEL_MODES}, "
+                            f"got {self.config.label_mode!r}")
+        for name in ("arm_kp", "arm_kd"):
+            if len(getattr(self.config, name)) != 6:
+                raise MsdmError(f"station config: {name} needs 6 values (one per arm joint), "
+                                f"got {getattr(self.config, name)}")
+        self.catalog = catalog
+        self.X_WS = self.config.placement.X_WS
+        self.K = self.config.camera.K()
+        self._views: CandidateViews | None = None
+        self.set_scene(scene)
+
+    # -- building ------------------------------------------------------------------------
+
+    def set_scene(self, scene: Scene) -> None:
+        """Rebuilds the diagram with ``scene``'s objects, at their scene poses, arm at home."""
+        config = self.config
+        builder = DiagramBuilder()
+        scene_graph_config = SceneGraphConfig()
+        proximity = scene_graph_config.default_proximity_properties
+        proximity.compliance_type = "compliant"
+        proximity.hydroelastic_modulus = config.hydroelastic_modulus
+        proximity.resolution_hint = config.resolution_hint
+        plant_config = MultibodyPlantConfig(time_step=config.time_step,
+                                            discrete_contact_approximation="sap")
+        plant, scene_graph = AddMultibodyPlant(plant_config, scene_graph_config, builder)
+        add_shelf(plant, self.X_WS)
+        handles = add_ur5_with_gripper(plant, scene_graph)
+        bodies = add_scene_objects(plant, scene, self.catalog)
+        if config.label_mode == "object":
+            for i, b in enumerate(bodies):
+                set_body_label(plant, scene_graph, plant.get_body(b), RenderLabel(i + 1))
+        for name, kp, kd in zip(handles.joint_names, config.arm_kp, config.arm_kd):
+            joint = plant.GetJointByName(name, handles.model_instance)
+            actuator = next(plant.get_joint_actuator(a) for a in plant.GetJointActuatorIndices()
+                            if plant.get_joint_actuator(a).joint().index() == joint.index())
+            actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
+        plant.set_gravity_enabled(handles.model_instance, False)
+        plant.Finalize()
+        # Added last, so that the renderer loads each (relabelled) geometry once.
+        add_renderer(scene_graph)
+
+        gripper_frame_id = plant.GetBodyFrameIdOrThrow(handles.gripper_body.index())
+        sensor = builder.AddSystem(make_wrist_sensor(config.camera, gripper_frame_id,
+                                                     X_TOOL0_CAMERA))
+        sensor.set_name("wrist_camera")
+        builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
+        camera_pose = builder.AddSystem(FramePoseSystem(handles.camera))
+        camera_pose.set_name("camera_pose")
+        builder.Connect(plant.get_body_poses_output_port(), camera_pose.get_input_port())
+
+        builder.ExportOutput(sensor.depth_image_32F_output_port(), "depth_image")
+        builder.ExportOutput(sensor.label_image_output_port(), "label_image")
+        builder.ExportOutput(sensor.color_image_output_port(), "color_image")
+        builder.ExportOutput(camera_pose.get_output_port(), "X_WC")
+        builder.ExportOutput(plant.get_state_output_port(handles.model_instance), "ur5.state")
+        builder.ExportInput(plant.get_desired_state_input_port(handles.model_instance),
+                            "ur5.desired_state")
+        builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
+        builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
+        self.diagram = builder.Build()
+        self.diagram.set_name("shelf_station")
+
+        self.plant, self.scene_graph, self.handles = plant, scene_graph, handles
+        self.scene = scene
+        self.object_bodies = bodies
+        self._label_to_class = np.array([0] + [self.catalog.by_name(o.class_name).id
+                                               for o in scene.objects], dtype=np.int16)
+        self.context = self.diagram.CreateDefaultContext()
+        self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
+        self.reset()
+
+    def reset(self) -> None:
+        """Arm to ``q_home`` at rest, objects to their scene poses at rest, time to 0."""
+        self.context.SetTime(0.0)
+        self.set_arm_positions(self.handles.q_home)
+        set_object_poses(self.plant, self.plant_context, self.object_bodies, self.scene,
+                         self.X_WS)
+
+    # -- state ---------------------------------------------------------------------------
+
+    @property
+    def views(self) -> CandidateViews:
+        """The candidate views for this station's placement (loaded on first use)."""
+        if self._views is None:
+            self._views = load_views(self.config.placement, self.config.views)
+        return self._views
+
+    def set_arm_positions(self, q: np.ndarray) -> None:
+        """Sets the arm joints to ``q`` (rad) at zero velocity, kinematically."""
+        instance = self.handles.model_instance
+        self.plant.SetPositions(self.plant_context, instance, np.asarray(q, dtype=float))
+        self.plant.SetVelocities(self.plant_context, instance, np.zeros(6))
+
+    def arm_positions(self) -> np.ndarray:
+        """Current arm joint positions, rad."""
+        return self.plant.GetPositions(self.plant_context, self.handles.model_instance)
+
+    def object_poses(self) -> list[RigidTransform]:
+        """Current poses X_SO of the scene's objects, in scene order."""
+        return object_poses_in_shelf(self.plant, self.plant_context, self.object_bodies,
+                                     self.X_WS)
+
+    def camera_pose(self) -> RigidTransform:
+        """Current camera pose X_WC (a copy, not a view of the context's cache)."""
+        return RigidTransform(self.diagram.GetOutputPort("X_WC").Eval(self.context))
+
+    # -- observing -----------------------------------------------------------------------
+
+    def _arm_at(self, view: int | np.ndarray) -> int:
+        """Moves the arm to a view index or a configuration; returns the view index or -1."""
+        if isinstance(view, (int, np.integer)):
+            if not 0 <= view < len(self.views):
+                raise MsdmError(f"view {view}: there are {len(self.views)} candidate views")
+            self.set_arm_positions(self.views.q[view])
+            return int(view)
+        self.set_arm_positions(view)
+        return -1
+
+    def _labels(self) -> np.ndarray:
+        image = self.diagram.GetOutputPort("label_image").Eval(self.context)
+        return clean_labels(image.data[:, :, 0])
+
+    def render_labels(self, view: int | np.ndarray) -> np.ndarray:
+        """(H, W) int16 label image from a view index or arm q (rad) in the station's label
+        mode, Drake's reserved values mapped to 0. Leaves the arm there."""
+        self._arm_at(view)
+        return self._labels()
+
+    def observe(self, view: int | np.ndarray) -> Observation:
+        """Renders depth and class labels from a candidate view index or an arm q (rad).
+
+        Sets the arm kinematically (objects stay where they are) and leaves it there.
+        ``label`` holds class ids in either label mode.
+        """
+        index = self._arm_at(view)
+        depth = self.diagram.GetOutputPort("depth_image").Eval(self.context).data[:, :, 0]
+        label = self._labels()
+        if self.config.label_mode == "object":
+            label = self._label_to_class[label]
+        return Observation(depth=np.array(depth, dtype=np.float32), label=label, K=self.K.copy(),
+                           X_WC=self.camera_pose(), X_WS=self.X_WS, view=index)
+
+    def object_visible_pixels(self, views: Sequence[int] | None = None) -> np.ndarray:
+        """[len(views), num objects] int counts of pixels showing each object per view.
+
+        Needs ``label_mode="object"`` (class ids are shared by same-class objects). ``views``
+        defaults to every candidate view. Leaves the arm at the last view.
+        """
+        if self.config.label_mode != "object":
+            raise MsdmError("object_visible_pixels needs a station with label_mode='object'")
+        views = range(len(self.views)) if views is None else views
+        n = len(self.scene.objects)
+        counts = [np.bincount(self.render_labels(int(k)).ravel(), minlength=n + 1)[1:]
+                  for k in views]
+        return np.array(counts, dtype=np.int64).reshape(-1, n)
+
+
+def load_station_config(path: str | Path) -> StationConfig:
+    """Reads a :class:`StationConfig` YAML file (unknown keys are errors)."""
+    from pydrake.common.yaml import yaml_load_typed
+
+    path = Path(path)
+    try:
+        return yaml_load_typed(schema=StationConfig, filename=str(path))
+    except FileNotFoundError:
+        raise MsdmError(f"{path}: no such station config") from None
+    except RuntimeError as e:
+        raise MsdmError(f"{path}: invalid station config ({e})") from None
