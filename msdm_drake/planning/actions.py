@@ -1,0 +1,85 @@
+"""What a policy decides: take a view, or push. The contract between policies and systems.
+
+A :class:`Policy` looks at the current belief and the arm's configuration and returns an
+action. The systems (``PlannerSystem``, ``BeliefSystem``) carry it out: a
+:class:`ViewAction` moves the camera to candidate view ``view`` and integrates the new
+observation (naive update or v_o); a :class:`PushAction` executes its planned push in the
+simulated physics and replaces the belief by ``predicted`` (v_a's prediction, paper Eq. 3-4).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.planning.push_sampler import PushCandidate
+
+
+@dataclass(frozen=True)
+class ViewAction:
+    """Observe from candidate view ``view``.
+
+    Attributes:
+        view: candidate view index.
+        gain: the information gain the policy expected (NaN when it did not compute one).
+    """
+
+    view: int
+    gain: float = float("nan")
+
+
+@dataclass(eq=False)
+class PushAction:
+    """Execute a planned push.
+
+    Attributes:
+        candidate: the push, planned (``candidate.plan`` and ``candidate.swept`` set).
+        predicted: the belief after the push as predicted by v_a; the belief becomes this
+            once the push has been executed.
+        fallback_view: the view to take instead if the push cannot be executed.
+        gain: IG(best view | predicted belief) that made the policy choose the push.
+    """
+
+    candidate: PushCandidate
+    predicted: Belief
+    fallback_view: int
+    gain: float = float("nan")
+
+
+@dataclass
+class DecisionInfo:
+    """How a decision was made, for episode records and benchmarks.
+
+    Attributes:
+        timings: seconds per stage (e.g. ``"view_ig"``, ``"push_sampling"``,
+            ``"push_planning"``, ``"push_prediction"``, ``"push_ig"``).
+        values: scalars worth recording (e.g. ``"view_pair_gain"``, ``"push_gain"``).
+        failed_pushes: reasons of candidates that could not be planned.
+    """
+
+    timings: dict[str, float] = field(default_factory=dict)
+    values: dict[str, float] = field(default_factory=dict)
+    failed_pushes: list[str] = field(default_factory=list)
+
+
+class Policy(Protocol):
+    """An agent's decision rule.
+
+    Attributes:
+        name: agent name (``random``, ``rmc``, ``msm``, ``msdm``, ``vpp``).
+        uses_completion: whether views are integrated with v_o (else the naive update).
+    """
+
+    name: str
+    uses_completion: bool
+
+    def reset(self, seed: int) -> None:
+        """Starts an episode; all randomness of the episode derives from ``seed``."""
+
+    def decide(self, belief: Belief, q: np.ndarray, step: int,
+               info: DecisionInfo) -> ViewAction | PushAction:
+        """The next action given the belief, the arm configuration q (rad) and the 0-based
+        step; fills ``info``."""
