@@ -26,6 +26,10 @@ interrupted generator never leaves a half-written file under a final name.
 ``(seed, epoch, scene index)``; with ``augment`` it mirrors the scene in x (x -> -x in S, a
 flip of the x axis of every array) with probability 1/2. Scenes are split into train and
 validation sets by a seeded permutation (``split_scenes``).
+
+The manifest functions take the dataset format, and the shard helpers (``save_npz_atomic``,
+``load_npz``, ``to_float16``, ``draw_sequence``) are shared with the push dataset
+(``push_dataset``, format ``msdm-pushes/1``).
 """
 
 from __future__ import annotations
@@ -50,7 +54,7 @@ _FLOAT16_MAX = float(np.finfo(np.float16).max)
 
 @dataclass(frozen=True)
 class MapManifest:
-    """The parsed ``manifest.json`` of a map dataset."""
+    """The parsed ``manifest.json`` of a map (or push) dataset; one shard per scene (push)."""
 
     directory: Path
     voxel_size: float
@@ -100,11 +104,11 @@ class MapBatch:
 
 def write_manifest(directory: str | os.PathLike, *, voxel_size: float,
                    shape: tuple[int, int, int], num_classes: int, num_views: int,
-                   shards: list[str]) -> Path:
+                   shards: list[str], dataset_format: str = MAPS_FORMAT) -> Path:
     """Write ``directory/manifest.json`` atomically; return its path."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    manifest = {"format": MAPS_FORMAT, "voxel_size": float(voxel_size),
+    manifest = {"format": dataset_format, "voxel_size": float(voxel_size),
                 "shape": [int(n) for n in shape], "num_classes": int(num_classes),
                 "num_views": int(num_views), "shards": [str(s) for s in shards]}
     path = directory / MANIFEST_NAME
@@ -140,31 +144,61 @@ def write_map_shard(path: str | os.PathLike, *, gt_occ: np.ndarray, gt_sem: np.n
     if sem.ndim != 4 or sem.shape[:3] != (v, x, y):
         raise MsdmError(f"map shard {path}: sem has shape {sem.shape}, expected ({v}, {x}, {y}, K)")
 
-    def f16(a):
-        return np.clip(a, 0.0, _FLOAT16_MAX).astype(np.float16)
+    return save_npz_atomic(path, dict(
+        gt_occ=gt_occ.astype(np.uint8), gt_sem=gt_sem.astype(np.uint8), hits=to_float16(hits),
+        free=to_float16(free), sem=to_float16(sem), views=views.astype(np.int16)))
 
+
+def to_float16(a: np.ndarray) -> np.ndarray:
+    """Evidence counts as float16, clipped to [0, float16 max]."""
+    return np.clip(a, 0.0, _FLOAT16_MAX).astype(np.float16)
+
+
+def save_npz_atomic(path: Path, arrays: dict[str, np.ndarray]) -> Path:
+    """``np.savez_compressed`` to ``path.tmp``, then rename it to ``path``; return ``path``."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
     with open(tmp, "wb") as f:
-        np.savez_compressed(f, gt_occ=gt_occ.astype(np.uint8), gt_sem=gt_sem.astype(np.uint8),
-                            hits=f16(hits), free=f16(free), sem=f16(sem),
-                            views=views.astype(np.int16))
+        np.savez_compressed(f, **arrays)
     os.replace(tmp, path)
     return path
 
 
-def read_manifest(directory: str | os.PathLike) -> MapManifest:
+def load_npz(path: Path, names: tuple[str, ...], what: str) -> dict[str, np.ndarray]:
+    """The arrays ``names`` of an ``.npz`` file; ``MsdmError`` naming ``what`` if unreadable."""
+    try:
+        with np.load(path, allow_pickle=False) as npz:
+            return {k: npz[k] for k in names}
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error) as e:
+        raise MsdmError(f"{what} {path} is unreadable or incomplete ({e})") from e
+
+
+def draw_sequence(seed: int, epoch: int, item: int, num_views: int, max_views: int,
+                  augment: bool) -> tuple[np.ndarray, bool]:
+    """The views of one item's sequence and whether to mirror it, seeded by (seed, epoch, item).
+
+    Returns ``(chosen, mirror)``: ``l`` distinct view rows, ``l`` uniform in
+    ``[1, min(max_views, num_views)]``, and, with ``augment``, a fair coin (else False).
+    """
+    rng = np.random.default_rng([seed, epoch, item])
+    length = int(rng.integers(1, min(max_views, num_views) + 1))
+    chosen = rng.choice(num_views, size=length, replace=False)
+    return chosen, augment and bool(rng.integers(2))
+
+
+def read_manifest(directory: str | os.PathLike,
+                  dataset_format: str = MAPS_FORMAT) -> MapManifest:
     """Parse and check ``directory/manifest.json``; every shard it names must exist."""
     directory = Path(directory)
     path = directory / MANIFEST_NAME
     if not path.is_file():
-        raise MsdmError(f"map dataset {directory} has no {MANIFEST_NAME}")
+        raise MsdmError(f"{dataset_format} dataset {directory} has no {MANIFEST_NAME}")
     try:
         m = json.loads(path.read_text())
     except (json.JSONDecodeError, UnicodeDecodeError) as e:
         raise MsdmError(f"{path} is not valid JSON ({e})") from e
-    if not isinstance(m, dict) or m.get("format") != MAPS_FORMAT:
-        raise MsdmError(f"{path} is not an {MAPS_FORMAT} manifest")
+    if not isinstance(m, dict) or m.get("format") != dataset_format:
+        raise MsdmError(f"{path} is not an {dataset_format} manifest")
     try:
         manifest = MapManifest(
             directory=directory, voxel_size=float(m["voxel_size"]),
@@ -223,11 +257,8 @@ class MapDataset(Dataset):
     def __getitem__(self, i: int) -> MapSequence:
         scene = self.scenes[i]
         arrays = self._load(scene)
-        num_views = arrays["views"].shape[0]
-        rng = np.random.default_rng([self.seed, self.epoch, scene])
-        length = int(rng.integers(1, min(self.max_views, num_views) + 1))
-        chosen = rng.choice(num_views, size=length, replace=False)
-        mirror = self.augment and bool(rng.integers(2))
+        chosen, mirror = draw_sequence(self.seed, self.epoch, scene, arrays["views"].shape[0],
+                                       self.max_views, self.augment)
 
         def tensor(a: np.ndarray, x_axis: int, dtype=torch.float32) -> torch.Tensor:
             a = np.flip(a, axis=x_axis) if mirror else a
@@ -246,11 +277,7 @@ class MapDataset(Dataset):
         """The arrays of one shard, checked against the manifest."""
         m = self.manifest
         path = m.directory / m.shards[scene]
-        try:
-            with np.load(path, allow_pickle=False) as npz:
-                arrays = {k: npz[k] for k in ("gt_occ", "gt_sem", "hits", "free", "sem", "views")}
-        except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error) as e:
-            raise MsdmError(f"map shard {path} is unreadable or incomplete ({e})") from e
+        arrays = load_npz(path, ("gt_occ", "gt_sem", "hits", "free", "sem", "views"), "map shard")
         x, y, z = m.shape
         v = arrays["views"].shape[0]
         expected = {"gt_occ": (x, y, z), "gt_sem": (x, y), "hits": (v, x, y, z),

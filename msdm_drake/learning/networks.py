@@ -9,6 +9,9 @@ Tensors (batch first, then the numpy ``[x, y, z]`` / ``[x, y]`` order of the gri
   belief    alpha, beta  (B, X, Y, Z) Beta occupancy (> 0);  sem (B, X, Y, K) Dirichlet (> 0)
   evidence  hits, free   (B, X, Y, Z) counts (>= 0);         sem (B, X, Y, K) counts (>= 0)
 
+The trunk ``UNet2d`` and the belief encoding ``encode_belief`` are shared with the push-dynamics
+network v_a (``push_net``), which feeds them other input channels.
+
 Input encoding, ``in_channels = 4 Z + 2 K + 1`` channels over (X, Y):
   p_occ = alpha / (alpha + beta) and log(alpha + beta) per z bin; semantic probabilities and
   log total semantic concentration; log1p(hits), log1p(free) per z bin; log1p(semantic counts).
@@ -119,23 +122,26 @@ def prior_belief(batch: int, shape: tuple[int, int, int], num_classes: int = NUM
     )
 
 
-def encode_inputs(belief: BeliefTensors, evidence: EvidenceTensors) -> Tensor:
-    """The network input (B, 4 Z + 2 K + 1, X, Y) described in the module docstring."""
+def encode_belief(belief: BeliefTensors) -> Tensor:
+    """The belief part of the input, (B, 2 Z + K + 1, X, Y): p_occ and log(alpha + beta) per
+    z bin, semantic probabilities and log total semantic concentration."""
     occ_total = belief.alpha + belief.beta
     sem_total = belief.sem.sum(dim=-1, keepdim=True)
     channels_last = torch.cat(
-        (
-            belief.alpha / occ_total,
-            torch.log(occ_total),
-            belief.sem / sem_total,
-            torch.log(sem_total),
-            torch.log1p(evidence.hits),
-            torch.log1p(evidence.free),
-            torch.log1p(evidence.sem),
-        ),
+        (belief.alpha / occ_total, torch.log(occ_total), belief.sem / sem_total,
+         torch.log(sem_total)),
         dim=-1,
     )
     return channels_last.permute(0, 3, 1, 2)
+
+
+def encode_inputs(belief: BeliefTensors, evidence: EvidenceTensors) -> Tensor:
+    """The network input (B, 4 Z + 2 K + 1, X, Y) described in the module docstring."""
+    evidence_last = torch.cat(
+        (torch.log1p(evidence.hits), torch.log1p(evidence.free), torch.log1p(evidence.sem)),
+        dim=-1,
+    )
+    return torch.cat((encode_belief(belief), evidence_last.permute(0, 3, 1, 2)), dim=1)
 
 
 def _block(c_in: int, c_out: int) -> nn.Sequential:
@@ -151,20 +157,23 @@ def _block(c_in: int, c_out: int) -> nn.Sequential:
     )
 
 
-class CompletionNet(nn.Module):
-    """v_o(belief_{t-1}, evidence_t) -> belief_t, a 2D U-Net with height bins as channels.
+class UNet2d(nn.Module):
+    """The 2D U-Net trunk shared by v_o and v_a: (B, C_in, X, Y) -> (B, X, Y, C_out).
 
-    GroupNorm (not BatchNorm) keeps a single-map inference identical to training. The 1x1
-    output head sees the decoder features and the encoded input (a long skip), so per-z-bin
-    evidence reaches the output without passing through ``base_channels`` features.
+    ``levels`` 2x max-pool downsamplings, ``base_channels * 2**level`` features per level,
+    transposed-convolution upsampling and skip connections. X and Y are zero-padded to a
+    multiple of ``2**levels`` and cropped back. The 1x1 output head sees the decoder features
+    and the input itself (a long skip), so per-z-bin inputs reach the output without passing
+    through ``base_channels`` features. GroupNorm (not BatchNorm) keeps a single-map inference
+    identical to training.
     """
 
-    def __init__(self, config: CompletionNetConfig):
+    def __init__(self, in_channels: int, out_channels: int, base_channels: int, levels: int):
         super().__init__()
-        self.config = config
-        widths = [config.base_channels * 2**level for level in range(config.levels + 1)]
+        self.levels = levels
+        widths = [base_channels * 2**level for level in range(levels + 1)]
         self.encoders = nn.ModuleList(
-            [_block(config.in_channels, widths[0])]
+            [_block(in_channels, widths[0])]
             + [_block(widths[i - 1], widths[i]) for i in range(1, len(widths))]
         )
         self.upsamplers = nn.ModuleList(
@@ -174,15 +183,12 @@ class CompletionNet(nn.Module):
         self.decoders = nn.ModuleList(
             [_block(2 * widths[i - 1], widths[i - 1]) for i in range(len(widths) - 1, 0, -1)]
         )
-        self.head = nn.Conv2d(widths[0] + config.in_channels, config.out_channels, 1)
+        self.head = nn.Conv2d(widths[0] + in_channels, out_channels, 1)
 
-    def forward(self, belief: BeliefTensors, evidence: EvidenceTensors) -> NetOutput:
-        cfg = self.config
-        x_in = encode_inputs(belief, evidence)
+    def trunk(self, x_in: Tensor) -> Tensor:
+        """Head output, channels last (B, X, Y, C_out), of the input (B, C_in, X, Y)."""
         nx, ny = x_in.shape[-2:]
-        if (nx, ny, belief.alpha.shape[-1]) != cfg.shape:
-            raise ValueError(f"grid {(nx, ny, belief.alpha.shape[-1])} != network {cfg.shape}")
-        multiple = 2**cfg.levels
+        multiple = 2**self.levels
         pad_x, pad_y = -nx % multiple, -ny % multiple
         x = F.pad(x_in, (0, pad_y, 0, pad_x))
         skips = []
@@ -193,8 +199,23 @@ class CompletionNet(nn.Module):
             skips.append(x)
         for upsample, decoder, skip in zip(self.upsamplers, self.decoders, reversed(skips[:-1])):
             x = decoder(torch.cat((upsample(x), skip), dim=1))
-        out = self.head(torch.cat((x[..., :nx, :ny], x_in), dim=1)).permute(0, 2, 3, 1)
-        return self._to_belief(out)
+        return self.head(torch.cat((x[..., :nx, :ny], x_in), dim=1)).permute(0, 2, 3, 1)
+
+
+class CompletionNet(UNet2d):
+    """v_o(belief_{t-1}, evidence_t) -> belief_t, a 2D U-Net with height bins as channels."""
+
+    def __init__(self, config: CompletionNetConfig):
+        super().__init__(config.in_channels, config.out_channels, config.base_channels,
+                         config.levels)
+        self.config = config
+
+    def forward(self, belief: BeliefTensors, evidence: EvidenceTensors) -> NetOutput:
+        x_in = encode_inputs(belief, evidence)
+        grid = tuple(x_in.shape[-2:]) + (belief.alpha.shape[-1],)
+        if grid != self.config.shape:
+            raise ValueError(f"grid {grid} != network {self.config.shape}")
+        return self._to_belief(self.trunk(x_in))
 
     def _to_belief(self, out: Tensor) -> NetOutput:
         """Split the (B, X, Y, out_channels) head output into a belief (and logits)."""

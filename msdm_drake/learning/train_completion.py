@@ -23,6 +23,8 @@ mirroring). A checkpoint (model, optimiser, epoch, torch RNG state, history, tra
 is written atomically after every epoch; a run finds it and resumes after its last epoch. When all epochs are done,
 or ``max_minutes`` ran out (checked after each epoch), the weights and model card are written
 with ``weights.save_weights``. The same config and seed give the same weights.
+
+``save_checkpoint`` and ``resume_checkpoint`` are shared with the push trainer (``train_push``).
 """
 
 import logging
@@ -148,7 +150,9 @@ def train_completion(config: CompletionTrainConfig) -> dict:
     model = CompletionModel.create(grid, evidential=not config.plain,
                                    base_channels=config.base_channels, levels=config.levels)
     optimizer = torch.optim.Adam(model.net.parameters(), lr=config.lr)
-    start_epoch, history, train_time = _resume(config, model, optimizer)
+    start_epoch, history, train_time = resume_checkpoint(
+        config.checkpoint(), resume_fields=_resume_fields(config), net=model.net,
+        optimizer=optimizer, what="completion")
 
     session_start = time.monotonic()
     stopped_early = False
@@ -173,13 +177,9 @@ def train_completion(config: CompletionTrainConfig) -> dict:
                    **_validate(model.net, val_set, config, kl_weight)}
         history.append(metrics)
         train_time += time.monotonic() - epoch_start
-        atomic_torch_save(
-            {"version": _CHECKPOINT_VERSION, "epoch": epoch + 1,
-             "model": model.net.state_dict(), "optimizer": optimizer.state_dict(),
-             "torch_rng": torch.get_rng_state(), "history": history, "train_time_s": train_time,
-             "resume_fields": _resume_fields(config)},
-            config.checkpoint(),
-        )
+        save_checkpoint(config.checkpoint(), epoch=epoch + 1, net=model.net,
+                        optimizer=optimizer, history=history, train_time_s=train_time,
+                        resume_fields=_resume_fields(config), what="completion")
         _LOG.info("epoch %d/%d: %s", epoch + 1, config.epochs,
                   ", ".join(f"{k} {v:.4f}" for k, v in metrics.items() if k != "epoch"))
         epochs_bar.set_postfix({k: round(v, 4) for k, v in metrics.items() if k != "epoch"})
@@ -202,24 +202,47 @@ def _resume_fields(config: CompletionTrainConfig) -> dict:
     return fields
 
 
-def _resume(config: CompletionTrainConfig, model: CompletionModel,
-            optimizer: torch.optim.Optimizer) -> tuple[int, list[dict], float]:
-    """Load the checkpoint if there is one: (next epoch, history, training seconds so far)."""
-    path = config.checkpoint()
+def save_checkpoint(path: Path, *, epoch: int, net: torch.nn.Module,
+                    optimizer: torch.optim.Optimizer, history: list[dict], train_time_s: float,
+                    resume_fields: dict, what: str) -> None:
+    """Write a checkpoint atomically: model, optimiser, ``epoch`` (epochs done), the torch RNG
+    state, ``history``, training seconds, the config fields a resume must match and the
+    trainer ``what`` (``"completion"``, ``"push"``)."""
+    atomic_torch_save(
+        {"version": _CHECKPOINT_VERSION, "trainer": what, "epoch": epoch,
+         "model": net.state_dict(),
+         "optimizer": optimizer.state_dict(), "torch_rng": torch.get_rng_state(),
+         "history": history, "train_time_s": train_time_s, "resume_fields": resume_fields},
+        path,
+    )
+
+
+def resume_checkpoint(path: Path, *, resume_fields: dict, net: torch.nn.Module,
+                      optimizer: torch.optim.Optimizer,
+                      what: str) -> tuple[int, list[dict], float]:
+    """Load the checkpoint at ``path`` if there is one into ``net``, ``optimizer`` and the
+    torch RNG: (next epoch, history, training seconds so far); (0, [], 0) without one.
+
+    Refuses (``MsdmError``) another version, another trainer ``what`` (``"completion"``,
+    ``"push"``; checkpoints without the field are completion ones), a ``resume_fields`` value
+    that differs, or a state that does not fit.
+    """
     if not path.exists():
         return 0, [], 0.0
     ck = safe_torch_load(path, "checkpoint")
     if not isinstance(ck, dict) or ck.get("version") != _CHECKPOINT_VERSION:
         raise MsdmError(f"checkpoint {path} is not a version {_CHECKPOINT_VERSION} "
-                        "completion checkpoint")
-    fields = _resume_fields(config)
-    differ = [k for k in fields if ck["resume_fields"].get(k) != fields[k]]
+                        f"{what} checkpoint")
+    if ck.get("trainer", "completion") != what:
+        raise MsdmError(f"checkpoint {path} is a {ck.get('trainer')} checkpoint, not {what}")
+    differ = [k for k in resume_fields if ck["resume_fields"].get(k) != resume_fields[k]]
     if differ:
         k = differ[0]
         raise MsdmError(f"checkpoint {path} was made with {k} = {ck['resume_fields'].get(k)!r}, "
-                        f"this config has {fields[k]!r}; delete the checkpoint or restore {k}")
+                        f"this config has {resume_fields[k]!r}; delete the checkpoint or "
+                        f"restore {k}")
     try:
-        model.net.load_state_dict(ck["model"])
+        net.load_state_dict(ck["model"])
         optimizer.load_state_dict(ck["optimizer"])
     except (KeyError, RuntimeError, ValueError) as e:
         raise MsdmError(f"checkpoint {path} does not fit the model ({e})") from e

@@ -1,0 +1,164 @@
+"""``PushModel``: the push-dynamics network v_a behind a numpy Belief interface.
+
+``predict(belief, zeta) -> (Belief, change_p)`` runs ``PushNet`` (see ``push_net``) without
+gradients in float32 on the CPU: the belief expected after the push ``zeta`` and, per voxel,
+the probability that its occupancy changes. ``predict_batch`` scores K candidate pushes of one
+belief in a single network pass (what the planner does with its sampled pushes). The object
+is a plain Python member of a Drake system, never part of its state.
+
+``PushParams`` is zeta as the rest of the package hands it over: planning builds it from its
+push candidate (swept volume of the planned motion, fingertip start and end).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.networks import BeliefTensors
+from msdm_drake.learning.push_net import PushNet, PushNetConfig, PushTensors
+from msdm_drake.learning.weights import load_weights, save_weights
+from msdm_drake.mapping.belief import NUM_CLASSES, Belief
+from msdm_drake.mapping.grid import VoxelGrid
+
+#: ``kind`` of a push model's weights file.
+MODEL_KIND = "push"
+#: Architecture name recorded in the weights config.
+ARCHITECTURE = "unet2d-height-channels-push"
+
+
+@dataclass(frozen=True, eq=False)
+class PushParams:
+    """The parametrization zeta of one push, in the shelf frame S.
+
+    Attributes:
+        swept: (X, Y, Z) bool, True where the gripper / arm sweeps the voxel during the push.
+        start_S: (3,) fingertip position at the start of the push, metres.
+        end_S: (3,) fingertip position at the end of the push, metres.
+    """
+
+    swept: np.ndarray
+    start_S: np.ndarray
+    end_S: np.ndarray
+
+
+class PushModel:
+    """v_a(belief, zeta) -> (post-push belief, change probability) on one grid.
+
+    Attributes:
+        net: the torch module (train it directly; ``predict`` uses it as it is).
+    """
+
+    def __init__(self, net: PushNet):
+        self.net = net
+
+    @classmethod
+    def create(cls, grid: VoxelGrid, *, base_channels: int = 16, levels: int = 3) -> PushModel:
+        """A freshly initialised model (seed torch first for reproducible weights)."""
+        return cls(PushNet(PushNetConfig(voxel_size=grid.voxel_size, shape=grid.shape,
+                                         num_classes=NUM_CLASSES, base_channels=base_channels,
+                                         levels=levels)))
+
+    @property
+    def voxel_size(self) -> float:
+        """The grid's voxel edge, metres."""
+        return self.net.config.voxel_size
+
+    @property
+    def grid(self) -> VoxelGrid:
+        return VoxelGrid(self.voxel_size)
+
+    def weights_config(self) -> dict:
+        """The config stored in the weights file (see ``weights``)."""
+        cfg = self.net.config
+        return {"kind": MODEL_KIND, "voxel_size": cfg.voxel_size, "shape": list(cfg.shape),
+                "num_classes": cfg.num_classes, "evidential": True,
+                "architecture": {"name": ARCHITECTURE, "base_channels": cfg.base_channels,
+                                 "levels": cfg.levels}}
+
+    def save(self, path: str | os.PathLike, card: dict) -> dict:
+        """Write the weights file and its model card (``card`` adds the trainer's fields)."""
+        state = {k: v.detach().clone() for k, v in self.net.state_dict().items()}
+        return save_weights(path, state, self.weights_config(), card)
+
+    @classmethod
+    def load(cls, path: str | os.PathLike, grid: VoxelGrid | None = None) -> PushModel:
+        """Load verified weights; refuse (``MsdmError``) another grid or model kind.
+
+        Args:
+            path: the weights file (its model card lies beside it).
+            grid: the grid the caller maps on; checked when given.
+        """
+        wf = load_weights(path, kind=MODEL_KIND,
+                          voxel_size=None if grid is None else grid.voxel_size,
+                          shape=None if grid is None else grid.shape, num_classes=NUM_CLASSES)
+        cfg = wf.config
+        arch = cfg.get("architecture", {})
+        if arch.get("name") != ARCHITECTURE:
+            raise MsdmError(f"weights file {path} has architecture {arch.get('name')!r}, "
+                            f"not {ARCHITECTURE!r}")
+        try:
+            net = PushNet(PushNetConfig.from_dict({**arch, **cfg}))
+            net.load_state_dict(wf.state_dict)
+        except (KeyError, TypeError, ValueError, RuntimeError) as e:
+            reason = str(e).strip().splitlines()[0]
+            raise MsdmError(f"weights file {path} does not fit its architecture ({reason})") from e
+        return cls(net)
+
+    def predict(self, belief: Belief, zeta: PushParams) -> tuple[Belief, np.ndarray]:
+        """The belief after the push ``zeta`` and the (X, Y, Z) float32 probability that each
+        voxel's occupancy changes."""
+        return self.predict_batch(belief, [zeta])[0]
+
+    def predict_batch(self, belief: Belief,
+                      zetas: Sequence[PushParams]) -> list[tuple[Belief, np.ndarray]]:
+        """``predict`` for K candidate pushes of one belief in one network pass ([] if K = 0)."""
+        if not zetas:
+            return []
+        shape = self.net.config.shape
+        if abs(belief.voxel_size - self.voxel_size) > 1e-9:
+            raise MsdmError(f"belief voxel size {belief.voxel_size} m differs from the push "
+                            f"model's {self.voxel_size} m")
+        sem_shape = shape[:2] + (self.net.config.num_classes,)
+        for name, a, want in (("belief alpha", belief.alpha, shape),
+                              ("belief beta", belief.beta, shape),
+                              ("belief sem", belief.sem, sem_shape)):
+            if a.shape != want:
+                raise MsdmError(f"{name}: shape {a.shape} does not fit the push model's grid "
+                                f"{want}")
+        for k, z in enumerate(zetas):
+            if np.shape(z.swept) != shape:
+                raise MsdmError(f"push {k}: swept shape {np.shape(z.swept)} does not fit the "
+                                f"push model's grid {shape}")
+            for name, p in (("start_S", z.start_S), ("end_S", z.end_S)):
+                if np.shape(p) != (3,) or not np.all(np.isfinite(p)):
+                    raise MsdmError(f"push {k}: {name} must be 3 finite metres, got {p}")
+
+        k = len(zetas)
+
+        def one(a: np.ndarray) -> torch.Tensor:
+            t = torch.from_numpy(np.asarray(a, np.float32))
+            return t.unsqueeze(0).expand(k, *t.shape)
+
+        belief_t = BeliefTensors(one(belief.alpha), one(belief.beta), one(belief.sem))
+        zeta_t = PushTensors(
+            swept=torch.from_numpy(np.stack([np.asarray(z.swept, bool) for z in zetas])).float(),
+            start=torch.from_numpy(np.stack([np.asarray(z.start_S, np.float32) for z in zetas])),
+            end=torch.from_numpy(np.stack([np.asarray(z.end_S, np.float32) for z in zetas])),
+        )
+        with torch.no_grad():
+            out = self.net(belief_t, zeta_t)
+            change_p = out.change_alpha / (out.change_alpha + out.change_beta)
+
+        def array(t: torch.Tensor) -> np.ndarray:
+            return np.ascontiguousarray(t.numpy(), dtype=np.float32)
+
+        post = out.belief
+        return [(Belief(alpha=array(post.alpha[i]), beta=array(post.beta[i]),
+                        sem=array(post.sem[i]), voxel_size=self.voxel_size), array(change_p[i]))
+                for i in range(k)]

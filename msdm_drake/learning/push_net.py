@@ -1,0 +1,167 @@
+"""The push-dynamics network v_a (paper Sec. II-E): belief before a push + zeta -> belief after.
+
+Like v_o (``networks``), a 2D U-Net over the top-down plane (x, y) with height bins as channels,
+the same trunk (``networks.UNet2d``). Tensors are batch first, then the grid's ``[x, y, z]``
+order; points and lengths are metres in the shelf frame S.
+
+Input, ``in_channels = 3 Z + K + 7`` channels over (X, Y):
+  belief  ``networks.encode_belief``: p_occ and log(alpha + beta) per z bin, semantic
+          probabilities, log total semantic concentration (2 Z + K + 1).
+  zeta    (Z + 6), see ``encode_push``:
+          swept       per z bin, 1 where the gripper / arm sweeps the voxel (Z);
+          start, end  Gaussian blobs exp(-d^2 / (2 sigma^2)) of the in-plane distance d from
+                      each cell centre to the fingertip's start / end point (2);
+          direction   the unit push direction (u_x, u_y) in the plane times the Gaussian of the
+                      cell's distance to the segment start -> end, a direction field along the
+                      push path (2);
+          heights     the fingertip's start and end heights z / 0.4 m, constant planes (2).
+          sigma = ``ZETA_SIGMA`` = 2 cm at every voxel size.
+
+Output, ``out_channels = 4 Z + K``, all ``softplus(.) + 1`` (evidential):
+  the post-push belief  alpha, beta per z bin and semantic Dirichlet (K) per column, and
+  the change Beta       change_alpha, change_beta per z bin over "the voxel's occupancy flips".
+
+Size: the planner scores K = 10 candidate pushes per decision in one batch. With the default
+``base_channels = 16``, ``levels = 3`` (0.53 M parameters at 1 cm) that batch took 0.15 s at
+1 cm on one thread of this 2-core CPU (``base_channels = 32``: 2.0 M parameters, 0.20 s).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import NamedTuple
+
+import torch
+import torch.nn.functional as F
+from torch import Tensor
+
+from msdm_drake.learning.networks import BeliefTensors, UNet2d, encode_belief
+from msdm_drake.mapping.belief import NUM_CLASSES
+from msdm_drake.mapping.grid import VoxelGrid
+
+#: Width (standard deviation) of the start / end blobs and of the push-path field, metres.
+ZETA_SIGMA = 0.02
+#: Number of zeta channels besides the per-z-bin swept mask.
+_ZETA_PLANES = 6
+
+
+class PushTensors(NamedTuple):
+    """A batch of push parametrizations zeta.
+
+    ``swept`` (B, X, Y, Z) 0/1 float; ``start``, ``end`` (B, 3) fingertip points, m, in S.
+    """
+
+    swept: Tensor
+    start: Tensor
+    end: Tensor
+
+
+class PushNetOutput(NamedTuple):
+    """The post-push belief and the change Beta ``change_alpha``, ``change_beta`` (B, X, Y, Z)."""
+
+    belief: BeliefTensors
+    change_alpha: Tensor
+    change_beta: Tensor
+
+
+@dataclass(frozen=True)
+class PushNetConfig:
+    """Architecture of v_a; channel counts follow from the grid.
+
+    Attributes:
+        voxel_size: the grid's voxel edge, metres (places zeta's points on the grid).
+        shape: grid voxels (X, Y, Z); must be the shape of ``voxel_size``'s grid.
+        num_classes: semantic labels K, background included.
+        base_channels: feature channels at full resolution; doubled at each level.
+        levels: number of 2x downsamplings.
+    """
+
+    voxel_size: float
+    shape: tuple[int, int, int]
+    num_classes: int = NUM_CLASSES
+    base_channels: int = 16
+    levels: int = 3
+
+    @property
+    def in_channels(self) -> int:
+        return 3 * self.shape[2] + self.num_classes + 1 + _ZETA_PLANES
+
+    @property
+    def out_channels(self) -> int:
+        return 4 * self.shape[2] + self.num_classes
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["shape"] = list(self.shape)
+        return d
+
+    @staticmethod
+    def from_dict(d: dict) -> PushNetConfig:
+        return PushNetConfig(
+            voxel_size=float(d["voxel_size"]),
+            shape=tuple(int(n) for n in d["shape"]),
+            num_classes=int(d["num_classes"]),
+            base_channels=int(d["base_channels"]),
+            levels=int(d["levels"]),
+        )
+
+
+def encode_push(zeta: PushTensors, xs: Tensor, ys: Tensor, height: float) -> Tensor:
+    """The zeta channels (B, Z + 6, X, Y) described in the module docstring.
+
+    Args:
+        zeta: the pushes.
+        xs, ys: (X,), (Y,) voxel-centre coordinates in S, metres.
+        height: the workspace height, metres (normalises the fingertip heights).
+    """
+    px, py = xs[None, :, None], ys[None, None, :]          # (1, X, 1), (1, 1, Y)
+    sx, sy = zeta.start[:, 0, None, None], zeta.start[:, 1, None, None]
+    ex, ey = zeta.end[:, 0, None, None], zeta.end[:, 1, None, None]
+    two_var = 2.0 * ZETA_SIGMA**2
+    start_blob = torch.exp(-((px - sx) ** 2 + (py - sy) ** 2) / two_var)
+    end_blob = torch.exp(-((px - ex) ** 2 + (py - ey) ** 2) / two_var)
+    dx, dy = ex - sx, ey - sy
+    length_sq = dx**2 + dy**2
+    # Closest point of the segment to each cell: parameter t in [0, 1] along start -> end.
+    t = (((px - sx) * dx + (py - sy) * dy) / length_sq.clamp_min(1e-12)).clamp(0.0, 1.0)
+    path = torch.exp(-((px - sx - t * dx) ** 2 + (py - sy - t * dy) ** 2) / two_var)
+    length = length_sq.sqrt().clamp_min(1e-9)
+    shape = start_blob.shape
+    planes = torch.stack(
+        (start_blob, end_blob, path * dx / length, path * dy / length,
+         (zeta.start[:, 2, None, None] / height).expand(shape),
+         (zeta.end[:, 2, None, None] / height).expand(shape)),
+        dim=1,
+    )
+    return torch.cat((zeta.swept.permute(0, 3, 1, 2), planes), dim=1)
+
+
+class PushNet(UNet2d):
+    """v_a(belief, zeta) -> (post-push belief, change Beta); see the module docstring."""
+
+    def __init__(self, config: PushNetConfig):
+        super().__init__(config.in_channels, config.out_channels, config.base_channels,
+                         config.levels)
+        grid = VoxelGrid(config.voxel_size)
+        if grid.shape != tuple(config.shape):
+            raise ValueError(f"push net shape {config.shape} is not the grid of voxel size "
+                             f"{config.voxel_size} m ({grid.shape})")
+        self.config = config
+        xs, ys, _ = grid.axis_centres()
+        self.register_buffer("xs", torch.as_tensor(xs, dtype=torch.float32), persistent=False)
+        self.register_buffer("ys", torch.as_tensor(ys, dtype=torch.float32), persistent=False)
+        self.height = float(config.shape[2] * config.voxel_size)
+
+    def forward(self, belief: BeliefTensors, zeta: PushTensors) -> PushNetOutput:
+        """Belief tensors (B, X, Y, Z) / (B, X, Y, K) and B pushes -> the outputs, batch B."""
+        grid = tuple(belief.alpha.shape[1:])
+        if grid != self.config.shape or tuple(zeta.swept.shape[1:]) != self.config.shape:
+            raise ValueError(f"grid {grid} / swept {tuple(zeta.swept.shape[1:])} != network "
+                             f"{self.config.shape}")
+        x_in = torch.cat((encode_belief(belief),
+                          encode_push(zeta, self.xs, self.ys, self.height)), dim=1)
+        ev = F.softplus(self.trunk(x_in)) + 1.0
+        nz, k = self.config.shape[2], self.config.num_classes
+        post = BeliefTensors(alpha=ev[..., :nz], beta=ev[..., nz:2 * nz],
+                             sem=ev[..., 2 * nz:2 * nz + k])
+        return PushNetOutput(post, ev[..., 2 * nz + k:3 * nz + k], ev[..., 3 * nz + k:])

@@ -1,0 +1,330 @@
+"""Training of the push-dynamics model v_a (paper Sec. II-E.2) on an ``msdm-pushes/1`` dataset.
+
+Every epoch, every training push gives a sequence of ``l`` in [1, max_views = 10] of its
+pre-push views (drawn without replacement, seeded by seed, epoch and push; mirrored in x with
+probability 1/2; see ``push_dataset``). Without gradients, the belief before the push is built
+recursively from the uniform prior, ``belief_t = v_o(belief_{t-1}, evidence_t)``, with the
+trained completion model ``completion_weights`` (or, when that is empty, with the naive
+update and its default weights, a fallback for tests); then ``v_a(belief_l, zeta)`` is trained
+with the sum of three evidential losses (``evidential_loss``, KL weight
+``min(1, epoch / anneal_epochs)``), each the voxel / column mean of one push, averaged over the
+batch:
+
+* occupancy: the post-push Beta against ``gt_occ_post`` (occupied voxels weighted
+  ``occupied_weight``);
+* semantics: the post-push Dirichlet against one-hot ``gt_sem_post``;
+* change: the change Beta against ``|gt_occ_post - gt_occ_pre|`` (changed voxels weighted
+  ``changed_weight``).
+
+Each epoch logs (``logging``, and on the progress bar) the train and validation losses (per
+push) and, on the validation pushes (fixed sequences, no mirroring), the means over pushes of:
+``val_occ_iou``, ``val_occ_ece``, ``val_sem_miou`` of the predicted post-push belief against
+the post-push ground truth; ``val_change_iou`` of ``change_p > 0.5`` against the true change;
+and the "nothing moved" baseline ``val_baseline_occ_iou``, ``val_baseline_occ_ece``,
+``val_baseline_sem_miou``: the pre-push belief itself against the post-push ground truth.
+A checkpoint is written atomically after every epoch (``train_completion.save_checkpoint``)
+and a run resumes after its last epoch; the weights and model card are written when all
+epochs are done or ``max_minutes`` ran out (checked after each epoch). The same config and
+seed give the same weights.
+
+Class balance: occupied and changed voxels are rare. On a synthetic set (one box per push,
+2 cm grid, naive beliefs) the unweighted losses settled on "everything free, nothing changes"
+(val IoU 0 after 25 epochs), while ``occupied_weight = changed_weight = 10`` reached val IoU
+0.52 against the baseline's 0.04 and change IoU 0.55 after 40 epochs.
+"""
+
+import logging
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch.utils.data import DataLoader
+from tqdm import tqdm
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.evidential_loss import (
+    annealing_coefficient,
+    evidential_beta_loss,
+    evidential_dirichlet_loss,
+)
+from msdm_drake.learning.map_dataset import split_scenes
+from msdm_drake.learning.networks import (
+    BeliefTensors,
+    CompletionNet,
+    EvidenceTensors,
+    prior_belief,
+)
+from msdm_drake.learning.push_dataset import (
+    PushBatch,
+    PushDataset,
+    collate_pushes,
+    read_push_manifest,
+)
+from msdm_drake.learning.push_model import PushModel
+from msdm_drake.learning.push_net import PushNet, PushNetOutput, PushTensors
+from msdm_drake.learning.train_completion import resume_checkpoint, save_checkpoint
+from msdm_drake.learning.weights import sha256_of
+from msdm_drake.mapping.belief import NUM_CLASSES, Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.metrics import evaluate_belief, occupancy_iou
+from msdm_drake.mapping.naive_update import NaiveWeights
+
+_LOG = logging.getLogger(__name__)
+#: Config fields that must be equal for a checkpoint to be resumed.
+_RESUME_FIELDS = ("completion_weights", "lr", "batch_size", "seed", "anneal_epochs",
+                  "base_channels", "levels", "max_views", "val_fraction", "split_seed",
+                  "occupied_weight", "changed_weight")
+
+
+@dataclass
+class PushTrainConfig:
+    """Training of v_a (load with ``pydrake.common.yaml.yaml_load_typed``).
+
+    Attributes:
+        data_dir: the ``msdm-pushes/1`` dataset directory.
+        out_file: the weights file to write (its model card gets the same stem, ``.json``).
+        completion_weights: the trained v_o that builds the pre-push beliefs; empty: the
+            naive update (default ``NaiveWeights``) instead.
+        epochs: total epochs (a resumed run continues up to this number).
+        lr: Adam learning rate.
+        batch_size: pushes per optimiser step.
+        seed: seeds initialisation, batch order, view sequences and mirroring.
+        anneal_epochs: KL weight ``min(1, epoch / anneal_epochs)``, epoch 0-based.
+        max_minutes: stop after the epoch that passes this wall time (0: no limit).
+        checkpoint_path: the checkpoint; empty means ``out_file`` with suffix ``.ckpt``.
+        base_channels, levels: the U-Net's width and depth (see ``push_net``).
+        max_views: the longest view sequence.
+        val_fraction, split_seed: the seeded train / validation split by push.
+        occupied_weight: loss weight of occupied voxels relative to free ones.
+        changed_weight: change-loss weight of changed voxels relative to unchanged ones.
+        progress: show progress bars.
+    """
+
+    data_dir: str = ""
+    out_file: str = "models/push.pt"
+    completion_weights: str = "models/completion.pt"
+    epochs: int = 30
+    lr: float = 3e-3
+    batch_size: int = 8
+    seed: int = 0
+    anneal_epochs: int = 10
+    max_minutes: float = 0.0
+    checkpoint_path: str = ""
+    base_channels: int = 16
+    levels: int = 3
+    max_views: int = 10
+    val_fraction: float = 0.1
+    split_seed: int = 0
+    occupied_weight: float = 1.0
+    changed_weight: float = 1.0
+    progress: bool = True
+
+    def checkpoint(self) -> Path:
+        """The checkpoint file actually used."""
+        return Path(self.checkpoint_path) if self.checkpoint_path else Path(
+            self.out_file).with_suffix(".ckpt")
+
+
+def train_push(config: PushTrainConfig) -> dict:
+    """Train (or resume training) v_a; write weights + card; return the metrics.
+
+    Returns:
+        ``{"epochs_completed", "stopped_early", "train_time_s", "train_loss", "val_loss",
+        "val_occ_iou", "val_occ_ece", "val_sem_miou", "val_change_iou",
+        "val_baseline_occ_iou", "val_baseline_occ_ece", "val_baseline_sem_miou", "history"}``;
+        ``history`` holds one dict per epoch with the same ten metrics and ``epoch`` (1-based).
+    """
+    if config.epochs < 1 or config.batch_size < 1 or config.lr <= 0:
+        raise MsdmError(f"push training config: epochs, batch_size and lr must be positive, "
+                        f"got {config.epochs}, {config.batch_size}, {config.lr}")
+    manifest = read_push_manifest(config.data_dir)
+    grid = VoxelGrid(manifest.voxel_size)
+    if grid.shape != manifest.shape or manifest.num_classes != NUM_CLASSES:
+        raise MsdmError(f"push dataset {config.data_dir}: grid {manifest.shape} with "
+                        f"{manifest.num_classes} classes does not match voxel size "
+                        f"{manifest.voxel_size} m ({grid.shape}) and {NUM_CLASSES} classes")
+    train_ids, val_ids = split_scenes(len(manifest.shards), config.val_fraction, config.split_seed)
+    if not train_ids or not val_ids:
+        raise MsdmError(f"push dataset {config.data_dir}: {len(manifest.shards)} pushes cannot "
+                        f"be split into training and validation (val_fraction "
+                        f"{config.val_fraction})")
+    train_set = PushDataset(config.data_dir, train_ids, max_views=config.max_views,
+                            seed=config.seed, augment=True)
+    val_set = PushDataset(config.data_dir, val_ids, max_views=config.max_views, seed=config.seed)
+    v_o = None
+    if config.completion_weights:
+        v_o = CompletionModel.load(config.completion_weights, grid).net.eval()
+
+    torch.manual_seed(config.seed)
+    model = PushModel.create(grid, base_channels=config.base_channels, levels=config.levels)
+    optimizer = torch.optim.Adam(model.net.parameters(), lr=config.lr)
+    start_epoch, history, train_time = resume_checkpoint(
+        config.checkpoint(), resume_fields=_resume_fields(config), net=model.net,
+        optimizer=optimizer, what="push")
+
+    session_start = time.monotonic()
+    stopped_early = False
+    epochs_bar = tqdm(range(start_epoch, config.epochs), desc="epochs", initial=start_epoch,
+                      total=config.epochs, disable=not config.progress)
+    for epoch in epochs_bar:
+        epoch_start = time.monotonic()
+        kl_weight = annealing_coefficient(epoch, config.anneal_epochs)
+        train_set.set_epoch(epoch)
+        loader = DataLoader(train_set, batch_size=config.batch_size, shuffle=True,
+                            collate_fn=collate_pushes,
+                            generator=torch.Generator().manual_seed(config.seed * 100_003 + epoch))
+        model.net.train()
+        loss_sum = 0.0
+        for batch in tqdm(loader, desc=f"epoch {epoch + 1}", leave=False,
+                          disable=not config.progress):
+            optimizer.zero_grad(set_to_none=True)
+            belief = pre_push_beliefs(v_o, batch)
+            loss = _push_losses(model.net(belief, _zeta(batch)), batch, config, kl_weight)
+            loss.mean().backward()
+            optimizer.step()
+            loss_sum += float(loss.detach().sum())
+        metrics = {"epoch": epoch + 1, "train_loss": loss_sum / len(train_set),
+                   **_validate(model.net, v_o, val_set, config, kl_weight)}
+        history.append(metrics)
+        train_time += time.monotonic() - epoch_start
+        save_checkpoint(config.checkpoint(), epoch=epoch + 1, net=model.net,
+                        optimizer=optimizer, history=history, train_time_s=train_time,
+                        resume_fields=_resume_fields(config), what="push")
+        _LOG.info("epoch %d/%d: %s", epoch + 1, config.epochs,
+                  ", ".join(f"{k} {v:.4f}" for k, v in metrics.items() if k != "epoch"))
+        epochs_bar.set_postfix({k: round(v, 4) for k, v in metrics.items() if k != "epoch"})
+        if config.max_minutes > 0 and time.monotonic() - session_start > 60 * config.max_minutes:
+            stopped_early = epoch + 1 < config.epochs
+            break
+    epochs_bar.close()
+
+    final = history[-1]
+    result = {"epochs_completed": final["epoch"], "stopped_early": stopped_early,
+              "train_time_s": train_time, **{k: v for k, v in final.items() if k != "epoch"},
+              "history": history}
+    model.save(config.out_file, _model_card(config, manifest, train_ids, val_ids, result))
+    return result
+
+
+def pre_push_beliefs(v_o: CompletionNet | None, batch: PushBatch) -> BeliefTensors:
+    """The belief after each sequence's views, from the uniform prior, without gradients.
+
+    Args:
+        v_o: the completion network, applied once per view; None for the naive update
+            (``NaiveWeights`` defaults: the prior plus the weighted sums of the evidence).
+        batch: the pushes; padded views (``valid`` False) leave the belief unchanged.
+
+    Returns:
+        alpha, beta (B, X, Y, Z) and sem (B, X, Y, K).
+    """
+    n, steps = batch.valid.shape
+    belief = prior_belief(n, tuple(batch.gt_occ_pre.shape[1:]), NUM_CLASSES)
+    if v_o is None:
+        w = NaiveWeights()
+        return BeliefTensors(belief.alpha + w.hit * batch.hits.sum(1),
+                             belief.beta + w.free * batch.free.sum(1),
+                             belief.sem + w.semantic * batch.sem.sum(1))
+    with torch.no_grad():
+        for t in range(steps):
+            idx = batch.valid[:, t].nonzero().squeeze(1)
+            out = v_o(BeliefTensors(*(f[idx] for f in belief)),
+                      EvidenceTensors(batch.hits[idx, t], batch.free[idx, t], batch.sem[idx, t]))
+            belief = BeliefTensors(*(f.index_copy(0, idx, new)
+                                     for f, new in zip(belief, out.belief)))
+    return belief
+
+
+def _zeta(batch: PushBatch) -> PushTensors:
+    return PushTensors(swept=batch.swept, start=batch.start, end=batch.end)
+
+
+def _push_losses(out: PushNetOutput, batch: PushBatch, config: PushTrainConfig,
+                 kl_weight: float) -> torch.Tensor:
+    """Per-push loss (B,): occupancy and change voxel means + semantic column mean."""
+    dims = (1, 2, 3)
+    occ_weight = 1.0 + (config.occupied_weight - 1.0) * batch.gt_occ_post
+    occ = evidential_beta_loss(out.belief.alpha, out.belief.beta, batch.gt_occ_post,
+                               kl_weight=kl_weight, weight=occ_weight, reduction="none")
+    sem = evidential_dirichlet_loss(out.belief.sem, F.one_hot(batch.gt_sem_post, NUM_CLASSES),
+                                    dim=-1, kl_weight=kl_weight, reduction="none")
+    change = (batch.gt_occ_post - batch.gt_occ_pre).abs()
+    change_weight = 1.0 + (config.changed_weight - 1.0) * change
+    chg = evidential_beta_loss(out.change_alpha, out.change_beta, change, kl_weight=kl_weight,
+                               weight=change_weight, reduction="none")
+    return (occ.sum(dims) / occ_weight.sum(dims) + sem.mean(dim=(1, 2))
+            + chg.sum(dims) / change_weight.sum(dims))
+
+
+def _validate(net: PushNet, v_o: CompletionNet | None, val_set: PushDataset,
+              config: PushTrainConfig, kl_weight: float) -> dict:
+    """Validation loss, post-push metrics and the "nothing moved" baseline, means over pushes."""
+    net.eval()
+    loader = DataLoader(val_set, batch_size=config.batch_size, shuffle=False,
+                        collate_fn=collate_pushes)
+    voxel_size = val_set.manifest.voxel_size
+    loss_sum, per_push = 0.0, []
+
+    def to_belief(b: BeliefTensors, i: int) -> Belief:
+        return Belief(alpha=b.alpha[i].numpy(), beta=b.beta[i].numpy(), sem=b.sem[i].numpy(),
+                      voxel_size=voxel_size)
+
+    with torch.no_grad():
+        for batch in loader:
+            pre = pre_push_beliefs(v_o, batch)
+            out = net(pre, _zeta(batch))
+            loss_sum += float(_push_losses(out, batch, config, kl_weight).sum())
+            change_p = out.change_alpha / (out.change_alpha + out.change_beta)
+            for i in range(batch.valid.shape[0]):
+                gt_occ = batch.gt_occ_post[i].numpy() > 0.5
+                gt_sem = batch.gt_sem_post[i].numpy()
+                post = evaluate_belief(to_belief(out.belief, i), gt_occ, gt_sem)
+                base = evaluate_belief(to_belief(pre, i), gt_occ, gt_sem)
+                changed = gt_occ != (batch.gt_occ_pre[i].numpy() > 0.5)
+                per_push.append({
+                    "val_occ_iou": post["occ_iou"], "val_occ_ece": post["occ_ece"],
+                    "val_sem_miou": post["sem_miou"],
+                    "val_change_iou": float(occupancy_iou(change_p[i].numpy(), changed)),
+                    "val_baseline_occ_iou": base["occ_iou"],
+                    "val_baseline_occ_ece": base["occ_ece"],
+                    "val_baseline_sem_miou": base["sem_miou"],
+                })
+    return {"val_loss": loss_sum / len(val_set),
+            **{k: float(np.mean([m[k] for m in per_push])) for k in per_push[0]}}
+
+
+def _resume_fields(config: PushTrainConfig) -> dict:
+    fields = {name: getattr(config, name) for name in _RESUME_FIELDS}
+    fields["data_dir"] = str(Path(config.data_dir).resolve())
+    if config.completion_weights:
+        fields["completion_weights"] = str(Path(config.completion_weights).resolve())
+        fields["completion_sha256"] = sha256_of(config.completion_weights)
+    return fields
+
+
+def _model_card(config: PushTrainConfig, manifest, train_ids: list[int], val_ids: list[int],
+                result: dict) -> dict:
+    """The trainer's fields of the model card (``weights.save_weights`` adds the rest)."""
+    if config.completion_weights:
+        beliefs = {"source": "completion model v_o", "weights": str(config.completion_weights),
+                   "sha256": sha256_of(config.completion_weights)}
+    else:
+        beliefs = {"source": "naive update", "weights": asdict(NaiveWeights())}
+    return {
+        "model": "push dynamics v_a (evidential)",
+        "grid": {"voxel_size": manifest.voxel_size, "shape": list(manifest.shape)},
+        "data": {"dir": str(config.data_dir), "num_pushes": len(manifest.shards),
+                 "train_pushes": len(train_ids), "val_pushes": len(val_ids),
+                 "views_per_push": manifest.num_views, "max_views": config.max_views},
+        "pre_push_beliefs": beliefs,
+        "zeta_encoding": "swept mask per z bin; start / end blobs, path direction field, "
+                         "start / end heights (push_net)",
+        "training": {**asdict(config), "epochs_completed": result["epochs_completed"],
+                     "stopped_early": result["stopped_early"],
+                     "time_s": round(result["train_time_s"], 1)},
+        "metrics": {k: v for k, v in result.items()
+                    if k == "train_loss" or k.startswith("val_")},
+    }

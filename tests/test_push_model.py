@@ -1,0 +1,299 @@
+"""Push dynamics v_a: zeta encoding, network and wrapper, push dataset, training, weight files."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+from pydrake.common.yaml import yaml_load_typed
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.map_dataset import read_manifest
+from msdm_drake.learning.push_dataset import (
+    PushDataset,
+    collate_pushes,
+    read_push_manifest,
+    write_push_manifest,
+    write_push_shard,
+)
+from msdm_drake.learning.push_model import PushModel, PushParams
+from msdm_drake.learning.push_net import ZETA_SIGMA, PushTensors, encode_push
+from msdm_drake.learning.train_completion import resume_checkpoint
+from msdm_drake.learning.train_push import PushTrainConfig, train_push
+from msdm_drake.learning.weights import card_path
+from msdm_drake.mapping.belief import NUM_CLASSES, Belief
+from msdm_drake.mapping.grid import VoxelGrid
+
+GRID = VoxelGrid(0.02)  # 40 x 20 x 20
+NUM_VIEWS = 5
+
+
+def _centre(grid, i, j, k):
+    xs, ys, zs = grid.axis_centres()
+    return np.array([xs[i], ys[j], zs[k]], np.float32)
+
+
+def _push_sample(rng, grid=GRID):
+    """A box on the board pushed along +y by a fingertip at z bin 1; views of the pre-push box."""
+    nx, ny, nz = grid.shape
+    w, d, h = rng.integers(3, 7), rng.integers(3, 6), rng.integers(3, nz - 6)
+    x0, y0 = rng.integers(8, nx - 8 - w), rng.integers(2, ny - d - 6)
+    shift = int(rng.integers(2, 5))
+    cls = rng.integers(1, NUM_CLASSES)
+    occ = {s: np.zeros(grid.shape, np.uint8) for s in ("pre", "post")}
+    sem = {s: np.zeros((nx, ny), np.uint8) for s in ("pre", "post")}
+    for s, dy in (("pre", 0), ("post", shift)):
+        occ[s][x0:x0 + w, y0 + dy:y0 + dy + d, :h] = 1
+        sem[s][x0:x0 + w, y0 + dy:y0 + dy + d] = cls
+    xc = x0 + w // 2
+    swept = np.zeros(grid.shape, bool)
+    swept[xc, y0 - 1:y0 + shift, 0:3] = True
+    top = np.where(occ["pre"].any(2), h - 1, -1)
+    z = np.arange(nz)
+    hits = np.zeros((NUM_VIEWS,) + grid.shape, np.float32)
+    free = np.zeros_like(hits)
+    votes = np.zeros((NUM_VIEWS, nx, ny, NUM_CLASSES), np.float32)
+    for v in range(NUM_VIEWS):
+        seen = rng.random((nx, ny)) < 0.5
+        hits[v] = seen[..., None] & (z[None, None] == top[..., None])
+        free[v] = seen[..., None] & (z[None, None] > top[..., None])
+        votes[v][seen, sem["pre"][seen]] = 1.0
+    return dict(gt_occ_pre=occ["pre"], gt_occ_post=occ["post"], gt_sem_pre=sem["pre"],
+                gt_sem_post=sem["post"], hits=hits, free=free, sem=votes,
+                views=np.arange(NUM_VIEWS), swept=swept, start=_centre(grid, xc, y0 - 1, 1),
+                end=_centre(grid, xc, y0 + shift - 1, 1), push_height=_centre(grid, 0, 0, 1)[2])
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory):
+    root = tmp_path_factory.mktemp("pushes")
+    rng = np.random.default_rng(0)
+    names = [f"push_{i:05d}.npz" for i in range(8)]
+    for name in names:
+        write_push_shard(root / name, **_push_sample(rng))
+    write_push_manifest(root, voxel_size=GRID.voxel_size, shape=GRID.shape,
+                        num_classes=NUM_CLASSES, num_views=NUM_VIEWS, shards=names)
+    return root
+
+
+def _config(dataset, out, **kw):
+    base = dict(data_dir=str(dataset), out_file=str(out), completion_weights="", epochs=2,
+                lr=3e-3, batch_size=2, seed=0, anneal_epochs=0, base_channels=8, levels=2,
+                val_fraction=0.25, max_views=4, progress=False)
+    return PushTrainConfig(**{**base, **kw})
+
+
+def _random_belief(grid, seed):
+    rng = np.random.default_rng(seed)
+    nx, ny, nz = grid.shape
+    return Belief(alpha=(1 + 4 * rng.random(grid.shape)).astype(np.float32),
+                  beta=(1 + 4 * rng.random(grid.shape)).astype(np.float32),
+                  sem=(1 + 3 * rng.random((nx, ny, NUM_CLASSES))).astype(np.float32),
+                  voxel_size=grid.voxel_size)
+
+
+def _params(grid, seed):
+    s = _push_sample(np.random.default_rng(seed), grid)
+    return PushParams(swept=s["swept"], start_S=s["start"], end_S=s["end"])
+
+
+# --- zeta encoding, network, wrapper -------------------------------------------------------
+
+def test_zeta_encoding_places_blobs_path_direction_and_heights():
+    xs, ys, _ = (torch.as_tensor(a, dtype=torch.float32) for a in GRID.axis_centres())
+    start, end = _centre(GRID, 10, 4, 1), _centre(GRID, 10, 9, 1)   # 10 cm along +y
+    swept = torch.zeros((1,) + GRID.shape)
+    swept[0, 10, 4:10, 0:3] = 1
+    zeta = PushTensors(swept, torch.from_numpy(start)[None], torch.from_numpy(end)[None])
+    enc = encode_push(zeta, xs, ys, 0.4)[0]
+    nz = GRID.shape[2]
+    assert enc.shape == (nz + 6,) + GRID.shape[:2]
+    torch.testing.assert_close(enc[:nz], swept[0].permute(2, 0, 1))
+    start_blob, end_blob, ux, uy, h_start, h_end = enc[nz:]
+    assert divmod(int(start_blob.argmax()), GRID.shape[1]) == (10, 4) and start_blob.max() == 1
+    assert divmod(int(end_blob.argmax()), GRID.shape[1]) == (10, 9)
+    # One sigma beside the path the field is exp(-1/2) of the unit direction (0, 1).
+    offset = round(ZETA_SIGMA / GRID.voxel_size)
+    assert float(uy[10, 6]) == pytest.approx(1.0) and float(ux.abs().max()) < 1e-6
+    assert float(uy[10 + offset, 6]) == pytest.approx(np.exp(-0.5), rel=1e-4)
+    torch.testing.assert_close(h_start, torch.full_like(h_start, 0.03 / 0.4))
+    torch.testing.assert_close(h_end, h_start)
+    still = PushTensors(swept, zeta.start, zeta.start)
+    assert torch.isfinite(encode_push(still, xs, ys, 0.4)).all()
+
+
+@pytest.mark.parametrize("voxel_size", [0.02, 0.01])
+def test_shapes_and_alphas_at_least_one(voxel_size):
+    grid = VoxelGrid(voxel_size)
+    torch.manual_seed(0)
+    model = PushModel.create(grid, base_channels=8, levels=3)
+    assert model.net.config.in_channels == 3 * grid.shape[2] + NUM_CLASSES + 7
+    post, change_p = model.predict(Belief.prior(grid), _params(grid, 0))
+    post.validate()
+    assert post.alpha.shape == post.beta.shape == change_p.shape == grid.shape
+    assert post.sem.shape == grid.shape[:2] + (NUM_CLASSES,)
+    for a in (post.alpha, post.beta, post.sem):
+        assert (a >= 1.0).all()
+    assert change_p.dtype == np.float32 and ((change_p > 0) & (change_p < 1)).all()
+
+
+def test_batch_predict_equals_single_predict():
+    torch.manual_seed(0)
+    model = PushModel.create(GRID, base_channels=8, levels=2)
+    belief = _random_belief(GRID, 1)
+    zetas = [_params(GRID, seed) for seed in range(3)]
+    batch = model.predict_batch(belief, zetas)
+    assert len(batch) == 3 and model.predict_batch(belief, []) == []
+    for zeta, (post_b, change_b) in zip(zetas, batch):
+        post, change = model.predict(belief, zeta)
+        for a, b in ((post.alpha, post_b.alpha), (post.beta, post_b.beta),
+                     (post.sem, post_b.sem), (change, change_b)):
+            np.testing.assert_allclose(a, b, rtol=1e-5, atol=1e-5)
+    assert not np.allclose(batch[0][1], batch[1][1])
+
+
+def test_predict_refuses_another_grid_or_bad_params():
+    model = PushModel.create(GRID, base_channels=8, levels=1)
+    with pytest.raises(MsdmError, match="voxel size 0.01 m differs"):
+        model.predict(Belief.prior(VoxelGrid(0.01)), _params(GRID, 0))
+    p = _params(GRID, 0)
+    with pytest.raises(MsdmError, match="push 0: swept shape"):
+        model.predict(Belief.prior(GRID), PushParams(p.swept[:-1], p.start_S, p.end_S))
+    with pytest.raises(MsdmError, match="push 0: end_S must be 3 finite metres"):
+        model.predict(Belief.prior(GRID), PushParams(p.swept, p.start_S, np.full(3, np.nan)))
+
+
+# --- push dataset --------------------------------------------------------------------------
+
+def test_push_shard_round_trip_and_refusals(dataset, tmp_path):
+    m = read_push_manifest(dataset)
+    assert m.shape == GRID.shape and m.num_views == NUM_VIEWS and len(m.shards) == 8
+    assert not list(dataset.glob("*.tmp"))
+    with np.load(dataset / m.shards[0]) as npz:
+        assert npz["hits"].dtype == np.float16 and npz["swept"].dtype == np.uint8
+        assert npz["start"].dtype == np.float32 and npz["push_height"].shape == ()
+    with pytest.raises(MsdmError, match="is not an msdm-maps/1 manifest"):
+        read_manifest(dataset)
+    s = _push_sample(np.random.default_rng(1))
+    with pytest.raises(MsdmError, match=r"swept has shape \(40, 20, 19\)"):
+        write_push_shard(tmp_path / "bad.npz", **{**s, "swept": s["swept"][..., :-1]})
+    with pytest.raises(MsdmError, match="start = .* is not finite"):
+        write_push_shard(tmp_path / "bad.npz", **{**s, "start": np.array([np.nan, 0, 0])})
+    assert not (tmp_path / "bad.npz").exists()
+
+
+def test_sequences_are_seeded_and_mirroring_negates_x(dataset):
+    plain = PushDataset(dataset, max_views=10, seed=3)
+    mirrored = PushDataset(dataset, max_views=10, seed=3, augment=True)
+    nx = GRID.shape[0]
+    flips = 0
+    for epoch in range(2):
+        plain.set_epoch(epoch)
+        mirrored.set_epoch(epoch)
+        for i in range(len(plain)):
+            a, b = plain[i], mirrored[i]
+            assert 1 <= a.hits.shape[0] <= NUM_VIEWS
+            if torch.equal(a.start, b.start):
+                torch.testing.assert_close(a.gt_occ_post, b.gt_occ_post)
+                continue
+            flips += 1
+            for name in ("gt_occ_pre", "gt_occ_post", "gt_sem_pre", "gt_sem_post", "swept"):
+                torch.testing.assert_close(getattr(b, name), getattr(a, name).flip(0))
+            for name in ("hits", "free", "sem"):
+                torch.testing.assert_close(getattr(b, name), getattr(a, name).flip(1))
+            torch.testing.assert_close(b.start, a.start * torch.tensor([-1.0, 1.0, 1.0]))
+            # The mirrored point lies in the mirrored voxel.
+            i_a, _ = GRID.index_of(a.end.numpy())
+            i_b, _ = GRID.index_of(b.end.numpy())
+            assert i_b[0] == nx - 1 - i_a[0] and (i_b[1:] == i_a[1:]).all()
+    assert flips > 0
+    again = PushDataset(dataset, max_views=10, seed=3)
+    again.set_epoch(1)
+    torch.testing.assert_close(again[1].hits, plain[1].hits)
+    batch = collate_pushes([plain[0], plain[1]])
+    assert batch.start.shape == (2, 3) and batch.swept.shape == (2,) + GRID.shape
+    assert batch.valid.sum(1).tolist() == [plain[0].hits.shape[0], plain[1].hits.shape[0]]
+
+
+# --- training ------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def trained(dataset, tmp_path_factory):
+    """Two epochs of training on the naive beliefs: (weights file, metrics)."""
+    out = tmp_path_factory.mktemp("trained") / "push.pt"
+    return out, train_push(_config(dataset, out))
+
+
+def test_training_writes_files_and_loss_decreases(trained):
+    out, metrics = trained
+    assert metrics["epochs_completed"] == 2
+    first, last = metrics["history"]
+    assert last["train_loss"] < first["train_loss"]
+    for key in ("val_occ_iou", "val_occ_ece", "val_sem_miou", "val_change_iou",
+                "val_baseline_occ_iou", "val_baseline_occ_ece", "val_baseline_sem_miou"):
+        assert 0.0 <= last[key] <= 1.0
+    card = json.loads(card_path(out).read_text())
+    assert card["config"]["kind"] == "push" and card["pre_push_beliefs"]["source"] == "naive update"
+    assert card["data"]["train_pushes"] == 6 and card["data"]["val_pushes"] == 2
+    assert card["metrics"]["val_baseline_occ_iou"] == pytest.approx(last["val_baseline_occ_iou"])
+    assert PushModel.load(out, GRID).net.config.base_channels == 8
+
+
+def test_resume_continues_at_the_right_epoch_and_is_deterministic(dataset, trained, tmp_path):
+    straight_file, straight = trained
+    first = train_push(_config(dataset, tmp_path / "b.pt", epochs=1))
+    assert first["epochs_completed"] == 1
+    resumed = train_push(_config(dataset, tmp_path / "b.pt", epochs=2))
+    assert [h["epoch"] for h in resumed["history"]] == [1, 2]
+    assert resumed["history"] == straight["history"]
+    a = PushModel.load(straight_file).net.state_dict()
+    b = PushModel.load(tmp_path / "b.pt").net.state_dict()
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    with pytest.raises(MsdmError, match="checkpoint .* lr"):
+        train_push(_config(dataset, tmp_path / "b.pt", epochs=3, lr=1e-4))
+    with pytest.raises(MsdmError, match="is a push checkpoint, not completion"):
+        net = CompletionModel.create(GRID, base_channels=4, levels=1).net
+        resume_checkpoint(tmp_path / "b.ckpt", resume_fields={}, net=net,
+                          optimizer=torch.optim.Adam(net.parameters()), what="completion")
+
+
+def test_training_on_completion_beliefs(dataset, tmp_path):
+    torch.manual_seed(0)
+    v_o = tmp_path / "completion.pt"
+    CompletionModel.create(GRID, base_channels=4, levels=1).save(v_o, {})
+    out = tmp_path / "push.pt"
+    metrics = train_push(_config(dataset, out, epochs=1, completion_weights=str(v_o)))
+    assert np.isfinite(metrics["val_loss"])
+    beliefs = json.loads(card_path(out).read_text())["pre_push_beliefs"]
+    assert beliefs["source"] == "completion model v_o" and len(beliefs["sha256"]) == 64
+    fine = tmp_path / "fine.pt"
+    CompletionModel.create(VoxelGrid(0.01), base_channels=4, levels=1).save(fine, {})
+    with pytest.raises(MsdmError, match="voxel size 0.01 m, not 0.02 m"):
+        train_push(_config(dataset, tmp_path / "x.pt", completion_weights=str(fine)))
+
+
+def test_config_loads_from_yaml():
+    cfg = yaml_load_typed(schema=PushTrainConfig,
+                          data="data_dir: pushes\ncompletion_weights: ''\nepochs: 3\n")
+    assert (cfg.data_dir, cfg.completion_weights, cfg.epochs) == ("pushes", "", 3)
+    assert cfg.checkpoint().name == "push.ckpt"
+
+
+# --- weight files --------------------------------------------------------------------------
+
+def test_weights_refusals(tmp_path):
+    torch.manual_seed(0)
+    completion = tmp_path / "completion.pt"
+    CompletionModel.create(GRID, base_channels=4, levels=1).save(completion, {})
+    with pytest.raises(MsdmError, match="holds a 'completion' model, not 'push'"):
+        PushModel.load(completion)
+    push = tmp_path / "push.pt"
+    PushModel.create(GRID, base_channels=8, levels=1).save(push, {"metrics": {}})
+    with pytest.raises(MsdmError, match="holds a 'push' model, not 'completion'"):
+        CompletionModel.load(push)
+    with pytest.raises(MsdmError, match="voxel size 0.02 m, not 0.01 m"):
+        PushModel.load(push, VoxelGrid(0.01))
+    push.write_bytes(push.read_bytes()[:100])
+    with pytest.raises(MsdmError, match="push.pt does not match the sha256"):
+        PushModel.load(push)
