@@ -5,7 +5,8 @@ surface; x to the right, y into the shelf, z up. The clear interior is
 x in [-0.4, 0.4] m, y in [0, 0.4] m, z in [0, 0.4] m; the boards are outside that box.
 
 The world frame W is the UR5's base frame (z up). The shelf stands in front of the robot, its
-opening facing it: S is W translated by :data:`DEFAULT_X_WS`.
+opening facing it: S is W translated by :class:`ShelfPlacement` (0.6 m ahead by default, the
+distance at which every candidate view is reachable without collision).
 """
 
 from __future__ import annotations
