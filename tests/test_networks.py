@@ -102,3 +102,23 @@ def test_completion_model_refuses_mismatched_inputs():
         model.update(Belief.prior(grid), ev)
     with pytest.raises(MsdmError, match="as many beliefs"):
         model.update_batch([Belief.prior(grid)], [])
+
+
+def test_untrained_completion_net_is_the_naive_update():
+    """The residual head starts at zero: v_o before training = naive occupancy-grid mapping."""
+    from msdm_drake.learning.networks import (BeliefTensors, CompletionNet, CompletionNetConfig,
+                                              EvidenceTensors, naive_posterior)
+
+    shape = (8, 4, 4)
+    g = torch.Generator().manual_seed(0)
+    belief = BeliefTensors(1 + torch.rand(1, *shape, generator=g),
+                           1 + torch.rand(1, *shape, generator=g),
+                           1 + torch.rand(1, 8, 4, 15, generator=g))
+    evidence = EvidenceTensors(torch.rand(1, *shape, generator=g).round(),
+                               torch.rand(1, *shape, generator=g).round(),
+                               torch.rand(1, 8, 4, 15, generator=g).round())
+    net = CompletionNet(CompletionNetConfig(shape=shape, base_channels=8, levels=2))
+    out = net(belief, evidence).belief
+    naive = naive_posterior(belief, evidence)
+    for a, b in zip(out, naive):
+        torch.testing.assert_close(a, b, rtol=1e-4, atol=1e-4)

@@ -16,9 +16,16 @@ Input encoding, ``in_channels = 4 Z + 2 K + 1`` channels over (X, Y):
   p_occ = alpha / (alpha + beta) and log(alpha + beta) per z bin; semantic probabilities and
   log total semantic concentration; log1p(hits), log1p(free) per z bin; log1p(semantic counts).
 
-Outputs (the posterior belief):
-  evidential  alpha, beta = softplus(.) + 1 per z bin, semantic alphas = softplus(.) + 1.
-  plain twin  occupancy and class logits; as a belief, the probabilities times a fixed
+Outputs (the posterior belief), residual over the naive update: the head's output ``r`` corrects
+the naive posterior ``n`` (the previous belief plus the observation's evidence times
+``mapping.naive_update.NaiveWeights()``), and the head starts at zero, so an untrained v_o is
+exactly the naive occupancy-grid update and training learns only what completion adds
+(occluded space, object shapes). This trains in minutes where the direct output needed hours
+on this CPU.
+  evidential  alpha = 1 + softplus(softplus^-1(n_alpha - 1) + r) per z bin, likewise beta and
+              the semantic alphas: still "evidence + 1" through a softplus, as in Sensoy et al.
+  plain twin  occupancy logits logit(n_p) + r and class logits log(n_sem_p) + r; as a belief,
+              the probabilities times a fixed
               pseudo-count: alpha = 2 p, beta = 2 (1 - p) (the total of the uniform prior
               Beta(1, 1)) and sem = K p (the total of the uniform prior Dir(1)). The belief's
               mean is the network's probability and its concentration carries no information.
@@ -34,12 +41,15 @@ import torch.nn.functional as F
 from torch import Tensor, nn
 
 from msdm_drake.mapping.belief import NUM_CLASSES
+from msdm_drake.mapping.naive_update import NaiveWeights
 
 #: Total Beta concentration alpha + beta of a plain-twin occupancy belief.
 PLAIN_OCC_PSEUDO_COUNT = 2.0
 #: Smallest probability a plain-twin belief holds, so every concentration stays above
 #: ``belief.MIN_CONCENTRATION`` (1e-3): alpha, beta >= 2e-3 and sem >= 0.015.
 _PLAIN_MIN_PROB = 1e-3
+#: Smallest evidence the residual head's inverse softplus sees (keeps it finite).
+_MIN_EVIDENCE = 1e-4
 
 
 class BeliefTensors(NamedTuple):
@@ -202,30 +212,49 @@ class UNet2d(nn.Module):
         return self.head(torch.cat((x[..., :nx, :ny], x_in), dim=1)).permute(0, 2, 3, 1)
 
 
+def _inverse_softplus(x: Tensor) -> Tensor:
+    """softplus^-1(x) for x > 0, stable for large x."""
+    return x + torch.log(-torch.expm1(-x))
+
+
+def naive_posterior(belief: BeliefTensors, evidence: EvidenceTensors,
+                    weights: NaiveWeights = NaiveWeights()) -> BeliefTensors:
+    """The naive update (``naive_update.apply_evidence``) on tensors: the residual's base."""
+    return BeliefTensors(alpha=belief.alpha + weights.hit * evidence.hits,
+                         beta=belief.beta + weights.free * evidence.free,
+                         sem=belief.sem + weights.semantic * evidence.sem)
+
+
 class CompletionNet(UNet2d):
-    """v_o(belief_{t-1}, evidence_t) -> belief_t, a 2D U-Net with height bins as channels."""
+    """v_o(belief_{t-1}, evidence_t) -> belief_t, a 2D U-Net with height bins as channels,
+    residual over the naive update (module docstring)."""
 
     def __init__(self, config: CompletionNetConfig):
         super().__init__(config.in_channels, config.out_channels, config.base_channels,
                          config.levels)
         self.config = config
+        nn.init.zeros_(self.head.weight)
+        nn.init.zeros_(self.head.bias)
 
     def forward(self, belief: BeliefTensors, evidence: EvidenceTensors) -> NetOutput:
         x_in = encode_inputs(belief, evidence)
         grid = tuple(x_in.shape[-2:]) + (belief.alpha.shape[-1],)
         if grid != self.config.shape:
             raise ValueError(f"grid {grid} != network {self.config.shape}")
-        return self._to_belief(self.trunk(x_in))
+        return self._to_belief(self.trunk(x_in), naive_posterior(belief, evidence))
 
-    def _to_belief(self, out: Tensor) -> NetOutput:
+    def _to_belief(self, out: Tensor, naive: BeliefTensors) -> NetOutput:
         """Split the (B, X, Y, out_channels) head output into a belief (and logits)."""
         nz, k = self.config.shape[2], self.config.num_classes
         if self.config.evidential:
-            ev = F.softplus(out) + 1.0
+            base = torch.cat((naive.alpha, naive.beta, naive.sem), dim=-1) - 1.0
+            ev = F.softplus(_inverse_softplus(base.clamp_min(_MIN_EVIDENCE)) + out) + 1.0
             belief = BeliefTensors(alpha=ev[..., :nz], beta=ev[..., nz:2 * nz],
                                    sem=ev[..., 2 * nz:])
             return NetOutput(belief, None, None)
-        occ_logits, sem_logits = out[..., :nz], out[..., nz:]
+        p_naive = naive.alpha / (naive.alpha + naive.beta)
+        occ_logits = torch.logit(p_naive, eps=_PLAIN_MIN_PROB) + out[..., :nz]
+        sem_logits = torch.log(naive.sem / naive.sem.sum(dim=-1, keepdim=True)) + out[..., nz:]
         p_occ = torch.sigmoid(occ_logits).clamp(_PLAIN_MIN_PROB, 1.0 - _PLAIN_MIN_PROB)
         p_sem = torch.softmax(sem_logits, dim=-1).clamp_min(_PLAIN_MIN_PROB)
         belief = BeliefTensors(
