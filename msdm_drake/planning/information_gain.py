@@ -1,0 +1,498 @@
+"""Occlusion-aware volumetric information gain (OIG) of the candidate views over a belief.
+
+The information gain of Delmerico et al. (2018) that the paper's 2-step greedy policy uses
+(section II-G). A view casts one ray through the centre of every ``stride`` x ``stride``
+pixel block of the camera image; a ray reaches voxel k with probability
+
+    vis_r(k) = prod_{j before k on r} (1 - p_occ(j)),
+
+the voxels j being those the ray crosses between the camera and k, in order.
+
+**Non-redundant rays.** Every voxel counts once per set of views, with its best ray: the
+visibility of voxel n for a set of views A is ``vis_A(n) = max`` over all rays of all views in
+A that cross n, and
+
+    IG(A) = sum_n H(n) * vis_A(n),   H = binary entropy of p_occ, in nats.
+
+A single view uses the same per-voxel maximum, so ``IG({a}) <= IG({a, b}) <= IG({a}) + IG({b})``
+(monotone and subadditive) and the pair gain of equation (2) is
+``sum_n H(n) * max(vis_a(n), vis_b(n))``.
+
+**Rays.** Pixel (u, v) of block (i, j) is ``u = c_x + (i - (n_u - 1) / 2) * stride`` (likewise
+v), so the rays are symmetric about the principal point. In the camera frame C (Drake: x
+right, y down, z forward) the ray direction is ``K^-1 [u, v, 1]``, whose z is 1, so the ray
+parameter t is the depth in metres. A ray is clipped to the camera's depth range and to the
+grid box. The shelf's boards close the box on every side but the opening (the ``y_S = 0``
+face): a ray from a camera outside the box counts only if it enters the box through that
+face; one entering through any other face has passed through a board and is dropped.
+
+**Traversal.** The voxels of a ray are found exactly (Amanatides-Woo style: the ray is cut at
+every grid plane it crosses, each piece longer than :data:`MIN_SEGMENT` belongs to the voxel
+holding its midpoint). The candidate views are fixed, so :meth:`ViewRays.build` does this once
+(about a second at 1 cm for 36 views) and every evaluation is a gather, a cumulative product
+per ray and a scatter-max per voxel, batched over beliefs, in torch on the CPU or a GPU.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from pydrake.math import RigidTransform
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.scene.camera import WristCameraConfig
+from msdm_drake.scene.views import ViewSetConfig, view_specs
+
+#: Default ray stride, pixels: one ray per 8 x 8 pixel block, 80 x 60 = 4800 rays for 640 x 480.
+DEFAULT_RAY_STRIDE = 8
+#: Shortest piece of a ray that counts as crossing a voxel, metres (shorter ones only graze
+#: an edge or a corner).
+MIN_SEGMENT = 1e-9
+#: Rays traversed together (their working arrays stay in the CPU cache).
+_TRAVERSE_CHUNK = 16384
+#: Ray lengths are padded up to a multiple of this many voxels (rays are grouped by length).
+_BUCKET = 8
+#: Visibilities at or below this are set to 0: they are worth less than 1e-30 nats a voxel and
+#: as denormal floats would slow every later operation down several times.
+_TINY = 1e-30
+#: Voxels per tile of the pair evaluation on a CPU (a GPU takes all voxels at once).
+_PAIR_TILE = 8192
+#: Largest number of floats in one scatter target (beliefs x views x voxels) at a time.
+_MAX_TARGET = 1 << 26
+
+
+def pixel_directions(K: np.ndarray, width: int, height: int, stride: int) -> np.ndarray:
+    """Directions of the sampled pixel rays in the camera frame C, ``(n_v * n_u, 3)``.
+
+    One ray per ``stride`` x ``stride`` block (``n_u = width // stride``,
+    ``n_v = height // stride``), row-major in v then u, each ``K^-1 [u, v, 1]`` (z = 1, so the
+    ray parameter is depth, metres). See the module docstring for the pixel positions.
+    """
+    if stride < 1 or width // stride < 1 or height // stride < 1:
+        raise MsdmError(f"ray stride {stride} px does not fit a {width} x {height} image")
+    n_u, n_v = width // stride, height // stride
+    u = K[0, 2] + (np.arange(n_u) - (n_u - 1) / 2) * stride
+    v = K[1, 2] + (np.arange(n_v) - (n_v - 1) / 2) * stride
+    uu, vv = np.meshgrid(u, v, indexing="xy")
+    pix = np.stack([uu.ravel(), vv.ravel(), np.ones(uu.size)], axis=1)
+    return pix @ np.linalg.inv(K).T
+
+
+def clip_rays(grid: VoxelGrid, origin: np.ndarray, direction: np.ndarray,
+              depth_min: float, depth_max: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The part of each ray inside the depth range and the grid box, through the opening.
+
+    Args:
+        grid: the voxel grid (its box is the shelf's clear interior).
+        origin: (R, 3) ray origins in S, metres.
+        direction: (R, 3) directions in S (ray parameter = depth along z_C, metres).
+        depth_min, depth_max: the camera's depth range, metres.
+    Returns:
+        ``t_start``, ``t_end`` (R,) and ``valid`` (R,) bool: the ray crosses the box over
+        more than :data:`MIN_SEGMENT` and, starting outside it, enters through the opening.
+    """
+    lo = grid.lower
+    hi = grid.lower + np.array(grid.shape) * grid.voxel_size
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1 = (lo - origin) / direction
+        t2 = (hi - origin) / direction
+    inside_slab = (origin >= lo) & (origin <= hi)
+    zero = direction == 0.0
+    t_in = np.where(zero, np.where(inside_slab, -np.inf, np.inf), np.minimum(t1, t2))
+    t_out = np.where(zero, np.where(inside_slab, np.inf, -np.inf), np.maximum(t1, t2))
+    t_enter = t_in.max(axis=1)
+    t_start = np.maximum(t_enter, depth_min)
+    t_end = np.minimum(t_out.min(axis=1), depth_max)
+    starts_inside = np.all(inside_slab, axis=1)
+    through_opening = (direction[:, 1] > 0) & (t_in[:, 1] >= t_enter)
+    valid = (t_end - t_start > MIN_SEGMENT) & (starts_inside | through_opening)
+    return t_start, t_end, valid
+
+
+def traverse(grid: VoxelGrid, origin: np.ndarray, direction: np.ndarray,
+             t_start: np.ndarray, t_end: np.ndarray,
+             pad: int = -1) -> tuple[np.ndarray, np.ndarray]:
+    """Exact voxel traversal of rays (Amanatides-Woo), vectorised over rays.
+
+    Each step goes to the nearest next grid plane of the ray on any axis; the piece of ray
+    since the previous plane is recorded when longer than :data:`MIN_SEGMENT` (so a ray that
+    passes exactly through an edge or a corner skips the voxels it only touches). The loop
+    runs over steps, never over rays (rays go in cache-sized chunks).
+
+    Args:
+        origin, direction: (R, 3) rays in S (metres; any direction scale).
+        t_start, t_end: (R,) the clipped parameter interval of each ray, inside the box.
+        pad: the index that fills each row after its last voxel.
+    Returns:
+        ``voxels`` (R, W) int64 flat ``[x, y, z]`` indices (C order) of the crossed voxels in
+        order along each ray, padded with ``pad``, and ``counts`` (R,) their number.
+    """
+    n = np.array(grid.shape)
+    lo, vs = grid.lower, grid.voxel_size
+    first = np.clip(np.floor((origin + direction * t_start[:, None] - lo) / vs), 0, n - 1)
+    last = np.clip(np.floor((origin + direction * t_end[:, None] - lo) / vs), 0, n - 1)
+    width = int(np.abs(last - first).sum(axis=1).max(initial=0)) + 3
+    voxels = np.empty(len(origin) * width, np.int64)
+    counts = np.zeros(len(origin), np.int64)
+
+    # Per axis (rows of these (3, R) arrays): t of the next grid plane, t per cell (0 on an
+    # axis the ray is parallel to, whose plane is never reached), and the change of the flat
+    # voxel index when that plane is crossed.
+    d = direction.T
+    with np.errstate(divide="ignore", invalid="ignore"):
+        plane = lo[:, None] + np.where(d > 0, first.T + 1, first.T) * vs
+        t_plane = np.where(d == 0, np.inf, (plane - origin.T) / d)
+        t_cell = np.where(d == 0, 0.0, vs / np.abs(d))
+    strides = np.array([n[1] * n[2], n[2], 1])
+    jump = np.sign(d).astype(np.int64) * strides[:, None]
+    flat = first.astype(np.int64) @ strides
+    for c in range(0, len(origin), _TRAVERSE_CHUNK):
+        rays = slice(c, c + _TRAVERSE_CHUNK)
+        ids = np.arange(c, min(c + _TRAVERSE_CHUNK, len(origin)))
+        _march(voxels, counts, width, ids, t_plane[:, rays].copy(),
+               t_cell[:, rays], jump[:, rays], flat[rays].copy(), t_start[rays].copy(),
+               t_end[rays])
+    voxels = voxels.reshape(len(origin), width)
+    voxels[np.arange(width) >= counts[:, None]] = pad
+    return voxels, counts
+
+
+def _march(voxels: np.ndarray, counts: np.ndarray, width: int, ids: np.ndarray,
+           t_plane: np.ndarray, t_cell: np.ndarray, jump: np.ndarray, flat: np.ndarray,
+           t_now: np.ndarray, t_end: np.ndarray) -> None:
+    """Steps the rays ``ids`` to their ends, writing ``voxels[id * width + k]`` and counts.
+
+    The per-ray arrays are those of :func:`traverse` for these rays; ``t_plane``, ``flat``
+    and ``t_now`` are updated in place.
+
+    Every step writes the current voxel at the ray's next free slot; the slot is taken
+    only when the piece is longer than :data:`MIN_SEGMENT`, else the next step overwrites it.
+    """
+    slot = ids * width
+    t_next = np.empty_like(t_now)
+    while len(ids):
+        np.minimum(np.minimum(t_plane[0], t_plane[1]), np.minimum(t_plane[2], t_end), out=t_next)
+        voxels[slot] = flat
+        slot += t_next - t_now > MIN_SEGMENT
+        cross = t_plane <= t_next
+        np.add(t_plane, t_cell, out=t_plane, where=cross)
+        for axis in range(3):
+            np.add(flat, jump[axis], out=flat, where=cross[axis])
+        np.maximum(t_now, t_next, out=t_now)
+        alive = t_next < t_end
+        if alive.sum() < 0.8 * len(ids):
+            counts[ids] = slot - ids * width
+            ids, slot, flat = ids[alive], slot[alive], flat[alive]
+            t_now, t_end, t_next = t_now[alive], t_end[alive], t_next[alive]
+            t_plane, t_cell, jump = t_plane[:, alive], t_cell[:, alive], jump[:, alive]
+
+
+def binary_entropy(p: torch.Tensor) -> torch.Tensor:
+    """Binary entropy of occupancy probabilities, nats; exactly 0 at p = 0 and p = 1."""
+    return -(torch.special.xlogy(p, p) + torch.special.xlogy(1.0 - p, 1.0 - p))
+
+
+def _pack(voxels: np.ndarray, counts: np.ndarray, view: np.ndarray,
+          dummy: int) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """Groups the rays into buckets of equal padded length (see :class:`ViewRays`).
+
+    Args:
+        voxels, counts: the output of :func:`traverse`, padded with ``dummy``.
+        view: (R,) view index of every ray.
+        dummy: N, the index of the dummy voxel.
+    Returns:
+        Per bucket (rows ordered by view), the ``gather`` and ``scatter`` index arrays;
+        rays with no voxel are left out.
+    """
+    width = -(-counts // _BUCKET) * _BUCKET
+    order = np.lexsort((view, width))
+    order = order[width[order] > 0]
+    ends = np.searchsorted(width[order], np.unique(width[order]), side="right")
+    gather, scatter = [], []
+    for rows in np.split(order, ends[:-1]) if len(order) else []:
+        steps = voxels[rows, : width[rows[0]]]
+        scatter.append(view[rows, None] * (dummy + 1) + steps)
+        before = np.empty_like(steps)
+        before[:, 0] = dummy
+        before[:, 1:] = steps[:, :-1]
+        gather.append(before)
+    return gather, scatter
+
+
+def _poses(X_SC: Sequence[RigidTransform | np.ndarray]) -> list[np.ndarray]:
+    """The camera poses as 4x4 matrices; raises :class:`MsdmError` on a bad one or none."""
+    poses = []
+    for k, X in enumerate(X_SC):
+        T = X.GetAsMatrix4() if isinstance(X, RigidTransform) else np.asarray(X, float)
+        if T.shape != (4, 4):
+            raise MsdmError(f"camera pose {k}: expected a RigidTransform or a 4x4 matrix")
+        poses.append(T)
+    if not poses:
+        raise MsdmError("information gain needs at least one camera pose")
+    return poses
+
+
+@dataclass(frozen=True, eq=False)
+class ViewRays:
+    """The precomputed rays of a fixed set of views over one grid, and the OIG evaluators.
+
+    Build it once with :meth:`build` (per grid, camera poses, camera and stride) and reuse it
+    for every belief. Voxels are addressed by their flat C-order index n of ``[x, y, z]``
+    (N = X * Y * Z); index N is a dummy voxel with p_occ = 0 and entropy 0.
+
+    Attributes:
+        grid: the voxel grid (frame S).
+        stride: ray stride, pixels.
+        num_views: V, the number of views (in the order of the poses given to :meth:`build`).
+        rays_per_view: (V,) number of rays of each view that cross the box.
+        gather: per bucket of rays of equal padded length, (R_b, W_b) int64 index in
+            ``[0, N]`` of the voxel *before* each step of each ray (first column and
+            padding: the dummy N), so that a cumulative product gives each step's visibility.
+        scatter: per bucket, (R_b, W_b) int64 index ``view * (N + 1) + voxel`` of each step
+            (padding: ``view * (N + 1) + N``).
+        device: torch device of the indices and of every evaluation and result.
+    """
+
+    grid: VoxelGrid
+    stride: int
+    num_views: int
+    rays_per_view: np.ndarray
+    gather: tuple[torch.Tensor, ...]
+    scatter: tuple[torch.Tensor, ...]
+    device: torch.device
+
+    @classmethod
+    def build(cls, grid: VoxelGrid, X_SC: Sequence[RigidTransform | np.ndarray],
+              camera: WristCameraConfig = WristCameraConfig(),
+              stride: int = DEFAULT_RAY_STRIDE, device: str | torch.device = "cpu") -> ViewRays:
+        """Casts and traverses the rays of every view.
+
+        Args:
+            grid: the voxel grid.
+            X_SC: camera poses in S (RigidTransform or 4x4), Drake camera axes; index = view.
+            camera: intrinsics (``K()``), image size and depth range of the camera.
+            stride: one ray per ``stride`` x ``stride`` pixel block.
+            device: torch device of the index tensors and of every evaluation.
+        """
+        poses = _poses(X_SC)
+        dirs_C = pixel_directions(camera.K(), camera.width, camera.height, stride)
+        origin = np.concatenate([np.broadcast_to(T[:3, 3], dirs_C.shape) for T in poses])
+        direction = np.concatenate([dirs_C @ T[:3, :3].T for T in poses])
+        view = np.repeat(np.arange(len(poses)), len(dirs_C))
+        t_start, t_end, valid = clip_rays(grid, origin, direction,
+                                          camera.depth_min, camera.depth_max)
+        n = int(np.prod(grid.shape))
+        voxels, counts = traverse(grid, origin[valid], direction[valid],
+                                  t_start[valid], t_end[valid], pad=n)
+        view = view[valid]
+        gather, scatter = _pack(voxels, counts, view, n)
+        return cls(grid, stride, len(poses),
+                   np.bincount(view[counts > 0], minlength=len(poses)),
+                   tuple(torch.from_numpy(g).to(device) for g in gather),
+                   tuple(torch.from_numpy(s).to(device) for s in scatter), torch.device(device))
+
+    @property
+    def num_voxels(self) -> int:
+        """N, the number of voxels of the grid."""
+        return int(np.prod(self.grid.shape))
+
+    @property
+    def num_steps(self) -> int:
+        """Total number of (ray, voxel) steps over all views (padding included)."""
+        return sum(s.numel() for s in self.scatter)
+
+    def to(self, device: str | torch.device) -> ViewRays:
+        """The same rays with their indices on ``device``."""
+        return ViewRays(self.grid, self.stride, self.num_views, self.rays_per_view,
+                        tuple(g.to(device) for g in self.gather),
+                        tuple(s.to(device) for s in self.scatter), torch.device(device))
+
+    def _p_occ(self, belief_or_p, batched: bool) -> torch.Tensor:
+        """(B, N) float32 p_occ on the device from a Belief, array or tensor ``[(B,) x, y, z]``."""
+        if isinstance(belief_or_p, Belief):
+            if belief_or_p.voxel_size != self.grid.voxel_size:
+                raise MsdmError(f"belief voxel size {belief_or_p.voxel_size} m differs from the "
+                                f"views' grid ({self.grid.voxel_size} m)")
+            belief_or_p = belief_or_p.p_occupied()
+        p = torch.as_tensor(belief_or_p, dtype=torch.float32, device=self.device)
+        want = ((p.shape[0] if p.ndim else 0,) if batched else ()) + self.grid.shape
+        if tuple(p.shape) != want:
+            raise MsdmError(f"p_occ of shape {tuple(p.shape)} does not match the grid "
+                            f"{self.grid.shape}{' (batched)' if batched else ''}")
+        if p.numel():
+            low, high = torch.aminmax(p)
+            if not (float(low) >= 0.0 and float(high) <= 1.0):  # NaN fails too
+                raise MsdmError("p_occ must lie in [0, 1]")
+        return p.reshape(-1 if batched else 1, self.num_voxels)
+
+    def _visibility(self, p: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Per-view visibility (B, V, N + 1) and entropy (B, N + 1) for (B, N) p_occ.
+
+        Column N is the dummy voxel (visibility: junk, entropy 0).
+        """
+        b, n = p.shape
+        free = torch.cat([1.0 - p, p.new_ones(b, 1)], dim=1)
+        vis = p.new_zeros(b, self.num_views * (n + 1))
+        for gather, scatter in zip(self.gather, self.scatter):
+            reach = torch.cumprod(free.index_select(1, gather.reshape(-1)).view(b, *gather.shape),
+                                  dim=2)
+            vis.scatter_reduce_(1, scatter.reshape(1, -1).expand(b, -1), reach.view(b, -1),
+                                "amax")
+        torch.nn.functional.threshold_(vis, _TINY, 0.0)
+        entropy = torch.cat([binary_entropy(p), p.new_zeros(b, 1)], dim=1)
+        return vis.view(b, self.num_views, n + 1), entropy
+
+    def view_visibility(self, belief_or_p) -> torch.Tensor:
+        """(V, N) float32 visibility of every voxel from every view (max over its rays).
+
+        ``belief_or_p``: a :class:`Belief` or a p_occ array / tensor ``[x, y, z]``.
+        Voxels no ray of a view crosses have visibility 0.
+        """
+        vis, _ = self._visibility(self._p_occ(belief_or_p, batched=False))
+        return vis[0, :, :-1].contiguous()
+
+    def information_gain(self, belief_or_p) -> torch.Tensor:
+        """(V,) float32 OIG of every view alone, nats."""
+        return self._gains(self._p_occ(belief_or_p, batched=False))[0]
+
+    def information_gain_batch(self, p_occ) -> torch.Tensor:
+        """(B, V) float32 OIG of every view for each of B beliefs, nats.
+
+        ``p_occ``: (B, X, Y, Z) occupancy probabilities (array or tensor), e.g. the K
+        predicted post-push beliefs of equation (3).
+        """
+        return self._gains(self._p_occ(p_occ, batched=True))
+
+    def _gains(self, p: torch.Tensor) -> torch.Tensor:
+        """(B, V) OIG of every view for (B, N) p_occ, in chunks of beliefs (bounded memory)."""
+        chunk = max(1, _MAX_TARGET // (self.num_views * (self.num_voxels + 1)))
+        out = []
+        for p_chunk in p.split(chunk):
+            vis, entropy = self._visibility(p_chunk)
+            out.append(torch.bmm(vis, entropy[:, :, None])[:, :, 0])
+        return torch.cat(out) if out else p.new_zeros(0, self.num_views)
+
+    def pair_information_gain(self, belief_or_p) -> torch.Tensor:
+        """(V, V) float32 OIG of every unordered pair of views, nats; the diagonal is single.
+
+        ``IG[a, b] = sum_n H(n) * max(vis_a(n), vis_b(n))`` (symmetric).
+        """
+        vis, entropy = self._visibility(self._p_occ(belief_or_p, batched=False))
+        gain = vis[0] * entropy  # H >= 0, so H * max(a, b) = max(H * a, H * b)
+        v = self.num_views
+        pairs = gain.new_zeros(v, v)
+        width = _PAIR_TILE if self.device.type == "cpu" else gain.shape[1]
+        buffer = gain.new_empty(v, width)
+        for tile in gain.split(width, dim=1):  # on a CPU, a tile of all views stays in cache
+            tile = tile.contiguous()
+            for a in range(v):
+                both = torch.maximum(tile[a], tile[a:], out=buffer[: v - a, : tile.shape[1]])
+                pairs[a, a:] += both.sum(dim=1)
+        return torch.maximum(pairs, pairs.T)
+
+    def best_view(self, belief_or_p) -> tuple[int, float]:
+        """The view of largest OIG and its OIG (nats); ties go to the lowest index."""
+        gains = self.information_gain(belief_or_p)
+        k = int(torch.argmax(gains))
+        return k, float(gains[k])
+
+    def best_pair(self, belief_or_p) -> tuple[int, int, float]:
+        """The pair of distinct views ``(a, b)`` of largest joint OIG, and that OIG (nats).
+
+        ``a`` is the one of the two with the larger single OIG (the one to take first). With a
+        single view, returns ``(0, 0, IG(0))``.
+        """
+        pairs = self.pair_information_gain(belief_or_p)
+        v = self.num_views
+        if v == 1:
+            return 0, 0, float(pairs[0, 0])
+        masked = pairs.clone()
+        masked.fill_diagonal_(-1.0)
+        k = int(torch.argmax(masked))
+        a, b = divmod(k, v)
+        if pairs[b, b] > pairs[a, a]:
+            a, b = b, a
+        return a, b, float(pairs[a, b])
+
+
+def _median_s(fn, repeats: int, sync) -> float:
+    fn()  # warm-up
+    sync()
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        sync()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def benchmark_information_gain(voxel_size: float = 0.01, stride: int = DEFAULT_RAY_STRIDE,
+                               X_SC: Sequence[RigidTransform] | None = None,
+                               batch: int = 10, repeats: int = 5, device: str = "cpu",
+                               seed: int = 0, reference: bool = True,
+                               threads: int | None = None) -> dict:
+    """Median wall times of the OIG evaluators (warm-up run excluded), seconds.
+
+    Args:
+        voxel_size: grid voxel size, metres.
+        stride: ray stride, pixels.
+        X_SC: camera poses in S; default the 36 requested poses of the default view grid
+            (:func:`msdm_drake.scene.views.view_specs`, no IK needed).
+        batch: number of beliefs of the batched evaluation (K predicted pushes).
+        repeats: timed runs per figure (median reported).
+        device: torch device.
+        seed: seed of the random beliefs (Beta(0.5, 0.5) p_occ).
+        reference: also time the per-ray Python reference on view 0 (one run) and report its
+            relative difference from the fast OIG of that view.
+        threads: torch CPU threads during the benchmark (restored afterwards); default the
+            current setting.
+    Returns:
+        ``voxel_size``, ``stride``, ``views``, ``rays``, ``steps``, ``device``, ``threads`` and
+        the seconds ``precompute_s`` (one build, not repeated), ``views_s`` (all single
+        views), ``pairs_s`` (all pairs), ``batch_s`` (all views for ``batch`` beliefs); with
+        ``reference``, ``reference_view_s`` and ``reference_rel_diff``.
+    """
+    from msdm_drake.planning.reference_information_gain import (  # (it imports this module)
+        reference_information_gain,
+    )
+
+    previous_threads = torch.get_num_threads()
+    torch.set_num_threads(threads or previous_threads)
+    try:
+        grid = VoxelGrid(voxel_size)
+        poses = (list(X_SC) if X_SC is not None
+                 else [spec.X_SC for spec in view_specs(ViewSetConfig())])
+        start = time.perf_counter()
+        rays = ViewRays.build(grid, poses, stride=stride, device=device)
+        precompute = time.perf_counter() - start
+        rng = np.random.default_rng(seed)
+        p = torch.as_tensor(rng.beta(0.5, 0.5, (batch,) + grid.shape), dtype=torch.float32,
+                            device=device)
+        sync = torch.cuda.synchronize if rays.device.type == "cuda" else (lambda: None)
+        result = {
+            "voxel_size": voxel_size, "stride": stride, "views": rays.num_views,
+            "rays": int(rays.rays_per_view.sum()), "steps": rays.num_steps,
+            "device": str(rays.device), "threads": torch.get_num_threads(),
+            "precompute_s": precompute,
+            "views_s": _median_s(lambda: rays.information_gain(p[0]), repeats, sync),
+            "pairs_s": _median_s(lambda: rays.pair_information_gain(p[0]), repeats, sync),
+            "batch_s": _median_s(lambda: rays.information_gain_batch(p), repeats, sync),
+        }
+        if reference:
+            start = time.perf_counter()
+            slow = reference_information_gain(grid, poses[:1], p[0].cpu().numpy(),
+                                              stride=stride)
+            result["reference_view_s"] = time.perf_counter() - start
+            fast = float(rays.information_gain(p[0])[0])
+            result["reference_rel_diff"] = abs(fast - slow) / max(slow, 1e-12)
+        return result
+    finally:
+        torch.set_num_threads(previous_threads)

@@ -1,0 +1,85 @@
+"""The agents' decision parameters (paper Sec. II-G and III-B), loadable from YAML.
+
+Load with ``msdm_drake.config_files.load_config(path, PolicyConfig)`` (i.e.
+``pydrake.common.yaml.yaml_load_typed``); every key is optional, e.g.::
+
+    gamma: 1.1
+    k_pushes: 10
+    push_sampler: {min_length: 0.05, max_length: 0.15}
+    vpp_threshold: 0.2
+"""
+
+# No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
+
+from dataclasses import dataclass, field
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE
+from msdm_drake.planning.push_sampler import PushSamplerConfig
+
+#: Agent names, in the order of the paper's Fig. 3.
+AGENTS = ("random", "rmc", "msm", "msdm", "vpp")
+
+
+@dataclass
+class PolicyConfig:
+    """How the agents decide.
+
+    Attributes:
+        gamma: the discount γ of equation (4): a view is taken when
+            ``gamma * IG(v_t*, v_t+1*) > IG(v_θ* | predicted belief)`` (paper: 1.1).
+        k_pushes: K, the number of push candidates sampled per decision (paper Sec. II-G).
+            It replaces ``push_sampler.k``.
+        stop_completion: an episode stops once the belief's completion (share of confident
+            voxels) reaches this (paper: 95 %); see :func:`~msdm_drake.planning.policies.
+            stop_reason`.
+        ray_stride: information-gain ray stride, pixels (one ray per stride x stride block).
+        device: torch device of the information-gain evaluations.
+        lazy_planning: False (the paper's order): plan all K candidates, predict the planned
+            ones with v_a, score them. True: predict all K with a straight-line gripper swept
+            volume first, then motion-plan them best first, only while one could still beat
+            the view pair, stopping at the first plan found; that one is predicted again
+            with its planned swept volume (much faster: usually 0 or 1 plans a decision).
+        plan_pushes: motion-plan the pushes with the resources' ``PushPlanner``. False skips
+            planning (pushes get the straight-line gripper swept volume and no plan): for
+            tests and decision benchmarks only, a system cannot execute such a push.
+        view_match_tolerance: the arm is "at view k" when every joint is within this of
+            the view's configuration, rad.
+        vpp_threshold: the vpp agent pushes once the best view's gain falls below this
+            fraction of the first decision's best view gain.
+        vpp_max_consecutive_pushes: pushes the vpp agent makes in a row before it must
+            look again.
+        push_sampler: push sampling parameters (paper Sec. II-F); ``k`` is ignored.
+    """
+
+    gamma: float = 1.1
+    k_pushes: int = 10
+    stop_completion: float = 0.95
+    ray_stride: int = DEFAULT_RAY_STRIDE
+    device: str = "cpu"
+    lazy_planning: bool = False
+    plan_pushes: bool = True
+    view_match_tolerance: float = 0.05
+    vpp_threshold: float = 0.2
+    vpp_max_consecutive_pushes: int = 1
+    push_sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
+
+    def validate(self) -> None:
+        """Raise :class:`MsdmError` unless the parameters are consistent."""
+        if not self.gamma > 0:
+            raise MsdmError(f"policy: gamma must be positive, got {self.gamma}")
+        if self.k_pushes < 0:
+            raise MsdmError(f"policy: k_pushes must be >= 0, got {self.k_pushes}")
+        if not 0.0 < self.stop_completion <= 1.0:
+            raise MsdmError(f"policy: stop_completion {self.stop_completion} is not in (0, 1]")
+        if self.ray_stride < 1:
+            raise MsdmError(f"policy: ray_stride must be >= 1 pixel, got {self.ray_stride}")
+        if not self.view_match_tolerance > 0:
+            raise MsdmError(f"policy: view_match_tolerance must be positive, got "
+                            f"{self.view_match_tolerance}")
+        if not 0.0 <= self.vpp_threshold <= 1.0:
+            raise MsdmError(f"policy: vpp_threshold {self.vpp_threshold} is not in [0, 1]")
+        if self.vpp_max_consecutive_pushes < 0:
+            raise MsdmError(f"policy: vpp_max_consecutive_pushes must be >= 0, got "
+                            f"{self.vpp_max_consecutive_pushes}")
+        self.push_sampler.validate()

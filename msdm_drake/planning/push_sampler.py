@@ -1,0 +1,368 @@
+"""Push candidates from the occupancy belief (paper Sec. II-F), and their parametrization ζ.
+
+All positions are in the shelf frame S (metres): x right, y into the shelf, z up from the
+board. A push moves the fingertip frame (centre between the closed fingertips) along a
+horizontal straight line at ``push_height`` with the gripper pointing into the shelf
+(+y_S, orientation :data:`R_SF_PUSH`).
+
+**Push band.** The voxel layers whose centres lie within ``band_half_height`` of the push
+height (at least the layer containing it). Per column [x, y] the band is
+
+- *occupied* if any band voxel is confident-occupied (p(occ) >= ``confidence``),
+- *free* if every band voxel is confident-free (p(occ) <= 1 - ``confidence``),
+- *unknown* otherwise.
+
+**Frontier as seen from the shelf entry.** A column is a frontier point when it is free, an
+unknown column lies within ``frontier_radius`` of it in x and in y (a square neighbourhood;
+one voxel gives the classic 8-neighbour frontier), and it is reachable from the front: no
+occupied column lies between the opening (y = 0) and it along +y_S in the same x. The
+default radius exceeds the gripper's half-width (0.045 m), so that start points beside an
+object's shadow can pass the gripper collision test below; with a one-voxel radius the
+gripper would overlap the object that casts the shadow. Frontier points also keep the
+gripper clear of the side and back walls (:meth:`PushSamplerConfig.push_area`).
+
+**Sampling.** Frontier points are visited in a seeded random order (uniform sampling
+without replacement) until ``k`` candidates are found. A start point is kept when the
+gripper's collision geometry (body cylinder, fingers, camera housing) posed there,
+voxelized exactly on voxel centres (:func:`gripper_footprint`), and extruded along -y_S back
+to the opening (the corridor the gripper enters through) covers no confident-occupied voxel.
+The arm behind the gripper is left to the motion planner and the swept volume. Its target is a
+likely-occupied column (band max p(occ) > ``likely_occupied``) within ``target_radius`` of
+the start in the xy plane and within ``max_push_angle_deg`` of +y_S, drawn uniformly; the
+push direction points at it. The length is uniform in [``min_length``, ``max_length``] and
+clipped to :meth:`PushSamplerConfig.push_area`; a start whose clipped length falls below
+``min_length`` is dropped.
+
+**ζ** (:func:`encode_push`): the swept-volume mask plus one-hot start and end voxels.
+"""
+
+import functools
+import logging
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
+from pydrake.systems.framework import DiagramBuilder
+from scipy.ndimage import binary_dilation
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.mapping.belief import CONFIDENT_P, Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.planning.swept_volume import Primitive, RobotGeometry, voxelize
+from msdm_drake.scene.robot import X_TOOL0_FINGERTIP, add_ur5_with_gripper
+from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
+
+if TYPE_CHECKING:
+    from msdm_drake.planning.push_motion import PushPlan
+
+_log = logging.getLogger(__name__)
+
+#: Orientation of the fingertip frame F (= tool0 axes) in S while pushing: the tool axis z_F
+#: along +y_S (into the shelf), y_F along -z_S (the camera housing, on tool0's -y side, is
+#: above the fingers), x_F along +x_S.
+R_SF_PUSH = RotationMatrix(np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]]))
+
+
+@dataclass
+class PushSamplerConfig:
+    """Push sampling parameters (metres, in S unless stated).
+
+    Attributes:
+        k: number of candidates wanted.
+        min_length: shortest push, metres (paper: 50 mm).
+        max_length: longest push, metres (paper: 150 mm).
+        push_height: fingertip height above the board top (z_S) during the push, metres.
+            The gripper body (radius 0.0375 m) must clear the board by ``wall_clearance``.
+        band_half_height: half-height of the push band around ``push_height``, metres.
+        confidence: p(occ) at or above which a voxel is confident-occupied; at or below
+            ``1 - confidence`` it is confident-free.
+        frontier_radius: a free column within this distance (x and y) of an unknown column
+            is a frontier point, metres.
+        likely_occupied: p(occ) above which a column is a push target.
+        target_radius: radius around the start, in the xy plane, in which targets are
+            drawn, metres.
+        max_push_angle_deg: largest angle between the push direction and +y_S, degrees
+            (90: forward or sideways, never back towards the opening).
+        standoff: the pre-push fingertip position lies this far in front of the opening,
+            at y_S = -standoff, metres.
+        wall_clearance: smallest gap between the gripper and the board, walls and top at
+            the start and end of a push, metres.
+    """
+
+    k: int = 10
+    min_length: float = 0.05
+    max_length: float = 0.15
+    push_height: float = 0.05
+    band_half_height: float = 0.01
+    confidence: float = CONFIDENT_P
+    frontier_radius: float = 0.06
+    likely_occupied: float = 0.5
+    target_radius: float = 0.15
+    max_push_angle_deg: float = 90.0
+    standoff: float = 0.05
+    wall_clearance: float = 0.01
+
+    def validate(self) -> None:
+        """Raise :class:`MsdmError` unless the parameters are consistent."""
+        if not 0 < self.min_length <= self.max_length:
+            raise MsdmError(f"push sampler: need 0 < min_length <= max_length, got "
+                            f"{self.min_length} and {self.max_length}")
+        if not 0.5 < self.confidence < 1.0:
+            raise MsdmError(f"push sampler: confidence {self.confidence} is not in (0.5, 1)")
+        lower, upper = gripper_extent_S()
+        if self.push_height + lower[2] < self.wall_clearance:
+            raise MsdmError(f"push sampler: push_height {self.push_height} m leaves the gripper "
+                            f"{self.push_height + lower[2]:.4f} m above the board; it needs "
+                            f"wall_clearance {self.wall_clearance} m")
+        if self.push_height + upper[2] > WORKSPACE_MAX[2] - self.wall_clearance:
+            raise MsdmError(f"push sampler: push_height {self.push_height} m puts the gripper "
+                            f"into the shelf's top")
+
+    def push_area(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper (x, y) corners the fingertip stays within, metres.
+
+        The gripper keeps ``wall_clearance`` from the side and back walls.
+        """
+        lower, upper = gripper_extent_S()
+        c = self.wall_clearance
+        return (np.array([WORKSPACE_MIN[0] - lower[0] + c, WORKSPACE_MIN[1]]),
+                np.array([WORKSPACE_MAX[0] - upper[0] - c, WORKSPACE_MAX[1] - upper[1] - c]))
+
+
+@dataclass(eq=False)
+class PushCandidate:
+    """One push θ: the fingertip moves from ``start_S`` to ``end_S`` at ``height``.
+
+    Attributes:
+        start_S: (3,) push start, metres, in S (z = ``height``).
+        end_S: (3,) push end, metres, in S.
+        pre_push_S: (3,) fingertip position before entering the shelf, (x of the start,
+            -standoff, height), metres, in S.
+        direction: (3,) unit push direction in S (z = 0).
+        length: push length, metres.
+        height: fingertip height above the board, metres.
+        target_S: (3,) the likely-occupied point the push aims at, metres, in S.
+        plan_ok: None until planned; then whether a motion plan was found.
+        reason: why planning failed (empty when it succeeded or was not tried).
+        planning_time: seconds spent planning this candidate (swept volume included).
+        plan: the motion plan (:class:`~msdm_drake.planning.push_motion.PushPlan`) when
+            ``plan_ok``.
+        swept: bool grid [x, y, z] of the voxels the robot sweeps, when ``plan_ok``.
+    """
+
+    start_S: np.ndarray
+    end_S: np.ndarray
+    pre_push_S: np.ndarray
+    direction: np.ndarray
+    length: float
+    height: float
+    target_S: np.ndarray
+    plan_ok: bool | None = None
+    reason: str = ""
+    planning_time: float = 0.0
+    plan: "PushPlan | None" = None
+    swept: np.ndarray | None = None
+
+    @classmethod
+    def between(cls, start_S, end_S, standoff: float = PushSamplerConfig.standoff,
+                target_S=None) -> "PushCandidate":
+        """The push from ``start_S`` to ``end_S`` (metres, in S, equal heights), entering
+        from ``standoff`` in front of the opening; it aims at ``target_S`` (default: the end).
+        """
+        start, end = np.asarray(start_S, float), np.asarray(end_S, float)
+        if abs(start[2] - end[2]) > 1e-9 or np.allclose(start, end):
+            raise ValueError(f"push from {start} to {end}: need distinct points at one height")
+        length = float(np.linalg.norm(end - start))
+        return cls(start_S=start, end_S=end,
+                   pre_push_S=np.array([start[0], -standoff, start[2]]),
+                   direction=(end - start) / length, length=length, height=float(start[2]),
+                   target_S=end.copy() if target_S is None else np.asarray(target_S, float))
+
+
+@functools.lru_cache(maxsize=1)
+def gripper_primitives_F() -> tuple[Primitive, ...]:
+    """The gripper's collision geometries attached to the fingertip frame F."""
+    plant, scene_graph = AddMultibodyPlantSceneGraph(DiagramBuilder(), 0.0)
+    handles = add_ur5_with_gripper(plant, scene_graph)
+    plant.Finalize()
+    geometry = RobotGeometry.from_plant(plant, scene_graph.model_inspector(),
+                                        handles.model_instance,
+                                        (handles.gripper_body.name(),))
+    X_FB = X_TOOL0_FINGERTIP.inverse().GetAsMatrix4()  # The gripper body frame is tool0.
+    return tuple(p.moved(X_FB) for p in geometry.primitives)
+
+
+@functools.lru_cache(maxsize=1)
+def gripper_extent_S() -> tuple[np.ndarray, np.ndarray]:
+    """Bounding box of the gripper relative to the fingertip while pushing, in S axes, m."""
+    R = R_SF_PUSH.matrix()
+    points = np.concatenate([(p.vertices_G @ p.X_BG[:3, :3].T + p.X_BG[:3, 3]) @ R.T
+                             for p in gripper_primitives_F()])
+    return points.min(0), points.max(0)
+
+
+@functools.lru_cache(maxsize=8)
+def _gripper_stamp(grid: VoxelGrid, height: float) -> np.ndarray:
+    """(N, 3) voxels of the gripper in push pose as [x offset, y offset, z index] from the
+    fingertip's voxel column. Exact for every fingertip on a column centre at ``height``:
+    moving by whole voxels moves the voxel centres with it."""
+    xs, ys, _ = grid.axis_centres()
+    i0, j0 = grid.shape[0] // 2, grid.shape[1] - 1  # The gripper extends along -y_S only.
+    X_SF = RigidTransform(R_SF_PUSH, [xs[i0], ys[j0], height]).GetAsMatrix4()
+    mask = np.zeros(grid.shape, bool)
+    for primitive in gripper_primitives_F():
+        voxelize(grid, primitive, X_SF @ primitive.X_BG, mask)
+    return np.argwhere(mask) - [i0, j0, 0]
+
+
+def gripper_footprint(grid: VoxelGrid, column: tuple[int, int], height: float) -> np.ndarray:
+    """(N, 3) indices [x, y, z] of the voxels whose centres the gripper covers in push pose
+    with its fingertip on the centre of voxel column ``column`` = (i, j) at ``height`` (m);
+    voxels outside the grid are left out."""
+    index = _gripper_stamp(grid, height) + [column[0], column[1], 0]
+    return index[np.all((index >= 0) & (index < grid.shape), axis=1)]
+
+
+def band_layers(grid: VoxelGrid, config: PushSamplerConfig) -> np.ndarray:
+    """Indices of the z layers of the push band."""
+    zs = grid.axis_centres()[2]
+    half = max(config.band_half_height, grid.voxel_size / 2)
+    return np.flatnonzero(np.abs(zs - config.push_height) <= half + 1e-9)
+
+
+def frontier_mask(belief: Belief, config: PushSamplerConfig) -> np.ndarray:
+    """Bool [x, y] map of the frontier points seen from the shelf entry (module docstring)."""
+    grid = belief.grid
+    p = belief.p_occupied()[:, :, band_layers(grid, config)]
+    occupied = np.any(p >= config.confidence, axis=2)
+    free = np.all(p <= 1.0 - config.confidence, axis=2)
+    unknown = ~occupied & ~free
+    reachable = np.cumsum(occupied, axis=1) == 0
+    xs, ys, _ = grid.axis_centres()
+    lower, upper = config.push_area()
+    inside = (((xs >= lower[0]) & (xs <= upper[0]))[:, None]
+              & ((ys >= lower[1]) & (ys <= upper[1]))[None, :])
+    r = max(1, int(round(config.frontier_radius / grid.voxel_size)))
+    near_unknown = binary_dilation(unknown, np.ones((2 * r + 1, 2 * r + 1), bool))
+    return free & near_unknown & reachable & inside
+
+
+def frontier_points(belief: Belief, config: PushSamplerConfig) -> np.ndarray:
+    """(N, 3) frontier points at the push height, metres, in S."""
+    xs, ys, _ = belief.grid.axis_centres()
+    i, j = np.nonzero(frontier_mask(belief, config))
+    return np.column_stack([xs[i], ys[j], np.full(len(i), config.push_height)])
+
+
+def _length_in_area(start: np.ndarray, direction: np.ndarray, lower, upper) -> float:
+    """Largest t with start + t · direction inside the (x, y) box [lower, upper]."""
+    t = np.inf
+    for a in range(2):
+        if direction[a] > 1e-12:
+            t = min(t, (upper[a] - start[a]) / direction[a])
+        elif direction[a] < -1e-12:
+            t = min(t, (lower[a] - start[a]) / direction[a])
+    return float(t)
+
+
+def sample_pushes(belief: Belief, config: PushSamplerConfig,
+                  seed: int | np.random.Generator) -> list[PushCandidate]:
+    """Up to ``config.k`` push candidates from ``belief`` (see the module docstring).
+
+    Returns an empty list, and logs why at INFO level, when no frontier point yields a
+    candidate. The same seed gives the same candidates.
+    """
+    config.validate()
+    rng = np.random.default_rng(seed)
+    grid = belief.grid
+    xs, ys, _ = grid.axis_centres()
+    p_occ = belief.p_occupied()
+    # blocked[x, y, z]: a confident-occupied voxel lies at some y' <= y in column (x, z). The
+    # footprint extruded along -y_S to the opening meets an occupied voxel iff it covers a
+    # blocked voxel.
+    blocked = np.logical_or.accumulate(p_occ >= config.confidence, axis=1)
+    likely = np.max(p_occ[:, :, band_layers(grid, config)], axis=2) > config.likely_occupied
+    tx, ty = np.nonzero(likely)
+    targets = np.column_stack([xs[tx], ys[ty]])
+    lower, upper = config.push_area()
+    cos_max = np.cos(np.radians(config.max_push_angle_deg))
+    fi, fj = np.nonzero(frontier_mask(belief, config))
+    rejected = {"gripper hits confident-occupied voxels": 0, "no likely-occupied target": 0,
+                "too short after clipping to the shelf": 0}
+    candidates = []
+    for n in rng.permutation(len(fi)):
+        if len(candidates) == config.k:
+            break
+        start = np.array([xs[fi[n]], ys[fj[n]], config.push_height])
+        if np.any(blocked[tuple(gripper_footprint(grid, (fi[n], fj[n]), start[2]).T)]):
+            rejected["gripper hits confident-occupied voxels"] += 1
+            continue
+        offset = targets - start[:2]
+        distance = np.linalg.norm(offset, axis=1)
+        ok = ((distance > 1e-9) & (distance <= config.target_radius)
+              & (offset[:, 1] >= cos_max * distance - 1e-9))
+        if not np.any(ok):
+            rejected["no likely-occupied target"] += 1
+            continue
+        m = rng.choice(np.flatnonzero(ok))
+        direction = np.append(offset[m] / distance[m], 0.0)
+        length = min(float(rng.uniform(config.min_length, config.max_length)),
+                     _length_in_area(start, direction, lower, upper))
+        if length < config.min_length:
+            rejected["too short after clipping to the shelf"] += 1
+            continue
+        candidates.append(PushCandidate.between(start, start + length * direction,
+                                                config.standoff,
+                                                [*targets[m], config.push_height]))
+    if not candidates:
+        reasons = ", ".join(f"{v} {k}" for k, v in rejected.items() if v)
+        _log.info("no push candidates: %d frontier points at the push height%s", len(fi),
+                  f" ({reasons})" if reasons else "")
+    return candidates
+
+
+def encode_push(candidate: PushCandidate, grid: VoxelGrid) -> dict[str, np.ndarray]:
+    """The push parametrization ζ of a planned candidate, as arrays for a network.
+
+    Returns:
+        ``swept``: uint8 [x, y, z], 1 where the robot sweeps the voxel;
+        ``start_map`` / ``end_map``: uint8 [x, y, z], one-hot at the start / end voxel;
+        ``start_index`` / ``end_index``: int64 (3,) voxel indices [x, y, z];
+        ``start_S`` / ``end_S``: float32 (3,) positions, metres, in S.
+    """
+    if candidate.swept is None:
+        raise ValueError("encode_push: the candidate has no swept volume (plan it first)")
+    out = {"swept": candidate.swept.astype(np.uint8)}
+    for name, p in (("start", candidate.start_S), ("end", candidate.end_S)):
+        index, _ = grid.index_of(p)
+        index = np.clip(index, 0, np.array(grid.shape) - 1)
+        one_hot = np.zeros(grid.shape, np.uint8)
+        one_hot[tuple(index)] = 1
+        out[f"{name}_map"] = one_hot
+        out[f"{name}_index"] = index.astype(np.int64)
+        out[f"{name}_S"] = np.asarray(p, np.float32)
+    return out
+
+
+def box_scene_belief(grid: VoxelGrid, box_min_S, box_max_S, confidence: float = 0.9) -> Belief:
+    """A belief of one observed box: occupied inside, free in front, unknown behind.
+
+    Voxels inside the box [``box_min_S``, ``box_max_S``] (metres, in S) have p(occ) =
+    ``confidence``; voxels in front of it (y below the box's front face) and voxels beside
+    and above it are free with p(occ) = 1 - ``confidence``; voxels behind it (its shadow as
+    seen from the opening: within the box's x and z range, y beyond its back face) keep the
+    prior 0.5. Used by the tests and the push-planning benchmark.
+    """
+    centres = grid.centres()
+    lo, hi = np.asarray(box_min_S, float), np.asarray(box_max_S, float)
+    inside = np.all((centres >= lo) & (centres <= hi), axis=-1)
+    in_shadow = (np.all((centres[..., [0, 2]] >= lo[[0, 2]]) & (centres[..., [0, 2]] <= hi[[0, 2]]),
+                        axis=-1) & (centres[..., 1] > hi[1]))
+    belief = Belief.prior(grid)
+    evidence = confidence / (1.0 - confidence)
+    belief.alpha[inside] = evidence
+    free = ~inside & ~in_shadow
+    belief.beta[free] = evidence
+    return belief

@@ -1,0 +1,314 @@
+"""The agents (random, rmc, msm, msdm, vpp): view choice, Eqs. (2)-(4), pushes, memory."""
+
+import numpy as np
+import pytest
+import torch
+from pydrake.math import RigidTransform
+
+from msdm_drake.config_files import load_config
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.push_model import PushModel
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.planning.actions import DecisionInfo, PushAction, ViewAction
+from msdm_drake.planning.msdm_policy import straight_line_sweep
+from msdm_drake.planning.policies import (
+    PolicyConfig,
+    PolicyResources,
+    ViewGains,
+    ViewMemory,
+    make_policy,
+    stop_reason,
+)
+from msdm_drake.planning.push_motion import PushPlanner
+from msdm_drake.scene.robot import Q_HOME
+from msdm_drake.scene.shelf import ShelfPlacement
+from msdm_drake.scene.views import CandidateViews, ViewSetConfig, make_kinematic_model, view_specs
+
+GRID = VoxelGrid(0.02)  # 40 x 20 x 20
+#: Evidence of a (very) confident voxel: p = 1e-4 or 1 - 1e-4, entropy ~1e-3 nats.
+E = 9999.0
+#: An arm configuration at none of the views.
+Q_AWAY = Q_HOME + 1.0
+STAGES = {"view_ig", "push_sampling", "push_planning", "push_prediction", "push_ig", "total"}
+
+
+def _views() -> CandidateViews:
+    """The six default views at y = -0.3 m, z = 0.25 m (x from -0.3 to 0.3 m); S = W and
+    made-up, distinct arm configurations."""
+    specs = [s for s in view_specs(ViewSetConfig()) if s.name.endswith("_y-30_z+25")]
+    q = Q_HOME + np.outer(np.arange(len(specs)), [0.3, 0, 0, 0, 0, 0])
+    return CandidateViews(tuple(s.name for s in specs), q, tuple(s.X_SC for s in specs),
+                          RigidTransform())
+
+
+VIEWS = _views()
+
+
+def wall_belief() -> Belief:
+    """Known free everywhere, a confident wall across the shelf at y in [0.20, 0.22] m (full
+    width and height) and unknown behind it: no view can see behind the wall."""
+    b = Belief.prior(GRID)
+    b.beta[:] = E
+    b.alpha[:, 10, :], b.beta[:, 10, :] = E, 1.0
+    b.beta[:, 11:, :] = 1.0
+    return b
+
+
+class RevealingModel:
+    """Stand-in for v_a: every push removes the wall (it becomes known free), so the space
+    behind it is visible in the predicted belief; ``reveal=False`` predicts no change."""
+
+    voxel_size = GRID.voxel_size
+
+    def __init__(self, reveal: bool = True):
+        self.reveal = reveal
+        self.batches: list[int] = []
+
+    def predict_batch(self, belief, zetas):
+        self.batches.append(len(zetas))
+        out = []
+        for z in zetas:
+            assert z.swept.shape == GRID.shape and z.swept.any()
+            b = belief.copy()
+            if self.reveal:
+                b.alpha[:, 10, :], b.beta[:, 10, :] = 1.0, E
+            out.append((b, np.zeros(GRID.shape, np.float32)))
+        return out
+
+
+class FakePlanner:
+    """Stand-in for PushPlanner: candidates with an even index in the order planned fail."""
+
+    grid = GRID
+
+    def __init__(self):
+        self.planned = 0
+
+    def plan_candidates(self, candidates, q_current):
+        for c in candidates:
+            ok = self.planned % 2 == 1
+            self.planned += 1
+            c.plan_ok, c.reason = ok, "" if ok else "made-up failure"
+            if ok:
+                c.swept = straight_line_sweep(GRID, c)
+        return [c for c in candidates if c.plan_ok]
+
+
+def resources(push_model=None, planner=None, **config) -> PolicyResources:
+    config.setdefault("ray_stride", 16)
+    config.setdefault("plan_pushes", planner is not None)
+    return PolicyResources.build(VIEWS, GRID, PolicyConfig(**config), push_model=push_model,
+                                 push_planner=planner)
+
+
+def decide(policy, belief, q=Q_AWAY, step=0):
+    info = DecisionInfo()
+    return policy.decide(belief, q, step, info), info
+
+
+def test_make_policy_agents_and_errors():
+    res = resources(push_model=RevealingModel())
+    flags = {name: make_policy(name, res).uses_completion
+             for name in ("random", "rmc", "msm", "msdm", "vpp")}
+    assert flags == {"random": False, "rmc": True, "msm": True, "msdm": True, "vpp": True}
+    assert make_policy("msdm", res).name == "msdm"
+    with pytest.raises(MsdmError, match="unknown agent"):
+        make_policy("greedy", res)
+    with pytest.raises(MsdmError, match="push model"):
+        make_policy("msdm", resources())
+    with pytest.raises(MsdmError, match="push planner"):
+        make_policy("vpp", resources(push_model=RevealingModel(), plan_pushes=True))
+    with pytest.raises(MsdmError, match="stride"):
+        PolicyResources(GRID, VIEWS, res.rays, PolicyConfig(ray_stride=8)).validate("msm")
+
+
+def test_config_from_yaml_and_stop_reason(tmp_path):
+    path = tmp_path / "policy.yaml"
+    path.write_text("gamma: 1.3\nk_pushes: 4\npush_sampler: {max_length: 0.1}\n")
+    config = load_config(path, PolicyConfig)
+    assert (config.gamma, config.k_pushes, config.push_sampler.max_length) == (1.3, 4, 0.1)
+    assert PolicyResources(GRID, VIEWS, resources().rays,
+                           PolicyConfig(ray_stride=16, k_pushes=4)).sampler.k == 4
+    with pytest.raises(MsdmError, match="gamma"):
+        PolicyConfig(gamma=0.0).validate()
+    belief = wall_belief()
+    assert stop_reason(belief, 5, 5) == "budget"
+    assert stop_reason(belief, 1, 5) is None  # ~47 % of the voxels are unknown.
+    assert stop_reason(belief, 1, 5, PolicyConfig(stop_completion=0.5)) == "completion"
+
+
+def _run_views(policy, belief, n):
+    """n decisions, the arm reaching each chosen view."""
+    chosen, q = [], Q_AWAY
+    for step in range(n):
+        action, _ = decide(policy, belief, q, step)
+        assert isinstance(action, ViewAction)
+        chosen.append(action.view)
+        q = VIEWS.q[action.view]
+    return chosen
+
+
+@pytest.mark.parametrize("agent", ["random", "rmc"])
+def test_random_views_deterministic_and_distinct(agent):
+    res, belief = resources(), Belief.prior(GRID)
+    policy = make_policy(agent, res)
+    policy.reset(3)
+    first = _run_views(policy, belief, 10)
+    policy.reset(3)
+    assert _run_views(policy, belief, 10) == first
+    assert sorted(first[:6]) == list(range(6))  # Every view once before any repeats...
+    assert all(a != b for a, b in zip(first, first[1:]))  # ...and never the same twice.
+    runs = set()
+    for seed in range(6):
+        policy.reset(seed)
+        runs.add(tuple(_run_views(policy, belief, 6)))
+    assert len(runs) > 1
+    other = make_policy("random" if agent == "rmc" else "rmc", res)
+    other.reset(3)
+    assert _run_views(other, belief, 10) == first  # rmc = random's views, with v_o.
+
+
+def test_best_pair_is_exact():
+    rays = resources().rays
+    p = np.random.default_rng(0).beta(0.4, 0.4, GRID.shape).astype(np.float32)
+    gains = ViewGains.of(rays, p)
+    pairs = rays.pair_information_gain(p).numpy().astype(float)
+    np.testing.assert_allclose(gains.single, np.diag(pairs), rtol=1e-4)
+    for available in (np.ones(6, bool), np.array([1, 0, 1, 1, 0, 1], bool)):
+        a, b, gain = gains.best_pair(available)
+        masked = np.where(np.outer(available, available) & ~np.eye(6, dtype=bool), pairs, -1)
+        assert gain == pytest.approx(masked.max(), rel=1e-4)
+        assert pairs[a, b] == pytest.approx(masked.max(), rel=1e-4)
+        assert available[a] and available[b] and a != b and gains.single[a] >= gains.single[b]
+    assert gains.best_pair(np.eye(6, dtype=bool)[2]) == (2, 2, gains.single[2])
+
+
+def test_msm_looks_at_the_unknown_side_and_never_revisits():
+    belief = Belief.prior(GRID)  # Known free right half (x > 0), unknown left half.
+    belief.beta[20:] = E
+    res = resources()
+    policy = make_policy("msm", res)
+    action, info = decide(policy, belief)
+    single = res.rays.information_gain(belief).numpy()
+    assert action.view == int(np.argmax(single))
+    assert VIEWS.names[action.view].startswith("x-")
+    assert action.gain == pytest.approx(single[action.view], rel=1e-4)
+    assert info.values["view_pair_gain"] >= info.values["view_gain"]
+    assert set(info.timings) == {"view_ig", "total"}
+    policy.reset(0)
+    chosen = _run_views(policy, belief, 8)
+    assert sorted(chosen[:6]) == list(range(6))
+    assert chosen[6] != chosen[5] and chosen[7] != chosen[6]
+
+
+def test_msdm_pushes_when_only_a_push_reveals_space():
+    model = RevealingModel()
+    policy = make_policy("msdm", resources(push_model=model))
+    policy.reset(0)
+    action, info = decide(policy, wall_belief())
+    assert isinstance(action, PushAction)
+    v = info.values
+    assert v["push_gain"] > v["gamma"] * v["view_pair_gain"]
+    assert action.gain == v["push_gain"] and action.fallback_view == v["best_view"]
+    assert action.predicted.alpha[:, 10].max() == 1.0  # v_a's belief, wall gone.
+    assert action.candidate.swept is not None and v["push_candidates"] == 10
+    assert model.batches == [10]  # One batch for all candidates.
+    assert STAGES <= set(info.timings) and info.failed_pushes == []
+    # Deterministic given the seed.
+    policy.reset(0)
+    again, _ = decide(policy, wall_belief())
+    np.testing.assert_array_equal(again.candidate.start_S, action.candidate.start_S)
+    np.testing.assert_array_equal(again.candidate.end_S, action.candidate.end_S)
+
+
+def test_msdm_views_when_a_view_pays_more():
+    belief = wall_belief()
+    belief.beta[:, :10, 6:] = 1.0  # Unknown in front of the wall, above the push band.
+    action, info = decide(make_policy("msdm", resources(push_model=RevealingModel())), belief)
+    assert isinstance(action, ViewAction)
+    assert info.values["push_candidates"] == 10  # Pushes were there, and lost.
+    assert info.values["push_gain"] < info.values["gamma"] * info.values["view_pair_gain"]
+    # With no change predicted a push can never beat the pair (gamma > 1).
+    action, _ = decide(make_policy("msdm", resources(push_model=RevealingModel(False))),
+                       wall_belief())
+    assert isinstance(action, ViewAction)
+
+
+def test_gamma_moves_the_boundary():
+    _, info = decide(make_policy("msdm", resources(push_model=RevealingModel())), wall_belief())
+    boundary = info.values["push_gain"] / info.values["view_pair_gain"]
+    for factor, kind in ((1.01, ViewAction), (0.99, PushAction)):
+        policy = make_policy("msdm", resources(push_model=RevealingModel(),
+                                               gamma=boundary * factor))
+        action, _ = decide(policy, wall_belief())
+        assert isinstance(action, kind)
+
+
+def test_failed_push_plans_are_reported():
+    planner = PushPlanner(make_kinematic_model(ShelfPlacement()), grid=GRID)
+    policy = make_policy("msdm", resources(push_model=RevealingModel(), planner=planner,
+                                           k_pushes=3))
+    q_collision = Q_HOME + [0, 0, 0.7, 0, 0, 0]  # Forearm into the upper arm.
+    action, info = decide(policy, wall_belief(), q_collision)
+    assert isinstance(action, ViewAction)
+    assert len(info.failed_pushes) == 3 and info.values["push_planned"] == 0
+    assert all("current configuration in collision" in r for r in info.failed_pushes)
+
+
+def test_lazy_planning_plans_best_first():
+    planner = FakePlanner()
+    policy = make_policy("msdm", resources(push_model=RevealingModel(), planner=planner,
+                                           lazy_planning=True))
+    action, info = decide(policy, wall_belief())
+    assert isinstance(action, PushAction) and action.candidate.plan_ok
+    assert planner.planned == 2 and info.failed_pushes == ["push 0: made-up failure"]
+    assert info.values["push_planned"] == 1
+    # When the views win on the estimates, nothing is planned at all.
+    planner = FakePlanner()
+    policy = make_policy("msdm", resources(push_model=RevealingModel(False), planner=planner,
+                                           lazy_planning=True))
+    action, info = decide(policy, wall_belief())
+    assert isinstance(action, ViewAction) and planner.planned == 0
+
+
+def test_memory_follows_executed_actions():
+    memory = ViewMemory(VIEWS, 0.05)
+    memory.observe(Q_AWAY)
+    assert memory.current is None and memory.available().all()
+    memory.record(ViewAction(2))
+    memory.observe(VIEWS.q[2] + 0.01)
+    assert memory.current == 2 and not memory.available()[2]
+    memory.record(ViewAction(4))
+    memory.observe(Q_AWAY)  # Not at a view: trust that view 4 was reached.
+    assert memory.spent == {2, 4}
+    push = PushAction(candidate=None, predicted=None, fallback_view=1)
+    memory.record(push)
+    memory.observe(VIEWS.q[1])  # The push was not executed; its fallback view was.
+    assert memory.spent == {1, 2, 4} and memory.pushes_in_a_row == 1
+    memory.record(push)
+    memory.observe(Q_AWAY)  # Executed: the scene changed, every view is worth a look.
+    assert memory.spent == set() and memory.available().all()
+
+
+def test_vpp_switches_to_a_heuristic_push_then_looks_again():
+    policy = make_policy("vpp", resources(push_model=RevealingModel()))
+    first, info = decide(policy, Belief.prior(GRID))
+    assert isinstance(first, ViewAction)
+    reference = info.values["reference_gain"]
+    push, info = decide(policy, wall_belief(), VIEWS.q[first.view], 1)
+    assert isinstance(push, PushAction) and info.values["view_gain"] < 0.2 * reference
+    assert info.values["push_score"] > 0 and push.fallback_view != first.view
+    assert push.gain == pytest.approx(info.values["push_gain"])
+    after, _ = decide(policy, wall_belief(), Q_AWAY, 2)
+    assert isinstance(after, ViewAction)  # One push in a row at most (default).
+
+
+def test_msdm_with_a_real_push_model():
+    torch.manual_seed(0)
+    model = PushModel.create(GRID, base_channels=4, levels=2)
+    policy = make_policy("msdm", resources(push_model=model, k_pushes=4))
+    action, info = decide(policy, wall_belief())
+    assert isinstance(action, (ViewAction, PushAction))
+    assert info.values["push_planned"] == 4 and info.timings["push_prediction"] > 0
+    assert np.isfinite(info.values["push_gain"])

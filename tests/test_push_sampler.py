@@ -1,0 +1,186 @@
+"""Push sampling (paper Sec. II-F) on synthetic beliefs, and the push parametrization ζ."""
+
+import logging
+
+import numpy as np
+import pytest
+from pydrake.common.yaml import yaml_load_typed
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.planning.push_sampler import (
+    R_SF_PUSH,
+    PushCandidate,
+    PushSamplerConfig,
+    band_layers,
+    box_scene_belief,
+    encode_push,
+    frontier_mask,
+    frontier_points,
+    gripper_footprint,
+    gripper_primitives_F,
+    sample_pushes,
+)
+from msdm_drake.planning.swept_volume import voxelize
+from pydrake.math import RigidTransform
+
+BOX_MIN, BOX_MAX = np.array([-0.05, 0.1, 0.0]), np.array([0.05, 0.2, 0.12])
+
+
+@pytest.fixture(scope="module")
+def grid():
+    return VoxelGrid(0.01)
+
+
+@pytest.fixture(scope="module")
+def belief(grid):
+    return box_scene_belief(grid, BOX_MIN, BOX_MAX)
+
+
+def test_config_loads_typed_from_yaml():
+    config = yaml_load_typed(schema=PushSamplerConfig, data="""
+k: 4
+max_length: 0.12
+push_height: 0.06
+frontier_radius: 0.05
+""")
+    assert (config.k, config.max_length, config.push_height) == (4, 0.12, 0.06)
+    assert config.min_length == 0.05
+    config.validate()
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"push_height": 0.03}, "above the board"),
+    ({"min_length": 0.2}, "min_length"),
+    ({"confidence": 0.4}, "confidence"),
+])
+def test_invalid_config_is_an_error(belief, change, message):
+    with pytest.raises(MsdmError, match=message):
+        sample_pushes(belief, PushSamplerConfig(**change), 0)
+
+
+def test_candidates_on_a_box_belief(grid, belief):
+    config = PushSamplerConfig()
+    candidates = sample_pushes(belief, config, seed=3)
+    assert len(candidates) == config.k
+    p = belief.p_occupied()
+    layers = band_layers(grid, config)
+    xs, ys, _ = grid.axis_centres()
+    frontier = frontier_mask(belief, config)
+    lower, upper = config.push_area()
+    for c in candidates:
+        assert config.min_length - 1e-9 <= c.length <= config.max_length + 1e-9
+        np.testing.assert_allclose(np.linalg.norm(c.end_S - c.start_S), c.length)
+        np.testing.assert_allclose(c.end_S - c.start_S, c.length * c.direction, atol=1e-12)
+        assert c.start_S[2] == c.end_S[2] == c.height == config.push_height
+        np.testing.assert_allclose(c.pre_push_S, [c.start_S[0], -config.standoff, c.height])
+        # The start is a frontier point: confident-free in the band, unknown nearby.
+        (i, j, _), inside = grid.index_of(c.start_S)
+        assert inside and frontier[i, j]
+        assert np.all(p[i, j, layers] <= 1 - config.confidence)
+        r = round(config.frontier_radius / grid.voxel_size)
+        window = p[max(i - r, 0):i + r + 1, max(j - r, 0):j + r + 1][:, :, layers]
+        assert np.any((window > 0.2) & (window < 0.8))
+        # The gripper there, and its way in from the opening, miss the occupied box.
+        footprint = gripper_footprint(grid, (i, j), c.height)
+        for fx, fy, fz in footprint:
+            assert not np.any(p[fx, :fy + 1, fz] >= config.confidence)
+        # The push aims at the box and ends inside the push area.
+        assert np.all((c.target_S[:2] >= BOX_MIN[:2]) & (c.target_S[:2] <= BOX_MAX[:2]))
+        to_target = c.target_S[:2] - c.start_S[:2]
+        np.testing.assert_allclose(c.direction[:2], to_target / np.linalg.norm(to_target))
+        assert c.direction[1] >= -1e-9  # Within 90 degrees of +y_S.
+        assert np.all(c.end_S[:2] >= lower - 1e-9) and np.all(c.end_S[:2] <= upper + 1e-9)
+        assert c.plan_ok is None and c.swept is None
+
+
+def test_same_seed_same_candidates(belief):
+    config = PushSamplerConfig(k=5)
+    a, b = sample_pushes(belief, config, 7), sample_pushes(belief, config, 7)
+    c = sample_pushes(belief, config, np.random.default_rng(8))
+    assert [x.start_S.tolist() + x.end_S.tolist() for x in a] == \
+        [x.start_S.tolist() + x.end_S.tolist() for x in b]
+    assert [x.end_S.tolist() for x in a] != [x.end_S.tolist() for x in c]
+
+
+def test_frontier_points_lie_beside_the_shadow(grid, belief):
+    config = PushSamplerConfig()
+    points = frontier_points(belief, config)
+    assert len(points) > 0 and np.all(points[:, 2] == config.push_height)
+    # Beside the box's shadow (x outside the box, within the frontier radius of it).
+    dx = np.maximum(BOX_MIN[0] - points[:, 0], points[:, 0] - BOX_MAX[0])
+    assert np.all((dx > 0) & (dx <= config.frontier_radius + grid.voxel_size))
+    assert np.all(points[:, 1] >= BOX_MAX[1] - config.frontier_radius - grid.voxel_size)
+
+
+def test_no_frontier_without_free_or_unknown_space(grid, caplog):
+    config = PushSamplerConfig()
+    prior = Belief.prior(grid)  # Nothing observed: no free voxel.
+    assert not frontier_mask(prior, config).any()
+    free = Belief.prior(grid)
+    free.beta[:] = 9.0  # Everything observed free: no unknown voxel.
+    assert not frontier_mask(free, config).any()
+    with caplog.at_level(logging.INFO, logger="msdm_drake.planning.push_sampler"):
+        assert sample_pushes(free, config, 0) == []
+    assert "no push candidates: 0 frontier points" in caplog.text
+
+
+def test_confident_occupied_band_gives_no_candidates(grid, caplog):
+    config = PushSamplerConfig()
+    belief = box_scene_belief(grid, BOX_MIN, BOX_MAX)
+    belief.alpha[:, :, band_layers(grid, config)] = 9.0
+    with caplog.at_level(logging.INFO, logger="msdm_drake.planning.push_sampler"):
+        assert sample_pushes(belief, config, 0) == []
+    assert "no push candidates" in caplog.text
+
+
+def test_a_wall_of_objects_blocks_the_gripper(grid, caplog):
+    """Free space behind a confident-occupied wall across the front is not reachable."""
+    config = PushSamplerConfig()
+    belief = Belief.prior(grid)
+    centres = grid.centres()
+    belief.beta[centres[..., 1] < 0.3] = 9.0
+    belief.alpha[(centres[..., 1] > 0.02) & (centres[..., 1] < 0.06)] = 9.0
+    with caplog.at_level(logging.INFO, logger="msdm_drake.planning.push_sampler"):
+        assert sample_pushes(belief, config, 0) == []
+
+
+@pytest.mark.parametrize("voxel_size", [0.01, 0.005])
+def test_gripper_footprint_is_exact_at_any_column(voxel_size):
+    grid = VoxelGrid(voxel_size)
+    xs, ys, _ = grid.axis_centres()
+    for i, j in [(5, 3), (grid.shape[0] // 3, grid.shape[1] // 2)]:
+        X_SF = RigidTransform(R_SF_PUSH, [xs[i], ys[j], 0.05]).GetAsMatrix4()
+        mask = np.zeros(grid.shape, bool)
+        for primitive in gripper_primitives_F():
+            voxelize(grid, primitive, X_SF @ primitive.X_BG, mask)
+        expected = np.argwhere(mask)
+        got = gripper_footprint(grid, (i, j), 0.05)
+        assert len(got) > 0
+        assert sorted(map(tuple, got)) == sorted(map(tuple, expected))
+
+
+def test_encode_push(grid):
+    candidate = PushCandidate.between([0.0, 0.1, 0.05], [0.05, 0.2, 0.05])
+    with pytest.raises(ValueError, match="plan it first"):
+        encode_push(candidate, grid)
+    candidate.swept = np.zeros(grid.shape, bool)
+    candidate.swept[40, 10:20, 5] = True
+    zeta = encode_push(candidate, grid)
+    assert zeta["swept"].dtype == np.uint8 and zeta["swept"].sum() == 10
+    for name, p in (("start", candidate.start_S), ("end", candidate.end_S)):
+        index = grid.index_of(p)[0]
+        np.testing.assert_array_equal(zeta[f"{name}_index"], index)
+        assert zeta[f"{name}_map"].shape == grid.shape and zeta[f"{name}_map"].sum() == 1
+        assert zeta[f"{name}_map"][tuple(index)] == 1
+        assert zeta[f"{name}_S"].dtype == np.float32
+
+
+def test_between_checks_its_points():
+    with pytest.raises(ValueError, match="one height"):
+        PushCandidate.between([0.0, 0.1, 0.05], [0.0, 0.2, 0.06])
+    c = PushCandidate.between([0.0, 0.1, 0.05], [0.0, 0.2, 0.05], standoff=0.08)
+    np.testing.assert_allclose(c.direction, [0, 1, 0])
+    np.testing.assert_allclose(c.pre_push_S, [0, -0.08, 0.05])
+    assert c.length == pytest.approx(0.1)
