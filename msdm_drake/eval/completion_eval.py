@@ -1,0 +1,67 @@
+"""Held-out evaluation of map completion: naive update vs v_o vs the plain twin.
+
+For every scene of an ``msdm-maps/1`` dataset (use one generated with seeds training never
+saw), ``repeats`` random sequences of ``views`` distinct views (seeded per scene and repeat)
+are integrated from the prior by each updater, and the metrics of
+:func:`~msdm_drake.mapping.metrics.evaluate_belief` are averaged over scenes and repeats.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.map_dataset import load_npz, read_manifest
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.metrics import evaluate_belief
+from msdm_drake.mapping.naive_update import Evidence, NaiveUpdater, NaiveWeights
+
+
+def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | None],
+                        views: int = 5, repeats: int = 2, seed: int = 0,
+                        progress: bool = True) -> dict[str, dict[str, float]]:
+    """Mean metrics per updater after ``views`` random views.
+
+    Args:
+        models: name -> weights file, or None for the naive update.
+    Returns:
+        name -> {occ_iou, sem_miou, occ_ece, sem_mece, completion, update_s}, plus
+        ``"_protocol"`` describing the run.
+    """
+    manifest = read_manifest(data_dir)
+    grid = VoxelGrid(manifest.voxel_size)
+    updaters = {name: (NaiveUpdater(NaiveWeights()) if path is None
+                       else CompletionModel.load(path, grid))
+                for name, path in models.items()}
+    sums: dict[str, dict[str, float]] = {name: {} for name in updaters}
+    times = {name: 0.0 for name in updaters}
+    count = 0
+    for s, shard in enumerate(tqdm(manifest.shards, desc="scenes", disable=not progress)):
+        arrays = load_npz(manifest.directory / shard,
+                          ("gt_occ", "gt_sem", "hits", "free", "sem"), "map shard")
+        for r in range(repeats):
+            rng = np.random.default_rng([seed, s, r])
+            chosen = rng.choice(arrays["hits"].shape[0], size=views, replace=False)
+            evidence = [Evidence(arrays["hits"][k].astype(np.float32),
+                                 arrays["free"][k].astype(np.float32),
+                                 arrays["sem"][k].astype(np.float32)) for k in chosen]
+            for name, updater in updaters.items():
+                belief = Belief.prior(grid)
+                start = time.perf_counter()
+                for e in evidence:
+                    belief = updater.update(belief, e)
+                times[name] += (time.perf_counter() - start) / views
+                for key, value in evaluate_belief(belief, arrays["gt_occ"] > 0,
+                                                  arrays["gt_sem"]).items():
+                    sums[name][key] = sums[name].get(key, 0.0) + value
+            count += 1
+    result = {name: {**{k: v / count for k, v in sums[name].items()},
+                     "update_s": times[name] / count} for name in updaters}
+    result["_protocol"] = {"data": str(data_dir), "scenes": len(manifest.shards),
+                           "views": views, "repeats": repeats, "seed": seed}
+    return result
