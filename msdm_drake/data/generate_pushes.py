@@ -1,0 +1,351 @@
+"""``msdm generate pushes``: the push-dynamics dataset (format ``msdm-pushes/1``).
+
+Per sample ``i`` (kind alternating random / structured as ``generate_maps``; attempt ``a``
+uses the scene seed ``seed + i + a * RETRY_SEED_STRIDE``, attempt 0 the seed ``seed + i``):
+
+1. sample and settle a scene (``sample_settled_scene``) and load it into the station;
+2. observe it from **every** candidate view (camera moved kinematically) and keep each
+   view's naive evidence from a zero prior (``observation_evidence``, as ``msdm-maps/1``);
+3. build a naive belief (uniform prior + ``NaiveWeights()``) from ``views_before`` distinct
+   views drawn at random (seeded), and put the arm at the last of them (the robot has just
+   taken it) — :func:`prepare_pushes`;
+4. sample push candidates from that belief (``sample_pushes`` with the job's
+   ``PushSamplerConfig``, same generator) and plan them, in the sampler's order, from that
+   arm configuration until one has a plan; failed ones are recorded with their reasons;
+5. execute it in the station's physics (:func:`~msdm_drake.data.push_execution.execute_push`);
+   if the simulation is cut short by its wall-clock limit the next candidate is tried from
+   the state before;
+6. write the shard: ground truth of the scene before (``ground_truth``) and of the outcome's
+   scene after (objects that left the workspace are gone from it), all views' evidence, the
+   swept volume of the plan (approach, entry and push), start, end and push height.
+
+A sample whose scene yields no candidate, no plan or no completed execution is retried with
+the next attempt's scene seed, up to ``max_attempts``; after that it is recorded in
+``skipped.jsonl`` (one JSON line per sample: index and, per attempt, scene seed and reason)
+and has no shard. Beside each shard ``push_<i>.json`` records the scene before and after,
+the belief views, every failed candidate, the executed push and its outcome (objects lost,
+tracking error, timings).
+
+Interrupting loses nothing: files are written atomically under their final names, the
+manifest (shards in sample order) is rewritten atomically after every sample, and a rerun
+skips the samples that have a shard or a ``skipped.jsonl`` line (delete that file to retry
+them). The same arguments give the same dataset with any number of workers (each a spawned
+process with its own station and planner), as long as no execution hits ``max_wall_s``.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from msdm_drake.data.generate_maps import scene_kind
+from msdm_drake.data.push_execution import ExecutionConfig, execute_push
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.push_dataset import write_push_manifest, write_push_shard
+from msdm_drake.mapping.belief import NUM_CLASSES, Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.ground_truth import ground_truth
+from msdm_drake.mapping.naive_update import NaiveWeights, apply_evidence, observation_evidence
+from msdm_drake.planning.push_motion import PushPlanner
+from msdm_drake.planning.push_sampler import PushCandidate, PushSamplerConfig, sample_pushes
+from msdm_drake.scene.scene_file import scene_to_dict
+from msdm_drake.scene.settle import sample_settled_scene
+from msdm_drake.scene.station import ShelfStation
+from msdm_drake.scene.views import make_kinematic_model
+
+#: Attempt ``a`` of sample ``i`` uses the scene seed ``seed + i + a * RETRY_SEED_STRIDE``.
+RETRY_SEED_STRIDE = 1_000_000
+SKIPPED_FILE = "skipped.jsonl"
+
+
+@dataclass
+class PushGenerationJob:
+    """What to generate.
+
+    Attributes:
+        out: dataset directory.
+        scenes: number of samples (one scene and one push each).
+        seed: seed of sample 0 (module docstring); must be >= 0.
+        voxel_size: grid voxel size, metres.
+        workers: processes.
+        views_before: views in the belief the pushes are sampled from.
+        max_attempts: scenes tried per sample before it is skipped.
+        objects: objects per scene (None: the sampler's random count).
+        sampler: push sampling parameters.
+        execution: push simulation parameters.
+    """
+
+    out: str
+    scenes: int
+    seed: int = 0
+    voxel_size: float = 0.01
+    workers: int = 1
+    views_before: int = 3
+    max_attempts: int = 3
+    objects: int | None = None
+    sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
+    execution: ExecutionConfig = field(default_factory=ExecutionConfig)
+
+    def validate(self) -> None:
+        if self.scenes < 1 or self.workers < 1 or self.views_before < 1 or (
+                self.max_attempts < 1):
+            raise MsdmError(f"generate pushes: scenes, workers, views_before and max_attempts "
+                            f"must be >= 1, got {self.scenes}, {self.workers}, "
+                            f"{self.views_before}, {self.max_attempts}")
+        if self.seed < 0:
+            raise MsdmError(f"generate pushes: seed must be >= 0, got {self.seed}")
+        if self.objects is not None and self.objects < 1:
+            raise MsdmError(f"generate pushes: objects must be >= 1, got {self.objects}")
+        self.sampler.validate()
+
+
+def shard_name(i: int) -> str:
+    return f"push_{i:05d}.npz"
+
+
+def _point(p) -> list[float]:
+    return [round(float(v), 4) for v in p]
+
+
+def _write_json_atomic(path: Path, data) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def belief_from_evidence(grid: VoxelGrid, evidence, weights: NaiveWeights | None = None) -> Belief:
+    """The naive belief: uniform prior plus each evidence (``Evidence``) in turn."""
+    belief = Belief.prior(grid)
+    for e in evidence:
+        belief = apply_evidence(belief, e, weights or NaiveWeights())
+    return belief
+
+
+def prepare_pushes(station: ShelfStation, grid: VoxelGrid, rng: np.random.Generator,
+                   views_before: int, sampler: PushSamplerConfig,
+                   evidence: list | None = None):
+    """Belief from ``views_before`` random views, arm at the last one, and push candidates.
+
+    ``evidence``: every view's evidence when already computed (else the drawn views are
+    observed now). Returns ``(belief, belief_views, candidates)``; the candidates are not
+    planned. The station's arm is left at the last belief view.
+    """
+    views = station.views
+    chosen = [int(k) for k in rng.choice(len(views), size=min(views_before, len(views)),
+                                         replace=False)]
+    if evidence is None:
+        used = [observation_evidence(grid, station.observe(k)) for k in chosen]
+    else:
+        used = [evidence[k] for k in chosen]
+    belief = belief_from_evidence(grid, used)
+    station.set_arm_positions(views.q[chosen[-1]])
+    return belief, chosen, sample_pushes(belief, sampler, rng)
+
+
+def candidate_record(c: PushCandidate) -> dict:
+    """JSON-ready description of a (planned or not) candidate."""
+    return {"start": _point(c.start_S), "end": _point(c.end_S), "length": round(c.length, 4),
+            "height": round(c.height, 4), "plan_ok": c.plan_ok, "reason": c.reason,
+            "planning_time": round(c.planning_time, 3),
+            "swept_voxels": int(c.swept.sum()) if c.swept is not None else 0}
+
+
+class _Generator:
+    """One worker's station and planner."""
+
+    def __init__(self, voxel_size: float):
+        self.grid = VoxelGrid(voxel_size)
+        self.station = ShelfStation()
+        self.planner = PushPlanner(make_kinematic_model(self.station.config.placement),
+                                   grid=self.grid)
+
+    def attempt(self, job: PushGenerationJob, i: int, attempt: int):
+        """One try of sample ``i``: ``(arrays, record)`` or ``(None, reason)``."""
+        started = time.perf_counter()
+        scene_seed = job.seed + i + attempt * RETRY_SEED_STRIDE
+        settled = sample_settled_scene(scene_kind(i), scene_seed, job.objects)
+        scene = settled.scene
+        if not scene.objects:
+            return None, "the settled scene is empty"
+        station, grid = self.station, self.grid
+        station.set_scene(scene)
+        views = np.arange(len(station.views))
+        evidence = [observation_evidence(grid, station.observe(int(k))) for k in views]
+        observed = time.perf_counter()
+        rng = np.random.default_rng([job.seed, i, attempt])
+        _, belief_views, candidates = prepare_pushes(station, grid, rng, job.views_before,
+                                                     job.sampler, evidence)
+        if not candidates:
+            return None, "no push candidates in the belief"
+        q_current = station.arm_positions()
+        state = station.plant.GetPositionsAndVelocities(station.plant_context)
+        failures, chosen, outcome = [], None, None
+        for c in candidates:
+            self.planner.plan_candidates([c], q_current)
+            if not c.plan_ok:
+                failures.append(candidate_record(c))
+                continue
+            outcome = execute_push(station, c.plan, job.execution)
+            if outcome.completed:
+                chosen = c
+                break
+            c.reason = (f"execution cut short after {outcome.wall_time:.1f} s wall "
+                        f"({outcome.sim_time:.2f} s simulated)")
+            failures.append(candidate_record(c))
+            station.plant.SetPositionsAndVelocities(station.plant_context, state)
+        if chosen is None:
+            reasons = sorted({f["reason"] for f in failures})
+            return None, f"none of {len(candidates)} candidates was executed ({'; '.join(reasons)})"
+        gt_pre, gt_post = ground_truth(scene, grid), ground_truth(outcome.scene, grid)
+        arrays = dict(gt_occ_pre=gt_pre.occupancy, gt_occ_post=gt_post.occupancy,
+                      gt_sem_pre=gt_pre.semantic, gt_sem_post=gt_post.semantic,
+                      hits=np.stack([e.hits for e in evidence]),
+                      free=np.stack([e.free for e in evidence]),
+                      sem=np.stack([e.sem for e in evidence]), views=views, swept=chosen.swept,
+                      start=chosen.start_S, end=chosen.end_S, push_height=chosen.height)
+        record = {"sample": i, "shard": shard_name(i), "kind": scene_kind(i),
+                  "scene_seed": scene_seed, "attempt": attempt,
+                  "settle_removed": [{"index": r.index, "class": r.object.class_name,
+                                      "reason": r.reason} for r in settled.removed],
+                  "scene_before": scene_to_dict(scene), "scene_after": scene_to_dict(outcome.scene),
+                  "belief_views": belief_views, "candidates": len(candidates),
+                  "failed_candidates": failures, "push": candidate_record(chosen),
+                  "outcome": outcome.to_dict(),
+                  "changed_voxels": int((gt_pre.occupancy != gt_post.occupancy).sum()),
+                  "timing": {"observe_s": round(observed - started, 2),
+                             "total_s": round(time.perf_counter() - started, 2)}}
+        return arrays, record
+
+
+_generator: _Generator | None = None
+
+
+def _generate_one(args: tuple[PushGenerationJob, int]) -> tuple[int, str | None, dict | None]:
+    """Sample ``i``: ``(i, shard name, None)`` or ``(i, None, skip record)``."""
+    job, i = args
+    global _generator
+    if _generator is None or _generator.grid.voxel_size != job.voxel_size:
+        _generator = _Generator(job.voxel_size)
+    out = Path(job.out)
+    attempts = []
+    for attempt in range(job.max_attempts):
+        arrays, result = _generator.attempt(job, i, attempt)
+        if arrays is not None:
+            _write_json_atomic(out / shard_name(i).replace(".npz", ".json"),
+                               {**result, "previous_attempts": attempts})
+            write_push_shard(out / shard_name(i), **arrays)
+            return i, shard_name(i), None
+        attempts.append({"scene_seed": job.seed + i + attempt * RETRY_SEED_STRIDE,
+                         "reason": result})
+    return i, None, {"sample": i, "attempts": attempts}
+
+
+def read_skipped(out: Path) -> dict[int, dict]:
+    """The skipped samples recorded in ``out/skipped.jsonl``, by index."""
+    path = out / SKIPPED_FILE
+    if not path.exists():
+        return {}
+    records = {}
+    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines()):
+        if line.strip():
+            try:
+                record = json.loads(line)
+                records[int(record["sample"])] = record
+            except (ValueError, KeyError, TypeError):
+                raise MsdmError(f"{path}: line {n + 1} is not a skipped-sample record") from None
+    return records
+
+
+def generate_pushes(job: PushGenerationJob, progress: bool = True) -> dict:
+    """Generates (or completes) the dataset; returns ``{"out", "shards", "skipped"}``."""
+    job.validate()
+    out = Path(job.out)
+    out.mkdir(parents=True, exist_ok=True)
+    grid = VoxelGrid(job.voxel_size)
+    num_views = len(ShelfStation().views)
+    skipped = read_skipped(out)
+    done = {i for i in range(job.scenes) if (out / shard_name(i)).exists()}
+    todo = [(job, i) for i in range(job.scenes) if i not in done and i not in skipped]
+
+    def write_manifest() -> None:
+        if not done:  # A manifest names at least one shard.
+            return
+        write_push_manifest(out, voxel_size=job.voxel_size, shape=grid.shape,
+                            num_classes=NUM_CLASSES, num_views=num_views,
+                            shards=[shard_name(i) for i in sorted(done)])
+
+    def record(result: tuple[int, str | None, dict | None]) -> None:
+        i, name, skip = result
+        if name is not None:
+            done.add(i)
+        else:
+            skipped[i] = skip
+            tmp = out / (SKIPPED_FILE + ".tmp")
+            tmp.write_text("".join(json.dumps(skipped[k]) + "\n" for k in sorted(skipped)),
+                           encoding="utf-8")
+            os.replace(tmp, out / SKIPPED_FILE)
+        write_manifest()
+
+    bar = tqdm(total=job.scenes, initial=job.scenes - len(todo), desc="pushes",
+               disable=not progress)
+    if job.workers <= 1 or len(todo) <= 1:
+        for args in todo:
+            record(_generate_one(args))
+            bar.update()
+    else:
+        with multiprocessing.get_context("spawn").Pool(min(job.workers, len(todo))) as pool:
+            for result in pool.imap_unordered(_generate_one, todo):
+                record(result)
+                bar.update()
+    bar.close()
+    write_manifest()  # Also when nothing was left to do (the job grew nothing, or shrank).
+    return {"out": str(out), "shards": len(done),
+            "skipped": sorted(k for k in skipped if k < job.scenes)}
+
+
+
+@dataclass
+class ScenePushes:
+    """Push candidates for one scene file (``msdm push sample`` / ``push execute``).
+
+    Attributes:
+        station: the station holding the scene, arm at the last belief view.
+        belief: the naive belief of the ``belief_views``.
+        belief_views: the candidate views the belief was built from, in order.
+        candidates: every sampled candidate, planned (``plan_ok`` True or False).
+        q_start: the arm configuration the candidates were planned from, rad.
+    """
+
+    station: ShelfStation
+    belief: Belief
+    belief_views: list[int]
+    candidates: list[PushCandidate]
+    q_start: np.ndarray
+
+
+def plan_scene_pushes(scene, seed: int, k: int = 10, views_before: int = 3,
+                      voxel_size: float = 0.01,
+                      sampler: PushSamplerConfig | None = None) -> ScenePushes:
+    """Belief from ``views_before`` random views of ``scene`` (seeded by ``seed``), ``k``
+    push candidates sampled from it with the same generator, each planned from the arm at
+    the last belief view (as in the dataset, :func:`prepare_pushes`)."""
+    if k < 1 or views_before < 1 or seed < 0:
+        raise MsdmError(f"push sampling: need k >= 1, views_before >= 1 and seed >= 0, got "
+                        f"{k}, {views_before}, {seed}")
+    sampler = sampler or PushSamplerConfig()
+    sampler = PushSamplerConfig(**{**sampler.__dict__, "k": k})
+    grid = VoxelGrid(voxel_size)
+    station = ShelfStation(scene)
+    rng = np.random.default_rng(seed)
+    belief, views, candidates = prepare_pushes(station, grid, rng, views_before, sampler)
+    q_start = station.arm_positions()
+    planner = PushPlanner(make_kinematic_model(station.config.placement), grid=grid)
+    planner.plan_candidates(candidates, q_start)
+    return ScenePushes(station, belief, views, candidates, q_start)

@@ -1,0 +1,569 @@
+"""Executes a planned push in the station's physics, and what it did to the scene.
+
+**Wiring.** :func:`execute_push` wraps the station's diagram once (per diagram; cached, see
+:class:`PushExecutor`) in an outer Diagram::
+
+    TrajectorySource(q(t), derivative order 1) ──[q_d(t), q̇_d(t)]──► station.ur5.desired_state
+    station.query_object ──► MeshcatVisualizer   (only with a Meshcat)
+
+so the arm's joint PD actuators (station docstring) track the plan's ``q(t)`` with its
+derivative as the desired velocity. Each push replaces the source's trajectory
+(``UpdateTrajectory``) and reuses one Simulator and its context.
+
+**Start state.** The simulation starts from the station context's current plant state (the
+objects where the station has them, at rest or not) with the simulation clock at the
+plan's t = 0 (the station context's own time is left alone). The plan starts at the arm
+configuration it was planned from, ``q(0)``. When the station's arm is elsewhere (more than
+:data:`START_TOLERANCE` rad in a joint) it is moved there kinematically, at rest, if
+``ExecutionConfig.move_arm_to_start`` (the batch path, where views are taken by moving the
+arm kinematically; ``q(0)`` is a configuration outside the shelf, so this teleport meets no
+object), otherwise it is an error.
+
+**Stopping.** The trajectory runs to its end (approach, entry, push, retreat; the source
+holds the last configuration at zero velocity afterwards), then up to ``settle_time`` more
+seconds, stopping early, after ``min_settle_time``, once every object still on the board is
+slower than the rest tolerances (checked every ``check_interval``). ``max_wall_s`` caps the
+wall-clock time; a simulation cut short returns ``completed = False``.
+
+**Afterwards** the final state of the station diagram is copied back into the station's
+context, so ``station.observe`` renders the new configuration. The station keeps every
+object, also those that left; the outcome's :attr:`PushOutcome.scene` holds the objects that
+stayed, and :attr:`PushOutcome.lost` every other one, with its index, class, where it went
+and why (never silently dropped). An object is *lost* when, in this order, its origin is more
+than ``settle.FALLEN_DEPTH`` below the board (pushed off the shelf), or it extends outside
+the shelf's interior by more than ``scene_geometry.BOUNDS_TOLERANCE`` (out of the
+workspace). Objects that stay keep their scene order; :func:`valid_scene` also drops objects
+that interpenetrate (as ``settle`` does) to give a scene that ``load_scene`` accepts.
+
+**Sleeping objects.** Contact between the compliant hydroelastic objects and the board
+dominates the simulation's cost (measured here: ~0.3 s per simulated second for the arm
+alone, +0.1 to +1 s per resting object, cylinders dearest). Most objects are far from the
+push, so at the start every resting object is put to sleep: it is set to zero velocity,
+made weightless (an ``applied_spatial_force`` on the plant cancels its weight at its centre
+of mass, so it floats exactly where it rests) and transient collision filters in the outer
+context exclude its pairs with the shelf and with the other sleepers. A sleeper still
+collides with the robot and with awake objects, and wakes (filters removed, weight back) as
+soon as the robot, or an awake object moving faster than ``wake_speed``, comes within
+``wake_distance`` (signed-distance query every ``check_interval``; at the default 2 cm and
+20 ms a body must move faster than 1 m/s to reach a sleeper unnoticed). An awake object
+that rests (rest tolerances) for ``rest_checks`` checks in a row, farther than
+``wake_distance`` from the robot and from moving objects, falls asleep again (several
+checks, so that an object toppling over is not frozen at the top of its arc). The filters
+and forces are removed before the state is copied back. :attr:`PushOutcome.simulated`
+lists the objects that were ever awake; ``sleep_resting_objects = False`` simulates every
+object throughout. (Locking the sleepers' joints, ``Joint.Lock``, instead crashed Drake
+1.51's SAP solver with a segmentation fault as soon as a locked body touched anything.)
+
+**Tracking error** is the largest distance between the fingertip's actual position and its
+position at the desired ``q(t)``, sampled every ``check_interval`` while the trajectory
+runs, metres.
+
+:func:`rank_pushes` orders planned candidates by the belief's uncertainty around their swept
+volumes (what ``msdm push execute`` executes first).
+"""
+
+# No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
+
+import dataclasses
+import time
+import weakref
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
+from pydrake.math import RollPitchYaw
+from pydrake.multibody.math import SpatialForce, SpatialVelocity
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce
+from pydrake.multibody.tree import BodyIndex
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import TrajectorySource
+from scipy.ndimage import binary_dilation
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.planning.push_motion import PushPlan
+from msdm_drake.planning.push_sampler import PushCandidate
+from msdm_drake.scene.scene_file import Scene, SceneObject
+from msdm_drake.scene.scene_geometry import BOUNDS_TOLERANCE, object_bounds_S, penetrating_pairs
+from msdm_drake.scene.settle import FALLEN_DEPTH
+from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
+from msdm_drake.scene.station import ShelfStation
+
+#: Largest joint difference (rad) between the station's arm and the plan's q(0) that counts
+#: as "already there".
+START_TOLERANCE = 1e-3
+
+
+@dataclass
+class ExecutionConfig:
+    """How a push is simulated (seconds unless stated; load with ``yaml_load_typed``).
+
+    Attributes:
+        settle_time: most simulated time after the trajectory's end.
+        min_settle_time: least simulated time after the trajectory's end.
+        check_interval: simulated time between checks (tracking error, waking, rest).
+        rest_speed: an object rests when its origin is slower than this, m/s ...
+        rest_angular_speed: ... and it turns slower than this, rad/s.
+        max_wall_s: wall-clock limit of one execution (0: none).
+        move_arm_to_start: move the arm kinematically to the plan's q(0) when it is
+            elsewhere (module docstring); False: that is an error.
+        realtime_rate: Simulator target realtime rate (0: as fast as possible; 1 to watch
+            it in Meshcat).
+        sleep_resting_objects: let resting objects sleep until something comes near
+            (module docstring, "Sleeping objects").
+        wake_distance: a sleeping object wakes when the robot or a moving object comes
+            this near, metres.
+        wake_speed: an awake object counts as moving above this speed, m/s.
+        rest_checks: an awake object falls asleep again after resting for this many checks
+            in a row away from the robot and from moving objects.
+    """
+
+    settle_time: float = 1.0
+    min_settle_time: float = 0.1
+    check_interval: float = 0.02
+    rest_speed: float = 0.005
+    rest_angular_speed: float = 0.05
+    max_wall_s: float = 60.0
+    move_arm_to_start: bool = True
+    realtime_rate: float = 0.0
+    sleep_resting_objects: bool = True
+    wake_distance: float = 0.02
+    wake_speed: float = 0.01
+    rest_checks: int = 5
+
+
+@dataclass(frozen=True)
+class LostObject:
+    """An object the push took out of the scene.
+
+    Attributes:
+        index: its index in the scene before the push.
+        class_name: its class.
+        xyz: where its origin ended, metres, in S.
+        reason: one line, e.g. ``"pushed off the shelf"``.
+    """
+
+    index: int
+    class_name: str
+    xyz: tuple[float, float, float]
+    reason: str
+
+    def to_dict(self) -> dict:
+        return {"index": self.index, "class": self.class_name,
+                "xyz": [round(v, 4) for v in self.xyz], "reason": self.reason}
+
+
+@dataclass(frozen=True)
+class PushOutcome:
+    """What an executed push did.
+
+    Attributes:
+        scene: the objects that stayed in the workspace, at their final poses in S, in the
+            order of the scene before (same name).
+        kept: for each object of ``scene``, its index in the scene before the push.
+        lost: the objects that left (module docstring), by index.
+        displacement: (N, 3) final minus initial origin of every object before the push,
+            metres, in S (lost ones included).
+        still_moving: indices (scene before) of objects on the board that were not at rest
+            when the simulation stopped.
+        simulated: indices (scene before) of the objects that were awake at some time
+            (the others slept through the push and did not move).
+        max_tracking_error: largest fingertip tracking error, metres.
+        sim_time: simulated seconds.
+        wall_time: wall-clock seconds of the simulation.
+        completed: False when ``max_wall_s`` cut the simulation short.
+    """
+
+    scene: Scene
+    kept: tuple[int, ...]
+    lost: tuple[LostObject, ...]
+    displacement: np.ndarray
+    still_moving: tuple[int, ...]
+    simulated: tuple[int, ...]
+    max_tracking_error: float
+    sim_time: float
+    wall_time: float
+    completed: bool
+
+    def to_dict(self) -> dict:
+        """JSON-ready summary (no scene)."""
+        return {"kept": list(self.kept), "lost": [o.to_dict() for o in self.lost],
+                "max_displacement": float(np.max(np.linalg.norm(self.displacement, axis=1),
+                                                 initial=0.0)),
+                "still_moving": list(self.still_moving), "simulated": list(self.simulated),
+                "max_tracking_error": self.max_tracking_error, "sim_time": self.sim_time,
+                "wall_time": self.wall_time, "completed": self.completed}
+
+
+def scene_object_at(obj: SceneObject, X_SO) -> SceneObject:
+    """``obj`` moved to the pose ``X_SO`` (class and scale kept)."""
+    rpy_deg = np.rad2deg(RollPitchYaw(X_SO.rotation()).vector())
+    return SceneObject(obj.class_name, tuple(float(v) for v in X_SO.translation()),
+                       tuple(float(v) for v in rpy_deg), obj.scale)
+
+
+def _lost_reason(obj: SceneObject, catalog) -> str | None:
+    if obj.xyz[2] < -FALLEN_DEPTH:
+        return "pushed off the shelf"
+    lo, hi = object_bounds_S(obj, catalog)
+    out = np.maximum(WORKSPACE_MIN - lo, hi - WORKSPACE_MAX)
+    if np.any(out > BOUNDS_TOLERANCE):
+        axis = "xyz"[int(np.argmax(out))]
+        return f"pushed out of the workspace along {axis} by {out.max() * 1000:.0f} mm"
+    return None
+
+
+class _Sleepers:
+    """Resting objects asleep: weightless and at rest, without contact with the shelf or
+    with other sleepers (see the module docstring).
+
+    Owns the outer context's transient collision filters and the plant's applied forces for
+    one execution; :meth:`release` undoes all of them.
+    """
+
+    def __init__(self, station: ShelfStation, context, config: ExecutionConfig):
+        plant, scene_graph = station.plant, station.scene_graph
+        self.plant, self.config = plant, config
+        self.plant_context = plant.GetMyMutableContextFromRoot(context)
+        self.scene_graph, self.sg_context = scene_graph, scene_graph.GetMyMutableContextFromRoot(
+            context)
+        self.bodies = [plant.get_body(b) for b in station.object_bodies]
+        self.owner = {}  # geometry id -> object index, or -1 for the robot
+        for k, body in enumerate(self.bodies):
+            for g in plant.GetCollisionGeometriesForBody(body):
+                self.owner[g] = k
+        robot = set(plant.GetBodyIndices(station.handles.model_instance))
+        static = []
+        for i in range(plant.num_bodies()):
+            body = plant.get_body(BodyIndex(i))
+            for g in plant.GetCollisionGeometriesForBody(body):
+                if body.index() in robot:
+                    self.owner[g] = -1
+                elif g not in self.owner:
+                    static.append(g)
+        self.geometries = [plant.GetCollisionGeometriesForBody(b) for b in self.bodies]
+        self.static = GeometrySet(static)
+        g_W = plant.gravity_field().gravity_vector()
+        self.lift = []  # The force that cancels each object's weight, at its centre of mass.
+        for body in self.bodies:
+            force = ExternallyAppliedSpatialForce()
+            force.body_index = body.index()
+            force.p_BoBq_B = body.CalcCenterOfMassInBodyFrame(self.plant_context)
+            force.F_Bq_W = SpatialForce(np.zeros(3), -body.get_mass(self.plant_context) * g_W)
+            self.lift.append(force)
+        self.filters: dict[int, list] = {}
+        self.asleep: set[int] = set()
+        self.slept: set[int] = set()  # Asleep at the start.
+        self.woken: set[int] = set()
+        self.rest_count: dict[int, int] = {}  # Checks in a row at rest, of awake objects.
+        self._forces()
+
+    def _forces(self) -> None:
+        self.plant.get_applied_spatial_force_input_port().FixValue(
+            self.plant_context, [self.lift[k] for k in sorted(self.asleep)])
+
+    def _at_rest(self, k: int) -> bool:
+        V = self.plant.EvalBodySpatialVelocityInWorld(self.plant_context, self.bodies[k])
+        return bool(np.linalg.norm(V.translational()) <= self.config.rest_speed
+                    and np.linalg.norm(V.rotational()) <= self.config.rest_angular_speed)
+
+    def _sleep(self, k: int) -> None:
+        manager = self.scene_graph.collision_filter_manager(self.sg_context)
+        self.plant.SetFreeBodySpatialVelocity(self.plant_context, self.bodies[k],
+                                              SpatialVelocity.Zero())
+        mine = GeometrySet(self.geometries[k])
+        ids = [manager.ApplyTransient(CollisionFilterDeclaration().ExcludeBetween(
+            mine, self.static))]
+        for j in self.asleep:
+            ids.append(manager.ApplyTransient(CollisionFilterDeclaration().ExcludeBetween(
+                mine, GeometrySet(self.geometries[j]))))
+            self.filters[j].append(ids[-1])
+        self.filters[k] = ids
+        self.asleep.add(k)
+
+    def fall_asleep(self) -> None:
+        """Puts every resting object (and only those) to sleep, at zero velocity."""
+        if not self.config.sleep_resting_objects:
+            return
+        for k in range(len(self.bodies)):
+            if self._at_rest(k):
+                self._sleep(k)
+        self.slept = set(self.asleep)
+        self._forces()
+
+    def _wake(self, k: int) -> None:
+        manager = self.scene_graph.collision_filter_manager(self.sg_context)
+        for filter_id in self.filters.pop(k):
+            if manager.IsActive(filter_id):
+                manager.RemoveDeclaration(filter_id)
+        self.asleep.discard(k)
+
+    def simulated(self) -> tuple[int, ...]:
+        """Objects awake at some time: never asleep or woken by :meth:`check`."""
+        return tuple(k for k in range(len(self.bodies)) if k not in self.slept or k in self.woken)
+
+    def check(self) -> None:
+        """Wakes sleepers within ``wake_distance`` of the robot or of a moving object; puts
+        awake objects to sleep again that rested for ``rest_checks`` checks in a row away
+        from both."""
+        if not self.config.sleep_resting_objects:
+            return
+        moving, resting = set(), []
+        for k in range(len(self.bodies)):
+            if k in self.asleep:
+                continue
+            V = self.plant.EvalBodySpatialVelocityInWorld(self.plant_context, self.bodies[k])
+            if np.linalg.norm(V.translational()) > self.config.wake_speed:
+                moving.add(k)
+            self.rest_count[k] = self.rest_count.get(k, 0) + 1 if self._at_rest(k) else 0
+            if self.rest_count[k] >= self.config.rest_checks:
+                resting.append(k)
+        if not self.asleep and not resting:
+            return
+        query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
+        wake, near = set(), set()
+        for pair in query.ComputeSignedDistancePairwiseClosestPoints(self.config.wake_distance):
+            a, b = self.owner.get(pair.id_A, -2), self.owner.get(pair.id_B, -2)
+            for one, other in ((a, b), (b, a)):
+                if other == -1 or other in moving:
+                    (wake if one in self.asleep else near).add(one)
+        changed = bool(wake)
+        for k in wake:
+            self._wake(k)
+            self.woken.add(k)
+        for k in resting:
+            if k not in near:
+                self._sleep(k)
+                self.rest_count[k] = 0
+                changed = True
+        if changed:
+            self._forces()
+
+    def release(self) -> None:
+        """Wakes everyone (no filters or forces left in the context)."""
+        for k in list(self.asleep):
+            self._wake(k)
+        self._forces()
+
+
+class PushExecutor:
+    """The outer Diagram (station + trajectory source [+ Meshcat]) and its Simulator.
+
+    Built by :func:`execute_push` on first use for a station's current diagram. A Drake
+    system belongs to one diagram only, so a station diagram that already sits in another
+    diagram cannot be wrapped (``MsdmError``).
+    """
+
+    def __init__(self, station: ShelfStation, meshcat=None):
+        self.station_diagram = station.diagram
+        self.meshcat = meshcat
+        builder = DiagramBuilder()
+        try:
+            self._station_system = builder.AddSystem(station.diagram)
+        except RuntimeError as e:
+            raise MsdmError(f"cannot wrap the station's diagram for push execution ({e}); "
+                            f"the diagram already belongs to another diagram") from None
+        q_home = station.handles.q_home
+        placeholder = _hold(q_home)
+        self._source = builder.AddSystem(TrajectorySource(placeholder, 1, True))
+        self._source.set_name("push_trajectory")
+        builder.Connect(self._source.get_output_port(),
+                        self._station_system.GetInputPort("ur5.desired_state"))
+        if meshcat is not None:
+            from pydrake.geometry import MeshcatVisualizer
+
+            MeshcatVisualizer.AddToBuilder(
+                builder, self._station_system.GetOutputPort("query_object"), meshcat)
+        self.diagram = builder.Build()
+        self.diagram.set_name("push_execution")
+        self.simulator = Simulator(self.diagram)
+        self.context = self.simulator.get_mutable_context()
+        self.station_context = self.diagram.GetMutableSubsystemContext(self._station_system,
+                                                                       self.context)
+        plant = station.plant
+        self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
+        self._scratch = plant.CreateDefaultContext()  # Forward kinematics of desired q(t).
+
+    def _fingertip(self, station: ShelfStation, context) -> np.ndarray:
+        return station.handles.fingertip.CalcPoseInWorld(context).translation()
+
+    def run(self, station: ShelfStation, plan: PushPlan, config: ExecutionConfig) -> PushOutcome:
+        plant, handles = station.plant, station.handles
+        trajectory = plan.trajectory
+        q0 = trajectory.value(trajectory.start_time()).ravel()
+        q_now = station.arm_positions()
+        if np.max(np.abs(q_now - q0)) > START_TOLERANCE:
+            if not config.move_arm_to_start:
+                raise MsdmError(f"the arm is at {np.round(q_now, 3).tolist()} rad, the push plan "
+                                f"starts at {np.round(q0, 3).tolist()} rad")
+            station.set_arm_positions(q0)
+        scene_before = station.scene
+        X_before = station.object_poses()
+        self._source.UpdateTrajectory(trajectory)
+        self.station_context.SetStateAndParametersFrom(station.context)
+        t_end = trajectory.end_time()
+        self.context.SetTime(trajectory.start_time())
+        self.simulator.set_target_realtime_rate(config.realtime_rate)
+        self.simulator.Initialize()
+        if self.meshcat is not None:
+            self.meshcat.StartRecording(set_visualizations_while_recording=True)
+
+        bodies = [plant.get_body(b) for b in station.object_bodies]
+        X_SW = station.X_WS.inverse()
+
+        def moving() -> list[int]:
+            out = []
+            for k, body in enumerate(bodies):
+                p_S = X_SW.multiply(plant.EvalBodyPoseInWorld(self.plant_context,
+                                                              body).translation())
+                V = plant.EvalBodySpatialVelocityInWorld(self.plant_context, body)
+                if p_S[2] > -FALLEN_DEPTH and (
+                        np.linalg.norm(V.translational()) > config.rest_speed
+                        or np.linalg.norm(V.rotational()) > config.rest_angular_speed):
+                    out.append(k)
+            return out
+
+        started = time.perf_counter()
+        sleepers = _Sleepers(station, self.context, config)
+        sleepers.fall_asleep()
+        completed, tracking, still = True, 0.0, []
+        t = trajectory.start_time()
+        t_stop = t_end + config.settle_time
+        try:
+            while t < t_stop - 1e-9:
+                t = min(t + config.check_interval, t_end if t < t_end - 1e-9 else t_stop)
+                self.simulator.AdvanceTo(t)
+                sleepers.check()
+                if t <= t_end + 1e-9:  # Tracking the trajectory.
+                    plant.SetPositions(self._scratch, handles.model_instance,
+                                       trajectory.value(t).ravel())
+                    error = self._fingertip(station, self.plant_context) - self._fingertip(
+                        station, self._scratch)
+                    tracking = max(tracking, float(np.linalg.norm(error)))
+                elif t >= t_end + config.min_settle_time - 1e-9:  # Settling.
+                    still = moving()
+                    if not still:
+                        break
+                if config.max_wall_s > 0 and time.perf_counter() - started > config.max_wall_s:
+                    completed = False
+                    still = moving()
+                    break
+        finally:
+            sleepers.release()
+        wall = time.perf_counter() - started
+        if self.meshcat is not None:
+            self.meshcat.StopRecording()
+            self.meshcat.PublishRecording()
+        station.context.SetStateAndParametersFrom(self.station_context)
+
+        X_after = station.object_poses()
+        kept, objects, lost = [], [], []
+        for k, (obj, X) in enumerate(zip(scene_before.objects, X_after)):
+            moved = scene_object_at(obj, X)
+            reason = _lost_reason(moved, station.catalog)
+            if reason is None:
+                kept.append(k)
+                objects.append(moved)
+            else:
+                lost.append(LostObject(k, obj.class_name, moved.xyz, reason))
+        displacement = np.array([Xa.translation() - Xb.translation()
+                                 for Xa, Xb in zip(X_after, X_before)]).reshape(-1, 3)
+        return PushOutcome(Scene(tuple(objects), scene_before.name), tuple(kept), tuple(lost),
+                           displacement, tuple(still), sleepers.simulated(), tracking,
+                           float(t - trajectory.start_time()), wall, completed)
+
+
+def _hold(q: np.ndarray):
+    """A trajectory that holds ``q`` (the source's placeholder before the first push)."""
+    from pydrake.trajectories import PiecewisePolynomial
+
+    return PiecewisePolynomial.FirstOrderHold([0.0, 1.0], np.column_stack([q, q]))
+
+
+#: One executor per station, for the station's current diagram (rebuilt after set_scene).
+_EXECUTORS: "weakref.WeakKeyDictionary[ShelfStation, PushExecutor]" = weakref.WeakKeyDictionary()
+
+
+def push_executor(station: ShelfStation, meshcat=None) -> PushExecutor:
+    """The station's cached :class:`PushExecutor` (built for its current diagram).
+
+    Asking for a Meshcat the cached executor lacks (or another one) rebuilds the station's
+    diagram (``set_scene`` with the same scene), keeping its plant state, and wraps the new
+    one: the old diagram cannot join a second outer diagram.
+    """
+    executor = _EXECUTORS.get(station)
+    if executor is not None and executor.station_diagram is station.diagram and (
+            meshcat is None or executor.meshcat is meshcat):
+        return executor
+    if executor is not None and executor.station_diagram is station.diagram:
+        state = station.plant.GetPositionsAndVelocities(station.plant_context)
+        time_now = station.context.get_time()
+        station.set_scene(station.scene)
+        station.plant.SetPositionsAndVelocities(station.plant_context, state)
+        station.context.SetTime(time_now)
+    executor = PushExecutor(station, meshcat)
+    _EXECUTORS[station] = executor
+    return executor
+
+
+def execute_push(station: ShelfStation, plan: PushPlan,
+                 config: ExecutionConfig | None = None, *, settle_time: float | None = None,
+                 max_wall_s: float | None = None, meshcat=None) -> PushOutcome:
+    """Simulates ``plan`` on ``station`` and leaves the station in the final state.
+
+    See the module docstring for the wiring, the start state and the outcome.
+    ``settle_time`` and ``max_wall_s`` override the ``config`` fields (default
+    ``ExecutionConfig()``); ``meshcat`` draws the motion and publishes it as a recording.
+    """
+    config = dataclasses.replace(config or ExecutionConfig())
+    if settle_time is not None:
+        config.settle_time = settle_time
+    if max_wall_s is not None:
+        config.max_wall_s = max_wall_s
+    if config.settle_time < 0 or config.min_settle_time < 0 or config.check_interval <= 0:
+        raise MsdmError(f"push execution: settle times must be >= 0 and intervals > 0, got "
+                        f"{config}")
+    return push_executor(station, meshcat).run(station, plan, config)
+
+
+def valid_scene(outcome: PushOutcome, catalog=None) -> tuple[Scene, tuple[LostObject, ...]]:
+    """``outcome.scene`` without objects that interpenetrate (deeper than
+    ``scene_geometry.PENETRATION_TOLERANCE``; of a pair the higher one goes, as in
+    ``settle``), and those objects, so that the scene passes ``load_scene``'s checks."""
+    from msdm_drake.scene.catalog import DEFAULT_CATALOG
+
+    catalog = catalog or DEFAULT_CATALOG
+    scene = outcome.scene
+    gone: dict[int, str] = {}
+    for i, j, depth in sorted(penetrating_pairs(scene, catalog), key=lambda p: -p[2]):
+        if i in gone or j in gone:
+            continue
+        lower, higher = sorted((i, j), key=lambda k: scene.objects[k].xyz[2])
+        gone[higher] = (f"interpenetrates object {outcome.kept[lower]} "
+                        f"({scene.objects[lower].class_name}) by {depth * 1000:.1f} mm "
+                        f"after the push")
+    removed = tuple(LostObject(outcome.kept[k], scene.objects[k].class_name, scene.objects[k].xyz,
+                               reason) for k, reason in sorted(gone.items()))
+    kept = tuple(o for k, o in enumerate(scene.objects) if k not in gone)
+    return Scene(kept, scene.name), removed
+
+
+def push_uncertainty(belief: Belief, candidate: PushCandidate, dilation: int = 2) -> float:
+    """Summed occupancy entropy (nats) of the voxels within ``dilation`` voxels of the
+    candidate's swept volume: how much unknown space the push disturbs and uncovers."""
+    if candidate.swept is None:
+        return 0.0
+    near = binary_dilation(candidate.swept, iterations=dilation) if dilation > 0 else (
+        candidate.swept.astype(bool))
+    return float(belief.entropy()[near].sum())
+
+
+def rank_pushes(belief: Belief, candidates: list[PushCandidate],
+                dilation: int = 2) -> list[PushCandidate]:
+    """The planned candidates (``plan_ok``), most uncertain neighbourhood first
+    (:func:`push_uncertainty`; ties keep the sampler's order)."""
+    planned = [c for c in candidates if c.plan_ok]
+    scores = [push_uncertainty(belief, c, dilation) for c in planned]
+    order = sorted(range(len(planned)), key=lambda k: (-scores[k], k))
+    return [planned[k] for k in order]

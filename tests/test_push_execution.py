@@ -1,0 +1,157 @@
+"""Push execution in the station's physics, push-dataset generation, and the push commands."""
+
+import json
+
+import numpy as np
+import pytest
+
+from msdm_drake.cli import main
+from msdm_drake.data import generate_pushes as gp
+from msdm_drake.data.push_execution import ExecutionConfig, execute_push, valid_scene
+from msdm_drake.learning.push_dataset import PushDataset, read_push_manifest, read_push_shard
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.planning.push_motion import PushPlanner
+from msdm_drake.planning.push_sampler import PushCandidate
+from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene, save_scene
+from msdm_drake.scene.station import ShelfStation
+from msdm_drake.scene.views import make_kinematic_model
+
+BOX = Scene((SceneObject("wood_block", (0.0, 0.12, 0.0)),), name="one_box")
+
+
+@pytest.fixture(scope="module")
+def pushed():
+    """The wood block (8.5 cm cube footprint, front face at y = 7.75 cm) pushed along +y
+    through its centre at 4.5 cm height, fingertip from y = 3 cm to 15 cm."""
+    station = ShelfStation(BOX)
+    planner = PushPlanner(make_kinematic_model(), grid=VoxelGrid(0.01))
+    candidate = PushCandidate.between([0.0, 0.03, 0.045], [0.0, 0.15, 0.045])
+    (planned,) = planner.plan_candidates([candidate], station.arm_positions())
+    return station, planned, execute_push(station, planned.plan)
+
+
+def test_push_moves_the_box_along_y_and_it_stays(pushed):
+    station, _, outcome = pushed
+    assert outcome.completed and not outcome.lost and outcome.kept == (0,)
+    dx, dy, dz = outcome.displacement[0]
+    assert dy > 0.02 and abs(dx) < 0.25 * dy and abs(dz) < 0.005
+    (box,) = outcome.scene.objects
+    assert abs(box.rpy_deg[0]) < 5 and abs(box.rpy_deg[1]) < 5  # Not tipped over.
+    assert 0.0 < outcome.max_tracking_error < 0.01
+    assert outcome.still_moving == () and outcome.simulated == (0,)
+    # The station now holds the new configuration.
+    np.testing.assert_allclose(station.object_poses()[0].translation(), box.xyz, atol=1e-9)
+
+
+def test_outcome_scene_round_trips(pushed, tmp_path):
+    _, _, outcome = pushed
+    scene, removed = valid_scene(outcome)
+    assert removed == ()
+    path = tmp_path / "after.yaml"
+    save_scene(scene, path)
+    loaded = load_scene(path)
+    assert [o.class_name for o in loaded.objects] == ["wood_block"]
+    np.testing.assert_allclose(loaded.objects[0].xyz, scene.objects[0].xyz, atol=1e-4)
+
+
+def test_sleeping_does_not_change_a_lone_push(pushed):
+    station, planned, outcome = pushed
+    station.set_scene(BOX)
+    awake = execute_push(station, planned.plan, ExecutionConfig(sleep_resting_objects=False))
+    np.testing.assert_allclose(awake.displacement, outcome.displacement, atol=2e-3)
+
+
+def test_arm_elsewhere_is_an_error_without_move(pushed):
+    from msdm_drake.errors import MsdmError
+
+    station, planned, _ = pushed
+    station.set_scene(BOX)
+    station.set_arm_positions(planned.plan.q_start)
+    with pytest.raises(MsdmError, match="push plan starts at"):
+        execute_push(station, planned.plan, ExecutionConfig(move_arm_to_start=False))
+
+
+def test_tiny_generation_writes_readable_shards_and_resumes(tmp_path, monkeypatch):
+    out = tmp_path / "pushes"
+    job = gp.PushGenerationJob(out=str(out), scenes=1, seed=3, objects=3)
+    result = gp.generate_pushes(job, progress=False)
+    assert result == {"out": str(out), "shards": 1, "skipped": []}
+    manifest = read_push_manifest(out)
+    assert list(manifest.shards) == [gp.shard_name(0)]
+    arrays = read_push_shard(manifest, 0)
+    assert arrays["views"].shape[0] == manifest.num_views >= 30  # Every candidate view.
+    assert arrays["swept"].any() and arrays["gt_occ_pre"].any() and arrays["hits"].any()
+    assert float(arrays["push_height"]) == pytest.approx(job.sampler.push_height)
+    item = PushDataset(out, max_views=2)[0]
+    assert item.hits.shape[0] in (1, 2) and item.start.shape == (3,)
+    meta = json.loads((out / "push_00000.json").read_text())
+    assert meta["push"]["plan_ok"] and meta["outcome"]["completed"]
+    assert len(meta["scene_before"]["objects"]) == len(meta["outcome"]["kept"]) + len(
+        meta["outcome"]["lost"])
+    stamp = {p.name: p.stat().st_mtime_ns for p in out.iterdir()}
+
+    def no_redo(*args, **kwargs):
+        raise AssertionError("a finished sample was generated again")
+
+    monkeypatch.setattr(gp, "_generate_one", no_redo)
+    gp.generate_pushes(job, progress=False)
+    for name in stamp:
+        if name.endswith(".npz"):
+            assert (out / name).stat().st_mtime_ns == stamp[name]
+
+
+def test_a_sample_without_push_is_skipped_and_recorded(tmp_path, monkeypatch):
+    class NoPush:
+        def __init__(self, voxel_size):
+            self.grid = VoxelGrid(voxel_size)
+
+        def attempt(self, job, i, attempt):
+            return None, f"no push candidates in the belief (attempt {attempt})"
+
+    monkeypatch.setattr(gp, "_Generator", NoPush)
+    monkeypatch.setattr(gp, "_generator", None)
+    out = tmp_path / "pushes"
+    job = gp.PushGenerationJob(out=str(out), scenes=2, seed=5, max_attempts=2)
+    assert gp.generate_pushes(job, progress=False)["skipped"] == [0, 1]
+    lines = [json.loads(line) for line in (out / gp.SKIPPED_FILE).read_text().splitlines()]
+    assert [r["sample"] for r in lines] == [0, 1]
+    assert [a["scene_seed"] for a in lines[1]["attempts"]] == [6, 6 + gp.RETRY_SEED_STRIDE]
+    assert not (out / "manifest.json").exists()  # No shard yet.
+    monkeypatch.setattr(gp, "_generate_one", lambda args: pytest.fail("skipped sample redone"))
+    assert gp.generate_pushes(job, progress=False)["skipped"] == [0, 1]
+
+
+def test_cli_push_sample_json(tmp_path, capsys):
+    path = tmp_path / "box.yaml"
+    save_scene(BOX, path)
+    assert main(["push", "sample", "--scene", str(path), "--seed", "1", "--k", "3",
+                 "--json"]) == 0
+    records = json.loads(capsys.readouterr().out)
+    assert 1 <= len(records) <= 3
+    for r in records:
+        assert {"start", "end", "length", "plan_ok", "reason", "planning_time",
+                "swept_voxels", "rank"} <= set(r)
+        assert len(r["start"]) == 3 and len(r["end"]) == 3 and r["length"] > 0
+        assert (r["swept_voxels"] > 0) == bool(r["plan_ok"]) and (r["reason"] == "") == bool(
+            r["plan_ok"])
+
+
+def test_cli_push_execute_writes_a_valid_scene(tmp_path, capsys):
+    path, out = tmp_path / "box.yaml", tmp_path / "after.yaml"
+    save_scene(BOX, path)
+    assert main(["push", "execute", "--scene", str(path), "--seed", "1", "--k", "3",
+                 "--out", str(out), "--json"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    assert record["push"]["plan_ok"] and record["push"]["rank"] == 0
+    assert record["outcome"]["completed"]
+    after = load_scene(out)
+    assert after.name == "one_box_pushed" and len(after.objects) + len(
+        record["outcome"]["lost"]) + len(record["removed"]) == 1
+
+
+def test_cli_train_push_names_missing_completion_weights(tmp_path, capsys):
+    missing = tmp_path / "nope.pt"
+    assert main(["train", "push", "--data", str(tmp_path), "--out", str(tmp_path / "p.pt"),
+                 "--completion", str(missing)]) == 2
+    err = capsys.readouterr().err
+    assert str(missing) in err and "--completion none" in err and err.count("\n") == 1
