@@ -100,6 +100,193 @@ def _train_completion(args) -> None:
     print(json.dumps({k: v for k, v in result.items() if k != "history"}))
 
 
+def _generate_pushes(args) -> None:
+    from msdm_drake.data.generate_pushes import PushGenerationJob, generate_pushes
+
+    result = generate_pushes(PushGenerationJob(
+        out=args.out, scenes=args.scenes, seed=args.seed, voxel_size=args.voxel,
+        workers=args.workers, views_before=args.views_before, objects=args.objects))
+    skipped = f", skipped {result['skipped']} (see skipped.jsonl)" if result["skipped"] else ""
+    print(f"{result['out']}: {result['shards']} pushes of {args.scenes} samples{skipped}")
+
+
+def _train_push(args) -> None:
+    from pathlib import Path
+
+    from msdm_drake.config_files import load_config
+    from msdm_drake.learning.train_push import PushTrainConfig, train_push
+
+    config = PushTrainConfig()
+    if args.config:
+        config = load_config(args.config, PushTrainConfig, defaults=config)
+    config.data_dir = args.data
+    config.out_file = args.out
+    if args.completion is not None:
+        config.completion_weights = "" if args.completion.lower() == "none" else args.completion
+    if config.completion_weights and not Path(config.completion_weights).is_file():
+        raise MsdmError(f"{config.completion_weights}: no such completion weights file (train "
+                        f"v_o with `msdm train completion`, or pass --completion none for the "
+                        f"naive-update fallback)")
+    for name in ("epochs", "max_minutes", "seed", "batch_size"):
+        if getattr(args, name) is not None:
+            setattr(config, name, getattr(args, name))
+    result = train_push(config)
+    print(json.dumps({k: v for k, v in result.items() if k != "history"}))
+
+
+def _push_records(pushes) -> list[dict]:
+    from msdm_drake.data.generate_pushes import candidate_record
+    from msdm_drake.data.push_execution import push_uncertainty, rank_pushes
+
+    rank = {id(c): r for r, c in enumerate(rank_pushes(pushes.belief, pushes.candidates))}
+    return [{"index": i, **candidate_record(c), "rank": rank.get(id(c)),
+             "uncertainty": round(push_uncertainty(pushes.belief, c), 2) if c.plan_ok else None}
+            for i, c in enumerate(pushes.candidates)]
+
+
+def _push_sample(args) -> None:
+    from msdm_drake.data.generate_pushes import plan_scene_pushes
+    from msdm_drake.scene.scene_file import load_scene
+
+    pushes = plan_scene_pushes(load_scene(args.scene), args.seed, args.k, args.views)
+    records = _push_records(pushes)
+    if args.json:
+        print(json.dumps(records))
+        return
+    print(f"{args.scene}: {len(records)} candidates from views {pushes.belief_views} "
+          f"(seed {args.seed})")
+    for r in records:
+        status = f"rank {r['rank']}, {r['swept_voxels']} swept voxels" if r["plan_ok"] else (
+            f"failed: {r['reason']}")
+        print(f"  {r['index']:2d} {r['start']} -> {r['end']} m, {r['length'] * 100:.1f} cm, "
+              f"planned in {r['planning_time']:.2f} s, {status}")
+
+
+def _push_execute(args) -> None:
+    from dataclasses import replace
+    from pathlib import Path
+
+    from msdm_drake.data.generate_pushes import plan_scene_pushes
+    from msdm_drake.data.push_execution import (
+        ExecutionConfig,
+        execute_push,
+        rank_pushes,
+        valid_scene,
+    )
+    from msdm_drake.scene.scene_file import load_scene, save_scene
+
+    scene = load_scene(args.scene)
+    meshcat = None
+    if args.meshcat:
+        from msdm_drake.systems.scene_viewer import localhost_meshcat
+
+        meshcat = localhost_meshcat()
+        print(f"Meshcat: {meshcat.web_url()}", flush=True)
+    pushes = plan_scene_pushes(scene, args.seed, args.k, args.views)
+    ranked = rank_pushes(pushes.belief, pushes.candidates)
+    if not ranked:
+        reasons = sorted({c.reason for c in pushes.candidates}) or ["no candidates sampled"]
+        raise MsdmError(f"{args.scene}: no valid push among {len(pushes.candidates)} candidates "
+                        f"(seed {args.seed}): {'; '.join(reasons)}")
+    push = ranked[0]
+    outcome = execute_push(pushes.station, push.plan, ExecutionConfig(
+        realtime_rate=1.0 if meshcat is not None else 0.0), meshcat=meshcat)
+    after, removed = valid_scene(outcome)
+    name = scene.name or Path(args.scene).stem
+    save_scene(replace(after, name=f"{name}_pushed"), args.out)
+    for lost in outcome.lost + removed:
+        print(f"removed object {lost.index} ({lost.class_name}): {lost.reason}, at "
+              f"{[round(v, 3) for v in lost.xyz]} m", file=sys.stderr)
+    moved = sum(float(d) > 0.005 for d in (outcome.displacement ** 2).sum(1) ** 0.5)
+    record = {"push": _push_records(pushes)[pushes.candidates.index(push)],
+              "outcome": outcome.to_dict(), "removed": [o.to_dict() for o in removed],
+              "out": str(args.out)}
+    if args.json:
+        print(json.dumps(record))
+    else:
+        print(f"{args.out}: pushed {push.start_S.round(3).tolist()} -> "
+              f"{push.end_S.round(3).tolist()} m; {moved} objects moved > 5 mm, "
+              f"{len(after.objects)} of {len(scene.objects)} objects left; "
+              f"{outcome.sim_time:.1f} s simulated in {outcome.wall_time:.1f} s")
+    if meshcat is not None and args.wait:
+        import time
+
+        print("serving until Ctrl-C", flush=True)
+        while True:
+            time.sleep(1.0)
+
+
+def _episode_config(args):
+    from msdm_drake.systems.episode_diagram import load_episode_config
+
+    config = load_episode_config(args.config)
+    config.meshcat = config.meshcat or args.meshcat
+    if getattr(args, "kinematic_views", False):
+        config.planner.kinematic_views = True
+    return config
+
+
+def _episode(args, scene_path, agent: str, budget: int | None, seed: int, print_status: bool):
+    """Runs one episode for ``msdm run`` / ``msdm demo``; returns its record."""
+    from dataclasses import replace
+    from pathlib import Path
+
+    from msdm_drake.eval.episode import model_files, run_episode
+    from msdm_drake.scene.scene_file import load_scene
+
+    config = _episode_config(args)
+    config.print_status = config.print_status or print_status
+    scene = load_scene(scene_path)
+    scene = scene if scene.name else replace(scene, name=Path(scene_path).stem)
+    model_files(agent, config)  # Missing weights: fail before anything starts.
+    meshcat = None
+    if config.meshcat:
+        from msdm_drake.systems.scene_viewer import localhost_meshcat
+
+        meshcat = localhost_meshcat()
+        print(f"Meshcat: {meshcat.web_url()}", flush=True)
+    budget = config.budget if budget is None else budget
+    return run_episode(scene, agent, budget, seed, config, meshcat,
+                       save_belief=getattr(args, "save_belief", None))
+
+
+def _print_record(record: dict) -> None:
+    names = (("occ_iou", "occ IoU"), ("sem_miou", "sem mIoU"), ("occ_ece", "occ ECE"),
+             ("sem_mece", "sem mECE"), ("completion", "completion"))
+
+    def metrics(entry):
+        return "  ".join(f"{label} {entry[key]:.3f}" for key, label in names)
+
+    print(f"{record['scene']}: agent {record['agent']}, budget {record['budget']}, "
+          f"seed {record['seed']}")
+    for s in record["steps"]:
+        what = (f"push {s['push']['length'] * 100:.0f} cm" if s["action"] == "push"
+                else f"view {s['view']}")
+        failed = f"  (push failed: {s['failed_push']})" if "failed_push" in s else ""
+        print(f"  step {s['t']:2d}: {what:<12s} {metrics(s)}  decision {s['decision_s']:.2f} s"
+              f"{failed}")
+    f = record["final"]
+    print(f"  final:         {metrics(f)}  {f['steps']} steps, {f['pushes']} pushes, "
+          f"stop: {f['stop']}, {f['sim_time']:.1f} s simulated in {f['wall_s']:.1f} s")
+
+
+def _run(args) -> None:
+    if args.budget < 0:
+        raise MsdmError(f"--budget must be >= 0, got {args.budget}")
+    record = _episode(args, args.scene, args.agent, args.budget, args.seed, print_status=False)
+    if args.json:
+        print(json.dumps(record))
+    else:
+        _print_record(record)
+
+
+def _demo(args) -> None:
+    from msdm_drake.eval.episode import DEMO_SCENE, locate
+
+    scene = args.scene or locate(DEMO_SCENE, "demo scene")
+    _print_record(_episode(args, scene, "msdm", None, 0, print_status=True))
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="msdm", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -137,6 +324,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--voxel", type=float, default=0.01, help="voxel size, m")
     p.set_defaults(func=_generate_maps)
 
+    p = generate_sub.add_parser("pushes", help="push-dynamics dataset (msdm-pushes/1)")
+    p.add_argument("--scenes", type=int, required=True, help="samples (one scene, one push each)")
+    p.add_argument("--out", required=True)
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--seed", type=int, default=0, help="seed of sample 0 (sample i: seed + i)")
+    p.add_argument("--views-before", type=int, default=3, dest="views_before",
+                   help="random views in the belief the pushes are sampled from")
+    p.add_argument("--objects", type=int, default=None, help="objects per scene (default: random)")
+    p.add_argument("--voxel", type=float, default=0.01, help="voxel size, m")
+    p.set_defaults(func=_generate_pushes)
+
     train = sub.add_parser("train", help="train the learned models")
     train_sub = train.add_subparsers(dest="train_command", required=True, parser_class=_Parser)
     p = train_sub.add_parser("completion", help="train v_o (map completion); resumes from its "
@@ -150,6 +348,56 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int)
     p.add_argument("--batch-size", type=int, dest="batch_size")
     p.set_defaults(func=_train_completion)
+
+    p = train_sub.add_parser("push", help="train v_a (push dynamics); resumes from its checkpoint")
+    p.add_argument("--data", required=True, help="msdm-pushes/1 dataset directory")
+    p.add_argument("--out", required=True, help="weights file to write (card: same stem .json)")
+    p.add_argument("--completion", help="trained v_o weights building the pre-push beliefs "
+                   "(default: models/completion.pt); 'none': the naive update")
+    p.add_argument("--config", help="YAML of PushTrainConfig fields")
+    p.add_argument("--epochs", type=int)
+    p.add_argument("--max-minutes", type=float, dest="max_minutes")
+    p.add_argument("--seed", type=int)
+    p.add_argument("--batch-size", type=int, dest="batch_size")
+    p.set_defaults(func=_train_push)
+
+    push = sub.add_parser("push", help="sample, plan and execute pushes on a scene file")
+    push_sub = push.add_subparsers(dest="push_command", required=True, parser_class=_Parser)
+    for name, help_text in (("sample", "sample push candidates and plan them"),
+                            ("execute", "execute the best-ranked valid push, write the scene")):
+        p = push_sub.add_parser(name, help=help_text)
+        p.add_argument("--scene", required=True, help="scene file (msdm-scene/1)")
+        p.add_argument("--seed", type=int, required=True, help="seeds belief views and sampling")
+        p.add_argument("--k", type=int, default=10, help="candidates to sample")
+        p.add_argument("--views", type=int, default=3, help="random views in the belief")
+        p.add_argument("--json", action="store_true")
+    p = push_sub.choices["sample"]
+    p.set_defaults(func=_push_sample)
+    p = push_sub.choices["execute"]
+    p.add_argument("--out", required=True, help="scene file to write after the push")
+    p.add_argument("--meshcat", action="store_true", help="show the motion in Meshcat "
+                   "(localhost; real time, then published as a recording)")
+    p.add_argument("--wait", action="store_true", help="with --meshcat: serve until Ctrl-C")
+    p.set_defaults(func=_push_execute)
+
+    p = sub.add_parser("run", help="one episode of an agent on a scene (the episode Diagram)")
+    p.add_argument("--scene", required=True, help="scene file (msdm-scene/1)")
+    p.add_argument("--agent", required=True, choices=["random", "rmc", "msm", "msdm", "vpp"])
+    p.add_argument("--budget", type=int, required=True, help="actions (views and pushes)")
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--meshcat", action="store_true", help="show it in Meshcat (localhost)")
+    p.add_argument("--json", action="store_true", help="print the episode record as JSON")
+    p.add_argument("--save-belief", dest="save_belief", metavar="FILE.npz",
+                   help="write the final belief and ground truth")
+    p.add_argument("--kinematic-views", dest="kinematic_views", action="store_true",
+                   help="batch setting: fast view-to-view moves (pushes stay simulated)")
+    p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
+    p.set_defaults(func=_run)
+    p = sub.add_parser("demo", help="the full msdm agent on a built-in handcrafted scene")
+    p.add_argument("--meshcat", action="store_true", help="animate it in Meshcat (localhost)")
+    p.add_argument("--scene", help="another scene file")
+    p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
+    p.set_defaults(func=_demo)
     return parser
 
 

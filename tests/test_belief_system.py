@@ -5,6 +5,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from pydrake.common.value import AbstractValue
 from pydrake.geometry import Meshcat, MeshcatParams, RenderLabel
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
@@ -16,7 +17,9 @@ from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.naive_update import NaiveWeights, integrate
 from msdm_drake.mapping.metrics import evaluate_belief
-from msdm_drake.systems.belief_system import BeliefSystem
+from msdm_drake.planning.actions import PushAction, ViewAction
+from msdm_drake.planning.push_sampler import PushCandidate
+from msdm_drake.systems.belief_system import ActionMessage, BeliefSystem
 from msdm_drake.systems.belief_visualizer import CLASS_COLORS, BeliefVisualizer
 
 GRID = VoxelGrid(0.01)
@@ -86,6 +89,32 @@ def test_observe_port_integrates_once_per_request():
     observe.FixValue(context, [2.0])
     simulator.AdvanceTo(0.95)
     np.testing.assert_array_equal(system.get_belief(context).alpha, 1 + 2 * (once.alpha - 1))
+
+
+def test_action_port_integrates_views_and_takes_push_predictions():
+    obs = observation([0.0, -0.3, 0.2], [0.0, 0.5, 0.2], [WALL], width=64, height=48)
+    system = BeliefSystem(GRID, obs.X_WS, obs.K, action_period=0.1)
+    context = _fixed(system, obs)
+    action, count = system.GetInputPort("action"), system.GetOutputPort("action_count")
+    action.FixValue(context, AbstractValue.Make(ActionMessage()))
+    simulator = Simulator(system, context)
+    simulator.AdvanceTo(0.25)
+    assert system.get_belief(context).completion() == 0.0 and count.Eval(context)[0] == 0
+    action.FixValue(context, AbstractValue.Make(ActionMessage(1, ViewAction(3))))
+    simulator.AdvanceTo(0.65)  # several checks, one integration per count
+    once = integrate(Belief.prior(GRID), system.observation(context), GRID, NaiveWeights())
+    np.testing.assert_array_equal(system.get_belief(context).alpha, once.alpha)
+    assert count.Eval(context)[0] == 1
+    predicted = Belief.prior(GRID)
+    predicted.alpha[:, :, :3] = 7.0
+    push = PushAction(PushCandidate.between([0.0, 0.05, 0.05], [0.0, 0.15, 0.05]), predicted, 3)
+    action.FixValue(context, AbstractValue.Make(ActionMessage(2, push)))
+    simulator.AdvanceTo(0.85)
+    np.testing.assert_array_equal(system.get_belief(context).alpha, predicted.alpha)
+    assert system.get_belief(context) is not predicted and count.Eval(context)[0] == 2
+    action.FixValue(context, AbstractValue.Make(ActionMessage(3, "look left")))
+    with pytest.raises(MsdmError, match="expected a ViewAction or a PushAction"):
+        simulator.AdvanceTo(1.05)
 
 
 class _ShiftUpdater:

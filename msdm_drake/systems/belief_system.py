@@ -1,5 +1,6 @@
 """BeliefSystem: the map belief as the abstract state of a Drake LeafSystem."""
 
+from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
@@ -19,7 +20,28 @@ from msdm_drake.mapping.naive_update import (
     SensorModel,
     observation_evidence,
 )
+from msdm_drake.planning.actions import PushAction, ViewAction
 from msdm_drake.scene.observation import Observation
+
+
+@dataclass(frozen=True)
+class ActionMessage:
+    """The value of an ``action`` port: the latest executed action and its serial number.
+
+    Attributes:
+        count: 1 for the first action of an episode, +1 for each next one; 0 with no action
+            yet. A receiver acts once per count.
+        action: the executed action (None while ``count`` is 0): a :class:`ViewAction` whose
+            view the camera is now at, or a :class:`PushAction` that was carried out.
+    """
+
+    count: int = 0
+    action: ViewAction | PushAction | None = None
+
+    def __deepcopy__(self, memo) -> "ActionMessage":
+        # Immutable by contract (the action's arrays are never written), so Drake's copies
+        # of the abstract value can share it; this keeps the predicted belief uncopied.
+        return self
 
 
 class BeliefUpdater(Protocol):
@@ -40,8 +62,10 @@ class BeliefSystem(LeafSystem):
         - label_image
         - X_WC
         - observe (optional)
+        - action (optional)
         output_ports:
         - belief
+        - action_count (optional)
 
     Ports:
         depth_image: ImageDepth32F, metres along the optical axis of the camera frame C
@@ -56,7 +80,15 @@ class BeliefSystem(LeafSystem):
         observe: only when ``observe_period`` is given; a 1-vector holding an observation
             request counter. The camera images are integrated once whenever it exceeds the
             last request handled (a discrete state, initially 0).
+        action: only when ``action_period`` is given; an :class:`ActionMessage`. Each new
+            message (``count`` above the last handled) is carried out once: a
+            :class:`ViewAction` integrates the current images (the camera is at the view), a
+            :class:`PushAction` replaces the belief by its ``predicted`` belief (v_a's
+            prediction, paper Eq. 3-4).
         belief: the current Belief (compact numpy); treat it as read-only.
+        action_count: only with ``action_period``; a 1-vector, the ``count`` of the last
+            action message handled (0 before any), so that the sender knows when the
+            belief reflects its action.
 
     Updates are discrete unrestricted-update events, never continuous:
 
@@ -68,6 +100,8 @@ class BeliefSystem(LeafSystem):
       (rendered) then. A simulated diagram raises the counter once the arm rests at a view.
       Each check still costs Drake's copy of the abstract state (~1 MB at 1 cm, ~9 MB at
       5 mm), so keep the period coarse (0.05 - 0.5 s).
+    * periodic (with ``action_period``): every ``action_period`` seconds the system reads
+      ``action`` and handles a new message as described above.
 
     The grid lives in the shelf frame S at the fixed pose ``X_WS``. The update itself is the
     ``updater`` (the naive Beta/Dirichlet update with ``weights`` by default, or a learned
@@ -83,6 +117,7 @@ class BeliefSystem(LeafSystem):
         updater: BeliefUpdater | None = None,
         sensor: SensorModel | None = None,
         observe_period: float | None = None,
+        action_period: float | None = None,
     ):
         """
         Args:
@@ -95,6 +130,8 @@ class BeliefSystem(LeafSystem):
             sensor: projective integration geometry (``SensorModel()`` by default).
             observe_period: seconds between checks of the ``observe`` port; None declares no
                 such port and no periodic event.
+            action_period: seconds between checks of the ``action`` port; None declares no
+                ``action`` / ``action_count`` ports and no periodic event.
         """
         super().__init__()
         self._grid = grid
@@ -134,6 +171,15 @@ class BeliefSystem(LeafSystem):
             self._observe_port = self.DeclareVectorInputPort("observe", 1)
             self._request_index = self.DeclareDiscreteState(np.zeros(1))
             self.DeclarePeriodicUnrestrictedUpdateEvent(observe_period, 0.0, self._on_periodic)
+        self._action_port = None
+        if action_period is not None:
+            if not action_period > 0:
+                raise MsdmError(f"BeliefSystem action_period: {action_period} s must be > 0")
+            self._action_port = self.DeclareAbstractInputPort(
+                "action", AbstractValue.Make(ActionMessage()))
+            self._handled_index = self.DeclareDiscreteState(np.zeros(1))
+            self.DeclareStateOutputPort("action_count", self._handled_index)
+            self.DeclarePeriodicUnrestrictedUpdateEvent(action_period, 0.0, self._on_action)
 
     def get_belief(self, context: Context) -> Belief:
         """The belief held in this system's ``context`` (read-only)."""
@@ -179,6 +225,26 @@ class BeliefSystem(LeafSystem):
             return EventStatus.DidNothing()
         self._integrate(context, state)
         state.get_mutable_discrete_state(self._request_index).SetAtIndex(0, request)
+        return EventStatus.Succeeded()
+
+    def _on_action(self, context: Context, state: State) -> EventStatus:
+        message = self._action_port.Eval(context)
+        if not message.count > context.get_discrete_state(self._handled_index).GetAtIndex(0):
+            return EventStatus.DidNothing()
+        action = message.action
+        if isinstance(action, ViewAction):
+            self._integrate(context, state)
+        elif isinstance(action, PushAction):
+            predicted = action.predicted
+            if predicted.voxel_size != self._grid.voxel_size:
+                raise MsdmError(f"push prediction voxel size {predicted.voxel_size} m differs "
+                                f"from the system's {self._grid.voxel_size} m")
+            predicted.validate()
+            state.get_mutable_abstract_state(self._belief_index).set_value(predicted.copy())
+        else:
+            raise MsdmError(f"BeliefSystem action {message.count}: expected a ViewAction or "
+                            f"a PushAction, got {type(action).__name__}")
+        state.get_mutable_discrete_state(self._handled_index).SetAtIndex(0, message.count)
         return EventStatus.Succeeded()
 
     def _calc_belief(self, context: Context, output: AbstractValue) -> None:

@@ -1,0 +1,22 @@
+# The episode scenario of `msdm run` and `msdm demo` (msdm_drake.systems.episode_diagram.
+# EpisodeConfig); every key is optional. Pass another file with `msdm run --config FILE`.
+voxel_size: 0.01                        # m (1 cm: 80 x 40 x 40 voxels)
+budget: 10                              # actions per episode (`--budget` overrides)
+completion_weights: models/completion.pt  # v_o (rmc, msm, msdm, vpp)
+push_weights: models/push.pt            # v_a (msdm, vpp)
+meshcat: false                          # `--meshcat` turns it on
+realtime_rate: 1.0                      # with Meshcat; 0 = as fast as possible
+print_status: false
+max_sim_time: 600.0                     # s; an episode still running is stopped with an error
+max_wall_time: 3600.0                   # s; likewise
+planner:
+  period: 0.05                          # s between planner updates
+  kinematic_views: false                # batch setting: fast view moves (`--kinematic-views`)
+  kinematic_view_duration: 0.2          # s per view move with kinematic_views
+  motion:
+    speed_factor: 0.5                   # share of the joint velocity limits
+    min_clearance: 0.005                # m, robot vs shelf and robot vs itself
+policy:
+  gamma: 1.1                            # Eq. (4)
+  k_pushes: 10                          # K push candidates per decision
+  stop_completion: 0.95                 # stop once 95 % of the voxels are confident

@@ -1,0 +1,240 @@
+"""The episode Diagram: station, belief, planner (and Meshcat) wired into one Drake Diagram.
+
+Systems (names in the Diagram) and connections, ``source.output → destination.input``:
+
+=====================================  ===============================================
+``shelf_station.depth_image``          ``belief.depth_image``
+``shelf_station.label_image``          ``belief.label_image``
+``shelf_station.X_WC``                 ``belief.X_WC``
+``belief.belief``                      ``planner.belief`` (and the BeliefVisualizer)
+``belief.action_count``                ``planner.action_count``
+``planner.action``                     ``belief.action``
+``shelf_station.ur5.state``            ``planner.ur5.state``
+``planner.ur5.desired_state``          ``shelf_station.ur5.desired_state``
+``planner.status``                     :class:`StatusHud` (Meshcat and/or stdout)
+``shelf_station.query_object``         ``MeshcatVisualizer`` (with Meshcat)
+=====================================  ===============================================
+
+The planner's loop: it decides on ``belief`` and ``ur5.state``, drives the arm through
+``ur5.desired_state`` (the station's joint PD controllers), emits the executed action on
+``action``, the belief system integrates the camera images (a view) or takes v_a's
+prediction (a push) and reports it on ``action_count``, and the planner decides again.
+
+``msdm run``, ``msdm demo`` and evaluation batches all build this Diagram
+(:func:`build_episode_diagram`); the batch speed-up ``planner.kinematic_views`` is an option
+of its planner, not another diagram.
+
+**Scenario file** ``diagrams/episode.yaml``: an :class:`EpisodeConfig`, loaded with
+:func:`load_episode_config` (``yaml_load_typed``; every key optional, defaults below).
+
+**Status display.** Meshcat 1.51 has no text element, so :class:`StatusHud` shows the
+planner's status line as the label of a (decorative) button in Meshcat's controls panel,
+replaced whenever the line changes, and optionally prints each new line to stdout.
+"""
+
+# No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from pydrake.common.value import AbstractValue
+from pydrake.geometry import Meshcat, MeshcatVisualizer
+from pydrake.systems.framework import Context, Diagram, DiagramBuilder, EventStatus, LeafSystem
+
+from msdm_drake.config_files import load_config
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.planning.actions import Policy
+from msdm_drake.planning.policy_config import PolicyConfig
+from msdm_drake.scene.scene_file import Scene
+from msdm_drake.scene.station import ShelfStation, StationConfig
+from msdm_drake.scene.views import make_kinematic_model
+from msdm_drake.systems.belief_system import BeliefSystem
+from msdm_drake.systems.belief_visualizer import BeliefVisualizer
+from msdm_drake.systems.planner_system import PlannerConfig, PlannerStatus, PlannerSystem
+
+
+@dataclass
+class EpisodeConfig:
+    """One episode's scenario (load with :func:`load_episode_config`).
+
+    Attributes:
+        voxel_size: edge of a map voxel, metres.
+        budget: actions (views and pushes) per episode (``msdm run --budget`` and
+            :func:`~msdm_drake.eval.episode.run_episode` override it).
+        completion_weights: v_o weights file (for the agents that use map completion);
+            a relative path is looked up in the working directory, then in the source
+            checkout.
+        push_weights: v_a weights file (for ``msdm`` and ``vpp``), looked up likewise.
+        meshcat: show the episode in Meshcat (localhost).
+        realtime_rate: target real-time rate of the simulation when Meshcat is on (0: as
+            fast as possible).
+        print_status: print each new planner status line to stdout.
+        max_sim_time: an episode still running at this simulated time is stopped with an
+            error, seconds.
+        max_wall_time: likewise for wall-clock time, seconds.
+        planner: how actions are carried out (``kinematic_views`` is the batch setting).
+        policy: how the agents decide (``gamma``, ``k_pushes`` = K, ``stop_completion``).
+        station: the simulated world (shelf placement, camera, views, contact, arm gains).
+    """
+
+    voxel_size: float = 0.01
+    budget: int = 10
+    completion_weights: str = "models/completion.pt"
+    push_weights: str = "models/push.pt"
+    meshcat: bool = False
+    realtime_rate: float = 1.0
+    print_status: bool = False
+    max_sim_time: float = 600.0
+    max_wall_time: float = 3600.0
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    policy: PolicyConfig = field(default_factory=PolicyConfig)
+    station: StationConfig = field(default_factory=StationConfig)
+
+    @property
+    def grid(self) -> VoxelGrid:
+        return VoxelGrid(self.voxel_size)
+
+    def validate(self) -> None:
+        """Raise :class:`MsdmError` unless the values fit together."""
+        VoxelGrid(self.voxel_size)  # Raises for a size that does not divide the workspace.
+        if self.budget < 0:
+            raise MsdmError(f"episode config: budget must be >= 0, got {self.budget}")
+        if not (self.max_sim_time > 0 and self.max_wall_time > 0 and self.realtime_rate >= 0):
+            raise MsdmError("episode config: max_sim_time and max_wall_time must be > 0 and "
+                            "realtime_rate >= 0")
+        if self.station.label_mode != "class":
+            raise MsdmError("episode config: station.label_mode must be 'class' (the belief "
+                            "reads class ids)")
+        self.planner.validate()
+        self.policy.validate()
+
+
+#: The default scenario file, in the source checkout.
+EPISODE_YAML = Path(__file__).resolve().parents[2] / "diagrams" / "episode.yaml"
+
+
+def load_episode_config(path: str | Path | None = None) -> EpisodeConfig:
+    """Reads an :class:`EpisodeConfig` YAML file (keys left out keep their defaults).
+
+    Without ``path``: :data:`EPISODE_YAML` when the checkout has it, else the defaults.
+    """
+    if path is None:
+        if not EPISODE_YAML.is_file():
+            return EpisodeConfig()
+        path = EPISODE_YAML
+    config = load_config(path, EpisodeConfig, defaults=EpisodeConfig())
+    config.validate()
+    return config
+
+
+class StatusHud(LeafSystem):
+    """Shows the planner's status line in Meshcat and/or on stdout.
+
+    .. pydrake_system::
+
+        name: StatusHud
+        input_ports:
+        - status
+
+    ``status`` is a :class:`~msdm_drake.systems.planner_system.PlannerStatus`. Every
+    ``period`` seconds (and on forced publishes) a changed line replaces the label of a
+    button in Meshcat's controls panel (``meshcat`` given) and is printed (``print_lines``).
+    """
+
+    def __init__(self, meshcat: Meshcat | None, print_lines: bool, period: float = 0.1):
+        super().__init__()
+        self._meshcat, self._print = meshcat, print_lines
+        self._shown = ""
+        self.DeclareAbstractInputPort("status", AbstractValue.Make(PlannerStatus()))
+        self.DeclarePeriodicPublishEvent(period, 0.0, self._on_publish)
+        self.DeclareForcedPublishEvent(self._on_publish)
+
+    def _on_publish(self, context: Context) -> EventStatus:
+        text = self.get_input_port().Eval(context).text
+        if text == self._shown:
+            return EventStatus.DidNothing()
+        if self._meshcat is not None:
+            if self._shown:
+                self._meshcat.DeleteButton(self._shown)
+            self._meshcat.AddButton(text)
+        if self._print:
+            print(f"[t = {context.get_time():7.2f} s] {text}", flush=True)
+        self._shown = text
+        return EventStatus.Succeeded()
+
+
+@dataclass(eq=False)
+class EpisodeDiagram:
+    """The built Diagram and handles on its parts.
+
+    Attributes:
+        diagram: the Diagram.
+        station: the ShelfStation (its ``diagram`` is a subsystem; its ``context`` holds the
+            scene's initial state).
+        belief_system, planner: the subsystems.
+        grid: the map grid.
+    """
+
+    diagram: Diagram
+    station: ShelfStation
+    belief_system: BeliefSystem
+    planner: PlannerSystem
+    grid: VoxelGrid
+
+    def create_context(self) -> Context:
+        """A context at the scene's initial state: objects at their scene poses, the arm at
+        rest at ``q_home``, the prior belief, time 0."""
+        context = self.diagram.CreateDefaultContext()
+        self.diagram.GetMutableSubsystemContext(self.station.diagram, context) \
+            .SetStateAndParametersFrom(self.station.context)
+        return context
+
+
+def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig,
+                          meshcat: Meshcat | None = None,
+                          completion_model: CompletionModel | None = None) -> EpisodeDiagram:
+    """The episode Diagram of ``scene`` for ``policy`` (see the module docstring).
+
+    Args:
+        config: the scenario; the episode takes ``config.budget`` actions.
+        meshcat: draw the station, the belief and the status there.
+        completion_model: v_o, required when ``policy.uses_completion`` (the belief system
+            then integrates views with it; else with the naive update).
+    """
+    config.validate()
+    if policy.uses_completion and completion_model is None:
+        raise MsdmError(f"agent {policy.name} integrates views with the completion model "
+                        f"v_o; none was given")
+    grid = config.grid
+    station = ShelfStation(scene, config.station)
+    builder = DiagramBuilder()
+    builder.AddSystem(station.diagram)
+    updater = completion_model if policy.uses_completion else None
+    belief = builder.AddSystem(BeliefSystem(grid, station.X_WS, config.station.camera.camera_info(),
+                                            updater=updater, action_period=config.planner.period))
+    belief.set_name("belief")
+    planner = builder.AddSystem(PlannerSystem(
+        policy, station.views, make_kinematic_model(config.station.placement), config.budget,
+        config.planner, config.policy.stop_completion, station.handles.q_home, grid))
+    planner.set_name("planner")
+    for port in ("depth_image", "label_image", "X_WC"):
+        builder.Connect(station.diagram.GetOutputPort(port), belief.GetInputPort(port))
+    builder.Connect(belief.GetOutputPort("belief"), planner.GetInputPort("belief"))
+    builder.Connect(belief.GetOutputPort("action_count"), planner.GetInputPort("action_count"))
+    builder.Connect(planner.GetOutputPort("action"), belief.GetInputPort("action"))
+    builder.Connect(station.diagram.GetOutputPort("ur5.state"), planner.GetInputPort("ur5.state"))
+    builder.Connect(planner.GetOutputPort("ur5.desired_state"),
+                    station.diagram.GetInputPort("ur5.desired_state"))
+    if meshcat is not None:
+        MeshcatVisualizer.AddToBuilder(builder, station.diagram.GetOutputPort("query_object"),
+                                       meshcat)
+        visualizer = builder.AddSystem(BeliefVisualizer(meshcat, station.X_WS))
+        builder.Connect(belief.GetOutputPort("belief"), visualizer.get_input_port())
+    if meshcat is not None or config.print_status:
+        hud = builder.AddSystem(StatusHud(meshcat, config.print_status))
+        builder.Connect(planner.GetOutputPort("status"), hud.get_input_port())
+    diagram = builder.Build()
+    diagram.set_name("msdm_episode")
+    return EpisodeDiagram(diagram, station, belief, planner, grid)

@@ -1,0 +1,362 @@
+"""The episode Diagram: arm motions, the planner's state machine, the episode record, pushes
+in simulation and ``msdm run`` / ``msdm demo``. Small scenes, 2 cm grid, budgets of 1-2."""
+
+import dataclasses
+import json
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from pydrake.math import RigidTransform
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import EventStatus
+
+from msdm_drake.cli import main
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.planning.actions import PushAction, ViewAction
+from msdm_drake.planning.push_motion import PushPlanner
+from msdm_drake.planning.push_sampler import R_SF_PUSH, PushCandidate
+from msdm_drake.scene.robot import Q_HOME, ik_seeds, solve_frame_ik
+from msdm_drake.scene.scene_file import Scene, SceneObject, save_scene
+from msdm_drake.scene.views import load_views, make_kinematic_model
+from msdm_drake.systems.arm_motion import ArmMotionError, ArmMotionPlanner, cubic, retrace
+from msdm_drake.systems.episode_diagram import (
+    EPISODE_YAML,
+    EpisodeConfig,
+    build_episode_diagram,
+    load_episode_config,
+)
+from msdm_drake.systems.scene_viewer import localhost_meshcat
+from msdm_drake.eval.episode import make_agent, run_episode
+
+GRID = VoxelGrid(0.02)
+SCENE = Scene((SceneObject("master_chef_can", (0.0, 0.14, 0.0)),
+               SceneObject("cracker_box", (-0.2, 0.2, 0.0), (0, 0, 10))), "can_and_box")
+METRICS = ("occ_iou", "sem_miou", "occ_ece", "sem_mece", "completion")
+STEP_KEYS = {"t", "action", *METRICS, "decision_s"}
+FINAL_KEYS = {*METRICS, "pushes", "steps"}
+
+
+def _config(kinematic_views: bool = True, **planner) -> EpisodeConfig:
+    config = EpisodeConfig(voxel_size=GRID.voxel_size)
+    config.planner = dataclasses.replace(config.planner, kinematic_views=kinematic_views,
+                                         **planner)
+    return config
+
+
+def _untimed(record: dict) -> dict:
+    record = json.loads(json.dumps(record))
+    for step in record["steps"]:
+        del step["decision_s"], step["decision"]["timings"]
+    del record["final"]["wall_s"]
+    return record
+
+
+@pytest.fixture(scope="module")
+def model():
+    return make_kinematic_model()
+
+
+@pytest.fixture(scope="module")
+def views(model):
+    return load_views(model=model)
+
+
+@pytest.fixture(scope="module")
+def motion(model):
+    return ArmMotionPlanner(model)
+
+
+# Arm motions.
+
+
+def test_direct_motion_is_within_velocity_limits_and_at_rest_at_its_ends(motion, views):
+    m = motion.plan(views.q[0], views.q[35], t0=2.0)
+    trajectory = m.trajectory
+    assert m.route == "direct" and m.clearance >= motion.config.min_clearance - 1e-6
+    assert trajectory.start_time() == 2.0
+    np.testing.assert_allclose(trajectory.value(2.0).ravel(), views.q[0], atol=1e-12)
+    np.testing.assert_allclose(trajectory.value(trajectory.end_time()).ravel(), views.q[35],
+                               atol=1e-12)
+    for t in (trajectory.start_time(), trajectory.end_time()):
+        np.testing.assert_allclose(trajectory.EvalDerivative(t, 1).ravel(), 0.0, atol=1e-9)
+    speed = max(np.max(np.abs(trajectory.EvalDerivative(t, 1).ravel()) / motion.velocity_limits)
+                for t in np.linspace(2.0, trajectory.end_time(), 200))
+    assert speed <= motion.config.speed_factor + 1e-6
+    fast = motion.plan(views.q[0], views.q[35], duration=0.2).trajectory
+    assert fast.end_time() == pytest.approx(0.2)
+
+
+def test_folded_view_is_reached_by_turning_a_wrist_the_other_way(motion, model, views):
+    # View 12 (top left) folds the arm; the straight interpolation from anywhere else passes
+    # through self-collision, the same pose with wrist 1 a revolution lower does not.
+    k = views.names.index("x-30_y-30_z+40")
+    m = motion.plan(views.q[k + 1], views.q[k])
+    turns = (m.goal - views.q[k]) / (2 * np.pi)
+    np.testing.assert_allclose(turns, np.round(turns), atol=1e-12)
+    assert np.any(np.round(turns) != 0) and m.route == "direct"
+    X_error = model.camera_pose(m.goal).InvertAndCompose(model.camera_pose(views.q[k]))
+    assert np.linalg.norm(X_error.translation()) < 1e-9
+
+
+def _fingertip_ik(model, p_S, seeds):
+    X_WF = RigidTransform(model.X_WS.rotation().multiply(R_SF_PUSH), model.X_WS.multiply(p_S))
+    return solve_frame_ik(model.plant, model.plant_context, model.handles,
+                          model.handles.fingertip, X_WF, seeds, min_distance=0.005,
+                          stop_at_first=True)
+
+
+def test_leaving_the_shelf_goes_through_a_safe_intermediate(motion, model, views):
+    q_pre = _fingertip_ik(model, np.array([0.0, -0.05, 0.05]), ik_seeds(8, spread=0.6))
+    q_in = _fingertip_ik(model, np.array([0.0, 0.2, 0.05]), [q_pre, *ik_seeds(8, spread=0.6)])
+    goal = views.q[views.names.index("x+30_y-30_z+10")]
+    with pytest.raises(ArmMotionError, match="every direct and via route"):
+        motion.plan(q_in, goal, via=())
+    m = motion.plan(q_in, goal, via=(q_pre,))
+    assert m.route == "via 0" and m.clearance >= 0.0
+
+
+def test_a_start_in_collision_is_refused(motion, views):
+    folded = Q_HOME.copy()
+    folded[2] = 3.1  # the forearm folded onto the upper arm
+    with pytest.raises(ArmMotionError, match="start configuration in collision"):
+        motion.plan(folded, views.q[0])
+
+
+def test_retrace_goes_back_along_the_path(views):
+    trajectory = cubic(views.q[0], views.q[5], 0.0, 2.0)
+    q_now = trajectory.value(1.2).ravel() + 0.01
+    back = retrace(trajectory, 1.2, q_now, t0=5.0)
+    assert back.start_time() == 5.0 and back.end_time() == pytest.approx(6.2)
+    np.testing.assert_allclose(back.value(5.0).ravel(), q_now)
+    np.testing.assert_allclose(back.value(6.2).ravel(), views.q[0], atol=1e-12)
+    np.testing.assert_allclose(back.EvalDerivative(6.2, 1).ravel(), 0.0, atol=1e-9)
+    # 0.8 s after its start the way back is where the trajectory was 0.8 s before 1.2 s.
+    np.testing.assert_allclose(back.value(5.8).ravel(), trajectory.value(0.4).ravel(), atol=2e-3)
+
+
+# Episodes.
+
+
+@pytest.fixture(scope="module")
+def random_records():
+    """Two episodes of the random agent, same seed (fast view moves)."""
+    return [run_episode(SCENE, "random", 2, 3, _config()) for _ in range(2)]
+
+
+def test_record_has_the_design_keys_and_metrics_in_range(random_records):
+    record = random_records[0]
+    assert {k: record[k] for k in ("scene", "agent", "budget", "seed")} == {
+        "scene": "can_and_box", "agent": "random", "budget": 2, "seed": 3}
+    assert len(record["steps"]) == 2 and FINAL_KEYS <= set(record["final"])
+    assert [s["t"] for s in record["steps"]] == [1, 2]
+    views = [s["view"] for s in record["steps"]]
+    assert views[0] != views[1] and all(isinstance(v, int) for v in views)
+    for entry in [*record["steps"], record["final"]]:
+        for key in METRICS:
+            assert 0.0 <= entry[key] <= 1.0, (key, entry[key])
+    for step in record["steps"]:
+        assert STEP_KEYS <= set(step) and step["action"] == "view" and step["decision_s"] >= 0
+    assert record["steps"][1]["completion"] > record["steps"][0]["completion"] > 0.0
+    final = record["final"]
+    assert (final["steps"], final["pushes"], final["stop"]) == (2, 0, "budget")
+    assert final["occ_iou"] == record["steps"][-1]["occ_iou"]
+    json.dumps(record)
+
+
+def test_same_seed_same_record(random_records):
+    assert _untimed(random_records[0]) == _untimed(random_records[1])
+
+
+def test_arm_moves_to_each_view_in_the_simulated_diagram():
+    config = _config(kinematic_views=False)
+    config.budget = 2
+    policy, _ = make_agent("random", config)
+    policy.reset(1)
+    episode = build_episode_diagram(SCENE, policy, config)
+    simulator = Simulator(episode.diagram, episode.create_context())
+    context = simulator.get_mutable_context()
+    station_context = episode.station.diagram.GetMyContextFromRoot(context)
+    planner_context = episode.planner.GetMyContextFromRoot(context)
+    arm = []
+
+    def monitor(_):
+        state = episode.planner.get_state(planner_context)
+        if len(state.records) > len(arm):
+            x = episode.station.diagram.GetOutputPort("ur5.state").Eval(station_context)
+            arm.append((state.records[-1].view, np.array(x)))
+        if state.phase == "done":
+            return EventStatus.ReachedTermination(episode.planner, "done")
+        return EventStatus.Succeeded()
+
+    simulator.set_monitor(monitor)
+    simulator.AdvanceTo(20.0)
+    state = episode.planner.get_state(planner_context)
+    assert state.phase == "done" and state.stop == "budget" and len(arm) == 2
+    q_views = episode.station.views.q
+    for view, x in arm:
+        assert np.max(np.abs(x[:6] - q_views[view])) < config.planner.settle_position_tolerance
+        assert np.max(np.abs(x[6:])) < config.planner.settle_velocity_tolerance
+    assert np.max(np.abs(arm[0][1][:6] - arm[1][1][:6])) > 0.1
+    assert 0.0 < episode.belief_system.get_belief(
+        episode.belief_system.GetMyContextFromRoot(context)).completion() < 1.0
+
+
+def test_episode_stops_once_the_belief_is_complete_enough():
+    config = _config()
+    config.policy.stop_completion = 0.05
+    record = run_episode(SCENE, "random", 3, 0, config)
+    assert record["final"]["steps"] == 1 and record["final"]["stop"] == "completion"
+
+
+class PushThenLook:
+    """A scripted agent: the push ``candidate`` (planned at decision time), then view 9."""
+
+    name = "push_then_look"
+    uses_completion = False
+
+    def __init__(self, planner: PushPlanner, candidate: PushCandidate):
+        self.planner, self.candidate = planner, candidate
+        self.predicted = Belief.prior(GRID)
+
+    def reset(self, seed):
+        pass
+
+    def decide(self, belief, q, step, info):
+        if step > 0:
+            return ViewAction(9)
+        (planned,) = self.planner.plan_candidates([dataclasses.replace(self.candidate)], q)
+        return PushAction(planned, self.predicted, fallback_view=9)
+
+
+@pytest.fixture(scope="module")
+def push_agent():
+    candidate = PushCandidate.between([0.0, 0.05, 0.05], [0.0, 0.15, 0.05])
+    return PushThenLook(PushPlanner(make_kinematic_model(), grid=GRID), candidate)
+
+
+def test_push_moves_the_object_and_the_belief_becomes_the_prediction(push_agent):
+    record = run_episode(SCENE, push_agent, 2, 0, _config())
+    push, view = record["steps"]
+    assert push["action"] == "push" and view == {**view, "action": "view", "view": 9}
+    assert push["push"]["start"] == [0.0, 0.05, 0.05] and push["push"]["length"] == 0.1
+    (moved,) = push["push"]["objects_moved"]  # the can, pushed along +y
+    assert moved["index"] == 0 and moved["class"] == "master_chef_can"
+    assert 0.03 < moved["distance"] < 0.12
+    assert push["completion"] == 0.0  # the (prior) prediction replaced the belief
+    assert view["completion"] > 0.0
+    final = record["final"]
+    assert (final["pushes"], final["failed_pushes"], final["objects_off_shelf"]) == (1, 0, [])
+
+
+def test_blocked_push_is_aborted_and_the_fallback_view_taken(push_agent):
+    config = _config(max_tracking_error=1e-4)  # any tracking lag counts as blocked
+    record = run_episode(SCENE, push_agent, 1, 0, config)
+    (step,) = record["steps"]
+    assert step["action"] == "view" and step["view"] == 9
+    assert step["failed_push"].startswith("push aborted")
+    assert (record["final"]["pushes"], record["final"]["failed_pushes"]) == (0, 1)
+
+
+def test_meshcat_shows_the_station_the_belief_and_the_status_line():
+    meshcat = localhost_meshcat()
+    config = _config()
+    config.realtime_rate = 0.0
+    record = run_episode(SCENE, "random", 1, 0, config, meshcat=meshcat)
+    assert record["final"]["steps"] == 1
+    assert meshcat.HasPath("/drake/visualizer") and meshcat.HasPath("/belief")
+    status = [b for b in meshcat.GetButtonNames() if b.startswith("done")]
+    assert status == ["done after 1 step (budget)"]
+
+
+def test_completion_agent_integrates_with_v_o(tmp_path):
+    path = tmp_path / "completion.pt"
+    CompletionModel.create(GRID, base_channels=4, levels=2).save(path, {"note": "untrained"})
+    config = _config()
+    config.completion_weights = str(path)
+    record = run_episode(SCENE, "rmc", 1, 0, config)
+    assert record["agent"] == "rmc" and record["final"]["steps"] == 1
+
+
+# Configuration and command line.
+
+
+def test_scenario_file_holds_the_defaults():
+    assert dataclasses.asdict(load_episode_config(EPISODE_YAML)) == \
+        dataclasses.asdict(EpisodeConfig())
+
+
+def _scene_file(tmp_path):
+    path = tmp_path / "scene.yaml"
+    save_scene(SCENE, path)
+    config = tmp_path / "episode.yaml"
+    config.write_text(f"voxel_size: {GRID.voxel_size}\ncompletion_weights: {tmp_path}/none.pt\n")
+    return path, config
+
+
+def test_msdm_run_prints_the_record_and_saves_the_belief(tmp_path, capsys):
+    scene, config = _scene_file(tmp_path)
+    out = tmp_path / "belief.npz"
+    assert main(["run", "--scene", str(scene), "--agent", "random", "--budget", "1", "--seed",
+                 "0", "--json", "--kinematic-views", "--config", str(config),
+                 "--save-belief", str(out)]) == 0
+    record = json.loads(capsys.readouterr().out)
+    assert record["scene"] == "can_and_box" and record["final"]["steps"] == 1
+    with np.load(out) as saved:
+        assert set(saved.files) == {"occ_alpha", "occ_beta", "sem_alpha", "gt_occ", "gt_sem"}
+        assert saved["occ_alpha"].shape == GRID.shape and saved["gt_sem"].shape == GRID.shape[:2]
+
+
+def test_missing_weights_are_named_with_a_hint(tmp_path, capsys):
+    scene, config = _scene_file(tmp_path)
+    assert main(["run", "--scene", str(scene), "--agent", "msm", "--budget", "1", "--seed", "0",
+                 "--config", str(config)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "none.pt does not exist" in err
+    assert "msdm train completion" in err
+
+
+def test_msdm_run_with_a_bad_scene_file_exits_2_with_one_line(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("format: msdm-scene/1\nobjects:\n  - class: teapot\n    xyz: [0, 0.1, 0]\n")
+    started = time.perf_counter()
+    result = subprocess.run([sys.executable, "-m", "msdm_drake.cli", "run", "--scene", str(bad),
+                             "--agent", "random", "--budget", "2", "--seed", "0"],
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode == 2 and result.stdout == ""
+    (line,) = result.stderr.strip().splitlines()
+    assert "teapot" in line and str(bad) in line
+    assert time.perf_counter() - started < 60
+
+
+class LookAt:
+    """A scripted agent that always asks for one view."""
+
+    name = "look_at"
+    uses_completion = False
+
+    def __init__(self, view: int):
+        self.view = view
+
+    def reset(self, seed):
+        pass
+
+    def decide(self, belief, q, step, info):
+        return ViewAction(self.view)
+
+
+def test_a_view_without_motion_ends_the_episode_with_an_error():
+    record = run_episode(SCENE, LookAt(999), 2, 0, _config())
+    final = record["final"]
+    assert record["steps"] == [] and final["steps"] == 0
+    assert final["error"] == final["stop"] and "no motion to view 999" in final["error"]
+
+
+def test_unknown_agent_is_refused():
+    with pytest.raises(MsdmError, match="unknown agent"):
+        run_episode(SCENE, "oracle", 1, 0, _config())
