@@ -18,7 +18,7 @@ from msdm_drake.scene.views import look_at
 
 CAMERA = WristCameraConfig()
 
-#: Camera poses in S: in front of the opening, one inside the box, one above the shelf (its
+#: Camera poses in S: three in front of the opening, one inside the box, one above the shelf (its
 #: rays pass through the top board) and one beside it (through the side wall).
 POSES = [
     look_at((0.05, -0.3, 0.25), (0.0, 0.2, 0.1)),
@@ -178,8 +178,7 @@ def test_batch_equals_loop(coarse, monkeypatch):
     p = np.stack([random_p(grid, s) for s in range(5)])
     loop = torch.stack([rays.information_gain(q) for q in p])
     torch.testing.assert_close(rays.information_gain_batch(p), loop)
-    two_beliefs = 2 * rays.num_views * (rays.num_voxels + 1)
-    monkeypatch.setattr(ig, "_MAX_TARGET", two_beliefs)  # evaluated in chunks of 2
+    monkeypatch.setattr(ig, "_CPU_CHUNK", 2)  # two beliefs at a time (and one left over)
     torch.testing.assert_close(rays.information_gain_batch(torch.from_numpy(p)), loop)
 
 

@@ -64,7 +64,10 @@ _BUCKET = 8
 _TINY = 1e-30
 #: Voxels per tile of the pair evaluation on a CPU (a GPU takes all voxels at once).
 _PAIR_TILE = 8192
-#: Largest number of floats in one scatter target (beliefs x views x voxels) at a time.
+#: Beliefs evaluated together on a CPU: one at a time is fastest there (the scatter target
+#: stays small). A GPU takes as many as fit in :data:`_MAX_TARGET` floats of target
+#: (beliefs x views x voxels).
+_CPU_CHUNK = 1
 _MAX_TARGET = 1 << 26
 
 
@@ -372,7 +375,8 @@ class ViewRays:
 
     def _gains(self, p: torch.Tensor) -> torch.Tensor:
         """(B, V) OIG of every view for (B, N) p_occ, in chunks of beliefs (bounded memory)."""
-        chunk = max(1, _MAX_TARGET // (self.num_views * (self.num_voxels + 1)))
+        chunk = (_CPU_CHUNK if self.device.type == "cpu"
+                 else max(1, _MAX_TARGET // (self.num_views * (self.num_voxels + 1))))
         out = []
         for p_chunk in p.split(chunk):
             vis, entropy = self._visibility(p_chunk)
