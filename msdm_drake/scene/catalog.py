@@ -170,10 +170,12 @@ class Catalog:
         raise MsdmError(f"unknown class id {class_id}")
 
     @staticmethod
-    def with_meshes(folder: str | Path) -> "Catalog":
+    def with_meshes(folder: str | Path, cache: str | Path | None = None) -> "Catalog":
         """The built-in catalog, with each class whose ``<name>.obj`` is in ``folder`` using it.
 
         A mesh's geometry replaces the primitives for rendering, contact and ground truth.
+        Drake's VTK renderer needs vertex normals: a mesh without them is re-exported with
+        normals once into ``cache`` (default: ``<MSDM_CACHE_DIR>/user_meshes``).
         """
         folder = Path(folder)
         if not folder.is_dir():
@@ -181,8 +183,36 @@ class Catalog:
         classes = []
         for c in _CLASSES:
             mesh = folder / f"{c.name}.obj"
-            classes.append(ObjectClass(**{**c.__dict__, "mesh": mesh}) if mesh.exists() else c)
+            if mesh.exists():
+                classes.append(ObjectClass(**{**c.__dict__, "mesh": _with_normals(mesh, cache)}))
+            else:
+                classes.append(c)
         return Catalog(tuple(classes))
+
+
+def _with_normals(mesh: Path, cache: str | Path | None) -> Path:
+    """``mesh`` itself if it has vertex normals, else a cached copy with normals."""
+    import hashlib
+    import os
+
+    import trimesh
+
+    from msdm_drake.scene.cache import cache_root
+
+    text = mesh.read_bytes()
+    if b"\nvn " in text:
+        return mesh
+    out = Path(cache or cache_root()) / "user_meshes" / f"{mesh.stem}-{hashlib.sha256(text).hexdigest()[:16]}.obj"
+    if not out.exists():
+        try:
+            loaded = trimesh.load(mesh, force="mesh")
+        except Exception as e:  # trimesh raises many types for a malformed file
+            raise MsdmError(f"{mesh}: not a readable OBJ mesh ({e.__class__.__name__})") from None
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = out.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(trimesh.exchange.obj.export_obj(loaded, include_normals=True))
+        tmp.replace(out)
+    return out
 
 
 DEFAULT_CATALOG = Catalog()

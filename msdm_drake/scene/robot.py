@@ -74,6 +74,7 @@ from pydrake.multibody.tree import (
 from pydrake.solvers import Solve
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.scene.cache import cache_root
 from msdm_drake.scene.shelf import BACKGROUND_LABEL
 
 #: Model instance name of the arm and gripper.
@@ -138,11 +139,6 @@ class Ur5Handles:
     gripper_body: RigidBody
     joint_names: tuple[str, ...]
     q_home: np.ndarray
-
-
-def cache_root() -> Path:
-    """Root of msdm_drake's on-disk caches: ``$MSDM_CACHE_DIR`` or ``~/.cache/msdm_drake``."""
-    return Path(os.environ.get("MSDM_CACHE_DIR") or Path.home() / ".cache" / "msdm_drake")
 
 
 def _share_dir() -> Path:
