@@ -41,7 +41,6 @@ background label ``RenderLabel(0)``, so label images hold only object labels.
 from __future__ import annotations
 
 import functools
-import os
 import shutil
 import tempfile
 import xml.etree.ElementTree as ET
