@@ -21,7 +21,8 @@ the naive posterior ``n`` (the previous belief plus the observation's evidence t
 ``mapping.naive_update.NaiveWeights()``), and the head starts at zero, so an untrained v_o is
 exactly the naive occupancy-grid update and training learns only what completion adds
 (occluded space, object shapes). This trains in minutes where the direct output needed hours
-on this CPU.
+on this CPU. (The evidence seen by the inverse softplus is floored at 0.5, so an untouched
+voxel's alpha or beta starts at 1.5 instead of 1: same mean, a trainable slope.)
   evidential  alpha = 1 + softplus(softplus^-1(n_alpha - 1) + r) per z bin, likewise beta and
               the semantic alphas: still "evidence + 1" through a softplus, as in Sensoy et al.
   plain twin  occupancy logits logit(n_p) + r and class logits log(n_sem_p) + r; as a belief,
@@ -48,8 +49,10 @@ PLAIN_OCC_PSEUDO_COUNT = 2.0
 #: Smallest probability a plain-twin belief holds, so every concentration stays above
 #: ``belief.MIN_CONCENTRATION`` (1e-3): alpha, beta >= 2e-3 and sem >= 0.015.
 _PLAIN_MIN_PROB = 1e-3
-#: Smallest evidence the residual head's inverse softplus sees (keeps it finite).
-_MIN_EVIDENCE = 1e-4
+#: Smallest evidence the residual head's inverse softplus sees. Not tiny: softplus' slope at
+#: softplus^-1(e) is about e for small e, so evidence the naive update never gave (an occluded
+#: voxel's alpha - 1 = 0) could not be raised by training; at 0.5 the slope is 0.39.
+_MIN_EVIDENCE = 0.5
 
 
 class BeliefTensors(NamedTuple):
