@@ -141,6 +141,7 @@ def test_shapes_and_alphas_at_least_one(voxel_size):
 def test_batch_predict_equals_single_predict():
     torch.manual_seed(0)
     model = PushModel.create(GRID, base_channels=8, levels=2)
+    torch.nn.init.normal_(model.net.head.weight, std=0.05)  # the head starts at zero
     belief = _random_belief(GRID, 1)
     zetas = [_params(GRID, seed) for seed in range(3)]
     batch = model.predict_batch(belief, zetas)
@@ -297,3 +298,15 @@ def test_weights_refusals(tmp_path):
     push.write_bytes(push.read_bytes()[:100])
     with pytest.raises(MsdmError, match="push.pt does not match the sha256"):
         PushModel.load(push)
+
+
+def test_untrained_push_model_predicts_nothing_moved():
+    """The residual head starts at zero: v_a before training = the pre-push belief."""
+    model = PushModel.create(GRID, base_channels=8, levels=2)
+    belief = _random_belief(GRID, 1)
+    belief.alpha += 0.5  # above the residual's 0.5 evidence floor
+    belief.beta += 0.5
+    belief.sem += 0.5
+    post, _ = model.predict(belief, _params(GRID, 0))
+    np.testing.assert_allclose(post.p_occupied(), belief.p_occupied(), atol=1e-4)
+    np.testing.assert_allclose(post.sem, belief.sem, rtol=1e-4)

@@ -220,6 +220,12 @@ def _inverse_softplus(x: Tensor) -> Tensor:
     return x + torch.log(-torch.expm1(-x))
 
 
+def residual_concentration(base: Tensor, out: Tensor) -> Tensor:
+    """``1 + softplus(softplus^-1(max(base - 1, floor)) + out)``: concentrations >= 1 that equal
+    ``base`` (where ``base - 1`` is above the floor) when ``out`` is zero."""
+    return F.softplus(_inverse_softplus((base - 1.0).clamp_min(_MIN_EVIDENCE)) + out) + 1.0
+
+
 def naive_posterior(belief: BeliefTensors, evidence: EvidenceTensors,
                     weights: NaiveWeights = NaiveWeights()) -> BeliefTensors:
     """The naive update (``naive_update.apply_evidence``) on tensors: the residual's base."""
@@ -250,8 +256,8 @@ class CompletionNet(UNet2d):
         """Split the (B, X, Y, out_channels) head output into a belief (and logits)."""
         nz, k = self.config.shape[2], self.config.num_classes
         if self.config.evidential:
-            base = torch.cat((naive.alpha, naive.beta, naive.sem), dim=-1) - 1.0
-            ev = F.softplus(_inverse_softplus(base.clamp_min(_MIN_EVIDENCE)) + out) + 1.0
+            ev = residual_concentration(torch.cat((naive.alpha, naive.beta, naive.sem), dim=-1),
+                                        out)
             belief = BeliefTensors(alpha=ev[..., :nz], beta=ev[..., nz:2 * nz],
                                    sem=ev[..., 2 * nz:])
             return NetOutput(belief, None, None)

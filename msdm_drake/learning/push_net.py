@@ -17,9 +17,13 @@ Input, ``in_channels = 3 Z + K + 7`` channels over (X, Y):
           heights     the fingertip's start and end heights z / 0.4 m, constant planes (2).
           sigma = ``ZETA_SIGMA`` = 2 cm at every voxel size.
 
-Output, ``out_channels = 4 Z + K``, all ``softplus(.) + 1`` (evidential):
-  the post-push belief  alpha, beta per z bin and semantic Dirichlet (K) per column, and
-  the change Beta       change_alpha, change_beta per z bin over "the voxel's occupancy flips".
+Output, ``out_channels = 4 Z + K``, evidential (concentrations >= 1):
+  the post-push belief  alpha, beta per z bin and semantic Dirichlet (K) per column, residual
+                        over the pre-push belief (``networks.residual_concentration``; the
+                        head starts at zero, so an untrained v_a predicts "nothing moved",
+                        the baseline it has to beat, and training learns the change), and
+  the change Beta       change_alpha, change_beta = softplus(.) + 1 per z bin over "the
+                        voxel's occupancy flips".
 
 Size: the planner scores K = 10 candidate pushes per decision in one batch. With the default
 ``base_channels = 16``, ``levels = 3`` (0.53 M parameters at 1 cm) that batch took 0.15 s at
@@ -35,7 +39,12 @@ import torch
 import torch.nn.functional as F
 from torch import Tensor
 
-from msdm_drake.learning.networks import BeliefTensors, UNet2d, encode_belief
+from msdm_drake.learning.networks import (
+    BeliefTensors,
+    UNet2d,
+    encode_belief,
+    residual_concentration,
+)
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -151,6 +160,8 @@ class PushNet(UNet2d):
         self.register_buffer("xs", torch.as_tensor(xs, dtype=torch.float32), persistent=False)
         self.register_buffer("ys", torch.as_tensor(ys, dtype=torch.float32), persistent=False)
         self.height = float(config.shape[2] * config.voxel_size)
+        torch.nn.init.zeros_(self.head.weight)
+        torch.nn.init.zeros_(self.head.bias)
 
     def forward(self, belief: BeliefTensors, zeta: PushTensors) -> PushNetOutput:
         """Belief tensors (B, X, Y, Z) / (B, X, Y, K) and B pushes -> the outputs, batch B."""
@@ -160,8 +171,10 @@ class PushNet(UNet2d):
                              f"{self.config.shape}")
         x_in = torch.cat((encode_belief(belief),
                           encode_push(zeta, self.xs, self.ys, self.height)), dim=1)
-        ev = F.softplus(self.trunk(x_in)) + 1.0
+        out = self.trunk(x_in)
         nz, k = self.config.shape[2], self.config.num_classes
-        post = BeliefTensors(alpha=ev[..., :nz], beta=ev[..., nz:2 * nz],
-                             sem=ev[..., 2 * nz:2 * nz + k])
-        return PushNetOutput(post, ev[..., 2 * nz + k:3 * nz + k], ev[..., 3 * nz + k:])
+        post = residual_concentration(torch.cat(belief, dim=-1), out[..., :2 * nz + k])
+        change = F.softplus(out[..., 2 * nz + k:]) + 1.0
+        return PushNetOutput(BeliefTensors(alpha=post[..., :nz], beta=post[..., nz:2 * nz],
+                                           sem=post[..., 2 * nz:]),
+                             change[..., :nz], change[..., nz:])
