@@ -287,6 +287,62 @@ def _demo(args) -> None:
     _print_record(_episode(args, scene, "msdm", None, 0, print_status=True))
 
 
+def _diagram(args) -> None:
+    from msdm_drake.eval.episode import DEMO_SCENE, locate, make_agent
+    from msdm_drake.scene.scene_file import load_scene
+    from msdm_drake.systems.diagram_picture import (
+        dot_executable,
+        episode_graphviz,
+        output_format,
+        render_graphviz,
+    )
+
+    if output_format(args.out) != "dot":
+        dot_executable()  # No Graphviz: fail before building anything.
+    config = _episode_config(args)
+    scene = load_scene(args.scene or locate(DEMO_SCENE, "demo scene"))
+    policy, completion = make_agent(args.agent, config)
+    meshcat = None
+    if config.meshcat:
+        from msdm_drake.systems.scene_viewer import localhost_meshcat
+
+        meshcat = localhost_meshcat()
+    source = episode_graphviz(scene, policy, config, completion, args.depth, meshcat)
+    print(f"{render_graphviz(source, args.out)}: the episode Diagram (agent {args.agent}, "
+          f"depth {args.depth}{', with Meshcat' if meshcat is not None else ''})")
+
+
+def _evaluate(args) -> None:
+    from msdm_drake.eval.batch import run_batch
+    from msdm_drake.eval.batch_config import load_batch
+
+    batch = load_batch(args.config, results=args.out)
+    summary = run_batch(batch, workers=args.workers, backend=args.backend,
+                        address=args.address, resume=args.resume,
+                        retry_failed=args.retry_failed, progress=not args.no_progress,
+                        dry_run=args.dry_run)
+    if args.dry_run:
+        info = batch.describe()
+        print(json.dumps({**info, "runs_to_do": summary.planned_runs,
+                          "records_done": summary.skipped_records}))
+        return
+    failed = (f", {summary.failed_runs} failed (status failed in the results)"
+              if summary.failed_runs else "")
+    print(f"{summary.results}: {summary.runs} runs, {summary.records} records written"
+          f"{failed}; {summary.skipped_records} records were already there; "
+          f"{summary.wall_s:.0f} s")
+
+
+def _report(args) -> None:
+    from msdm_drake.eval.report import make_report
+
+    result = make_report(args.results, args.out)
+    missed = [g for g in result["targets"] if g["status"] == "MISSED"]
+    print(f"{args.out}/report.md: {result['records']} records, {result['failed']} failed, "
+          f"figures {', '.join(result['figures'].values()) or 'none'}; "
+          f"{len(missed)} targets missed")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="msdm", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -398,6 +454,40 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scene", help="another scene file")
     p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
     p.set_defaults(func=_demo)
+    p = sub.add_parser("diagram", help="render the episode Diagram's system graph (Graphviz)")
+    p.add_argument("--out", required=True, help="picture to write: .svg, .png, .pdf, or .dot "
+                   "(the Graphviz text; needs no Graphviz)")
+    p.add_argument("--depth", type=int, default=1, help="levels of nested Diagrams to open "
+                   "(default 1: the station as one box; 2: its plant, scene graph, camera)")
+    p.add_argument("--meshcat", action="store_true", help="include the Meshcat visualizers "
+                   "and status display (as in `msdm demo --meshcat`)")
+    p.add_argument("--agent", default="random", choices=["random", "rmc", "msm", "msdm", "vpp"],
+                   help="the planner's agent (default random: needs no weights)")
+    p.add_argument("--scene", help="scene file (default: the demo scene)")
+    p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
+    p.set_defaults(func=_diagram)
+    p = sub.add_parser("evaluate", help="run an evaluation batch into a results file "
+                       "(resumable; local processes or Ray)")
+    p.add_argument("--config", required=True, help="batch config YAML (experiments/fig3.yaml)")
+    p.add_argument("--out", help="results file (JSON lines; default: the config's results)")
+    p.add_argument("--workers", type=int, help="local: processes (default 1, in this "
+                   "process); ray: tasks in flight (default: the cluster's CPUs)")
+    p.add_argument("--backend", choices=["local", "ray"], default="local")
+    p.add_argument("--address", help="ray: the cluster (auto, ray://host:10001; default: "
+                   "start a local instance)")
+    p.add_argument("--resume", action="store_true", help="continue the results file, "
+                   "skipping the episodes it holds")
+    p.add_argument("--retry-failed", dest="retry_failed", action="store_true",
+                   help="with --resume: run the failed episodes again")
+    p.add_argument("--dry-run", dest="dry_run", action="store_true",
+                   help="print what the batch would run (JSON) and exit")
+    p.add_argument("--no-progress", dest="no_progress", action="store_true",
+                   help="no progress bar")
+    p.set_defaults(func=_evaluate)
+    p = sub.add_parser("report", help="Markdown + PNG report of evaluation results")
+    p.add_argument("results", nargs="+", help="results files (JSON lines)")
+    p.add_argument("--out", required=True, help="report folder")
+    p.set_defaults(func=_report)
     return parser
 
 

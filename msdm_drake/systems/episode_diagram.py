@@ -231,9 +231,11 @@ def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig,
         MeshcatVisualizer.AddToBuilder(builder, station.diagram.GetOutputPort("query_object"),
                                        meshcat)
         visualizer = builder.AddSystem(BeliefVisualizer(meshcat, station.X_WS))
+        visualizer.set_name("belief_visualizer")
         builder.Connect(belief.GetOutputPort("belief"), visualizer.get_input_port())
     if meshcat is not None or config.print_status:
         hud = builder.AddSystem(StatusHud(meshcat, config.print_status))
+        hud.set_name("status_hud")
         builder.Connect(planner.GetOutputPort("status"), hud.get_input_port())
     diagram = builder.Build()
     diagram.set_name("msdm_episode")
