@@ -1,0 +1,354 @@
+"""Evaluation batch configs (``msdm evaluate --config FILE``) and the episodes they name.
+
+A batch config is a YAML file of :class:`BatchConfig` (``pydrake.common.yaml.yaml_load_typed``
+through :func:`~msdm_drake.config_files.load_config`; every key but ``scene_sets`` and
+``agents`` is optional)::
+
+    results: experiments/results/fig3.jsonl   # JSON lines, one per episode (--out overrides)
+    episode_config: diagrams/episode.yaml     # the scenario (default: the shipped one)
+    kinematic_views: true                     # batch setting: fast view-to-view moves
+    voxel_size: null                          # override the scenario's voxel size, m
+    budgets: [5, 10]
+    derive_budgets: true        # run the largest budget only, smaller ones = its first steps
+    repeats: 4                  # seeds per scene for the stochastic agents (random, rmc)
+    seed: 0                     # episode seeds are seed, seed + 1, ..., seed + repeats - 1
+    save_beliefs: false         # keep each episode's final belief (.npz) beside the results
+    scene_sets:
+      - name: random
+        random: {first_seed: 1000000, count: 100}   # sampled + settled scenes, by seed
+      - name: handcrafted
+        folder: experiments/scenes/handcrafted      # every *.yaml scene file in the folder
+    agents:
+      - name: random
+      - name: msm
+      - name: msm_plain                             # a variant: another name, overrides
+        agent: msm
+        completion_weights: models/completion_plain.pt
+
+**Scene sets.** ``random``: scenes sampled by :func:`~msdm_drake.scene.settle.
+sample_settled_scene` of ``kind`` (``random`` or ``structured``) for the seeds
+``first_seed .. first_seed + count - 1`` (named ``<kind>_<seed>``; the training data used
+seeds 0-399 and the held-out maps 500000+, so the default evaluation seeds start at
+1000000), optionally with a fixed number of ``objects``. ``folder``: every ``*.yaml`` file of
+a folder, sorted by file name (``limit``: the first N only); a scene is named by its ``name``
+or else its file stem. ``files``: a list of scene files. Scene names must be unique across
+the sets (an episode is identified by scene name, agent name, budget and seed).
+
+**Agents.** ``name`` is what the results and the report call the agent; ``agent`` the policy
+it runs (``random``, ``rmc``, ``msm``, ``msdm``, ``vpp``; default: ``name``);
+``completion_weights`` / ``push_weights`` replace the scenario's weights files;
+``repeats`` replaces the batch's repeats (default: ``repeats`` for the stochastic agents
+:data:`STOCHASTIC_AGENTS`, 1 for the others, as in the paper).
+
+**Budgets.** With ``derive_budgets`` (default) each (scene, agent, seed) runs once at the
+largest budget and every smaller budget's record is read from that episode's first steps
+(:func:`~msdm_drake.eval.batch.derive_record`). This is exact because no policy reads the
+budget: ``Policy.decide`` gets the belief, the arm configuration and the step index only,
+the budget enters solely through the stopping rule (``stop_reason``: budget first, then
+completion), so a budget-5 episode is the budget-10 episode stopped after step 5.
+``tests/test_batch.py`` checks it (budget 2 vs the first two steps of budget 3, for
+``random`` and ``msm``). :data:`BUDGET_AWARE_AGENTS` lists policies for which it would not hold
+(none); they are run once per budget.
+
+Paths (scene folders, weights, the scenario) are looked up in the working directory, then in
+the source checkout (:func:`~msdm_drake.eval.episode.locate`); ``results`` is relative to the
+working directory.
+"""
+
+# No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
+
+import dataclasses
+import json
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import List, Optional
+
+from msdm_drake.config_files import load_config
+from msdm_drake.errors import MsdmError
+from msdm_drake.planning.policy_config import AGENTS
+from msdm_drake.scene.sampler import SCENE_KINDS
+from msdm_drake.scene.scene_file import load_scene
+from msdm_drake.systems.episode_diagram import EpisodeConfig, load_episode_config
+
+#: Agents whose choices are random (repeated ``repeats`` times per scene, paper Sec. III-C).
+STOCHASTIC_AGENTS = frozenset({"random", "rmc"})
+#: Policies whose choices depend on the budget (their smaller budgets are run, not derived).
+BUDGET_AWARE_AGENTS = frozenset()
+#: Agent names: used in file names.
+_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
+
+
+@dataclass
+class RandomScenes:
+    """Sampled and settled scenes ``<kind>_<seed>`` for ``count`` seeds from ``first_seed``."""
+
+    first_seed: int = 1000000
+    count: int = 1
+    kind: str = "random"
+    objects: Optional[int] = None
+
+
+@dataclass
+class SceneSet:
+    """A named set of scenes: exactly one of ``random``, ``folder`` and ``files``."""
+
+    name: str = ""
+    random: Optional[RandomScenes] = None
+    folder: str = ""
+    files: List[str] = field(default_factory=list)
+    limit: Optional[int] = None
+
+
+@dataclass
+class AgentEntry:
+    """An agent of the batch: a name, the policy it runs and its overrides."""
+
+    name: str = ""
+    agent: str = ""
+    completion_weights: str = ""
+    push_weights: str = ""
+    repeats: Optional[int] = None
+
+    @property
+    def policy(self) -> str:
+        return self.agent or self.name
+
+
+@dataclass
+class BatchConfig:
+    """An evaluation batch (see the module docstring)."""
+
+    results: str = ""
+    episode_config: str = ""
+    kinematic_views: bool = True
+    voxel_size: Optional[float] = None
+    budgets: List[int] = field(default_factory=lambda: [5, 10])
+    derive_budgets: bool = True
+    repeats: int = 4
+    seed: int = 0
+    save_beliefs: bool = False
+    scene_sets: List[SceneSet] = field(default_factory=list)
+    agents: List[AgentEntry] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class SceneRef:
+    """One scene of a set: a file, or a sampled scene (``kind``, ``seed``, ``objects``)."""
+
+    scene_set: str
+    name: str
+    file: str | None = None
+    kind: str | None = None
+    seed: int | None = None
+    objects: int | None = None
+
+
+@dataclass
+class ResolvedAgent:
+    """An agent with its episode scenario (weights overrides applied) and its model files."""
+
+    name: str
+    policy: str
+    repeats: int
+    episode_config: EpisodeConfig
+    models: dict  # kind -> {"weights": path, "sha256": ..., "evidential": ...}
+
+
+@dataclass
+class Batch:
+    """A loaded, checked batch config: its scenes and agents resolved."""
+
+    config: BatchConfig
+    source: str
+    results: Path
+    episode_config: EpisodeConfig
+    scenes: list[SceneRef]
+    agents: list[ResolvedAgent]
+
+    def seeds(self, agent: ResolvedAgent) -> list[int]:
+        return [self.config.seed + r for r in range(agent.repeats)]
+
+    @property
+    def budgets(self) -> list[int]:
+        return sorted(set(self.config.budgets))
+
+    def derives(self, agent: ResolvedAgent) -> bool:
+        """True when the agent's smaller budgets are read from its largest-budget episode."""
+        return self.config.derive_budgets and agent.policy not in BUDGET_AWARE_AGENTS
+
+    def episode_count(self) -> int:
+        """Records the batch produces (scenes x agents x seeds x budgets)."""
+        return sum(len(self.scenes) * len(self.seeds(a)) * len(self.budgets) for a in self.agents)
+
+    def describe(self) -> dict:
+        """A JSON-ready summary (the batch meta file, ``--dry-run``)."""
+        sets: dict[str, int] = {}
+        for s in self.scenes:
+            sets[s.scene_set] = sets.get(s.scene_set, 0) + 1
+        return {"config": self.source, "results": str(self.results), "scene_sets": sets,
+                "agents": {a.name: {"policy": a.policy, "seeds": self.seeds(a),
+                                    "models": a.models} for a in self.agents},
+                "budgets": self.budgets, "derive_budgets": self.config.derive_budgets,
+                "records": self.episode_count()}
+
+
+def _locate(path: str, what: str) -> Path:
+    from msdm_drake.eval.episode import locate
+
+    return locate(path, what)
+
+
+def _model_info(path: Path) -> dict:
+    """Weights path, and the sha256 and evidential flag of its model card (when readable)."""
+    info = {"weights": str(path), "sha256": None, "evidential": None}
+    card = path.with_suffix(".json")
+    try:
+        data = json.loads(card.read_text())
+        info["sha256"] = data.get("sha256")
+        info["evidential"] = data.get("config", {}).get("evidential")
+    except (OSError, ValueError, AttributeError):
+        pass
+    return info
+
+
+def _scene_refs(s: SceneSet, where: str) -> list[SceneRef]:
+    kinds = [k for k, on in (("random", s.random is not None), ("folder", bool(s.folder)),
+                             ("files", bool(s.files))) if on]
+    if len(kinds) != 1:
+        raise MsdmError(f"{where}: give exactly one of random, folder or files"
+                        f"{' (got ' + ', '.join(kinds) + ')' if kinds else ''}")
+    if s.limit is not None and s.limit < 1:
+        raise MsdmError(f"{where}: limit must be >= 1, got {s.limit}")
+    if s.random is not None:
+        r = s.random
+        if r.kind not in SCENE_KINDS:
+            raise MsdmError(f"{where}: random.kind {r.kind!r} is not one of "
+                            f"{', '.join(SCENE_KINDS)}")
+        if r.count < 1 or r.first_seed < 0:
+            raise MsdmError(f"{where}: random needs count >= 1 and first_seed >= 0, got "
+                            f"count {r.count}, first_seed {r.first_seed}")
+        if r.objects is not None and r.objects < 1:
+            raise MsdmError(f"{where}: random.objects must be >= 1, got {r.objects}")
+        count = r.count if s.limit is None else min(r.count, s.limit)
+        return [SceneRef(s.name, f"{r.kind}_{seed}", kind=r.kind, seed=seed, objects=r.objects)
+                for seed in range(r.first_seed, r.first_seed + count)]
+    if s.folder:
+        folder = _locate(s.folder, f"{where}: scene folder")
+        if not folder.is_dir():
+            raise MsdmError(f"{where}: scene folder {folder} is not a folder")
+        files = sorted(folder.glob("*.yaml"))
+        if not files:
+            raise MsdmError(f"{where}: scene folder {folder} holds no *.yaml scene files")
+    else:
+        files = [_locate(f, f"{where}: scene file") for f in s.files]
+    files = files if s.limit is None else files[:s.limit]
+    refs = []
+    for f in files:
+        scene = load_scene(f)  # A bad scene file is a config error, before anything runs.
+        refs.append(SceneRef(s.name, scene.name or f.stem, file=str(f.resolve())))
+    return refs
+
+
+def _resolve_agent(entry: AgentEntry, where: str, base: EpisodeConfig,
+                   repeats: int) -> ResolvedAgent:
+    from msdm_drake.eval.episode import model_files
+
+    if not entry.name or not _NAME.match(entry.name):
+        raise MsdmError(f"{where}: name must be letters, digits, '_', '.' or '-', got "
+                        f"{entry.name!r}")
+    if entry.policy not in AGENTS:
+        raise MsdmError(f"{where}: unknown agent {entry.policy!r}; expected one of "
+                        f"{', '.join(AGENTS)} (or give agent: for a variant)")
+    if entry.repeats is not None and entry.repeats < 1:
+        raise MsdmError(f"{where}: repeats must be >= 1, got {entry.repeats}")
+    config = dataclasses.replace(base)
+    if entry.completion_weights:
+        config.completion_weights = entry.completion_weights
+    if entry.push_weights:
+        config.push_weights = entry.push_weights
+    try:
+        files = model_files(entry.policy, config)  # Missing weights: fail before any episode.
+    except MsdmError as e:
+        raise MsdmError(f"{where} ({entry.name}): {e}") from None
+    config.completion_weights = str(files.get("completion", config.completion_weights))
+    config.push_weights = str(files.get("push", config.push_weights))
+    if entry.repeats is not None:
+        n = entry.repeats
+    else:
+        n = repeats if entry.policy in STOCHASTIC_AGENTS else 1
+    return ResolvedAgent(entry.name, entry.policy, n, config,
+                         {kind: _model_info(Path(path)) for kind, path in files.items()})
+
+
+def load_batch(path: str | Path, results: str | Path | None = None) -> Batch:
+    """Reads and checks a batch config; ``results`` replaces its ``results`` path.
+
+    Raises:
+        MsdmError: a one-line message naming the file and the problem (unknown keys, no
+            scene sets or agents, duplicate names, unknown agents, missing folders, scene
+            files or weights, bad budgets or repeats).
+    """
+    path = Path(path)
+    config = load_config(path, BatchConfig, defaults=BatchConfig())
+    where = str(path)
+    out = str(results) if results else config.results
+    if not out:
+        raise MsdmError(f"{where}: no results file (set results: or pass --out)")
+    if not config.budgets or any(b < 1 for b in config.budgets):
+        raise MsdmError(f"{where}: budgets must be a non-empty list of integers >= 1, got "
+                        f"{config.budgets}")
+    if config.repeats < 1:
+        raise MsdmError(f"{where}: repeats must be >= 1, got {config.repeats}")
+    if config.seed < 0:
+        raise MsdmError(f"{where}: seed must be >= 0, got {config.seed}")
+    if not config.scene_sets:
+        raise MsdmError(f"{where}: no scene_sets")
+    if not config.agents:
+        raise MsdmError(f"{where}: no agents")
+    try:
+        base = load_episode_config(_locate(config.episode_config, "episode config")
+                                   if config.episode_config else None)
+    except MsdmError as e:
+        raise MsdmError(f"{where}: episode_config: {e}") from None
+    base.planner = dataclasses.replace(base.planner,
+                                       kinematic_views=bool(config.kinematic_views))
+    base.meshcat = False
+    base.print_status = False
+    if config.voxel_size is not None:
+        base.voxel_size = float(config.voxel_size)
+    try:
+        base.validate()
+    except MsdmError as e:
+        raise MsdmError(f"{where}: {e}") from None
+
+    scenes: list[SceneRef] = []
+    set_names = set()
+    for i, s in enumerate(config.scene_sets):
+        here = f"{where}: scene_sets[{i}]"
+        if not s.name or not _NAME.match(s.name):
+            raise MsdmError(f"{here}: name must be letters, digits, '_', '.' or '-', got "
+                            f"{s.name!r}")
+        if s.name in set_names:
+            raise MsdmError(f"{here}: duplicate scene set name {s.name!r}")
+        set_names.add(s.name)
+        try:
+            scenes.extend(_scene_refs(s, f"{here} ({s.name})"))
+        except MsdmError as e:
+            message = str(e)
+            raise MsdmError(message if message.startswith(here) else f"{here}: {message}") \
+                from None
+    seen: dict[str, str] = {}
+    for ref in scenes:
+        if ref.name in seen:
+            raise MsdmError(f"{where}: scene name {ref.name!r} appears twice (sets "
+                            f"{seen[ref.name]} and {ref.scene_set}); names must be unique")
+        seen[ref.name] = ref.scene_set
+
+    agents: list[ResolvedAgent] = []
+    for i, entry in enumerate(config.agents):
+        agent = _resolve_agent(entry, f"{where}: agents[{i}]", base, config.repeats)
+        if any(a.name == agent.name for a in agents):
+            raise MsdmError(f"{where}: agents[{i}]: duplicate agent name {agent.name!r}")
+        agents.append(agent)
+    return Batch(config, str(path), Path(out), base, scenes, agents)

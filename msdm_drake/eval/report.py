@@ -1,0 +1,624 @@
+"""``msdm report RESULTS... --out DIR``: Markdown and PNG figures from evaluation results.
+
+Reads one or more results files (:mod:`~msdm_drake.eval.results`; the last record of a key
+wins, failed records are listed, not averaged) and writes to ``DIR``:
+
+* ``report.md``: what was read (files, records, failures, sessions with command, wall time
+  and cores from each file's ``.meta.json``), the tables below, the issue's targets each
+  marked *met* or *MISSED* with the numbers, and the figures;
+* ``fig3.png``: the Fig. 3 analogue: occupancy IoU, semantic mIoU, occupancy ECE and
+  semantic mECE per agent, one row per scene set, budgets side by side, mean ± std over
+  the episodes (scenes x repeats);
+* ``table1.png`` and a table: the Table I analogue: ``msm`` with the evidential vs the
+  plain completion model (agents whose ``policy`` is ``msm``, told apart by the
+  ``evidential`` flag of their completion model's card), pooled over the scene sets, the
+  paper's published numbers beside ours;
+* ``reliability.png``: reliability diagrams of the final beliefs at each agent's largest
+  budget (pooled per-bin sums of ``final.reliability``), occupancy and semantics per scene
+  set;
+* ``steps.png``: occupancy IoU and semantic mIoU versus step (mean ± std over the
+  episodes run at the largest budget; an episode that stopped early keeps its last value);
+* ``summary.json``: every number of the tables.
+
+The paper's Fig. 3 is a plot whose values are not in its text; the report sets beside ours
+what the text states (msdm above 0.90 occupancy IoU after five steps; msdm best on accuracy
+and calibration) and Table I's numbers, which are in the text.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.eval.results import (
+    failed,
+    latest_records,
+    read_results,
+    write_json_atomic,
+)
+from msdm_drake.planning.policy_config import AGENTS
+
+METRICS = ("occ_iou", "sem_miou", "occ_ece", "sem_mece")
+LABELS = {"occ_iou": "Occ. IoU ↑", "sem_miou": "Sem. mIoU ↑", "occ_ece": "Occ. ECE ↓",
+          "sem_mece": "Sem. mECE ↓"}
+#: Table I of the paper (Information Gain + map completion agent, i.e. msm):
+#: (kind, budget) -> (occ IoU, sem mIoU, occ ECE, sem mECE).
+PAPER_TABLE1 = {
+    ("plain", 5): (0.8570, 0.6104, 0.0370, 0.3411),
+    ("evidential", 5): (0.8750, 0.6968, 0.0109, 0.2470),
+    ("plain", 10): (0.8927, 0.6899, 0.0257, 0.2683),
+    ("evidential", 10): (0.8859, 0.7423, 0.0074, 0.2062),
+}
+#: The paper's claim on Fig. 3 (Sec. III-C): msdm's occupancy IoU after five steps.
+PAPER_MSDM_IOU_AT_5 = 0.90
+#: The paper's protocol (experiments/fig3.yaml): scenes and repeats of random and rmc.
+FULL_PROTOCOL_SCENES = 126
+FULL_PROTOCOL_REPEATS = 4
+
+
+def _side_meta(path: Path) -> dict | None:
+    stem = path.name.removesuffix(".jsonl")
+    meta = path.with_name(stem + ".meta.json")
+    try:
+        return json.loads(meta.read_text())
+    except (OSError, ValueError):
+        return None
+
+
+def load(paths: list[str | Path]) -> dict:
+    """Reads the results files: ``ok`` and ``failed`` records (last per key), ``bad_lines``
+    per file and each file's meta (or None)."""
+    records, bad, metas = [], {}, {}
+    for p in paths:
+        p = Path(p)
+        if not p.is_file():
+            raise MsdmError(f"{p}: no such results file")
+        r = read_results(p)
+        records.extend(r.records)
+        if r.bad_lines:
+            bad[str(p)] = r.bad_lines
+        metas[str(p)] = _side_meta(p)
+    latest = latest_records(records)
+    ok = [r for r in latest if not failed(r)]
+    if not latest:
+        raise MsdmError(f"{', '.join(map(str, paths))}: no episode records")
+    return {"ok": ok, "failed": [r for r in latest if failed(r)], "bad_lines": bad,
+            "meta": metas}
+
+
+def _order_agents(names) -> list[str]:
+    names = list(dict.fromkeys(names))
+    known = [a for a in AGENTS if a in names]
+    return known + sorted(n for n in names if n not in known)
+
+
+def _stats(values) -> dict:
+    v = np.array([x for x in values if x is not None and math.isfinite(x)], float)
+    if v.size == 0:
+        return {"mean": None, "std": None, "n": 0}
+    return {"mean": float(v.mean()), "std": float(v.std(ddof=1)) if v.size > 1 else 0.0,
+            "n": int(v.size)}
+
+
+def aggregate(records: list[dict]) -> dict:
+    """``{scene_set: {agent: {budget: {metric: {"mean", "std", "n"}}}}}`` of the finals."""
+    groups = defaultdict(list)
+    for r in records:
+        groups[(r.get("scene_set", "all"), r["agent"], int(r["budget"]))].append(r)
+    out: dict = {}
+    for (s, a, b), rs in sorted(groups.items(), key=lambda kv: (kv[0][0], kv[0][2])):
+        out.setdefault(s, {}).setdefault(a, {})[b] = {
+            m: _stats([r["final"].get(m) for r in rs]) for m in METRICS}
+        out[s][a][b]["episodes"] = len(rs)
+        out[s][a][b]["ended_on_error"] = sum(bool(r["final"].get("error")) for r in rs)
+    return out
+
+
+def _fmt(stat: dict | None, digits: int = 3) -> str:
+    if not stat or stat.get("mean") is None:
+        return "–"
+    return f"{stat['mean']:.{digits}f} ± {stat['std']:.{digits}f}"
+
+
+def _mean(summary, s, a, b, m):
+    try:
+        return summary[s][a][b][m]["mean"]
+    except KeyError:
+        return None
+
+
+# Table I.
+
+
+def table1_agents(records: list[dict]) -> dict:
+    """``{"evidential": name, "plain": name}`` of the msm agents, by their completion model's
+    evidential flag (an agent named ``msm`` preferred for the evidential one)."""
+    kinds: dict[str, list[str]] = {"evidential": [], "plain": []}
+    for r in records:
+        if r.get("policy", r["agent"]) != "msm":
+            continue
+        flag = (r.get("models") or {}).get("completion", {}).get("evidential")
+        if flag is None:
+            continue
+        names = kinds["evidential" if flag else "plain"]
+        if r["agent"] not in names:
+            names.append(r["agent"])
+    out = {}
+    for kind, names in kinds.items():
+        if names:
+            out[kind] = "msm" if "msm" in names else names[0]
+    return out
+
+
+def table1(records: list[dict]) -> dict:
+    """The Table I analogue: ``{(kind, budget): {metric: stats}}`` pooled over scene sets,
+    and the agent names used."""
+    agents = table1_agents(records)
+    rows = {}
+    for kind, name in agents.items():
+        by_budget = defaultdict(list)
+        for r in records:
+            if r["agent"] == name:
+                by_budget[int(r["budget"])].append(r)
+        for b, rs in by_budget.items():
+            rows[(kind, b)] = {m: _stats([r["final"].get(m) for r in rs]) for m in METRICS}
+            rows[(kind, b)]["episodes"] = len(rs)
+    return {"agents": agents, "rows": rows}
+
+
+# Targets.
+
+
+def targets(summary: dict, t1: dict) -> list[dict]:
+    """The issue's targets: ``[{"target", "status": met|MISSED|n/a, "detail"}]``."""
+    out = []
+
+    def add(target, ok, detail):
+        out.append({"target": target, "status": "n/a" if ok is None else
+                    ("met" if ok else "MISSED"), "detail": detail})
+
+    for s in ("random", "handcrafted"):
+        chain = ("msdm", "msm", "rmc", "random")
+        values = [_mean(summary, s, a, 10, "occ_iou") for a in chain]
+        target = f"{s}, budget 10: occ IoU msdm ≥ msm > rmc > random"
+        if any(v is None for v in values):
+            add(target, None, "not all four agents at budget 10 on this set")
+        else:
+            ok = values[0] >= values[1] > values[2] > values[3]
+            add(target, ok, ", ".join(f"{a} {v:.3f}" for a, v in zip(chain, values)))
+    a, b = _mean(summary, "handcrafted", "msdm", 10, "occ_iou"), \
+        _mean(summary, "handcrafted", "vpp", 10, "occ_iou")
+    add("handcrafted, budget 10: occ IoU msdm ≥ vpp", None if None in (a, b) else a >= b,
+        "no data" if None in (a, b) else f"msdm {a:.3f}, vpp {b:.3f}")
+    v = _mean(summary, "random", "msdm", 5, "occ_iou")
+    add(f"random, budget 5: msdm occ IoU ≥ {PAPER_MSDM_IOU_AT_5:.2f} (paper's claim)",
+        None if v is None else v >= PAPER_MSDM_IOU_AT_5,
+        "no data" if v is None else f"msdm {v:.3f}")
+    rows = t1["rows"]
+    for b in sorted({b for _, b in rows}):
+        e, p = rows.get(("evidential", b)), rows.get(("plain", b))
+        target = f"budget {b}: evidential msm lower occ ECE and sem mECE than plain (Table I)"
+        if not e or not p or None in (e["occ_ece"]["mean"], p["occ_ece"]["mean"],
+                                      e["sem_mece"]["mean"], p["sem_mece"]["mean"]):
+            add(target, None, "need both msm variants")
+            continue
+        ok = (e["occ_ece"]["mean"] < p["occ_ece"]["mean"]
+              and e["sem_mece"]["mean"] < p["sem_mece"]["mean"])
+        add(target, ok, f"occ ECE {e['occ_ece']['mean']:.4f} vs {p['occ_ece']['mean']:.4f}, "
+                        f"sem mECE {e['sem_mece']['mean']:.4f} vs {p['sem_mece']['mean']:.4f}")
+    if not rows:
+        add("evidential msm better calibrated than plain (Table I)", None,
+            "no msm runs with both an evidential and a plain completion model")
+    return out
+
+
+# Reliability and steps.
+
+
+def reliability(records: list[dict]) -> dict:
+    """``{scene_set: {agent: {"budget", "occ": bins, "sem": bins}}}`` pooled over the
+    episodes at each agent's largest budget; bins ``{"mean_p", "accuracy", "count", "ece"}``."""
+    pooled: dict = {}
+    largest = defaultdict(int)
+    for r in records:
+        if r["final"].get("reliability"):
+            key = (r.get("scene_set", "all"), r["agent"])
+            largest[key] = max(largest[key], int(r["budget"]))
+    for r in records:
+        rel = r["final"].get("reliability")
+        key = (r.get("scene_set", "all"), r["agent"])
+        if not rel or int(r["budget"]) != largest[key]:
+            continue
+        slot = pooled.setdefault(key[0], {}).setdefault(key[1], {"budget": largest[key]})
+        for part in ("occ", "sem"):
+            sums = slot.setdefault(part, {k: np.zeros(rel["bins"]) for k in
+                                          ("count", "sum_p", "sum_y")})
+            for k in sums:
+                sums[k] += np.asarray(rel[part][k], float)
+    out: dict = {}
+    for s, agents in pooled.items():
+        for a, slot in agents.items():
+            entry = {"budget": slot["budget"]}
+            for part in ("occ", "sem"):
+                c, sp, sy = slot[part]["count"], slot[part]["sum_p"], slot[part]["sum_y"]
+                with np.errstate(invalid="ignore", divide="ignore"):
+                    mean_p = np.where(c > 0, sp / c, np.nan)
+                    acc = np.where(c > 0, sy / c, np.nan)
+                used = c > 0
+                ece = float(np.sum(c[used] * np.abs(mean_p[used] - acc[used])) / c.sum()) \
+                    if c.sum() else None
+                entry[part] = {"count": c.astype(int).tolist(),
+                               "mean_p": [None if np.isnan(x) else float(x) for x in mean_p],
+                               "accuracy": [None if np.isnan(x) else float(x) for x in acc],
+                               "ece": ece}
+            out.setdefault(s, {})[a] = entry
+    return out
+
+
+def step_curves(records: list[dict], metric: str) -> dict:
+    """``{scene_set: {agent: {"budget", "mean": [...], "std": [...], "n"}}}``: ``metric``
+    after steps 1..budget of the episodes run at each agent's largest budget."""
+    largest = defaultdict(int)
+    for r in records:
+        if "derived_from" not in r:
+            key = (r.get("scene_set", "all"), r["agent"])
+            largest[key] = max(largest[key], int(r["budget"]))
+    rows = defaultdict(list)
+    for r in records:
+        key = (r.get("scene_set", "all"), r["agent"])
+        if "derived_from" in r or int(r["budget"]) != largest[key] or not r["steps"]:
+            continue
+        values = [s.get(metric) for s in r["steps"]][:largest[key]]
+        values = [np.nan if v is None else float(v) for v in values]
+        values += [values[-1]] * (largest[key] - len(values))
+        rows[key].append(values)
+    out: dict = {}
+    for (s, a), vs in rows.items():
+        v = np.array(vs, float)
+        out.setdefault(s, {})[a] = {"budget": largest[(s, a)],
+                                    "mean": np.nanmean(v, axis=0).tolist(),
+                                    "std": (np.nanstd(v, axis=0, ddof=1) if len(v) > 1
+                                            else np.zeros(v.shape[1])).tolist(),
+                                    "n": len(vs)}
+    return out
+
+
+# Figures.
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _fig3(summary: dict, sets: list[str], agents: list[str], budgets: list[int],
+          path: Path) -> None:
+    plt = _plt()
+    fig, axes = plt.subplots(len(sets), len(METRICS), figsize=(4.2 * len(METRICS),
+                                                               3.2 * len(sets)), squeeze=False)
+    width = 0.8 / max(1, len(budgets))
+    colors = plt.get_cmap("Blues")(np.linspace(0.45, 0.9, max(1, len(budgets))))
+    for i, s in enumerate(sets):
+        for j, m in enumerate(METRICS):
+            ax = axes[i][j]
+            for k, b in enumerate(budgets):
+                means, stds = [], []
+                for a in agents:
+                    st = summary.get(s, {}).get(a, {}).get(b, {}).get(m, {})
+                    means.append(np.nan if st.get("mean") is None else st["mean"])
+                    stds.append(0.0 if st.get("std") is None else st["std"])
+                x = np.arange(len(agents)) + (k - (len(budgets) - 1) / 2) * width
+                ax.bar(x, means, width, yerr=stds, capsize=2, color=colors[k],
+                       label=f"budget {b}")
+            if m == "occ_iou" and s == "random":
+                ax.axhline(PAPER_MSDM_IOU_AT_5, color="tab:red", ls="--", lw=1,
+                           label="paper: msdm > 0.90 at 5")
+            ax.set_xticks(np.arange(len(agents)), agents, rotation=30, fontsize=8)
+            ax.set_title(f"{s}: {LABELS[m]}", fontsize=9)
+            if m in ("occ_iou", "sem_miou"):
+                ax.set_ylim(0, 1)
+            ax.grid(axis="y", alpha=0.3)
+            if i == 0 and j == 0:
+                ax.legend(fontsize=7)
+    fig.suptitle("Fig. 3 analogue: mean ± std over episodes", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _table1_fig(t1: dict, path: Path) -> None:
+    plt = _plt()
+    budgets = sorted({b for _, b in t1["rows"]} | {b for _, b in PAPER_TABLE1})
+    fig, axes = plt.subplots(1, len(METRICS), figsize=(3.6 * len(METRICS), 3.0), squeeze=False)
+    series = [("ours evidential", "evidential", False, "tab:blue"),
+              ("ours plain", "plain", False, "tab:orange"),
+              ("paper evidential", "evidential", True, "tab:blue"),
+              ("paper plain", "plain", True, "tab:orange")]
+    width = 0.2
+    for j, m in enumerate(METRICS):
+        ax = axes[0][j]
+        for k, (label, kind, paper, color) in enumerate(series):
+            vals, errs = [], []
+            for b in budgets:
+                if paper:
+                    v = PAPER_TABLE1.get((kind, b))
+                    vals.append(np.nan if v is None else v[METRICS.index(m)])
+                    errs.append(0.0)
+                else:
+                    st = t1["rows"].get((kind, b), {}).get(m, {})
+                    vals.append(np.nan if st.get("mean") is None else st["mean"])
+                    errs.append(st.get("std") or 0.0)
+            x = np.arange(len(budgets)) + (k - 1.5) * width
+            ax.bar(x, vals, width, yerr=None if paper else errs, capsize=2, color=color,
+                   alpha=0.5 if paper
+                   else 0.95, hatch="//" if paper else None, label=label)
+        ax.set_xticks(np.arange(len(budgets)), [f"budget {b}" for b in budgets], fontsize=8)
+        ax.set_title(LABELS[m], fontsize=9)
+        ax.grid(axis="y", alpha=0.3)
+        if j == 0:
+            ax.legend(fontsize=7)
+    fig.suptitle("Table I analogue: msm with evidential vs plain completion", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _reliability_fig(rel: dict, sets: list[str], agents: list[str], path: Path) -> None:
+    plt = _plt()
+    fig, axes = plt.subplots(len(sets), 2, figsize=(9, 3.8 * len(sets)), squeeze=False)
+    cmap = plt.get_cmap("tab10")
+    for i, s in enumerate(sets):
+        for j, (part, title) in enumerate((("occ", "occupancy"), ("sem", "semantics"))):
+            ax = axes[i][j]
+            ax.plot([0, 1], [0, 1], color="gray", ls=":", lw=1)
+            for k, a in enumerate(agents):
+                entry = rel.get(s, {}).get(a)
+                if not entry:
+                    continue
+                d = entry[part]
+                x = [np.nan if v is None else v for v in d["mean_p"]]
+                y = [np.nan if v is None else v for v in d["accuracy"]]
+                ece = "–" if d["ece"] is None else f"{d['ece']:.3f}"
+                ax.plot(x, y, "o-", ms=3, color=cmap(k % 10),
+                        label=f"{a} (b{entry['budget']}, ECE {ece})")
+            ax.set_xlim(0, 1)
+            ax.set_ylim(0, 1)
+            ax.set_xlabel("mean predicted probability")
+            ax.set_ylabel("fraction positive")
+            ax.set_title(f"{s}: {title}, final belief", fontsize=9)
+            ax.legend(fontsize=7)
+            ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _steps_fig(curves: dict, sets: list[str], agents: list[str], path: Path) -> None:
+    plt = _plt()
+    fig, axes = plt.subplots(len(sets), 2, figsize=(10, 3.4 * len(sets)), squeeze=False)
+    cmap = plt.get_cmap("tab10")
+    for i, s in enumerate(sets):
+        for j, metric in enumerate(("occ_iou", "sem_miou")):
+            ax = axes[i][j]
+            for k, a in enumerate(agents):
+                c = curves[metric].get(s, {}).get(a)
+                if not c:
+                    continue
+                t = np.arange(1, len(c["mean"]) + 1)
+                mean, std = np.array(c["mean"]), np.array(c["std"])
+                ax.plot(t, mean, "o-", ms=3, color=cmap(k % 10), label=f"{a} (n={c['n']})")
+                ax.fill_between(t, mean - std, mean + std, color=cmap(k % 10), alpha=0.15)
+            if metric == "occ_iou" and s == "random":
+                ax.axhline(PAPER_MSDM_IOU_AT_5, color="tab:red", ls="--", lw=1)
+            ax.set_xlabel("step")
+            ax.set_ylim(0, 1)
+            ax.set_title(f"{s}: {LABELS[metric]} vs step", fontsize=9)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+# The report.
+
+
+def _cost(records: list[dict]) -> dict:
+    """Mean and total wall seconds of the runs (not the derived records) per agent."""
+    per = defaultdict(list)
+    for r in records:
+        if "derived_from" not in r and r["final"].get("wall_s") is not None:
+            per[r["agent"]].append(float(r["final"]["wall_s"]))
+    return {a: {"runs": len(v), "mean_s": float(np.mean(v)), "total_s": float(np.sum(v))}
+            for a, v in per.items()}
+
+
+def make_report(paths: list[str | Path], out: str | Path) -> dict:
+    """Writes the report (module docstring) to ``out``; returns ``summary.json``'s content.
+
+    Raises:
+        MsdmError: a missing results file, or no records at all.
+    """
+    data = load(paths)
+    ok = data["ok"]
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    sets = list(dict.fromkeys(r.get("scene_set", "all") for r in ok))
+    agents = _order_agents(r["agent"] for r in ok)
+    budgets = sorted({int(r["budget"]) for r in ok})
+    summary = aggregate(ok)
+    t1 = table1(ok)
+    goals = targets(summary, t1)
+    rel = reliability(ok)
+    curves = {m: step_curves(ok, m) for m in ("occ_iou", "sem_miou")}
+    cost = _cost(ok)
+
+    figures = {}
+    if ok:
+        _fig3(summary, sets, agents, budgets, out / "fig3.png")
+        figures["fig3"] = "fig3.png"
+        if t1["rows"]:
+            _table1_fig(t1, out / "table1.png")
+            figures["table1"] = "table1.png"
+        if rel:
+            _reliability_fig(rel, [s for s in sets if s in rel], agents,
+                             out / "reliability.png")
+            figures["reliability"] = "reliability.png"
+        if any(curves[m] for m in curves):
+            _steps_fig(curves, sets, agents, out / "steps.png")
+            figures["steps"] = "steps.png"
+
+    md = _markdown(paths, data, sets, agents, budgets, summary, t1, goals, rel, cost, figures)
+    (out / "report.md").write_text(md, encoding="utf-8")
+    result = {"results": [str(p) for p in paths], "records": len(ok),
+              "failed": len(data["failed"]), "scene_sets": sets, "agents": agents,
+              "budgets": budgets, "fig3": summary,
+              "table1": {"agents": t1["agents"],
+                         "rows": {f"{k}_{b}": v for (k, b), v in t1["rows"].items()},
+                         "paper": {f"{k}_{b}": dict(zip(METRICS, v))
+                                   for (k, b), v in PAPER_TABLE1.items()}},
+              "targets": goals, "reliability": rel, "steps": curves, "cost": cost,
+              "figures": figures}
+    write_json_atomic(out / "summary.json", result)
+    return result
+
+
+def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, rel, cost,
+              figures) -> str:
+    ok, bad = data["ok"], data["failed"]
+    lines = ["# Evaluation report", ""]
+    lines.append(f"Results: {', '.join(f'`{p}`' for p in paths)}: {len(ok)} episode records "
+                 f"({sum('derived_from' not in r for r in ok)} run, "
+                 f"{sum('derived_from' in r for r in ok)} read from the first steps of a "
+                 f"longer episode), {len(bad)} failed.")
+    errors = sum(bool(r["final"].get("error")) for r in ok)
+    if errors:
+        lines.append(f"{errors} episodes ended on an error (no motion to a view, time "
+                     f"limit) and count with the metrics they had then.")
+    for p, lines_bad in data["bad_lines"].items():
+        lines.append(f"`{p}`: skipped unreadable lines {lines_bad}.")
+    lines.append("")
+    sessions = [(p, s) for p, m in data["meta"].items() if m for s in m.get("sessions", [])]
+    if sessions:
+        lines += ["## Runs", "", "| results | command | backend | workers | cores | runs | "
+                  "wall | interrupted |", "|---|---|---|---|---|---|---|---|"]
+        for p, s in sessions:
+            lines.append(f"| `{Path(p).name}` | `{s.get('command', '')}` | {s.get('backend')} "
+                         f"| {s.get('workers') or 1} | {s.get('cores')} | {s.get('runs')} | "
+                         f"{_duration(s.get('wall_s'))} | {s.get('interrupted')} |")
+        total = sum(s.get("wall_s") or 0.0 for _, s in sessions)
+        lines += ["", f"Wall time over all sessions: {_duration(total)}.", ""]
+
+    lines += ["## Fig. 3 analogue", "",
+              "Mean ± std over the episodes of each scene set (scenes × repeats; `n` episodes)."
+              " The paper's Fig. 3 values are not in its text; it states that msdm beats "
+              "every baseline on accuracy and calibration on both scene sets and budgets, "
+              f"and that msdm reaches over {PAPER_MSDM_IOU_AT_5:.0%} occupancy IoU after "
+              "five steps (dashed line).", ""]
+    if "fig3" in figures:
+        lines += [f"![Fig. 3 analogue]({figures['fig3']})", ""]
+    for s in sets:
+        lines += [f"### {s}", "", "| agent | budget | n | " + " | ".join(
+            LABELS[m] for m in METRICS) + " |", "|---|---|---|" + "---|" * len(METRICS)]
+        for a in agents:
+            for b in budgets:
+                row = summary.get(s, {}).get(a, {}).get(b)
+                if not row:
+                    continue
+                lines.append(f"| {a} | {b} | {row['episodes']} | " + " | ".join(
+                    _fmt(row[m], 3) for m in METRICS) + " |")
+        lines.append("")
+
+    lines += ["## Table I analogue", ""]
+    if t1["rows"]:
+        names = ", ".join(f"{k}: `{v}`" for k, v in t1["agents"].items())
+        lines += [f"msm with the evidential and the plain completion model ({names}), pooled "
+                  f"over the scene sets; ours mean ± std, the paper's published value in "
+                  f"brackets.", "",
+                  "| Model (budget) | n | " + " | ".join(LABELS[m] for m in METRICS) + " |",
+                  "|---|---|" + "---|" * len(METRICS)]
+        for b in sorted({b for _, b in t1["rows"]} | {b for _, b in PAPER_TABLE1}):
+            for kind, label in (("plain", "Non-Evidential"), ("evidential", "Evidential")):
+                row = t1["rows"].get((kind, b))
+                paper = PAPER_TABLE1.get((kind, b))
+                cells = []
+                for i, m in enumerate(METRICS):
+                    ours = _fmt(row[m], 4) if row else "–"
+                    cells.append(f"{ours} ({paper[i]:.4f})" if paper else ours)
+                lines.append(f"| {label} ({b}) | {row['episodes'] if row else 0} | "
+                             + " | ".join(cells) + " |")
+        lines.append("")
+        if "table1" in figures:
+            lines += [f"![Table I analogue]({figures['table1']})", ""]
+    else:
+        lines += ["No msm episodes with both an evidential and a plain completion model "
+                  "(run `experiments/table1.yaml`).", ""]
+
+    lines += ["## Targets", ""]
+    for g in goals:
+        lines.append(f"- **{g['status']}**: {g['target']} ({g['detail']})")
+    missed = [g for g in goals if g["status"] == "MISSED"]
+    lines += ["", f"{len(missed)} of {sum(g['status'] != 'n/a' for g in goals)} checked "
+              f"targets missed." if missed else "All checked targets met.", ""]
+
+    lines += ["## Reliability diagrams", ""]
+    if rel:
+        lines += ["Final beliefs at each agent's largest budget, per-bin sums pooled over the "
+                  "episodes (occupancy: every voxel; semantics: one-vs-rest probability of each "
+                  "class present in the ground truth, every column). Budget-5 records read from "
+                  "longer episodes carry no belief and are not in these diagrams.", "",
+                  f"![reliability diagrams]({figures['reliability']})", ""]
+    else:
+        lines += ["No records with `final.reliability`.", ""]
+    lines += ["## IoU versus step", ""]
+    if "steps" in figures:
+        lines += ["Mean ± std over the episodes run at the largest budget; an episode that "
+                  "stopped early (belief complete) keeps its last value.", "",
+                  f"![IoU versus step]({figures['steps']})", ""]
+    if cost:
+        lines += ["## Cost", "", "| agent | runs | mean wall per run | total |",
+                  "|---|---|---|---|"]
+        for a in agents:
+            if a in cost:
+                c = cost[a]
+                lines.append(f"| {a} | {c['runs']} | {c['mean_s']:.1f} s | "
+                             f"{_duration(c['total_s'])} |")
+        lines.append("")
+        runs = {a: FULL_PROTOCOL_SCENES * (FULL_PROTOCOL_REPEATS if a in ("random", "rmc")
+                                           else 1) for a in AGENTS}
+        if all(a in cost for a in runs):
+            seconds = sum(cost[a]["mean_s"] * n for a, n in runs.items())
+            lines += [f"The full Fig. 3 protocol (`experiments/fig3.yaml`: "
+                      f"{FULL_PROTOCOL_SCENES} scenes, {sum(runs.values())} runs at budget "
+                      f"10, budget 5 read from them) at these mean wall times per run: about "
+                      f"{seconds / 3600:.1f} core-hours (one run per core, as with `--workers` "
+                      f"= cores), i.e. {_duration(seconds / 2)} on 2 cores.", ""]
+    if bad:
+        lines += ["## Failed episodes", ""]
+        for r in bad[:50]:
+            lines.append(f"- {r['scene']} {r['agent']} budget {r['budget']} seed {r['seed']}: "
+                         f"{r.get('error')}")
+        if len(bad) > 50:
+            lines.append(f"- … and {len(bad) - 50} more")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def _duration(seconds) -> str:
+    if seconds is None:
+        return "–"
+    seconds = float(seconds)
+    if seconds < 120:
+        return f"{seconds:.0f} s"
+    if seconds < 7200:
+        return f"{seconds / 60:.1f} min"
+    return f"{seconds / 3600:.2f} h"

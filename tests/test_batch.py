@@ -1,0 +1,373 @@
+"""Evaluation batches: configs, the budget-5-from-budget-10 shortcut, durable results, resume
+after kill -9, failing episodes, local worker processes and Ray. Tiny: 2 cm grid, one- or
+two-object scenes, budgets 1-3, fast view moves."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from msdm_drake.cli import main
+from msdm_drake.errors import MsdmError
+from msdm_drake.eval.batch import (
+    derive_record,
+    expected_keys,
+    plan_tasks,
+    reliability_summary,
+    run_batch,
+)
+from msdm_drake.eval.batch_config import load_batch
+from msdm_drake.eval.episode import run_episode
+from msdm_drake.eval.results import ResultsWriter, read_results, record_key, repair
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.push_model import PushModel
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.scene.scene_file import Scene, SceneObject, save_scene
+from msdm_drake.systems.episode_diagram import EpisodeConfig
+
+GRID = VoxelGrid(0.02)
+SCENES = {
+    "can": Scene((SceneObject("master_chef_can", (0.0, 0.14, 0.0)),), "can"),
+    "box": Scene((SceneObject("cracker_box", (-0.2, 0.2, 0.0), (0, 0, 10)),), "box"),
+}
+REPO = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def assets(tmp_path_factory):
+    """Two scene files, tiny untrained completion and push models at 2 cm."""
+    import torch
+
+    root = tmp_path_factory.mktemp("assets")
+    for name, scene in SCENES.items():
+        save_scene(scene, root / "scenes" / f"{name}.yaml")
+    torch.manual_seed(0)
+    CompletionModel.create(GRID, base_channels=4, levels=2).save(root / "completion.pt",
+                                                                 {"note": "untrained"})
+    PushModel.create(GRID, base_channels=4, levels=2).save(root / "push.pt",
+                                                           {"note": "untrained"})
+    return root
+
+
+def _config(tmp_path, assets, agents="  - name: random\n", budgets="[1, 2]", repeats=2,
+            scenes=None, extra="") -> Path:
+    scenes = scenes or f"  - name: tiny\n    folder: {assets / 'scenes'}\n"
+    text = (f"results: {tmp_path / 'results.jsonl'}\nvoxel_size: 0.02\nkinematic_views: true\n"
+            f"budgets: {budgets}\nrepeats: {repeats}\n{extra}scene_sets:\n{scenes}"
+            f"agents:\n{agents}")
+    path = tmp_path / "batch.yaml"
+    path.write_text(text)
+    return path
+
+
+def _episode_config() -> EpisodeConfig:
+    import dataclasses
+
+    config = EpisodeConfig(voxel_size=GRID.voxel_size)
+    config.planner = dataclasses.replace(config.planner, kinematic_views=True)
+    return config
+
+
+def _untimed_steps(steps):
+    steps = json.loads(json.dumps(steps))
+    for s in steps:
+        del s["decision_s"], s["decision"]["timings"]
+    return steps
+
+
+# Configs.
+
+
+def test_config_names_scene_sets_agents_budgets_and_repeats(tmp_path, assets):
+    weights = assets / "completion.pt"
+    agents = ("  - name: random\n  - name: msm\n"
+              f"  - {{name: msm_plain, agent: msm, completion_weights: {weights}}}\n"
+              "  - {name: rmc, repeats: 1}\n")
+    # msm's default weights (models/completion.pt) may not exist: point the scenario at ours.
+    scenario = tmp_path / "episode.yaml"
+    scenario.write_text(f"completion_weights: {assets / 'completion.pt'}\n")
+    path = _config(tmp_path, assets, agents, budgets="[5, 10]", repeats=3,
+                   extra=f"episode_config: {scenario}\n",
+                   scenes=f"  - name: tiny\n    folder: {assets / 'scenes'}\n    limit: 1\n"
+                          f"  - name: sampled\n    random: {{first_seed: 7, count: 2}}\n")
+    batch = load_batch(path)
+    assert [s.name for s in batch.scenes] == ["box", "random_7", "random_8"]
+    assert {a.name: batch.seeds(a) for a in batch.agents} == {
+        "random": [0, 1, 2], "msm": [0], "msm_plain": [0], "rmc": [0]}
+    plain = next(a for a in batch.agents if a.name == "msm_plain")
+    assert plain.policy == "msm" and plain.models["completion"]["evidential"] is True
+    tasks = plan_tasks(batch)
+    assert len(tasks) == 3 * (3 + 1 + 1 + 1)  # One run per seed: budget 5 read from 10.
+    assert all(t.run_budget == 10 and t.budgets == (5, 10) for t in tasks)
+    assert batch.episode_count() == 2 * len(tasks) == len(expected_keys(batch))
+    done = {("box", "random", 10, 0)}
+    again = [t for t in plan_tasks(batch, done) if (t.scene.name, t.agent, t.seed) ==
+             ("box", "random", 0)]
+    assert [(t.run_budget, t.budgets) for t in again] == [(5, (5,))]
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda t: t + "bogus: 1\n", "bogus"),
+    (lambda t: t.replace("name: random", "name: teleport"), "unknown agent 'teleport'"),
+    (lambda t: t + "  - name: random\n", "duplicate agent name 'random'"),
+    (lambda t: t.replace("[1, 2]", "[0, 2]"), "budgets must be"),
+    (lambda t: t.replace("folder: ", "folder: /nonexistent"), "does not exist"),
+    (lambda t: t.replace("name: random", "name: msm\n    completion_weights: /nope.pt"),
+     "/nope.pt does not exist"),
+    (lambda t: t.replace("    folder:", "    random: {count: 1}\n    folder:"),
+     "exactly one of random, folder or files"),
+])
+def test_config_errors_are_one_line_naming_the_problem(tmp_path, assets, change, message):
+    path = _config(tmp_path, assets)
+    path.write_text(change(path.read_text()))
+    with pytest.raises(MsdmError, match=message.replace("(", r"\(")) as error:
+        load_batch(path)
+    assert "\n" not in str(error.value) and str(path) in str(error.value)
+
+
+def test_evaluate_with_a_bad_config_exits_2_with_one_line(tmp_path, assets, capsys):
+    path = _config(tmp_path, assets, agents="  - name: nope\n")
+    assert main(["evaluate", "--config", str(path)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "unknown agent 'nope'" in err
+
+
+def test_dry_run_prints_the_plan(tmp_path, assets, capsys):
+    path = _config(tmp_path, assets, repeats=3)
+    assert main(["evaluate", "--config", str(path), "--dry-run"]) == 0
+    plan = json.loads(capsys.readouterr().out)
+    assert plan["runs_to_do"] == 2 * 3 and plan["records"] == 2 * 3 * 2
+    assert not (tmp_path / "results.jsonl").exists()
+
+
+# Budget 5 from the first 5 steps of budget 10.
+
+
+@pytest.mark.parametrize("agent, short", [("random", 2), ("rmc", 2), ("msm", 2),
+                                          ("msdm", 3), ("vpp", 3)])
+def test_a_shorter_budget_is_the_first_steps_of_a_longer_episode(assets, agent, short):
+    """No policy reads the budget: budget ``short`` = the first ``short`` steps of budget
+    ``short + 1`` (untrained models, K = 2 push candidates; msdm samples, plans and scores
+    pushes from step 3 on, its untrained v_a makes them worth less than the views)."""
+    import dataclasses
+
+    config = _episode_config()
+    config.completion_weights = str(assets / "completion.pt")
+    config.push_weights = str(assets / "push.pt")
+    config.policy = dataclasses.replace(config.policy, k_pushes=2)
+    shorter = run_episode(SCENES["box"], agent, short, 1, config)
+    longer = run_episode(SCENES["box"], agent, short + 1, 1, config)
+    assert len(longer["steps"]) == short + 1 and len(shorter["steps"]) == short
+    assert _untimed_steps(longer["steps"][:short]) == _untimed_steps(shorter["steps"])
+    derived = derive_record(longer, short)
+    assert derived["derived_from"] == short + 1 and derived["budget"] == short
+    assert _untimed_steps(derived["steps"]) == _untimed_steps(shorter["steps"])
+    for key in ("occ_iou", "sem_miou", "occ_ece", "sem_mece", "completion"):
+        assert derived["final"][key] == pytest.approx(shorter["final"][key], abs=1e-9)
+    for key in ("pushes", "steps", "failed_pushes", "stop"):
+        assert derived["final"][key] == shorter["final"][key]
+    if agent == "msdm":
+        assert longer["steps"][2]["decision"]["values"]["push_candidates"] > 0
+
+
+def _record(n_steps, budget, stop, error=None):
+    steps = [{"t": t, "action": "view", "view": t, "occ_iou": t / 10, "sem_miou": 0.1,
+              "occ_ece": 0.1, "sem_mece": 0.1, "completion": t / 20, "decision_s": 0.1,
+              "sim_time": float(t)} for t in range(1, n_steps + 1)]
+    final = {**{k: steps[-1][k] for k in ("occ_iou", "sem_miou", "occ_ece", "sem_mece",
+                                           "completion")},
+             "pushes": 0, "steps": n_steps, "failed_pushes": 0, "stop": stop,
+             "sim_time": float(n_steps), "wall_s": 2.0 * n_steps, "reliability": {"bins": 10}}
+    if error:
+        final["error"] = error
+    return {"scene": "s", "agent": "a", "budget": budget, "seed": 0, "steps": steps,
+            "final": final}
+
+
+def test_derived_records_follow_the_stopping_rule():
+    early = derive_record(_record(3, 10, "completion"), 5)  # Stopped before step 5: same.
+    assert early["final"]["stop"] == "completion" and len(early["steps"]) == 3
+    assert early["final"]["reliability"] == {"bins": 10}
+    cut = derive_record(_record(8, 10, "error: no motion to view 9", "error: x"), 5)
+    assert cut["final"]["stop"] == "budget" and "error" not in cut["final"]
+    assert cut["final"]["occ_iou"] == 0.5 and cut["final"]["steps"] == 5
+    assert "reliability" not in cut["final"] and cut["final"]["wall_s"] == pytest.approx(10.0)
+    exact = derive_record(_record(5, 10, "completion"), 5)  # Budget checked first.
+    assert exact["final"]["stop"] == "budget" and exact["final"]["reliability"]
+    with pytest.raises(ValueError):
+        derive_record(_record(5, 5, "budget"), 10)
+
+
+def test_reliability_summary_bins_match_the_metrics():
+    import numpy as np
+
+    from msdm_drake.mapping.metrics import reliability_bins
+
+    rng = np.random.default_rng(0)
+    alpha = rng.uniform(0.1, 5, (4, 3, 2)).astype(np.float32)
+    beta = rng.uniform(0.1, 5, (4, 3, 2)).astype(np.float32)
+    gt = rng.random((4, 3, 2)) > 0.5
+    sem = rng.uniform(0.5, 3, (4, 3, 15)).astype(np.float32)
+    gt_sem = rng.integers(0, 3, (4, 3))
+    summary = reliability_summary(alpha, beta, sem, gt, gt_sem)
+    bins = reliability_bins(alpha / (alpha + beta), gt)
+    assert summary["occ"]["count"] == bins.count.tolist()
+    assert sum(summary["sem"]["count"]) == 4 * 3 * len(np.unique(gt_sem))
+
+
+# Results files.
+
+
+def test_appends_are_whole_lines_and_a_torn_tail_is_cut(tmp_path):
+    path = tmp_path / "r.jsonl"
+    with ResultsWriter(path) as w:
+        w.append([{"scene": "a", "agent": "x", "budget": 1, "seed": 0, "v": float("nan")}])
+        w.append([{"scene": "b", "agent": "x", "budget": 1, "seed": 0},
+                  {"scene": "b", "agent": "x", "budget": 2, "seed": 0}])
+        with pytest.raises(MsdmError, match="another process"):
+            ResultsWriter(path).open()
+    with open(path, "ab") as f:
+        f.write(b'{"scene": "c", "agent": "x", "bud')  # A writer killed mid-line.
+    assert [record_key(r) for r in read_results(path).records] == [
+        ("a", "x", 1, 0), ("b", "x", 1, 0), ("b", "x", 2, 0)]
+    assert read_results(path).bad_lines == [4]
+    assert read_results(path).records[0]["v"] is None  # Strict JSON: no NaN.
+    with ResultsWriter(path) as w:
+        assert w.repaired_bytes == len(b'{"scene": "c", "agent": "x", "bud')
+        w.append([{"scene": "c", "agent": "x", "budget": 1, "seed": 0}])
+    assert len(read_results(path).records) == 4 and not read_results(path).bad_lines
+    assert repair(path) == 0
+
+
+# Batches.
+
+
+def test_a_failing_episode_is_recorded_and_the_batch_goes_on(tmp_path, assets):
+    broken = tmp_path / "broken.pt"
+    broken.write_bytes(b"not a weights file")
+    agents = (f"  - name: rmc_broken\n    agent: rmc\n    completion_weights: {broken}\n"
+              f"    repeats: 1\n  - name: random\n    repeats: 1\n")
+    path = _config(tmp_path, assets, agents, budgets="[1]")
+    batch = load_batch(path)
+    summary = run_batch(batch, progress=False)
+    assert summary.runs == 4 and summary.failed_runs == 2
+    records = read_results(batch.results).records
+    assert len(records) == 4
+    bad = [r for r in records if r["agent"] == "rmc_broken"]
+    good = [r for r in records if r["agent"] == "random"]
+    assert all(r["status"] == "failed" and "broken.pt" in r["error"] for r in bad)
+    assert all(r["status"] == "ok" and r["final"]["steps"] == 1 for r in good)
+    assert all(r["final"]["reliability"]["occ"]["count"] for r in good)
+    with pytest.raises(MsdmError, match="--resume"):
+        run_batch(load_batch(path), progress=False)
+    again = run_batch(load_batch(path), resume=True, progress=False)
+    assert again.runs == 0 and again.skipped_records == 4  # Failures count as finished ...
+    retry = run_batch(load_batch(path), resume=True, retry_failed=True, progress=False)
+    assert retry.runs == 2 and retry.failed_runs == 2      # ... unless retried.
+    meta = json.loads((tmp_path / "results.meta.json").read_text())
+    assert len(meta["sessions"]) == 3 and meta["sessions"][0]["runs"] == 4
+
+
+def test_resume_refuses_another_scenario(tmp_path, assets):
+    path = _config(tmp_path, assets, budgets="[1]", repeats=1,
+                   scenes=f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n")
+    run_batch(load_batch(path), progress=False)
+    path.write_text(path.read_text().replace("kinematic_views: true", "kinematic_views: false"))
+    with pytest.raises(MsdmError, match="another episode scenario"):
+        run_batch(load_batch(path), resume=True, progress=False)
+
+
+def test_kill_9_mid_batch_then_resume_gives_exactly_the_expected_set(tmp_path, assets):
+    path = _config(tmp_path, assets, budgets="[1, 2]", repeats=3,
+                   scenes=f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n")
+    results = tmp_path / "results.jsonl"
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    process = subprocess.Popen([sys.executable, "-m", "msdm_drake.cli", "evaluate", "--config",
+                                str(path), "--no-progress"], env=env, cwd=REPO,
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    try:
+        deadline = time.monotonic() + 240
+        while time.monotonic() < deadline and process.poll() is None:
+            if results.exists() and results.read_bytes().count(b"\n") >= 1:
+                break
+            time.sleep(0.02)
+        assert process.poll() is None, process.stderr.read().decode()[-2000:]
+        process.send_signal(signal.SIGKILL)
+        process.wait(30)
+    finally:
+        if process.poll() is None:
+            process.kill()
+        process.stderr.close()
+    batch = load_batch(path)
+    expected = expected_keys(batch)
+    before = read_results(results).records
+    assert 2 <= len(before) < len(expected)  # One run (budgets 1 and 2) at least, not all.
+    summary = run_batch(batch, resume=True, progress=False)
+    records = read_results(results).records
+    keys = [record_key(r) for r in records]
+    assert len(keys) == len(set(keys)) == len(expected) and set(keys) == expected
+    assert summary.runs == (len(expected) - len(before)) // 2
+    assert all(r["status"] == "ok" for r in records)
+    derived = [r for r in records if r["budget"] == 1]
+    assert all(r["derived_from"] == 2 and len(r["steps"]) == 1 for r in derived)
+
+
+def test_local_worker_processes_and_a_sampled_scene(tmp_path, assets):
+    scenes = "  - name: sampled\n    random: {first_seed: 1000000, count: 1, objects: 2}\n"
+    path = _config(tmp_path, assets, budgets="[1]", repeats=2, scenes=scenes)
+    batch = load_batch(path)
+    summary = run_batch(batch, workers=2, progress=False)
+    assert summary.runs == 2 and summary.failed_runs == 0
+    records = read_results(batch.results).records
+    assert {record_key(r) for r in records} == expected_keys(batch)
+    assert {r["scene"] for r in records} == {"random_1000000"}
+    assert (tmp_path / "results.scenes" / "random_1000000.yaml").is_file()
+
+
+def test_ray_backend_on_a_local_instance(tmp_path, assets):
+    pytest.importorskip("ray", reason="Ray is not installed (pip install 'msdm_drake[ray]')")
+    path = _config(tmp_path, assets, budgets="[1]", repeats=2,
+                   scenes=f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n")
+    batch = load_batch(path)
+    summary = run_batch(batch, backend="ray", workers=1, progress=False)
+    assert summary.runs == 2 and summary.failed_runs == 0, summary.failures
+    records = read_results(batch.results).records
+    assert {record_key(r) for r in records} == expected_keys(batch)
+    assert all(r["status"] == "ok" for r in records)
+
+
+def test_ray_backend_missing_is_a_clear_error(tmp_path, assets, monkeypatch):
+    monkeypatch.setitem(sys.modules, "ray", None)
+    path = _config(tmp_path, assets, budgets="[1]", repeats=1)
+    with pytest.raises(MsdmError, match=r"msdm_drake\[ray\]"):
+        run_batch(load_batch(path), backend="ray", progress=False)
+
+
+def test_address_without_ray_is_refused(tmp_path, assets):
+    path = _config(tmp_path, assets, budgets="[1]", repeats=1)
+    with pytest.raises(MsdmError, match="--address is for the ray backend"):
+        run_batch(load_batch(path), address="auto", progress=False)
+
+
+def test_the_shipped_experiment_configs_follow_the_paper():
+    from msdm_drake.config_files import load_config
+    from msdm_drake.eval.batch_config import BatchConfig
+
+    fig3 = load_config(REPO / "experiments" / "fig3.yaml", BatchConfig, defaults=BatchConfig())
+    assert [a.name for a in fig3.agents] == ["random", "rmc", "msm", "msdm", "vpp"]
+    assert (fig3.budgets, fig3.repeats, fig3.derive_budgets) == ([5, 10], 4, True)
+    assert fig3.scene_sets[0].random.count == 100
+    assert fig3.scene_sets[0].random.first_seed >= 500000  # Held out from the training seeds.
+    assert len(list((REPO / fig3.scene_sets[1].folder).glob("*.yaml"))) == 26
+    table1 = load_config(REPO / "experiments" / "table1.yaml", BatchConfig,
+                         defaults=BatchConfig())
+    assert [(a.policy, a.completion_weights) for a in table1.agents] == [
+        ("msm", "models/completion.pt"), ("msm", "models/completion_plain.pt")]
+    small = load_config(REPO / "experiments" / "small.yaml", BatchConfig, defaults=BatchConfig())
+    assert small.scene_sets[0].random.count == 20 and small.budgets == [5, 10]
+    assert {a.name for a in small.agents} == {"random", "rmc", "msm", "msdm", "vpp", "msm_plain"}

@@ -1,0 +1,136 @@
+"""``msdm report`` on a small fixture results file written here (no episodes are run)."""
+
+import json
+
+import numpy as np
+import pytest
+
+from msdm_drake.cli import main
+from msdm_drake.eval.batch import derive_record, reliability_summary
+from msdm_drake.eval.report import PAPER_TABLE1, make_report
+from msdm_drake.eval.results import ResultsWriter
+
+#: Final occupancy IoU at budget 10 per agent (budget 5 reaches 96 % of it).
+IOU = {"random": 0.50, "rmc": 0.70, "msm": 0.86, "msm_plain": 0.84, "msdm": 0.95, "vpp": 0.80}
+POLICY = {"msm_plain": "msm"}
+EVIDENTIAL = {"msm": True, "msm_plain": False, "rmc": True, "msdm": True, "vpp": True}
+
+
+def _episode(scene_set, scene, agent, seed, iou, rng, ece=0.02):
+    steps = []
+    for t in range(1, 11):
+        # Rises fast: 0.96 of the final value after 5 steps.
+        frac = 1.0 - 0.04 * (t >= 5) * (10 - t) / 5 - (t < 5) * (0.6 - 0.1 * t)
+        steps.append({"t": t, "action": "view", "view": t, "occ_iou": iou * frac,
+                      "sem_miou": 0.8 * iou * frac, "occ_ece": ece * (2 - t / 10),
+                      "sem_mece": 5 * ece * (2 - t / 10), "completion": t / 10,
+                      "decision_s": 0.1, "sim_time": 2.0 * t})
+    shape = (4, 3, 2)
+    alpha = rng.uniform(0.5, 3, shape).astype(np.float32)
+    beta = rng.uniform(0.5, 3, shape).astype(np.float32)
+    final = {k: steps[-1][k] for k in ("occ_iou", "sem_miou", "occ_ece", "sem_mece",
+                                        "completion")}
+    final.update(pushes=0, steps=10, failed_pushes=0, stop="budget", sim_time=20.0,
+                 wall_s=30.0 + seed, reliability=reliability_summary(
+                     alpha, beta, rng.uniform(0.5, 2, (4, 3, 15)).astype(np.float32),
+                     rng.random(shape) > 0.5, rng.integers(0, 3, (4, 3))))
+    models = {}
+    if agent != "random":
+        models["completion"] = {"weights": f"models/{agent}.pt", "sha256": "ab",
+                                "evidential": EVIDENTIAL[agent]}
+    record = {"scene": scene, "agent": agent, "budget": 10, "seed": seed, "steps": steps,
+              "final": final, "status": "ok", "scene_set": scene_set,
+              "policy": POLICY.get(agent, agent), "models": models}
+    return [derive_record(record, 5), record]
+
+
+@pytest.fixture
+def results(tmp_path):
+    rng = np.random.default_rng(0)
+    path = tmp_path / "small.jsonl"
+    with ResultsWriter(path) as w:
+        for scene_set, scenes in (("random", ["random_1", "random_2"]),
+                                  ("handcrafted", ["hc_00_wall", "hc_01_corner"])):
+            for scene in scenes:
+                for agent, iou in IOU.items():
+                    seeds = [0, 1] if agent in ("random", "rmc") else [0]
+                    for seed in seeds:
+                        ece = 0.05 if agent == "msm_plain" else 0.02
+                        w.append(_episode(scene_set, scene, agent, seed,
+                                          iou + 0.01 * seed, rng, ece))
+        w.append([{"scene": "hc_01_corner", "agent": "vpp", "budget": 10, "seed": 7,
+                   "steps": [], "final": {"error": "RuntimeError: boom"}, "status": "failed",
+                   "error": "RuntimeError: boom", "scene_set": "handcrafted"}])
+    meta = {"format": "msdm-batch-meta/1", "sessions": [
+        {"command": "msdm evaluate --config experiments/small.yaml --workers 2",
+         "backend": "local", "workers": 2, "cores": 2, "runs": 40, "wall_s": 3600.0,
+         "interrupted": False}]}
+    (tmp_path / "small.meta.json").write_text(json.dumps(meta))
+    return path
+
+
+def test_report_writes_markdown_figures_and_the_papers_numbers(tmp_path, results, capsys):
+    out = tmp_path / "report"
+    assert main(["report", str(results), "--out", str(out)]) == 0
+    assert "report.md" in capsys.readouterr().out
+    for name in ("fig3.png", "table1.png", "reliability.png", "steps.png"):
+        data = (out / name).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000, name
+    md = (out / "report.md").read_text()
+    for heading in ("## Fig. 3 analogue", "## Table I analogue", "## Targets",
+                    "## Reliability diagrams", "## IoU versus step", "## Runs", "## Cost",
+                    "## Failed episodes"):
+        assert heading in md, heading
+    for values in PAPER_TABLE1.values():  # The published numbers sit beside ours.
+        for v in values:
+            assert f"({v:.4f})" in md
+    assert "msdm evaluate --config experiments/small.yaml --workers 2" in md
+    assert "RuntimeError: boom" in md and "MISSED" not in md
+    assert "core-hours" in md
+    assert "![Fig. 3 analogue](fig3.png)" in md
+
+
+def test_summary_numbers_are_mean_and_std_over_episodes(tmp_path, results):
+    summary = make_report([results], tmp_path / "r")
+    random10 = summary["fig3"]["random"]["random"][10]["occ_iou"]
+    assert random10["n"] == 4  # 2 scenes x 2 seeds.
+    assert random10["mean"] == pytest.approx(0.505)
+    assert random10["std"] == pytest.approx(np.std([0.5, 0.51, 0.5, 0.51], ddof=1))
+    msdm5 = summary["fig3"]["random"]["msdm"][5]["occ_iou"]
+    assert msdm5["mean"] == pytest.approx(0.95 * 0.96)  # Read from step 5.
+    assert summary["table1"]["agents"] == {"evidential": "msm", "plain": "msm_plain"}
+    rows = summary["table1"]["rows"]
+    assert rows["evidential_10"]["occ_ece"]["mean"] < rows["plain_10"]["occ_ece"]["mean"]
+    assert rows["evidential_5"]["episodes"] == 4  # Pooled over both scene sets.
+    assert {g["status"] for g in summary["targets"]} == {"met"}
+    assert summary["failed"] == 1 and summary["records"] == 2 * 2 * 2 * 8
+    curve = summary["steps"]["occ_iou"]["handcrafted"]["msdm"]
+    assert curve["budget"] == 10 and len(curve["mean"]) == 10 and curve["n"] == 2
+    rel = summary["reliability"]["random"]["msm"]
+    assert rel["budget"] == 10 and sum(rel["occ"]["count"]) == 2 * 24
+    assert summary["cost"]["random"]["runs"] == 8
+
+
+def test_a_missed_target_is_said_plainly(tmp_path, results):
+    lines = results.read_text().splitlines()
+    swapped = []
+    for line in lines:
+        r = json.loads(line)
+        if r.get("agent") == "msdm" and r.get("scene_set") == "random":
+            for entry in [*r["steps"], r["final"]]:
+                if "occ_iou" in entry:
+                    entry["occ_iou"] *= 0.5
+        swapped.append(json.dumps(r))
+    results.write_text("\n".join(swapped) + "\n")
+    summary = make_report([results], tmp_path / "r")
+    missed = [g["target"] for g in summary["targets"] if g["status"] == "MISSED"]
+    assert any("random, budget 10" in t for t in missed)
+    assert any("budget 5: msdm occ IoU" in t for t in missed)
+    md = (tmp_path / "r" / "report.md").read_text()
+    assert "**MISSED**" in md and "targets missed" in md
+
+
+def test_missing_results_file_is_one_line_exit_2(tmp_path, capsys):
+    assert main(["report", str(tmp_path / "none.jsonl"), "--out", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "no such results file" in err
