@@ -1,0 +1,59 @@
+"""Shelf-world figures of issue 2: render, ground truth, sample + settle.
+
+    python experiments/bench/bench_world.py --out experiments/bench/world.json
+
+Medians over repeats, warm-up excluded, on whatever machine runs it (the JSON records the
+core count and load average).
+"""
+
+import argparse
+import json
+import os
+import statistics
+import time
+from pathlib import Path
+
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.ground_truth import ground_truth
+from msdm_drake.scene.settle import benchmark_sample_and_settle, sample_settled_scene
+from msdm_drake.scene.station import ShelfStation
+
+
+def _median(fn, repeats: int) -> float:
+    fn()  # warm-up
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out")
+    parser.add_argument("--repeats", type=int, default=20)
+    args = parser.parse_args()
+    scene = sample_settled_scene("random", 7, 15).scene
+    station = ShelfStation(scene)
+    views = iter(range(10**9))
+    result = {
+        "cores": os.cpu_count(), "load_average": os.getloadavg()[0],
+        "objects": len(scene.objects), "views": len(station.views),
+        "render_640x480_s": _median(lambda: station.observe(next(views) % len(station.views)),
+                                    args.repeats),
+        "ground_truth_1cm_s": _median(lambda: ground_truth(scene, VoxelGrid(0.01)), args.repeats),
+        "ground_truth_5mm_s": _median(lambda: ground_truth(scene, VoxelGrid(0.005)), args.repeats),
+    }
+    rows = benchmark_sample_and_settle("random", range(10), 15)
+    result["sample_settle_15_objects_s"] = {
+        "median": statistics.median(r[2] for r in rows), "max": max(r[2] for r in rows),
+        "objects_kept": [r[1] for r in rows]}
+    text = json.dumps(result, indent=2)
+    print(text)
+    if args.out:
+        Path(args.out).write_text(text + "\n")
+
+
+if __name__ == "__main__":
+    main()
