@@ -75,9 +75,7 @@ class CompletionModel:
         return {"kind": MODEL_KIND, "voxel_size": self.voxel_size, "shape": list(cfg.shape),
                 "num_classes": cfg.num_classes, "evidential": cfg.evidential,
                 "architecture": {"name": ARCHITECTURE, "base_channels": cfg.base_channels,
-                                 "levels": cfg.levels,
-                                 "evidence_sharpness": cfg.evidence_sharpness,
-                                 "evidence_floor": cfg.evidence_floor}}
+                                 "levels": cfg.levels}}
 
     def save(self, path: str | os.PathLike, card: dict) -> dict:
         """Write the weights file and its model card (``card`` adds the trainer's fields)."""

@@ -21,9 +21,8 @@ the naive posterior ``n`` (the previous belief plus the observation's evidence t
 ``mapping.naive_update.NaiveWeights()``), and the head starts at zero, so an untrained v_o is
 exactly the naive occupancy-grid update and training learns only what completion adds
 (occluded space, object shapes). This trains in minutes where the direct output needed hours
-on this CPU. (The evidence seen by the inverse softplus is floored, so an untouched voxel
-keeps a trainable slope: a softplus of sharpness 20 floored at 0.035 evidence — slope 0.5 —
-for current weights; sharpness 1 floored at 0.5 for weights whose config predates it.)
+on this CPU. (The evidence seen by the inverse softplus is floored at 0.5, so an untouched
+voxel's alpha or beta starts at 1.5 instead of 1: same mean, a trainable slope.)
   evidential  alpha = 1 + softplus(softplus^-1(n_alpha - 1) + r) per z bin, likewise beta and
               the semantic alphas: still "evidence + 1" through a softplus, as in Sensoy et al.
   plain twin  occupancy logits logit(n_p) + r and class logits log(n_sem_p) + r; as a belief,
@@ -38,7 +37,6 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import NamedTuple
 
-import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import Tensor, nn
@@ -51,15 +49,10 @@ PLAIN_OCC_PSEUDO_COUNT = 2.0
 #: Smallest probability a plain-twin belief holds, so every concentration stays above
 #: ``belief.MIN_CONCENTRATION`` (1e-3): alpha, beta >= 2e-3 and sem >= 0.015.
 _PLAIN_MIN_PROB = 1e-3
-#: The residual head's softplus sharpness and evidence floor before sharpening (v_a and the
-#: first v_o weights): softplus' slope at softplus^-1(e) is about e for small e, so evidence the
-#: naive update never gave (an occluded voxel's alpha - 1 = 0) could not be raised by training
-#: without a floor; at 0.5 the slope is 0.39, but 0.5 of evidence on each of 14 unvoted classes
-#: makes the semantic Dirichlet under-confident.
-LEGACY_SHARPNESS, LEGACY_FLOOR = 1.0, 0.5
-#: v_o's sharpened head: softplus(beta=20) keeps the slope 0.5 at a floor of ln(2)/20 = 0.035.
-SHARPNESS = 20.0
-FLOOR = float(np.log(2.0) / SHARPNESS)
+#: Smallest evidence the residual head's inverse softplus sees. Not tiny: softplus' slope at
+#: softplus^-1(e) is about e for small e, so evidence the naive update never gave (an occluded
+#: voxel's alpha - 1 = 0) could not be raised by training; at 0.5 the slope is 0.39.
+_MIN_EVIDENCE = 0.5
 
 
 class BeliefTensors(NamedTuple):
@@ -106,8 +99,6 @@ class CompletionNetConfig:
     base_channels: int = 32
     levels: int = 3
     evidential: bool = True
-    evidence_sharpness: float = SHARPNESS
-    evidence_floor: float = FLOOR
 
     @property
     def in_channels(self) -> int:
@@ -130,8 +121,6 @@ class CompletionNetConfig:
             base_channels=int(d["base_channels"]),
             levels=int(d["levels"]),
             evidential=bool(d["evidential"]),
-            evidence_sharpness=float(d.get("evidence_sharpness", LEGACY_SHARPNESS)),
-            evidence_floor=float(d.get("evidence_floor", LEGACY_FLOOR)),
         )
 
 
@@ -226,18 +215,15 @@ class UNet2d(nn.Module):
         return self.head(torch.cat((x[..., :nx, :ny], x_in), dim=1)).permute(0, 2, 3, 1)
 
 
-def _inverse_softplus(x: Tensor, sharpness: float) -> Tensor:
-    """The inverse of ``softplus(., beta=sharpness)`` for x > 0, stable for large x."""
-    return x + torch.log(-torch.expm1(-sharpness * x)) / sharpness
+def _inverse_softplus(x: Tensor) -> Tensor:
+    """softplus^-1(x) for x > 0, stable for large x."""
+    return x + torch.log(-torch.expm1(-x))
 
 
-def residual_concentration(base: Tensor, out: Tensor, sharpness: float = LEGACY_SHARPNESS,
-                           floor: float = LEGACY_FLOOR) -> Tensor:
-    """``1 + softplus_s(softplus_s^-1(max(base - 1, floor)) + out)`` with ``softplus_s`` of
-    sharpness ``s``: concentrations >= 1 that equal ``base`` (where ``base - 1`` is above the
-    floor) when ``out`` is zero."""
-    evidence = _inverse_softplus((base - 1.0).clamp_min(floor), sharpness) + out
-    return F.softplus(evidence, beta=sharpness) + 1.0
+def residual_concentration(base: Tensor, out: Tensor) -> Tensor:
+    """``1 + softplus(softplus^-1(max(base - 1, floor)) + out)``: concentrations >= 1 that equal
+    ``base`` (where ``base - 1`` is above the floor) when ``out`` is zero."""
+    return F.softplus(_inverse_softplus((base - 1.0).clamp_min(_MIN_EVIDENCE)) + out) + 1.0
 
 
 def naive_posterior(belief: BeliefTensors, evidence: EvidenceTensors,
@@ -271,8 +257,7 @@ class CompletionNet(UNet2d):
         nz, k = self.config.shape[2], self.config.num_classes
         if self.config.evidential:
             ev = residual_concentration(torch.cat((naive.alpha, naive.beta, naive.sem), dim=-1),
-                                        out, self.config.evidence_sharpness,
-                                        self.config.evidence_floor)
+                                        out)
             belief = BeliefTensors(alpha=ev[..., :nz], beta=ev[..., nz:2 * nz],
                                    sem=ev[..., 2 * nz:])
             return NetOutput(belief, None, None)
