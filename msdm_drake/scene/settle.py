@@ -29,17 +29,24 @@ import time
 from collections.abc import Iterable
 
 import numpy as np
-from pydrake.geometry import SceneGraphConfig
 from pydrake.math import RigidTransform, RollPitchYaw
-from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
-from msdm_drake.scene.objects import add_scene_objects, object_poses_in_shelf, set_object_poses
+from msdm_drake.scene.contact import add_contact_plant
+from msdm_drake.scene.objects import (
+    add_scene_objects,
+    object_poses_in_shelf,
+    set_object_poses,
+)
 from msdm_drake.scene.sampler import SamplerConfig, sample_scene
 from msdm_drake.scene.scene_file import Scene, SceneObject
-from msdm_drake.scene.scene_geometry import BOUNDS_TOLERANCE, object_bounds_S, penetrating_pairs
+from msdm_drake.scene.scene_geometry import (
+    BOUNDS_TOLERANCE,
+    object_bounds_S,
+    penetrating_pairs,
+)
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN, add_shelf
 
 #: An object whose origin is this far below the board's top (z in S) has fallen off, metres.
@@ -116,14 +123,8 @@ def _to_scene_object(obj: SceneObject, X_SO: RigidTransform) -> SceneObject:
 def _simulate(scene: Scene, config: SettleConfig, catalog: Catalog):
     """Drops and simulates the objects; returns (settled scene, moving flags, sim time)."""
     builder = DiagramBuilder()
-    scene_graph_config = SceneGraphConfig()
-    proximity = scene_graph_config.default_proximity_properties
-    proximity.compliance_type = "compliant"
-    proximity.hydroelastic_modulus = config.hydroelastic_modulus
-    proximity.resolution_hint = config.resolution_hint
-    plant_config = MultibodyPlantConfig(time_step=config.time_step,
-                                        discrete_contact_approximation="sap")
-    plant, _ = AddMultibodyPlant(plant_config, scene_graph_config, builder)
+    plant, _ = add_contact_plant(builder, config.time_step, config.hydroelastic_modulus,
+                                 config.resolution_hint)
     add_shelf(plant, RigidTransform())
     bodies = add_scene_objects(plant, scene, catalog)
     plant.Finalize()

@@ -47,9 +47,8 @@ from typing import Sequence
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.geometry import RenderLabel, SceneGraphConfig
+from pydrake.geometry import RenderLabel
 from pydrake.math import RigidTransform
-from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import PdControllerGains
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
@@ -62,7 +61,12 @@ from msdm_drake.scene.camera import (
     set_body_label,
 )
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
-from msdm_drake.scene.objects import add_scene_objects, object_poses_in_shelf, set_object_poses
+from msdm_drake.scene.contact import add_contact_plant
+from msdm_drake.scene.objects import (
+    add_scene_objects,
+    object_poses_in_shelf,
+    set_object_poses,
+)
 from msdm_drake.scene.observation import Observation
 from msdm_drake.scene.robot import X_TOOL0_CAMERA, add_ur5_with_gripper
 from msdm_drake.scene.scene_file import Scene
@@ -163,14 +167,9 @@ class ShelfStation:
         """Rebuilds the diagram with ``scene``'s objects, at their scene poses, arm at home."""
         config = self.config
         builder = DiagramBuilder()
-        scene_graph_config = SceneGraphConfig()
-        proximity = scene_graph_config.default_proximity_properties
-        proximity.compliance_type = "compliant"
-        proximity.hydroelastic_modulus = config.hydroelastic_modulus
-        proximity.resolution_hint = config.resolution_hint
-        plant_config = MultibodyPlantConfig(time_step=config.time_step,
-                                            discrete_contact_approximation="sap")
-        plant, scene_graph = AddMultibodyPlant(plant_config, scene_graph_config, builder)
+        plant, scene_graph = add_contact_plant(builder, config.time_step,
+                                               config.hydroelastic_modulus,
+                                               config.resolution_hint)
         add_shelf(plant, self.X_WS)
         handles = add_ur5_with_gripper(plant, scene_graph)
         bodies = add_scene_objects(plant, scene, self.catalog)
