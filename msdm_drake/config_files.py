@@ -13,19 +13,29 @@ from pydrake.common.yaml import yaml_load_typed
 from msdm_drake.errors import MsdmError
 
 
-def load_config(path, schema, defaults=None):
-    """Reads ``path`` into a ``schema`` dataclass, starting from ``defaults`` if given."""
+def read_yaml_file(path, what: str):
+    """``(text, parsed data)`` of a YAML file; :class:`MsdmError` naming the file (a ``what``
+    file) and the problem: missing, unreadable, not YAML (with its line), nested too deeply."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise MsdmError(f"{path}: no such config file") from None
+        raise MsdmError(f"{path}: no such {what} file") from None
     except (OSError, UnicodeDecodeError) as e:
-        raise MsdmError(f"{path}: cannot read config file ({e.__class__.__name__})") from None
+        raise MsdmError(f"{path}: cannot read {what} file ({e.__class__.__name__})") from None
     try:
-        data = yaml.safe_load(text)
-    except (yaml.YAMLError, RecursionError):
-        raise MsdmError(f"{path}: not valid YAML") from None
+        return text, yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        at = f" at line {mark.line + 1}" if mark is not None else ""
+        raise MsdmError(f"{path}: not valid YAML{at}") from None
+    except RecursionError:
+        raise MsdmError(f"{path}: YAML nested too deeply") from None
+
+
+def load_config(path, schema, defaults=None):
+    """Reads ``path`` into a ``schema`` dataclass, starting from ``defaults`` if given."""
+    text, data = read_yaml_file(path, "config")
     if not isinstance(data, dict):
         raise MsdmError(f"{path}: expected a mapping of config keys, got "
                         f"{type(data).__name__}")

@@ -26,6 +26,7 @@ import numpy as np
 import yaml
 from pydrake.math import RigidTransform, RollPitchYaw
 
+from msdm_drake.config_files import read_yaml_file
 from msdm_drake.errors import MsdmError
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
 
@@ -159,20 +160,7 @@ def scene_to_dict(scene: Scene) -> dict:
 def load_scene(path: str | Path, catalog: Catalog = DEFAULT_CATALOG, check_geometry=True) -> Scene:
     """Reads and validates a scene file; raises :class:`MsdmError` naming the problem."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise MsdmError(f"{path}: no such scene file") from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise MsdmError(f"{path}: cannot read scene file ({e.__class__.__name__})") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        at = f" at line {mark.line + 1}" if mark is not None else ""
-        raise MsdmError(f"{path}: not valid YAML{at}") from None
-    except RecursionError:
-        raise MsdmError(f"{path}: YAML nested too deeply") from None
+    _, data = read_yaml_file(path, "scene")
     if data is None:
         raise MsdmError(f"{path}: empty scene file")
     scene = scene_from_dict(data, str(path), catalog)
