@@ -29,12 +29,24 @@ face; one entering through any other face has passed through a board and is drop
 **Traversal.** The voxels of a ray are found exactly (Amanatides-Woo style: the ray is cut at
 every grid plane it crosses, each piece longer than :data:`MIN_SEGMENT` belongs to the voxel
 holding its midpoint). The candidate views are fixed, so :meth:`ViewRays.build` does this once
-(about a second at 1 cm for 36 views) and every evaluation is a gather, a cumulative product
-per ray and a scatter-max per voxel, batched over beliefs, in torch on the CPU or a GPU.
+(a few seconds at 1 cm for 36 views) and lays the steps out for evaluation, view by view:
+
+* the rays of a view, grouped by padded length, are a gather of ``1 - p_occ`` from the voxel
+  before each step and a cumulative product along each ray (the visibility of every step);
+* the steps of a view are also grouped by the voxel they reach: the voxels crossed by ``c``
+  rays form a ``(c, n)`` table of step positions (padded with a zero slot), so the per-voxel
+  maximum is a gather and a max over the table's first axis, and the view's gain a dot
+  product with the entropy of its crossed voxels.
+
+Every intermediate of one view stays in the CPU cache (about 1 MB at 1 cm), there is no
+scatter-max, and the index arrays are int32. Evaluations are batched over beliefs, in torch on
+the CPU or a GPU. The visibilities are bitwise those of the per-ray products; only the
+summation order of a gain differs from a dense ``visibility @ entropy`` (float64 sums here).
 """
 
 from __future__ import annotations
 
+import itertools
 import statistics
 import time
 from collections.abc import Sequence
@@ -64,11 +76,21 @@ _BUCKET = 8
 _TINY = 1e-30
 #: Voxels per tile of the pair evaluation on a CPU (a GPU takes all voxels at once).
 _PAIR_TILE = 8192
-#: Beliefs evaluated together on a CPU: one at a time is fastest there (the scatter target
-#: stays small). A GPU takes as many as fit in :data:`_MAX_TARGET` floats of target
-#: (beliefs x views x voxels).
+#: Beliefs evaluated together on a CPU: one at a time is fastest there (a view's working
+#: arrays stay in the cache). A GPU takes as many as fit in :data:`_MAX_TARGET` floats of
+#: dense visibility (beliefs x views x voxels).
 _CPU_CHUNK = 1
 _MAX_TARGET = 1 << 26
+
+
+def _table_sizes(largest: int) -> np.ndarray:
+    """Row counts of the per-voxel tables: 1..6, then 8, 12, 16, 24, 32, 48, ... (a voxel
+    crossed by ``c`` rays goes to the smallest table of at least ``c`` rows)."""
+    sizes, k = [1, 2, 3, 4, 5, 6], 8
+    while sizes[-1] < largest:
+        sizes += [k, 3 * k // 2]
+        k *= 2
+    return np.array(sizes)
 
 
 def pixel_directions(K: np.ndarray, width: int, height: int, stride: int) -> np.ndarray:
@@ -202,31 +224,109 @@ def binary_entropy(p: torch.Tensor) -> torch.Tensor:
     return -(torch.special.xlogy(p, p) + torch.special.xlogy(1.0 - p, 1.0 - p))
 
 
-def _pack(voxels: np.ndarray, counts: np.ndarray, view: np.ndarray,
-          dummy: int) -> tuple[list[np.ndarray], list[np.ndarray]]:
-    """Groups the rays into buckets of equal padded length (see :class:`ViewRays`).
+@dataclass(frozen=True)
+class _ViewLayout:
+    """Where one view's steps lie in the flat index arrays of :class:`ViewRays`.
+
+    Attributes:
+        before: start of the view's rows in ``ViewRays.before``; its rays follow as
+            ``buckets``, each a block of (rays, padded length) rows, row-major. A step's
+            position is 1 + its offset from there; position 0 is the zero slot that padded
+            table entries point to.
+        steps: the view's number of steps, padding included.
+        buckets: (rays, padded length) of each block, in order.
+        members: start of the view's tables in ``ViewRays.members``.
+        tables: (rows c, voxels n) of each table, in order, stored row-major: row j holds the
+            position of the j-th step that reaches each of the n voxels.
+        voxels: start of the view's crossed voxels in ``ViewRays.voxels`` (the tables'
+            columns, in order); their number is the sum of the tables' n.
+    """
+
+    before: int
+    steps: int
+    buckets: tuple[tuple[int, int], ...]
+    members: int
+    tables: tuple[tuple[int, int], ...]
+    voxels: int
+
+    @property
+    def num_voxels(self) -> int:
+        """Voxels the view's rays cross."""
+        return sum(n for _, n in self.tables)
+
+
+def _layout(voxels: np.ndarray, counts: np.ndarray, view: np.ndarray, num_views: int,
+            dummy: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[_ViewLayout]]:
+    """Lays out the steps of the rays view by view (see the module docstring).
 
     Args:
         voxels, counts: the output of :func:`traverse`, padded with ``dummy``.
         view: (R,) view index of every ray.
-        dummy: N, the index of the dummy voxel.
+        num_views: V.
+        dummy: N, the index of the dummy voxel (p_occ 0).
     Returns:
-        Per bucket (rows ordered by view), the ``gather`` and ``scatter`` index arrays;
-        rays with no voxel are left out.
+        ``before`` (int32, per step the voxel before it, the dummy for a first step and for
+        padding), ``members`` (int32 step positions of the tables), ``crossed`` (int32 voxel
+        of every table column) and one :class:`_ViewLayout` per view.
     """
     width = -(-counts // _BUCKET) * _BUCKET
-    order = np.lexsort((view, width))
+    order = np.lexsort((width, view))
     order = order[width[order] > 0]
-    ends = np.searchsorted(width[order], np.unique(width[order]), side="right")
-    gather, scatter = [], []
-    for rows in np.split(order, ends[:-1]) if len(order) else []:
-        steps = voxels[rows, : width[rows[0]]]
-        scatter.append(view[rows, None] * (dummy + 1) + steps)
-        before = np.empty_like(steps)
-        before[:, 0] = dummy
-        before[:, 1:] = steps[:, :-1]
-        gather.append(before)
-    return gather, scatter
+    before_parts, ray_start = [], np.zeros(len(counts), np.int64)
+    starts = np.searchsorted(view[order], np.arange(num_views + 1))
+    buckets, steps = [], []
+    for v in range(num_views):
+        rows_v = order[starts[v]:starts[v + 1]]
+        blocks, local = [], 0
+        for w in np.unique(width[rows_v]):
+            rows = rows_v[width[rows_v] == w]
+            block = np.full((len(rows), w), dummy, np.int64)
+            used = min(w, voxels.shape[1])
+            block[:, 1:used] = voxels[rows, :used - 1]
+            before_parts.append(block.ravel())
+            ray_start[rows] = 1 + local + np.arange(len(rows)) * w  # Position 0: zero slot.
+            blocks.append((len(rows), int(w)))
+            local += len(rows) * int(w)
+        buckets.append(tuple(blocks))
+        steps.append(local)
+    crossed = np.arange(voxels.shape[1]) < counts[:, None]
+    key = np.repeat(view.astype(np.int64) * (dummy + 1), counts) + voxels[crossed]
+    first_step = np.repeat(np.cumsum(counts) - counts, counts)
+    step_position = np.repeat(ray_start, counts) + np.arange(len(key)) - first_step
+    by_key = np.argsort(key)  # (The order of the steps that reach one voxel is immaterial.)
+    key, step_position = key[by_key], step_position[by_key]
+    first = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
+    hits = np.diff(np.r_[first, len(key)])
+    sizes = _table_sizes(int(hits.max(initial=1)))
+    size_of = np.searchsorted(sizes, hits)
+    run_view = key[first] // (dummy + 1)
+    by_table = np.lexsort((size_of, run_view))  # Runs of a view and table size together.
+    block = run_view[by_table] * len(sizes) + size_of[by_table]
+    edges = np.r_[0, np.flatnonzero(block[1:] != block[:-1]) + 1, len(block)]
+    members_parts, crossed_parts = [], []
+    tables: list[list[tuple[int, int]]] = [[] for _ in range(num_views)]
+    for lo, hi in itertools.pairwise(edges):
+        runs = by_table[lo:hi]
+        c = int(sizes[size_of[runs[0]]])
+        j = np.arange(c)[:, None]
+        slot = np.minimum(first[runs][None, :] + j, len(key) - 1)
+        members_parts.append(np.where(j < hits[runs][None, :], step_position[slot], 0).ravel())
+        crossed_parts.append(key[first[runs]] % (dummy + 1))
+        tables[int(run_view[runs[0]])].append((c, len(runs)))
+    layouts = []
+    before_at = members_at = voxels_at = 0
+    for v in range(num_views):
+        layout = _ViewLayout(before_at, steps[v], buckets[v], members_at, tuple(tables[v]),
+                             voxels_at)
+        layouts.append(layout)
+        before_at += steps[v]
+        members_at += sum(c * n for c, n in tables[v])
+        voxels_at += layout.num_voxels
+
+    def flat(parts):
+        return np.concatenate(parts).astype(np.int32) if parts else np.zeros(0, np.int32)
+
+    return flat(before_parts), flat(members_parts), flat(crossed_parts), layouts
 
 
 def _poses(X_SC: Sequence[RigidTransform | np.ndarray]) -> list[np.ndarray]:
@@ -248,18 +348,20 @@ class ViewRays:
 
     Build it once with :meth:`build` (per grid, camera poses, camera and stride) and reuse it
     for every belief. Voxels are addressed by their flat C-order index n of ``[x, y, z]``
-    (N = X * Y * Z); index N is a dummy voxel with p_occ = 0 and entropy 0.
+    (N = X * Y * Z); index N is a dummy voxel with p_occ = 0.
 
     Attributes:
         grid: the voxel grid (frame S).
         stride: ray stride, pixels.
         num_views: V, the number of views (in the order of the poses given to :meth:`build`).
         rays_per_view: (V,) number of rays of each view that cross the box.
-        gather: per bucket of rays of equal padded length, (R_b, W_b) int64 index in
-            ``[0, N]`` of the voxel *before* each step of each ray (first column and
-            padding: the dummy N), so that a cumulative product gives each step's visibility.
-        scatter: per bucket, (R_b, W_b) int64 index ``view * (N + 1) + voxel`` of each step
-            (padding: ``view * (N + 1) + N``).
+        before: int32 index in ``[0, N]`` of the voxel before every step of every ray (the
+            dummy N for a first step and for padding), views one after another (see
+            :class:`_ViewLayout`), so that a cumulative product gives each step's visibility.
+        members: int32 positions, within its view, of the steps that reach each crossed
+            voxel, as the views' tables.
+        voxels: int32 flat index of the voxel of every table column.
+        layout: where each view's part of those arrays lies.
         device: torch device of the indices and of every evaluation and result.
     """
 
@@ -267,8 +369,10 @@ class ViewRays:
     stride: int
     num_views: int
     rays_per_view: np.ndarray
-    gather: tuple[torch.Tensor, ...]
-    scatter: tuple[torch.Tensor, ...]
+    before: torch.Tensor
+    members: torch.Tensor
+    voxels: torch.Tensor
+    layout: tuple[_ViewLayout, ...]
     device: torch.device
 
     @classmethod
@@ -295,11 +399,11 @@ class ViewRays:
         voxels, counts = traverse(grid, origin[valid], direction[valid],
                                   t_start[valid], t_end[valid], pad=n)
         view = view[valid]
-        gather, scatter = _pack(voxels, counts, view, n)
+        before, members, crossed, layout = _layout(voxels, counts, view, len(poses), n)
         return cls(grid, stride, len(poses),
                    np.bincount(view[counts > 0], minlength=len(poses)),
-                   tuple(torch.from_numpy(g).to(device) for g in gather),
-                   tuple(torch.from_numpy(s).to(device) for s in scatter), torch.device(device))
+                   torch.from_numpy(before).to(device), torch.from_numpy(members).to(device),
+                   torch.from_numpy(crossed).to(device), tuple(layout), torch.device(device))
 
     @property
     def num_voxels(self) -> int:
@@ -309,13 +413,13 @@ class ViewRays:
     @property
     def num_steps(self) -> int:
         """Total number of (ray, voxel) steps over all views (padding included)."""
-        return sum(s.numel() for s in self.scatter)
+        return self.before.numel()
 
     def to(self, device: str | torch.device) -> ViewRays:
         """The same rays with their indices on ``device``."""
         return ViewRays(self.grid, self.stride, self.num_views, self.rays_per_view,
-                        tuple(g.to(device) for g in self.gather),
-                        tuple(s.to(device) for s in self.scatter), torch.device(device))
+                        self.before.to(device), self.members.to(device), self.voxels.to(device),
+                        self.layout, torch.device(device))
 
     def _p_occ(self, belief_or_p, batched: bool) -> torch.Tensor:
         """(B, N) float32 p_occ on the device from a Belief, array or tensor ``[(B,) x, y, z]``."""
@@ -335,22 +439,51 @@ class ViewRays:
                 raise MsdmError("p_occ must lie in [0, 1]")
         return p.reshape(-1 if batched else 1, self.num_voxels)
 
-    def _visibility(self, p: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Per-view visibility (B, V, N + 1) and entropy (B, N + 1) for (B, N) p_occ.
+    def _evaluate(self, p: torch.Tensor, dense: bool) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """Gains (B, V) float64 and, with ``dense``, visibility (B, V, N) for (B, N) p_occ.
 
-        Column N is the dummy voxel (visibility: junk, entropy 0).
+        Per belief and view: the visibility of every step (one gather, a cumulative product
+        per ray), the per-voxel maximum (one gather of the tables, a max over each table's
+        rows), the gain (dot product with the entropy of the crossed voxels); visibilities
+        at or below :data:`_TINY` count 0. One belief at a time in buffers allocated once per
+        call: a view's working set stays in the CPU cache.
         """
-        b, n = p.shape
-        free = torch.cat([1.0 - p, p.new_ones(b, 1)], dim=1)
-        vis = p.new_zeros(b, self.num_views * (n + 1))
-        for gather, scatter in zip(self.gather, self.scatter):
-            reach = torch.cumprod(free.index_select(1, gather.reshape(-1)).view(b, *gather.shape),
-                                  dim=2)
-            vis.scatter_reduce_(1, scatter.reshape(1, -1).expand(b, -1), reach.view(b, -1),
-                                "amax")
-        torch.nn.functional.threshold_(vis, _TINY, 0.0)
-        entropy = torch.cat([binary_entropy(p), p.new_zeros(b, 1)], dim=1)
-        return vis.view(b, self.num_views, n + 1), entropy
+        gains = p.new_zeros(p.shape[0], self.num_views, dtype=torch.float64)
+        vis_all = p.new_zeros(p.shape[0], self.num_views, self.num_voxels) if dense else None
+        layout = self.layout
+        reach = p.new_zeros(1 + max((v.steps for v in layout), default=0))  # [0]: zero slot
+        table = p.new_empty(max((sum(c * n for c, n in v.tables) for v in layout), default=0))
+        vis = p.new_empty(max((v.num_voxels for v in layout), default=0))
+        for i, p_i in enumerate(p):
+            free = torch.cat([1.0 - p_i, p_i.new_ones(1)])
+            entropy = binary_entropy(p_i)
+            for v, view in enumerate(layout):
+                torch.index_select(free, 0, self.before[view.before:view.before + view.steps],
+                                   out=reach[1:1 + view.steps])
+                at = 1
+                for rays, width in view.buckets:
+                    reach[at:at + rays * width].view(rays, width).cumprod_(1)
+                    at += rays * width
+                size = sum(c * n for c, n in view.tables)
+                torch.index_select(reach, 0, self.members[view.members:view.members + size],
+                                   out=table[:size])
+                at = row = 0
+                for rows, n in view.tables:
+                    torch.amax(table[row:row + rows * n].view(rows, n), dim=0,
+                               out=vis[at:at + n])
+                    at, row = at + n, row + rows * n
+                seen = torch.nn.functional.threshold_(vis[:at], _TINY, 0.0)
+                voxels = self.voxels[view.voxels:view.voxels + at]
+                gains[i, v] = (seen * entropy.index_select(0, voxels)).sum(dtype=torch.float64)
+                if dense:
+                    vis_all[i, v].index_copy_(0, voxels.long(), seen)
+        return gains, vis_all
+
+    def _chunks(self, p: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        """``p`` split into the belief chunks evaluated together (bounded memory)."""
+        chunk = (_CPU_CHUNK if self.device.type == "cpu"
+                 else max(1, _MAX_TARGET // (self.num_views * (self.num_voxels + 1))))
+        return p.split(chunk)
 
     def view_visibility(self, belief_or_p) -> torch.Tensor:
         """(V, N) float32 visibility of every voxel from every view (max over its rays).
@@ -358,8 +491,8 @@ class ViewRays:
         ``belief_or_p``: a :class:`Belief` or a p_occ array / tensor ``[x, y, z]``.
         Voxels no ray of a view crosses have visibility 0.
         """
-        vis, _ = self._visibility(self._p_occ(belief_or_p, batched=False))
-        return vis[0, :, :-1].contiguous()
+        _, vis = self._evaluate(self._p_occ(belief_or_p, batched=False), dense=True)
+        return vis[0]
 
     def information_gain(self, belief_or_p) -> torch.Tensor:
         """(V,) float32 OIG of every view alone, nats."""
@@ -374,22 +507,18 @@ class ViewRays:
         return self._gains(self._p_occ(p_occ, batched=True))
 
     def _gains(self, p: torch.Tensor) -> torch.Tensor:
-        """(B, V) OIG of every view for (B, N) p_occ, in chunks of beliefs (bounded memory)."""
-        chunk = (_CPU_CHUNK if self.device.type == "cpu"
-                 else max(1, _MAX_TARGET // (self.num_views * (self.num_voxels + 1))))
-        out = []
-        for p_chunk in p.split(chunk):
-            vis, entropy = self._visibility(p_chunk)
-            out.append(torch.bmm(vis, entropy[:, :, None])[:, :, 0])
-        return torch.cat(out) if out else p.new_zeros(0, self.num_views)
+        """(B, V) float32 OIG of every view for (B, N) p_occ, in chunks of beliefs."""
+        out = [self._evaluate(chunk, dense=False)[0] for chunk in self._chunks(p)]
+        return torch.cat(out).float() if out else p.new_zeros(0, self.num_views)
 
     def pair_information_gain(self, belief_or_p) -> torch.Tensor:
         """(V, V) float32 OIG of every unordered pair of views, nats; the diagonal is single.
 
         ``IG[a, b] = sum_n H(n) * max(vis_a(n), vis_b(n))`` (symmetric).
         """
-        vis, entropy = self._visibility(self._p_occ(belief_or_p, batched=False))
-        gain = vis[0] * entropy  # H >= 0, so H * max(a, b) = max(H * a, H * b)
+        p = self._p_occ(belief_or_p, batched=False)
+        _, vis = self._evaluate(p, dense=True)
+        gain = vis[0] * binary_entropy(p)  # H >= 0, so H * max(a, b) = max(H * a, H * b)
         v = self.num_views
         pairs = gain.new_zeros(v, v)
         width = _PAIR_TILE if self.device.type == "cpu" else gain.shape[1]

@@ -1,0 +1,543 @@
+"""``msdm bench``: what each part of the pipeline costs, side by side with OctoMap.
+
+Everything is measured on the same recorded observations: :func:`record_frames` renders
+them once from a shipped handcrafted scene with the :class:`~msdm_drake.scene.station.
+ShelfStation` (640 x 480 depth + labels from the first, middle and last candidate view).
+Each figure is the median wall time of ``repeats`` runs after one untimed warm-up, seconds.
+
+* **Integration** of one frame: the naive update (:func:`~msdm_drake.mapping.naive_update.
+  integrate`) and OctoMap's ``insertPointCloud`` at the same resolution, with the same rays
+  and maximum range (:mod:`~msdm_drake.eval.octomap_compare`), their ratio and the agreement
+  of the two occupied-voxel sets. The two sensor models differ by design: the naive update
+  marks the voxels whose *centre* lies on or just behind the measured surface (the ground
+  truth counts a voxel occupied when its centre is inside an object), OctoMap the voxel that
+  *contains* a ray's end point; so a surface lands in voxels up to one apart, and the exact
+  IoU stays well below 1 while nearly every occupied voxel of either has one of the other's
+  within one voxel (``within_one_voxel``).
+* **Information gain** (:class:`~msdm_drake.planning.information_gain.ViewRays`): the
+  precomputation, all |V| single views, all view pairs and all views on K beliefs (the K
+  predicted post-push beliefs of a decision), against the per-ray Python loop of
+  :mod:`~msdm_drake.planning.reference_information_gain` (all single views, and the pairs of
+  the first ``reference_pair_views`` views built from the reference's per-view visibilities):
+  the largest relative difference and the ratio.
+* **Networks**: v_o (one belief update) and v_a (K predicted pushes in one batch).
+* **Pushes**: sampling and motion planning of K candidates.
+* **Decision**: one full ``msdm`` decision with its stages (``DecisionInfo.timings``).
+* **Episode**: the wall time of a ``msdm`` episode of ``episode_budget`` actions in the
+  episode Diagram (the arm simulated between views, pushes executed in physics; the 95 %
+  completion stop is switched off so that it takes all its steps).
+* **Scaling**: the same at every voxel size and (for the information gain) every |V|. Views
+  beyond the shipped ones are jittered copies of them (information-gain timing only).
+
+The shipped weights exist at 1 cm only (and a weights file that does not fit the current
+network is replaced too); elsewhere the networks have random weights of the shipped
+architecture, which costs the same; the result records which (``weights``). Beliefs: v_o's
+after the recorded frames where its weights are shipped, else the naive update's.
+
+``device`` is the torch device of the information gain (and of the policy's evaluations);
+the networks run on the CPU. Peak memory is the process's ``ru_maxrss`` after each part.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import platform
+import resource
+import statistics
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.eval.episode import DEMO_SCENE, locate, run_episode
+from msdm_drake.eval.octomap_compare import (
+    frame_rays,
+    import_octomap,
+    insert_frame,
+    occupied_agreement,
+    octomap_occupied,
+)
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.push_model import PushModel
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.naive_update import (
+    NaiveWeights,
+    integrate,
+    observation_evidence,
+)
+from msdm_drake.planning.actions import DecisionInfo
+from msdm_drake.planning.information_gain import ViewRays, binary_entropy
+from msdm_drake.planning.msdm_policy import push_params, straight_line_sweep
+from msdm_drake.planning.policies import PolicyConfig, PolicyResources, make_policy
+from msdm_drake.planning.push_motion import PushPlanner
+from msdm_drake.planning.push_sampler import PushSamplerConfig, sample_pushes
+from msdm_drake.planning.reference_information_gain import reference_visibility
+from msdm_drake.scene.observation import Observation
+from msdm_drake.scene.scene_file import load_scene
+from msdm_drake.scene.station import ShelfStation
+from msdm_drake.scene.views import CandidateViews, make_kinematic_model
+from msdm_drake.systems.episode_diagram import load_episode_config
+
+#: Result format tag.
+FORMAT = "msdm-bench/1"
+#: Largest camera jitter of the synthesized extra views: position (m) and rotation (rad).
+_JITTER = (0.02, 0.05)
+
+
+@dataclass
+class BenchConfig:
+    """What ``msdm bench`` measures.
+
+    Attributes:
+        voxel_sizes: grid voxel sizes of the scaling table, metres.
+        view_counts: |V| of the information-gain scaling table.
+        headline_voxel: voxel size of the headline figures and the targets, metres.
+        headline_views: |V| of the headline information-gain figures.
+        k_pushes: K, push candidates (and predicted beliefs) per decision.
+        device: torch device of the information gain, ``cpu`` or ``cuda``.
+        repeats: timed runs per figure (median reported).
+        slow_repeats: timed runs of the slow figures (push planning, decisions).
+        scene: the scene whose frames are recorded (a shipped handcrafted one).
+        frames: recorded frames (evenly spread over the candidate views).
+        reference: time the per-ray Python reference of the information gain.
+        reference_pair_views: the reference's pairs are those of the first this many views.
+        episode_budget: actions of the timed episode (0: no episode).
+        seed: seed of push sampling, decisions, jittered views and random weights.
+        episode_yaml: the episode scenario (None: ``diagrams/episode.yaml``).
+    """
+
+    voxel_sizes: list[float] = field(default_factory=lambda: [0.02, 0.01, 0.005])
+    view_counts: list[int] = field(default_factory=lambda: [10, 30, 100])
+    headline_voxel: float = 0.01
+    headline_views: int = 30
+    k_pushes: int = 10
+    device: str = "cpu"
+    repeats: int = 5
+    slow_repeats: int = 3
+    scene: str = DEMO_SCENE
+    frames: int = 3
+    reference: bool = True
+    reference_pair_views: int = 10
+    episode_budget: int = 10
+    seed: int = 0
+    episode_yaml: str | None = None
+
+    def validate(self) -> None:
+        """Raise :class:`MsdmError` unless the settings are usable here."""
+        for h in self.voxel_sizes:
+            VoxelGrid(h)
+        if not self.voxel_sizes or not self.view_counts or min(self.view_counts) < 1:
+            raise MsdmError("bench: need at least one voxel size and view counts >= 1")
+        if self.repeats < 1 or self.slow_repeats < 1 or self.frames < 1 or self.k_pushes < 1:
+            raise MsdmError("bench: repeats, slow_repeats, frames and k_pushes must be >= 1")
+        if self.episode_budget < 0:
+            raise MsdmError(f"bench: episode_budget must be >= 0, got {self.episode_budget}")
+        check_device(self.device)
+
+
+def check_device(device: str) -> torch.device:
+    """``device`` as a torch device; :class:`MsdmError` for an unknown one or a missing GPU."""
+    if device not in ("cpu", "cuda"):
+        raise MsdmError(f"device {device!r}: expected cpu or cuda")
+    if device == "cuda" and not torch.cuda.is_available():
+        raise MsdmError(f"device cuda: no CUDA GPU is visible to torch {torch.__version__} "
+                        f"(built {'with' if torch.version.cuda else 'without'} CUDA); "
+                        f"use --device cpu")
+    return torch.device(device)
+
+
+# Measuring.
+
+
+def median_time(fn: Callable[[], object], repeats: int, sync: Callable[[], None] = lambda: None
+                ) -> float:
+    """Median wall seconds of ``repeats`` calls of ``fn`` after one untimed warm-up call."""
+    fn()
+    sync()
+    times = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        fn()
+        sync()
+        times.append(time.perf_counter() - started)
+    return statistics.median(times)
+
+
+def peak_memory_mb() -> float:
+    """The process's peak resident set so far (``ru_maxrss``), MiB."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+# Inputs.
+
+
+@dataclass(eq=False)
+class Recording:
+    """The recorded frames and the station's views."""
+
+    frames: list[Observation]
+    views: CandidateViews
+    scene: str
+
+
+def record_frames(scene: str, frames: int) -> Recording:
+    """Renders ``frames`` observations of ``scene`` from evenly spread candidate views."""
+    path = locate(scene, "bench scene")
+    station = ShelfStation(load_scene(path))
+    views = station.views
+    chosen = np.unique(np.linspace(0, len(views) - 1, frames).round().astype(int))
+    return Recording([station.observe(int(k)) for k in chosen], views, path.stem)
+
+
+def view_poses(views: CandidateViews, count: int, seed: int) -> list[np.ndarray]:
+    """``count`` camera poses X_SC (4 x 4, S): the shipped views (evenly spread when fewer
+    are asked for), then jittered copies of them (up to :data:`_JITTER`)."""
+    shipped = [views.X_SC(k).GetAsMatrix4() for k in range(len(views))]
+    if count <= len(shipped):
+        return [shipped[k] for k in np.linspace(0, len(shipped) - 1, count).round().astype(int)]
+    rng = np.random.default_rng(seed)
+    poses = list(shipped)
+    while len(poses) < count:
+        T = shipped[len(poses) % len(shipped)].copy()
+        axis = rng.normal(size=3)
+        angle = rng.uniform(0, _JITTER[1])
+        K = np.cross(np.eye(3), axis / np.linalg.norm(axis))
+        R = np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+        T[:3, :3] = T[:3, :3] @ R
+        T[:3, 3] += rng.uniform(-_JITTER[0], _JITTER[0], 3)
+        poses.append(T)
+    return poses
+
+
+@dataclass(eq=False)
+class Models:
+    """v_o and v_a on one grid, and whether their weights are the shipped ones."""
+
+    completion: CompletionModel
+    push: PushModel
+    weights: str  # "shipped" or "random (<why>)"
+
+
+def _shipped_config(cls, path: str):
+    """The network config of a weights file (any grid), or None when it does not load."""
+    try:
+        return cls.load(locate(path, "weights")).net.config
+    except MsdmError:
+        return None
+
+
+def load_models(grid: VoxelGrid, completion_path: str, push_path: str, seed: int) -> Models:
+    """The shipped models when they fit ``grid`` and the current networks, else models of
+    their architecture (the current defaults where a file does not fit) with random
+    weights, seeded."""
+    torch.manual_seed(seed)
+    reasons, nets = [], {}
+    for kind, cls, path in (("completion", CompletionModel, completion_path),
+                            ("push", PushModel, push_path)):
+        try:
+            nets[kind] = cls.load(locate(path, f"{kind} weights"), grid)
+            continue
+        except MsdmError as error:
+            reasons.append(f"{kind}: {error}")
+        shipped = _shipped_config(cls, path)
+        size = {} if shipped is None else {"base_channels": shipped.base_channels,
+                                           "levels": shipped.levels}
+        if kind == "completion" and shipped is not None:
+            size["evidential"] = shipped.evidential
+        nets[kind] = cls.create(grid, **size)
+    weights = "shipped" if not reasons else "random (" + "; ".join(reasons) + ")"
+    return Models(nets["completion"], nets["push"], weights)
+
+
+def belief_of(grid: VoxelGrid, frames: Sequence[Observation], models: Models) -> Belief:
+    """The belief after the frames: v_o's with shipped weights, else the naive update's."""
+    belief = Belief.prior(grid)
+    for obs in frames:
+        if models.weights == "shipped":
+            belief = models.completion.update(belief, observation_evidence(grid, obs))
+        else:
+            belief = integrate(belief, obs, grid, NaiveWeights())
+    return belief
+
+
+# The parts.
+
+
+def bench_integration(grid: VoxelGrid, obs: Observation, repeats: int,
+                      octomap: bool = True) -> dict:
+    """Naive update and (with ``octomap``) OctoMap on one frame (module docstring)."""
+    weights = NaiveWeights()
+    result = {"pixels": int(np.asarray(obs.depth).size),
+              "naive_s": median_time(lambda: integrate(Belief.prior(grid), obs, grid, weights),
+                                     repeats)}
+    if not octomap:
+        return result
+    module = import_octomap()
+    points, origin, on_object = frame_rays(obs)
+    result["octomap_rays"] = len(points)
+    result["octomap_s"] = median_time(
+        lambda: insert_frame(module, grid.voxel_size, points, origin), repeats)
+    result["ratio"] = result["octomap_s"] / result["naive_s"]
+    ours = integrate(Belief.prior(grid), obs, grid, weights).p_occupied() > 0.5
+    theirs = octomap_occupied(insert_frame(module, grid.voxel_size, points, origin), grid)
+    result["occupied"] = occupied_agreement(ours, theirs, points, on_object, grid)
+    return result
+
+
+def _reference_gains(grid: VoxelGrid, poses: Sequence[np.ndarray], p: np.ndarray,
+                     stride: int, pair_views: int) -> dict:
+    """The per-ray Python reference: single gains of all views, pair gains of the first
+    ``pair_views`` views (from the per-view visibilities, one loop over voxels per pair)."""
+    from pydrake.math import RigidTransform
+
+    flat = np.asarray(p, float).ravel()
+    entropy = binary_entropy(torch.from_numpy(flat)).numpy().tolist()
+    started = time.perf_counter()
+    visible = [reference_visibility(grid, RigidTransform(T), p, stride=stride) for T in poses]
+    singles = [sum(entropy[k] * v for k, v in vis.items()) for vis in visible]
+    views_s = time.perf_counter() - started
+    started = time.perf_counter()
+    pairs = {}
+    for a in range(min(pair_views, len(poses))):
+        for b in range(a + 1, min(pair_views, len(poses))):
+            va, vb = visible[a], visible[b]
+            pairs[a, b] = sum(entropy[k] * max(va.get(k, 0.0), vb.get(k, 0.0))
+                              for k in va.keys() | vb.keys())
+    pairs_s = time.perf_counter() - started
+    return {"singles": singles, "pairs": pairs, "views_s": views_s, "pairs_s": pairs_s}
+
+
+def bench_information_gain(grid: VoxelGrid, poses: Sequence[np.ndarray], p: np.ndarray,
+                           k: int, repeats: int, device: torch.device, reference: bool = False,
+                           reference_pair_views: int = 10) -> dict:
+    """ViewRays precomputation and evaluators (module docstring), optionally against the
+    reference."""
+    sync = torch.cuda.synchronize if device.type == "cuda" else (lambda: None)
+    started = time.perf_counter()
+    rays = ViewRays.build(grid, poses, device=device)
+    build_s = time.perf_counter() - started
+    p_t = torch.as_tensor(p, dtype=torch.float32, device=device)
+    batch = p_t.expand(k, *p_t.shape).contiguous()
+    result = {"views": len(poses), "steps": rays.num_steps, "build_s": build_s,
+              "views_s": median_time(lambda: rays.information_gain(p_t), repeats, sync),
+              "pairs_s": median_time(lambda: rays.pair_information_gain(p_t), repeats, sync),
+              "batch_k": k,
+              "batch_s": median_time(lambda: rays.information_gain_batch(batch), repeats, sync)}
+    if reference:
+        ref = _reference_gains(grid, poses, p, rays.stride, reference_pair_views)
+        singles = rays.information_gain(p_t).double().cpu().numpy()
+        pairs = rays.pair_information_gain(p_t).double().cpu().numpy()
+        rel = [abs(singles[a] - g) / max(abs(g), 1e-12) for a, g in enumerate(ref["singles"])]
+        rel += [abs(pairs[a, b] - g) / max(abs(g), 1e-12) for (a, b), g in ref["pairs"].items()]
+        n_pairs = len(poses) * (len(poses) - 1) // 2
+        per_pair = ref["pairs_s"] / max(len(ref["pairs"]), 1)
+        result["reference"] = {
+            "views_s": ref["views_s"], "pairs_measured": len(ref["pairs"]),
+            "pairs_measured_s": ref["pairs_s"],
+            "pairs_all_s": ref["views_s"] + per_pair * n_pairs,
+            "max_rel_diff": float(max(rel)),
+            "views_ratio": ref["views_s"] / result["views_s"],
+            "pairs_ratio": (ref["views_s"] + per_pair * n_pairs) / result["pairs_s"]}
+    return result
+
+
+def _zetas(grid: VoxelGrid, belief: Belief, k: int, seed: int) -> list:
+    """K push parametrizations from the belief's push candidates (straight-line sweeps);
+    repeated when fewer are sampled, a fixed push when none is."""
+    from msdm_drake.planning.push_sampler import PushCandidate
+
+    candidates = sample_pushes(belief, PushSamplerConfig(k=k), seed) or [
+        PushCandidate.between([0.0, 0.05, 0.05], [0.0, 0.15, 0.05])]
+    out = []
+    for i in range(k):
+        c = candidates[i % len(candidates)]
+        c.swept = straight_line_sweep(grid, c)
+        out.append(push_params(c))
+    return out
+
+
+def bench_networks(grid: VoxelGrid, models: Models, frames: Sequence[Observation], k: int,
+                   repeats: int, seed: int) -> dict:
+    """v_o on one frame's evidence and v_a on K pushes of the belief after the frames."""
+    belief = belief_of(grid, frames, models)
+    evidence = observation_evidence(grid, frames[-1])
+    zetas = _zetas(grid, belief, k, seed)
+    return {"weights": models.weights,
+            "v_o_s": median_time(lambda: models.completion.update(belief, evidence), repeats),
+            "v_a_k": k,
+            "v_a_s": median_time(lambda: models.push.predict_batch(belief, zetas), repeats)}
+
+
+def bench_pushes(grid: VoxelGrid, belief: Belief, planner: PushPlanner, q: np.ndarray, k: int,
+                 repeats: int, seed: int) -> dict:
+    """Sampling and motion planning of K candidates from the arm at ``q`` (seeds seed + r)."""
+    sampling, planning, counts, planned = [], [], [], []
+    for r in range(repeats + 1):  # run 0: warm-up
+        started = time.perf_counter()
+        candidates = sample_pushes(belief, PushSamplerConfig(k=k), seed + r)
+        sampled = time.perf_counter()
+        ok = planner.plan_candidates(candidates, q)
+        if r:
+            sampling.append(sampled - started)
+            planning.append(time.perf_counter() - sampled)
+            counts.append(len(candidates))
+            planned.append(len(ok))
+    return {"k": k, "sampling_s": statistics.median(sampling),
+            "planning_s": statistics.median(planning),
+            "candidates": statistics.median(counts), "planned": statistics.median(planned)}
+
+
+def bench_decision(grid: VoxelGrid, views: CandidateViews, models: Models, belief: Belief,
+                   q: np.ndarray, k: int, repeats: int, seed: int, device: str) -> dict:
+    """Median stage timings of one ``msdm`` decision (fresh episode each repeat, step 1)."""
+    planner = PushPlanner(make_kinematic_model(), grid=grid)
+    config = PolicyConfig(k_pushes=k, device=device)
+    started = time.perf_counter()
+    resources = PolicyResources.build(views, grid, config, completion_model=models.completion,
+                                      push_model=models.push, push_planner=planner)
+    setup_s = time.perf_counter() - started
+    policy = make_policy("msdm", resources)
+    timings: dict[str, list[float]] = {}
+    actions = []
+    for r in range(repeats + 1):  # run 0: warm-up
+        policy.reset(seed + r)
+        info = DecisionInfo()
+        action = policy.decide(belief, q, 1, info)
+        if r:
+            for stage, seconds in info.timings.items():
+                timings.setdefault(stage, []).append(seconds)
+            actions.append(type(action).__name__)
+    return {"views": len(views), "k": k, "weights": models.weights, "rays_setup_s": setup_s,
+            "stages_s": {s: statistics.median(v) for s, v in timings.items()},
+            "total_s": statistics.median(timings["total"]), "actions": actions}
+
+
+def bench_episode(scene: str, budget: int, seed: int, models: Models, episode_yaml: str | None,
+                  device: str) -> dict:
+    """Wall time of one ``msdm`` episode of ``budget`` actions (no completion stop)."""
+    config = load_episode_config(episode_yaml)
+    config.policy = dataclasses.replace(config.policy, stop_completion=1.0, device=device)
+    with tempfile.TemporaryDirectory() as tmp:
+        if models.weights != "shipped":  # The episode loads weights from files.
+            card = {"note": "random weights written by msdm bench"}
+            config.completion_weights = str(Path(tmp) / "completion.pt")
+            config.push_weights = str(Path(tmp) / "push.pt")
+            models.completion.save(config.completion_weights, card)
+            models.push.save(config.push_weights, card)
+        started = time.perf_counter()
+        record = run_episode(locate(scene, "bench scene"), "msdm", budget, seed, config)
+        wall = time.perf_counter() - started
+    final = record["final"]
+    decisions = [s["decision_s"] for s in record["steps"]]
+    return {"budget": budget, "steps": final["steps"], "pushes": final["pushes"],
+            "stop": final["stop"], "wall_s": wall, "sim_time": final["sim_time"],
+            "decision_median_s": statistics.median(decisions) if decisions else None,
+            "kinematic_views": config.planner.kinematic_views, "weights": models.weights}
+
+
+# The run.
+
+
+def _machine(device: torch.device) -> dict:
+    from importlib.metadata import version
+
+    info = {"cores": os.cpu_count(), "load_average_1min": round(os.getloadavg()[0], 2),
+            "python": platform.python_version(), "torch": torch.__version__,
+            "drake": version("drake"), "device": str(device),
+            "torch_threads": torch.get_num_threads(),
+            "omp_num_threads": os.environ.get("OMP_NUM_THREADS")}
+    if device.type == "cuda":
+        info["gpu"] = torch.cuda.get_device_name(device)
+    return info
+
+
+def targets(headline: dict) -> list[dict]:
+    """The issue's targets (at the headline voxel size, |V| and K) against the figures."""
+    def row(name, value, limit, kind):
+        met = value is not None and (value >= limit if kind == ">=" else value <= limit)
+        return {"target": name, "value": value, "limit": limit, "kind": kind, "met": bool(met)}
+
+    integration = headline.get("integration", {})
+    ig = headline.get("information_gain", {})
+    rows = [row("naive integration speed-up over OctoMap", integration.get("ratio"), 10.0, ">="),
+            row("occupied-set IoU with OctoMap", integration.get("occupied", {}).get("iou"),
+                0.9, ">="),
+            row("IG all views (s)", ig.get("views_s"), 0.1, "<="),
+            row("IG all view pairs (s)", ig.get("pairs_s"), 0.3, "<="),
+            row("one msdm decision (s)", headline.get("decision", {}).get("total_s"), 1.0, "<=")]
+    if "episode" in headline:
+        rows.append(row("msdm episode wall time (s)", headline["episode"]["wall_s"], 45.0, "<="))
+    if "decision_5mm" in headline:
+        rows.append(row("one msdm decision at 5 mm (s)", headline["decision_5mm"]["total_s"],
+                        5.0, "<="))
+    return rows
+
+
+def run_bench(config: BenchConfig, progress: Callable[[str], None] = lambda _: None) -> dict:
+    """All measurements of ``config`` (module docstring) as one JSON-able dict."""
+    config.validate()
+    device = check_device(config.device)
+    started = time.perf_counter()
+    episode = load_episode_config(config.episode_yaml)
+    memory = {}
+    progress(f"recording {config.frames} frames of {config.scene}")
+    recording = record_frames(config.scene, config.frames)
+    q = recording.views.q[recording.frames[-1].view]
+    memory["frames"] = peak_memory_mb()
+    scaling, headline = [], {}
+    sizes = sorted(set(config.voxel_sizes) | {config.headline_voxel}, reverse=True)
+    for h in sizes:
+        grid = VoxelGrid(h)
+        progress(f"{h * 1000:g} mm: integration")
+        row = {"voxel_size": h,
+               "integration": bench_integration(grid, recording.frames[0], config.repeats)}
+        models = load_models(grid, episode.completion_weights, episode.push_weights, config.seed)
+        belief = belief_of(grid, recording.frames, models)
+        progress(f"{h * 1000:g} mm: networks")
+        row["networks"] = bench_networks(grid, models, recording.frames, config.k_pushes,
+                                         config.repeats, config.seed)
+        row["information_gain"] = []
+        for count in sorted(set(config.view_counts) | {config.headline_views}):
+            progress(f"{h * 1000:g} mm: information gain, {count} views")
+            reference = config.reference and h == config.headline_voxel and (
+                count == config.headline_views)
+            row["information_gain"].append(bench_information_gain(
+                grid, view_poses(recording.views, count, config.seed), belief.p_occupied(),
+                config.k_pushes, config.repeats, device, reference, config.reference_pair_views))
+        progress(f"{h * 1000:g} mm: push sampling and planning")
+        planner = PushPlanner(make_kinematic_model(), grid=grid)
+        row["pushes"] = bench_pushes(grid, belief, planner, q, config.k_pushes,
+                                     config.slow_repeats, config.seed)
+        progress(f"{h * 1000:g} mm: msdm decision")
+        row["decision"] = bench_decision(grid, recording.views, models, belief, q,
+                                         config.k_pushes, config.slow_repeats, config.seed,
+                                         config.device)
+        memory[f"{h * 1000:g}mm"] = peak_memory_mb()
+        scaling.append(row)
+        if h == config.headline_voxel:
+            ig = next(r for r in row["information_gain"] if r["views"] == config.headline_views)
+            headline = {"voxel_size": h, "views": config.headline_views, "k": config.k_pushes,
+                        "integration": row["integration"], "information_gain": ig,
+                        "networks": row["networks"], "pushes": row["pushes"],
+                        "decision": row["decision"]}
+            if config.episode_budget:
+                progress(f"msdm episode, {config.episode_budget} actions")
+                headline["episode"] = bench_episode(config.scene, config.episode_budget,
+                                                    config.seed, models, config.episode_yaml,
+                                                    config.device)
+                memory["episode"] = peak_memory_mb()
+        if abs(h - 0.005) < 1e-12 and headline is not None:
+            headline["decision_5mm"] = row["decision"]
+    headline["targets"] = targets(headline)
+    return {"format": FORMAT, "machine": _machine(device),
+            "config": dataclasses.asdict(config), "scene": recording.scene,
+            "frames": [int(f.view) for f in recording.frames], "headline": headline,
+            "scaling": scaling, "peak_memory_mb": memory,
+            "wall_s": time.perf_counter() - started}

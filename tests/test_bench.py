@@ -1,0 +1,93 @@
+"""``msdm bench``: its pieces at 2 cm with few views and repeats, the JSON it writes, and the
+reference information gain against the vectorised one. The OctoMap parts are skipped when
+``octomap-python`` (the ``bench`` extra) is not installed."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from msdm_drake import cli
+from msdm_drake.eval import bench
+from msdm_drake.eval.bench_report import write_bench
+from msdm_drake.mapping.grid import VoxelGrid
+
+GRID = VoxelGrid(0.02)
+
+
+@pytest.fixture(scope="module")
+def recording():
+    return bench.record_frames(bench.DEMO_SCENE, 2)
+
+
+def test_record_frames_and_views(recording):
+    assert len(recording.frames) == 2 and recording.scene == "hc_00_wall"
+    assert recording.frames[0].depth.shape == (480, 640)
+    assert len(bench.view_poses(recording.views, 4, 0)) == 4
+    extra = bench.view_poses(recording.views, len(recording.views) + 3, 0)
+    assert len(extra) == len(recording.views) + 3
+    assert all(np.allclose(T[:3, :3].T @ T[:3, :3], np.eye(3)) for T in extra)
+    assert not np.allclose(extra[-1], extra[2])  # a jittered copy, not the view itself
+
+
+def test_naive_integration_figures(recording):
+    result = bench.bench_integration(GRID, recording.frames[0], repeats=1, octomap=False)
+    assert result["pixels"] == 640 * 480 and result["naive_s"] > 0
+
+
+def test_octomap_side_by_side(recording):
+    pytest.importorskip("octomap")
+    result = bench.bench_integration(GRID, recording.frames[0], repeats=1)
+    assert result["octomap_s"] > 0 and result["ratio"] == pytest.approx(
+        result["octomap_s"] / result["naive_s"])
+    occupied = result["occupied"]
+    assert 0 < occupied["iou"] <= occupied["within_one_voxel"] <= 1
+    assert occupied["ours"] > 0 and occupied["theirs"] > 0
+
+
+def test_reference_and_vectorised_information_gain_agree(recording):
+    p = np.random.default_rng(0).beta(0.5, 0.5, GRID.shape)
+    poses = bench.view_poses(recording.views, 3, 0)
+    result = bench.bench_information_gain(GRID, poses, p, k=2, repeats=1,
+                                          device=torch.device("cpu"), reference=True,
+                                          reference_pair_views=3)
+    assert result["views"] == 3 and result["steps"] > 0 and result["batch_k"] == 2
+    for key in ("build_s", "views_s", "pairs_s", "batch_s"):
+        assert result[key] > 0
+    reference = result["reference"]
+    assert reference["pairs_measured"] == 3
+    assert reference["max_rel_diff"] < 1e-5
+    assert reference["views_ratio"] > 1  # the loop is slower
+
+
+def test_cuda_without_a_gpu_is_a_clear_error(capsys):
+    if torch.cuda.is_available():
+        pytest.skip("a CUDA GPU is visible")
+    assert cli.main(["bench", "--device", "cuda", "--episode-budget", "0"]) == 2
+    err = capsys.readouterr().err
+    assert "no CUDA GPU" in err and "Traceback" not in err
+
+
+def test_run_bench_writes_the_schema(tmp_path):
+    pytest.importorskip("octomap")
+    config = bench.BenchConfig(voxel_sizes=[0.02], view_counts=[2], headline_voxel=0.02,
+                               headline_views=2, k_pushes=2, repeats=1, slow_repeats=1,
+                               frames=1, reference_pair_views=2, episode_budget=0)
+    result = bench.run_bench(config)
+    files = write_bench(result, tmp_path)
+    loaded = json.loads(files["json"].read_text())
+    assert loaded["format"] == bench.FORMAT
+    assert {"machine", "config", "scene", "frames", "headline", "scaling", "peak_memory_mb",
+            "wall_s"} <= set(loaded)
+    head = loaded["headline"]
+    assert {"integration", "information_gain", "networks", "pushes", "decision",
+            "targets"} <= set(head)
+    assert "total" in head["decision"]["stages_s"]
+    assert [t["target"] for t in head["targets"]][:2] == [
+        "naive integration speed-up over OctoMap", "occupied-set IoU with OctoMap"]
+    assert all(isinstance(t["met"], bool) for t in head["targets"])
+    row = loaded["scaling"][0]
+    assert row["voxel_size"] == 0.02 and row["networks"]["weights"].startswith("random")
+    assert files["plot"].stat().st_size > 0
+    assert "| Target |" in files["markdown"].read_text()
