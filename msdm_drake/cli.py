@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 
+from msdm_drake.config_files import MAX_SEED
 from msdm_drake.errors import MsdmError
 
 
@@ -18,6 +20,37 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message):
         self.exit(2, f"msdm: error: {message} (see {self.prog} --help)\n")
+
+
+def _integer(low: int, high: int | None = None):
+    """An argparse type: an integer in ``[low, high]``."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+        if value < low or (high is not None and value > high):
+            span = f">= {low}" if high is None else f"in {low}..{high}"
+            raise argparse.ArgumentTypeError(f"must be an integer {span}, got {text}")
+        return value
+    return parse
+
+
+def _number(low: float = 0.0):
+    """An argparse type: a finite number >= ``low``."""
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        if not math.isfinite(value) or value < low:
+            raise argparse.ArgumentTypeError(f"must be a finite number >= {low}, got {text}")
+        return value
+    return parse
+
+
+_SEED = _integer(0, MAX_SEED)
+_POSITIVE = _integer(1)
 
 
 def _scene_sample(args) -> None:
@@ -49,7 +82,7 @@ def _scene_check(args) -> None:
 def _scene_show(args) -> None:
     from msdm_drake.systems.scene_viewer import show_scene
 
-    show_scene(args.file, wait=not args.no_wait, voxel_size=args.voxel)
+    show_scene(args.file, wait=not args.no_wait, voxel_size=args.voxel, host=args.meshcat_host)
 
 
 def _views(args) -> None:
@@ -76,20 +109,30 @@ def _views(args) -> None:
 def _generate_maps(args) -> None:
     from msdm_drake.data.generate_maps import MapGenerationJob, generate_maps
 
-    if args.scenes < 1 or args.workers < 1:
-        raise MsdmError(f"--scenes and --workers must be >= 1, got {args.scenes}, {args.workers}")
     out = generate_maps(MapGenerationJob(out=args.out, scenes=args.scenes, seed=args.seed,
                                          voxel_size=args.voxel, workers=args.workers))
     print(f"{out}: {args.scenes} scenes")
 
 
-def _train_completion(args) -> None:
+def _training_config(path, defaults):
+    """``defaults`` updated from the training config file ``path`` (if given), checked."""
+    if not path:
+        return defaults
     from msdm_drake.config_files import load_config
+    from msdm_drake.learning.train_completion import check_training_config
+
+    config = load_config(path, type(defaults), defaults=defaults)
+    try:
+        check_training_config(config)
+    except MsdmError as e:
+        raise MsdmError(f"{path}: {e}") from None
+    return config
+
+
+def _train_completion(args) -> None:
     from msdm_drake.learning.train_completion import CompletionTrainConfig, train_completion
 
-    config = CompletionTrainConfig()
-    if args.config:
-        config = load_config(args.config, CompletionTrainConfig, defaults=config)
+    config = _training_config(args.config, CompletionTrainConfig())
     config.data_dir = args.data
     config.out_file = args.out
     config.plain = args.plain or config.plain
@@ -113,12 +156,9 @@ def _generate_pushes(args) -> None:
 def _train_push(args) -> None:
     from pathlib import Path
 
-    from msdm_drake.config_files import load_config
     from msdm_drake.learning.train_push import PushTrainConfig, train_push
 
-    config = PushTrainConfig()
-    if args.config:
-        config = load_config(args.config, PushTrainConfig, defaults=config)
+    config = _training_config(args.config, PushTrainConfig())
     config.data_dir = args.data
     config.out_file = args.out
     if args.completion is not None:
@@ -180,7 +220,7 @@ def _push_execute(args) -> None:
     if args.meshcat:
         from msdm_drake.systems.scene_viewer import localhost_meshcat
 
-        meshcat = localhost_meshcat()
+        meshcat = localhost_meshcat(args.meshcat_host)
         print(f"Meshcat: {meshcat.web_url()}", flush=True)
     pushes = plan_scene_pushes(scene, args.seed, args.k, args.views)
     ranked = rank_pushes(pushes.belief, pushes.candidates)
@@ -243,7 +283,7 @@ def _episode(args, scene_path, agent: str, budget: int | None, seed: int, print_
     if config.meshcat:
         from msdm_drake.systems.scene_viewer import localhost_meshcat
 
-        meshcat = localhost_meshcat()
+        meshcat = localhost_meshcat(args.meshcat_host)
         print(f"Meshcat: {meshcat.web_url()}", flush=True)
     budget = config.budget if budget is None else budget
     return run_episode(scene, agent, budget, seed, config, meshcat,
@@ -271,8 +311,6 @@ def _print_record(record: dict) -> None:
 
 
 def _run(args) -> None:
-    if args.budget < 0:
-        raise MsdmError(f"--budget must be >= 0, got {args.budget}")
     record = _episode(args, args.scene, args.agent, args.budget, args.seed, print_status=False)
     if args.json:
         print(json.dumps(record))
@@ -343,6 +381,49 @@ def _report(args) -> None:
           f"{len(missed)} targets missed")
 
 
+def _list_of(kind, low):
+    """An argparse type: comma-separated values of ``kind``, each >= ``low``."""
+    def parse(text: str) -> list:
+        try:
+            values = [kind(v) for v in text.split(",") if v.strip()]
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected comma-separated numbers, got "
+                                             f"{text!r}") from None
+        if not values or any(not math.isfinite(v) or v < low for v in values):
+            raise argparse.ArgumentTypeError(f"expected comma-separated numbers >= {low}, got "
+                                             f"{text!r}")
+        return values
+    return parse
+
+
+def _bench(args) -> None:
+    from msdm_drake.eval.bench import BenchConfig, run_bench
+    from msdm_drake.eval.bench_report import write_bench
+
+    config = BenchConfig(voxel_sizes=args.voxel, view_counts=args.views, device=args.device,
+                         repeats=args.repeats, episode_budget=args.episode_budget)
+    config.headline_voxel = 0.01 if 0.01 in config.voxel_sizes else config.voxel_sizes[0]
+    config.headline_views = 30 if 30 in config.view_counts else config.view_counts[0]
+    result = run_bench(config, progress=lambda text: print(f"bench: {text}", file=sys.stderr,
+                                                           flush=True))
+    files = write_bench(result, args.out) if args.out else {}
+    if args.json:
+        print(json.dumps(result))
+        return
+    for t in result["headline"]["targets"]:
+        value = "n/a" if t["value"] is None else f"{t['value']:.3g}"
+        print(f"{'met   ' if t['met'] else 'MISSED'} {t['target']}: {value} "
+              f"({t['kind']} {t['limit']:g})")
+    print(f"{result['wall_s']:.0f} s" + (f"; wrote {', '.join(str(f) for f in files.values())}"
+                                         if files else ""))
+
+
+def _add_meshcat_host(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--meshcat-host", dest="meshcat_host", default="localhost",
+                   help="interface Meshcat listens on (default localhost; 0.0.0.0 exposes it "
+                   "to every network the machine is on)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="msdm", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -351,8 +432,8 @@ def build_parser() -> argparse.ArgumentParser:
     scene_sub = scene.add_subparsers(dest="scene_command", required=True, parser_class=_Parser)
     p = scene_sub.add_parser("sample", help="sample and settle a scene, write it to --out")
     p.add_argument("--kind", choices=["random", "structured"], default="random")
-    p.add_argument("--seed", type=int, required=True)
-    p.add_argument("--objects", type=int, default=None, help="number of objects (default: random)")
+    p.add_argument("--seed", type=_SEED, required=True)
+    p.add_argument("--objects", type=_POSITIVE, default=None, help="number of objects (default: random)")
     p.add_argument("--out", required=True)
     p.set_defaults(func=_scene_sample)
     p = scene_sub.add_parser("check", help="validate a scene file and report what is visible")
@@ -361,9 +442,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_scene_check)
     p = scene_sub.add_parser("show", help="show a scene in Meshcat and print its URL")
     p.add_argument("file")
-    p.add_argument("--voxel", type=float, default=0.01, help="ground-truth voxel size, m")
+    p.add_argument("--voxel", type=_number(), default=0.01, help="ground-truth voxel size, m")
     p.add_argument("--no-wait", action="store_true", help="exit after drawing (default: "
                    "serve until Ctrl-C)")
+    _add_meshcat_host(p)
     p.set_defaults(func=_scene_show)
 
     p = sub.add_parser("views", help="list the candidate views (camera poses in S, arm q)")
@@ -373,22 +455,22 @@ def build_parser() -> argparse.ArgumentParser:
     generate_sub = generate.add_subparsers(dest="generate_command", required=True,
                                            parser_class=_Parser)
     p = generate_sub.add_parser("maps", help="map-completion dataset (msdm-maps/1)")
-    p.add_argument("--scenes", type=int, required=True)
+    p.add_argument("--scenes", type=_POSITIVE, required=True)
     p.add_argument("--out", required=True)
-    p.add_argument("--workers", type=int, default=1)
-    p.add_argument("--seed", type=int, default=0, help="seed of scene 0 (scene i: seed + i)")
-    p.add_argument("--voxel", type=float, default=0.01, help="voxel size, m")
+    p.add_argument("--workers", type=_POSITIVE, default=1)
+    p.add_argument("--seed", type=_SEED, default=0, help="seed of scene 0 (scene i: seed + i)")
+    p.add_argument("--voxel", type=_number(), default=0.01, help="voxel size, m")
     p.set_defaults(func=_generate_maps)
 
     p = generate_sub.add_parser("pushes", help="push-dynamics dataset (msdm-pushes/1)")
-    p.add_argument("--scenes", type=int, required=True, help="samples (one scene, one push each)")
+    p.add_argument("--scenes", type=_POSITIVE, required=True, help="samples (one scene, one push each)")
     p.add_argument("--out", required=True)
-    p.add_argument("--workers", type=int, default=1)
-    p.add_argument("--seed", type=int, default=0, help="seed of sample 0 (sample i: seed + i)")
-    p.add_argument("--views-before", type=int, default=3, dest="views_before",
+    p.add_argument("--workers", type=_POSITIVE, default=1)
+    p.add_argument("--seed", type=_SEED, default=0, help="seed of sample 0 (sample i: seed + i)")
+    p.add_argument("--views-before", type=_POSITIVE, default=3, dest="views_before",
                    help="random views in the belief the pushes are sampled from")
-    p.add_argument("--objects", type=int, default=None, help="objects per scene (default: random)")
-    p.add_argument("--voxel", type=float, default=0.01, help="voxel size, m")
+    p.add_argument("--objects", type=_POSITIVE, default=None, help="objects per scene (default: random)")
+    p.add_argument("--voxel", type=_number(), default=0.01, help="voxel size, m")
     p.set_defaults(func=_generate_pushes)
 
     train = sub.add_parser("train", help="train the learned models")
@@ -399,10 +481,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="weights file to write (card: same stem .json)")
     p.add_argument("--plain", action="store_true", help="train the non-evidential twin")
     p.add_argument("--config", help="YAML of CompletionTrainConfig fields")
-    p.add_argument("--epochs", type=int)
-    p.add_argument("--max-minutes", type=float, dest="max_minutes")
-    p.add_argument("--seed", type=int)
-    p.add_argument("--batch-size", type=int, dest="batch_size")
+    p.add_argument("--epochs", type=_POSITIVE)
+    p.add_argument("--max-minutes", type=_number(), dest="max_minutes")
+    p.add_argument("--seed", type=_SEED)
+    p.add_argument("--batch-size", type=_POSITIVE, dest="batch_size")
     p.set_defaults(func=_train_completion)
 
     p = train_sub.add_parser("push", help="train v_a (push dynamics); resumes from its checkpoint")
@@ -411,10 +493,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--completion", help="trained v_o weights building the pre-push beliefs "
                    "(default: models/completion.pt); 'none': the naive update")
     p.add_argument("--config", help="YAML of PushTrainConfig fields")
-    p.add_argument("--epochs", type=int)
-    p.add_argument("--max-minutes", type=float, dest="max_minutes")
-    p.add_argument("--seed", type=int)
-    p.add_argument("--batch-size", type=int, dest="batch_size")
+    p.add_argument("--epochs", type=_POSITIVE)
+    p.add_argument("--max-minutes", type=_number(), dest="max_minutes")
+    p.add_argument("--seed", type=_SEED)
+    p.add_argument("--batch-size", type=_POSITIVE, dest="batch_size")
     p.set_defaults(func=_train_push)
 
     push = sub.add_parser("push", help="sample, plan and execute pushes on a scene file")
@@ -423,9 +505,9 @@ def build_parser() -> argparse.ArgumentParser:
                             ("execute", "execute the best-ranked valid push, write the scene")):
         p = push_sub.add_parser(name, help=help_text)
         p.add_argument("--scene", required=True, help="scene file (msdm-scene/1)")
-        p.add_argument("--seed", type=int, required=True, help="seeds belief views and sampling")
-        p.add_argument("--k", type=int, default=10, help="candidates to sample")
-        p.add_argument("--views", type=int, default=3, help="random views in the belief")
+        p.add_argument("--seed", type=_SEED, required=True, help="seeds belief views and sampling")
+        p.add_argument("--k", type=_POSITIVE, default=10, help="candidates to sample")
+        p.add_argument("--views", type=_POSITIVE, default=3, help="random views in the belief")
         p.add_argument("--json", action="store_true")
     p = push_sub.choices["sample"]
     p.set_defaults(func=_push_sample)
@@ -434,13 +516,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--meshcat", action="store_true", help="show the motion in Meshcat "
                    "(localhost; real time, then published as a recording)")
     p.add_argument("--wait", action="store_true", help="with --meshcat: serve until Ctrl-C")
+    _add_meshcat_host(p)
     p.set_defaults(func=_push_execute)
 
     p = sub.add_parser("run", help="one episode of an agent on a scene (the episode Diagram)")
     p.add_argument("--scene", required=True, help="scene file (msdm-scene/1)")
     p.add_argument("--agent", required=True, choices=["random", "rmc", "msm", "msdm", "vpp"])
-    p.add_argument("--budget", type=int, required=True, help="actions (views and pushes)")
-    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--budget", type=_integer(0), required=True, help="actions (views and pushes)")
+    p.add_argument("--seed", type=_SEED, required=True)
     p.add_argument("--meshcat", action="store_true", help="show it in Meshcat (localhost)")
     p.add_argument("--json", action="store_true", help="print the episode record as JSON")
     p.add_argument("--save-belief", dest="save_belief", metavar="FILE.npz",
@@ -448,16 +531,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--kinematic-views", dest="kinematic_views", action="store_true",
                    help="batch setting: fast view-to-view moves (pushes stay simulated)")
     p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
+    _add_meshcat_host(p)
     p.set_defaults(func=_run)
     p = sub.add_parser("demo", help="the full msdm agent on a built-in handcrafted scene")
     p.add_argument("--meshcat", action="store_true", help="animate it in Meshcat (localhost)")
     p.add_argument("--scene", help="another scene file")
     p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
+    _add_meshcat_host(p)
     p.set_defaults(func=_demo)
     p = sub.add_parser("diagram", help="render the episode Diagram's system graph (Graphviz)")
     p.add_argument("--out", required=True, help="picture to write: .svg, .png, .pdf, or .dot "
                    "(the Graphviz text; needs no Graphviz)")
-    p.add_argument("--depth", type=int, default=1, help="levels of nested Diagrams to open "
+    p.add_argument("--depth", type=_POSITIVE, default=1, help="levels of nested Diagrams to open "
                    "(default 1: the station as one box; 2: its plant, scene graph, camera)")
     p.add_argument("--meshcat", action="store_true", help="include the Meshcat visualizers "
                    "and status display (as in `msdm demo --meshcat`)")
@@ -470,7 +555,7 @@ def build_parser() -> argparse.ArgumentParser:
                        "(resumable; local processes or Ray)")
     p.add_argument("--config", required=True, help="batch config YAML (experiments/fig3.yaml)")
     p.add_argument("--out", help="results file (JSON lines; default: the config's results)")
-    p.add_argument("--workers", type=int, help="local: processes (default 1, in this "
+    p.add_argument("--workers", type=_POSITIVE, help="local: processes (default 1, in this "
                    "process); ray: tasks in flight (default: the cluster's CPUs)")
     p.add_argument("--backend", choices=["local", "ray"], default="local")
     p.add_argument("--address", help="ray: the cluster (auto, ray://host:10001; default: "
@@ -488,6 +573,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("results", nargs="+", help="results files (JSON lines)")
     p.add_argument("--out", required=True, help="report folder")
     p.set_defaults(func=_report)
+    p = sub.add_parser("bench", help="time the pipeline's parts side by side with OctoMap "
+                       "(needs the bench extra: octomap-python)")
+    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.add_argument("--device", choices=["cpu", "cuda"], default="cpu",
+                   help="torch device of the information gain (default cpu)")
+    p.add_argument("--voxel", type=_list_of(float, 0.0), default=[0.02, 0.01, 0.005],
+                   help="voxel sizes, m, comma-separated (default 0.02,0.01,0.005)")
+    p.add_argument("--views", type=_list_of(int, 1), default=[10, 30, 100],
+                   help="|V| of the information-gain table, comma-separated (default "
+                   "10,30,100)")
+    p.add_argument("--repeats", type=_POSITIVE, default=5, help="timed runs per figure "
+                   "(median; default 5)")
+    p.add_argument("--episode-budget", dest="episode_budget", type=_integer(0), default=10,
+                   help="actions of the timed msdm episode (0: none; default 10)")
+    p.add_argument("--out", help="folder for bench.json, bench.md and bench.png")
+    p.set_defaults(func=_bench)
     return parser
 
 
@@ -496,7 +597,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         args.func(args)
     except MsdmError as e:
-        print(f"msdm: error: {e}", file=sys.stderr)
+        print(f"msdm: error: {' '.join(str(e).splitlines())}", file=sys.stderr)  # One line.
         return 2
     except KeyboardInterrupt:
         print("msdm: interrupted", file=sys.stderr)

@@ -1,21 +1,31 @@
 """Loading typed configs from YAML files with one-line errors.
 
 Configs are dataclasses read with ``pydrake.common.yaml.yaml_load_typed``; any problem (a
-missing or unreadable file, bad YAML, an unknown key, a wrong type) becomes an
-:class:`~msdm_drake.errors.MsdmError` that names the file.
+missing or unreadable file, bad YAML, an unknown key, a wrong type, a number that is not
+finite or does not fit 64 bits) becomes an :class:`~msdm_drake.errors.MsdmError` that names
+the file and, where there is one, the key (``scene_sets[0].random.count``).
 """
 
+import dataclasses
+import math
+import types
+import typing
 from pathlib import Path
 
 import yaml
-from pydrake.common.yaml import yaml_load_typed
 
 from msdm_drake.errors import MsdmError
+
+#: Integers in a config must fit a signed 64-bit integer (Drake's C++ side reads them so).
+_INT_LIMIT = 2**63
+#: Largest seed a config or a command-line argument may give (seeds are 32-bit unsigned).
+MAX_SEED = 2**32 - 1
 
 
 def read_yaml_file(path, what: str):
     """``(text, parsed data)`` of a YAML file; :class:`MsdmError` naming the file (a ``what``
-    file) and the problem: missing, unreadable, not YAML (with its line), nested too deeply."""
+    file) and the problem: missing, unreadable, not YAML (with its line), a scalar PyYAML cannot
+    build (a bad date, an integer of thousands of digits), nested too deeply."""
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
@@ -31,17 +41,108 @@ def read_yaml_file(path, what: str):
         raise MsdmError(f"{path}: not valid YAML{at}") from None
     except RecursionError:
         raise MsdmError(f"{path}: YAML nested too deeply") from None
+    except (ValueError, OverflowError) as e:  # a scalar PyYAML cannot build: a date, a huge int
+        reason = str(e).splitlines()[0][:80] if str(e) else e.__class__.__name__
+        raise MsdmError(f"{path}: not valid YAML (a value cannot be read: {reason})") from None
 
 
 def load_config(path, schema, defaults=None):
-    """Reads ``path`` into a ``schema`` dataclass, starting from ``defaults`` if given."""
+    """Reads ``path`` into a ``schema`` dataclass, starting from ``defaults`` if given.
+
+    The parsed YAML is checked against the dataclass's field types first (unknown keys,
+    mappings, lists, scalar types, finite floats, 64-bit integers), so every refusal names
+    the key; ``yaml_load_typed`` then builds the object.
+    """
     text, data = read_yaml_file(path, "config")
     if not isinstance(data, dict):
         raise MsdmError(f"{path}: expected a mapping of config keys, got "
                         f"{type(data).__name__}")
+    problem = _mismatch(data, schema, "")
+    if problem:
+        raise MsdmError(f"{path}: {problem}")
+    # Imported here, not at the top: keeps `msdm --help` fast.
+    from pydrake.common.yaml import yaml_load_typed
+
     try:
         kwargs = {"schema": schema} if defaults is None else {"defaults": defaults}
         return yaml_load_typed(data=text, **kwargs)
-    except (RuntimeError, ValueError, TypeError) as e:
+    except Exception as e:  # noqa: BLE001 - whatever Drake's reader raises is a file problem
         message = str(e).splitlines()[0] if str(e) else e.__class__.__name__
         raise MsdmError(f"{path}: {message}") from None
+
+
+def _mismatch(value, annotation, where: str) -> str:
+    """Why ``value`` (parsed YAML) does not fit the type ``annotation``; "" when it fits."""
+    name = where or "the file"
+    origin = typing.get_origin(annotation)
+    if origin in (typing.Union, types.UnionType):
+        options = [a for a in typing.get_args(annotation) if a is not type(None)]
+        if value is None:
+            return ""
+        return _mismatch(value, options[0], where) if len(options) == 1 else ""
+    if dataclasses.is_dataclass(annotation):
+        if not isinstance(value, dict):
+            return f"{name} must be a mapping of keys, got {_show(value)}"
+        hints = typing.get_type_hints(annotation)
+        fields = {f.name for f in dataclasses.fields(annotation)}
+        for key, item in value.items():
+            if not isinstance(key, str):
+                return f"{where + ': ' if where else ''}key {_show(key)} must be a string"
+            if key not in fields:
+                return f"{_join(where, key)}: unknown key (known: {', '.join(sorted(fields))})"
+            problem = _mismatch(item, hints[key], _join(where, key))
+            if problem:
+                return problem
+        return ""
+    if origin is list:
+        if not isinstance(value, list):
+            return f"{name} must be a list, got {_show(value)}"
+        (item_type,) = typing.get_args(annotation) or (object,)
+        for i, item in enumerate(value):
+            problem = _mismatch(item, item_type, f"{name}[{i}]")
+            if problem:
+                return problem
+        return ""
+    return _scalar_mismatch(value, annotation, name)
+
+
+def _scalar_mismatch(value, annotation, name: str) -> str:
+    if annotation is bool:
+        return "" if isinstance(value, bool) else f"{name} must be true or false, got {_show(value)}"
+    if annotation is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            return f"{name} must be an integer, got {_show(value)}"
+        if not -_INT_LIMIT <= value < _INT_LIMIT:
+            return f"{name} does not fit a 64-bit integer"
+        return ""
+    if annotation is float:
+        if isinstance(value, str):  # PyYAML reads 1e-3 as a string; yaml_load_typed converts it
+            try:
+                value = float(value)
+            except ValueError:
+                return f"{name} must be a number, got {_show(value)}"
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            return f"{name} must be a number, got {_show(value)}"
+        if isinstance(value, int) and not -_INT_LIMIT <= value < _INT_LIMIT:
+            return f"{name} is too large"
+        if not math.isfinite(value):
+            return f"{name} must be a finite number, got {value}"
+        return ""
+    if annotation is str:
+        return "" if isinstance(value, str) else f"{name} must be a string, got {_show(value)}"
+    return ""
+
+
+def _join(where: str, key: str) -> str:
+    """The key path ``where.key``; a key that is no identifier is quoted (no raw newlines)."""
+    key = key if key.isidentifier() else repr(key)
+    return f"{where}.{key}" if where else key
+
+
+def _show(value) -> str:
+    """A short description of a parsed YAML value for a one-line message."""
+    try:
+        text = repr(value)
+    except ValueError:  # an integer with more digits than Python converts
+        text = "(too many digits)"
+    return f"{type(value).__name__} {text if len(text) <= 40 else text[:37] + '...'}"

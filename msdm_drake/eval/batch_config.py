@@ -67,7 +67,7 @@ from typing import List, Optional
 from msdm_drake.config_files import load_config
 from msdm_drake.errors import MsdmError
 from msdm_drake.planning.policy_config import AGENTS
-from msdm_drake.scene.sampler import SCENE_KINDS
+from msdm_drake.scene.sampler import MAX_REQUESTED_OBJECTS, SCENE_KINDS
 from msdm_drake.scene.scene_file import load_scene
 from msdm_drake.systems.episode_diagram import EpisodeConfig, load_episode_config
 
@@ -75,6 +75,11 @@ from msdm_drake.systems.episode_diagram import EpisodeConfig, load_episode_confi
 STOCHASTIC_AGENTS = frozenset({"random", "rmc"})
 #: Policies whose choices depend on the budget (their smaller budgets are run, not derived).
 BUDGET_AWARE_AGENTS = frozenset()
+#: Largest budget, repeats and random-scene count a batch may ask for (a typo such as
+#: ``count: 1000000000`` is refused instead of planning for hours).
+MAX_BUDGET = 1000
+MAX_REPEATS = 1000
+MAX_RANDOM_SCENES = 100_000
 #: Agent names: used in file names.
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
@@ -225,11 +230,12 @@ def _scene_refs(s: SceneSet, where: str) -> list[SceneRef]:
         if r.kind not in SCENE_KINDS:
             raise MsdmError(f"{where}: random.kind {r.kind!r} is not one of "
                             f"{', '.join(SCENE_KINDS)}")
-        if r.count < 1 or r.first_seed < 0:
-            raise MsdmError(f"{where}: random needs count >= 1 and first_seed >= 0, got "
-                            f"count {r.count}, first_seed {r.first_seed}")
-        if r.objects is not None and r.objects < 1:
-            raise MsdmError(f"{where}: random.objects must be >= 1, got {r.objects}")
+        if not 1 <= r.count <= MAX_RANDOM_SCENES or r.first_seed < 0:
+            raise MsdmError(f"{where}: random needs count in 1..{MAX_RANDOM_SCENES} and "
+                            f"first_seed >= 0, got count {r.count}, first_seed {r.first_seed}")
+        if r.objects is not None and not 1 <= r.objects <= MAX_REQUESTED_OBJECTS:
+            raise MsdmError(f"{where}: random.objects must be in 1..{MAX_REQUESTED_OBJECTS}, "
+                            f"got {r.objects}")
         count = r.count if s.limit is None else min(r.count, s.limit)
         return [SceneRef(s.name, f"{r.kind}_{seed}", kind=r.kind, seed=seed, objects=r.objects)
                 for seed in range(r.first_seed, r.first_seed + count)]
@@ -260,8 +266,8 @@ def _resolve_agent(entry: AgentEntry, where: str, base: EpisodeConfig,
     if entry.policy not in AGENTS:
         raise MsdmError(f"{where}: unknown agent {entry.policy!r}; expected one of "
                         f"{', '.join(AGENTS)} (or give agent: for a variant)")
-    if entry.repeats is not None and entry.repeats < 1:
-        raise MsdmError(f"{where}: repeats must be >= 1, got {entry.repeats}")
+    if entry.repeats is not None and not 1 <= entry.repeats <= MAX_REPEATS:
+        raise MsdmError(f"{where}: repeats must be in 1..{MAX_REPEATS}, got {entry.repeats}")
     config = dataclasses.replace(base)
     if entry.completion_weights:
         config.completion_weights = entry.completion_weights
@@ -295,11 +301,11 @@ def load_batch(path: str | Path, results: str | Path | None = None) -> Batch:
     out = str(results) if results else config.results
     if not out:
         raise MsdmError(f"{where}: no results file (set results: or pass --out)")
-    if not config.budgets or any(b < 1 for b in config.budgets):
-        raise MsdmError(f"{where}: budgets must be a non-empty list of integers >= 1, got "
-                        f"{config.budgets}")
-    if config.repeats < 1:
-        raise MsdmError(f"{where}: repeats must be >= 1, got {config.repeats}")
+    if not config.budgets or any(not 1 <= b <= MAX_BUDGET for b in config.budgets):
+        raise MsdmError(f"{where}: budgets must be a non-empty list of integers in "
+                        f"1..{MAX_BUDGET}, got {config.budgets}")
+    if not 1 <= config.repeats <= MAX_REPEATS:
+        raise MsdmError(f"{where}: repeats must be in 1..{MAX_REPEATS}, got {config.repeats}")
     if config.seed < 0:
         raise MsdmError(f"{where}: seed must be >= 0, got {config.seed}")
     if not config.scene_sets:

@@ -47,6 +47,7 @@ from pydrake.systems.framework import EventStatus
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.push_model import PushModel
+from msdm_drake.lifetime import release_diagram
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.ground_truth import GroundTruth, ground_truth
 from msdm_drake.mapping.metrics import evaluate_belief
@@ -308,5 +309,7 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     if save_belief is not None:
         np.savez_compressed(save_belief, occ_alpha=belief.alpha, occ_beta=belief.beta,
                             sem_alpha=belief.sem, gt_occ=truth.occupancy, gt_sem=truth.semantic)
+    del simulator
+    release_diagram(episode.diagram)  # Else it stays in memory for good (msdm_drake.lifetime).
     return {"scene": scene_name, "agent": policy.name, "budget": int(budget), "seed": int(seed),
             "steps": steps, "final": final}

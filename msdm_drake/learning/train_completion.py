@@ -37,6 +37,7 @@ import torch.nn.functional as F
 from torch.utils.data import DataLoader
 from tqdm import tqdm
 
+from msdm_drake.config_files import MAX_SEED
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.evidential_loss import (
@@ -129,9 +130,7 @@ def train_completion(config: CompletionTrainConfig) -> dict:
         ``history`` holds one dict per epoch with the same six metrics and ``epoch``
         (1-based).
     """
-    if config.epochs < 1 or config.batch_size < 1 or config.lr <= 0:
-        raise MsdmError(f"training config: epochs, batch_size and lr must be positive, got "
-                        f"{config.epochs}, {config.batch_size}, {config.lr}")
+    check_training_config(config)
     manifest = read_manifest(config.data_dir)
     grid = VoxelGrid(manifest.voxel_size)
     if grid.shape != manifest.shape or manifest.num_classes != NUM_CLASSES:
@@ -194,6 +193,27 @@ def train_completion(config: CompletionTrainConfig) -> dict:
               "history": history}
     model.save(config.out_file, _model_card(config, manifest, train_ids, val_ids, result))
     return result
+
+
+#: Ranges of the training-config fields (v_o's and v_a's): (smallest, largest), inclusive.
+_FIELD_RANGES = {
+    "epochs": (1, 100_000), "batch_size": (1, 4096), "seed": (0, MAX_SEED),
+    "split_seed": (0, MAX_SEED), "anneal_epochs": (0, 100_000), "max_minutes": (0.0, 1e6),
+    "base_channels": (1, 512), "levels": (1, 5), "max_views": (1, 1000),
+    "val_fraction": (0.0, 1.0), "occupied_weight": (0.0, 1e6), "changed_weight": (0.0, 1e6),
+}
+
+
+def check_training_config(config) -> None:
+    """Raise :class:`MsdmError` naming the first field of a training config (v_o's or v_a's:
+    any dataclass with these field names) that is out of its range or not finite;
+    ``lr`` must be in (0, 10]."""
+    if not 0.0 < config.lr <= 10.0:  # also refuses NaN
+        raise MsdmError(f"training config: lr must be in (0, 10], got {config.lr}")
+    for name, (low, high) in _FIELD_RANGES.items():
+        value = getattr(config, name, None)
+        if value is not None and not low <= value <= high:
+            raise MsdmError(f"training config: {name} must be in [{low}, {high}], got {value}")
 
 
 def _resume_fields(config: CompletionTrainConfig) -> dict:

@@ -15,6 +15,8 @@ import numpy as np
 from msdm_drake.errors import MsdmError
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
 
+#: Smallest and largest voxel edge, metres (2.5 mm: 320 x 160 x 160 voxels).
+VOXEL_SIZE_RANGE = (0.0025, 0.1)
 
 
 @dataclass(frozen=True)
@@ -28,8 +30,11 @@ class VoxelGrid:
     voxel_size: float = 0.01
 
     def __post_init__(self):
+        lo, hi = VOXEL_SIZE_RANGE
+        if not lo <= self.voxel_size <= hi:  # also refuses NaN
+            raise MsdmError(f"voxel size {self.voxel_size} m is not between {lo} and {hi} m")
         extent = (WORKSPACE_MAX - WORKSPACE_MIN) / self.voxel_size
-        if not np.all(np.abs(extent - np.round(extent)) < 1e-6) or self.voxel_size <= 0:
+        if not np.all(np.abs(extent - np.round(extent)) < 1e-6):
             raise MsdmError(
                 f"voxel size {self.voxel_size} m does not divide the 0.8 x 0.4 x 0.4 m workspace"
             )

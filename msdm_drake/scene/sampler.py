@@ -58,6 +58,9 @@ from msdm_drake.scene.scene_geometry import hull_points_O
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
 
 SCENE_KINDS = ("random", "structured")
+#: Most objects a caller may ask for (a shelf holds a few dozen at most; more only slows the
+#: placement loop down).
+MAX_REQUESTED_OBJECTS = 100
 
 #: Product family of each class, for the structured sampler's co-occurrence rule.
 CLASS_FAMILIES = {
@@ -472,7 +475,7 @@ def sample_scene(kind: str | None, seed: int, n_objects: int | None = None,
     rng = np.random.default_rng(seed)
     if n_objects is None:
         n_objects = int(rng.integers(config.min_objects, config.max_objects + 1))
-    if n_objects < 1:
-        raise MsdmError(f"n_objects must be >= 1, got {n_objects}")
+    if not 1 <= n_objects <= MAX_REQUESTED_OBJECTS:
+        raise MsdmError(f"n_objects must be in 1..{MAX_REQUESTED_OBJECTS}, got {n_objects}")
     sample = _sample_random if kind == "random" else _sample_structured
     return Scene(tuple(sample(rng, n_objects, config, catalog)), f"{kind}_{seed}")

@@ -53,6 +53,7 @@ from pydrake.multibody.tree import PdControllerGains
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.lifetime import release_diagram, weak_callback
 from msdm_drake.scene.camera import (
     WristCameraConfig,
     add_renderer,
@@ -130,7 +131,7 @@ class FramePoseSystem(LeafSystem):
         self._poses = self.DeclareAbstractInputPort(
             "body_poses", AbstractValue.Make([RigidTransform()]))
         self.DeclareAbstractOutputPort(output_name, lambda: AbstractValue.Make(RigidTransform()),
-                                       self._calc)
+                                       weak_callback(self._calc))
 
     def _calc(self, context, output) -> None:
         X_WB = self._poses.Eval(context)[self._body_index]
@@ -164,7 +165,14 @@ class ShelfStation:
     # -- building ------------------------------------------------------------------------
 
     def set_scene(self, scene: Scene) -> None:
-        """Rebuilds the diagram with ``scene``'s objects, at their scene poses, arm at home."""
+        """Rebuilds the diagram with ``scene``'s objects, at their scene poses, arm at home.
+
+        The previous diagram is released (:func:`~msdm_drake.lifetime.release_diagram`): it
+        must not be part of another diagram still in use.
+        """
+        if getattr(self, "diagram", None) is not None:
+            self.context = self.plant_context = None
+            release_diagram(self.diagram)
         config = self.config
         builder = DiagramBuilder()
         plant, scene_graph = add_contact_plant(builder, config.time_step,

@@ -4,13 +4,14 @@ from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
+from pydrake.common.value import AbstractValue
 from pydrake.geometry import RenderLabel
 from pydrake.math import RigidTransform
-from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 from pydrake.systems.sensors import CameraInfo, ImageDepth32F, ImageLabel16I
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.lifetime import weak_callback
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.naive_update import (
@@ -160,17 +161,18 @@ class BeliefSystem(LeafSystem):
         self.DeclareAbstractOutputPort(
             "belief",
             lambda: AbstractValue.Make(Belief.prior(grid)),
-            self._calc_belief,
+            weak_callback(self._calc_belief),
             prerequisites_of_calc={self.abstract_state_ticket(self._belief_index)},
         )
-        self.DeclareForcedUnrestrictedUpdateEvent(self._on_forced)
+        self.DeclareForcedUnrestrictedUpdateEvent(weak_callback(self._on_forced))
         self._observe_port = None
         if observe_period is not None:
             if not observe_period > 0:
                 raise MsdmError(f"BeliefSystem observe_period: {observe_period} s must be > 0")
             self._observe_port = self.DeclareVectorInputPort("observe", 1)
             self._request_index = self.DeclareDiscreteState(np.zeros(1))
-            self.DeclarePeriodicUnrestrictedUpdateEvent(observe_period, 0.0, self._on_periodic)
+            self.DeclarePeriodicUnrestrictedUpdateEvent(observe_period, 0.0,
+                                                       weak_callback(self._on_periodic))
         self._action_port = None
         if action_period is not None:
             if not action_period > 0:
@@ -179,7 +181,8 @@ class BeliefSystem(LeafSystem):
                 "action", AbstractValue.Make(ActionMessage()))
             self._handled_index = self.DeclareDiscreteState(np.zeros(1))
             self.DeclareStateOutputPort("action_count", self._handled_index)
-            self.DeclarePeriodicUnrestrictedUpdateEvent(action_period, 0.0, self._on_action)
+            self.DeclarePeriodicUnrestrictedUpdateEvent(action_period, 0.0,
+                                                       weak_callback(self._on_action))
 
     def get_belief(self, context: Context) -> Belief:
         """The belief held in this system's ``context`` (read-only)."""

@@ -1,13 +1,14 @@
 """BeliefVisualizer: draws a Belief's occupied voxels into Meshcat."""
 
 import numpy as np
+from pydrake.common.value import AbstractValue
 from pydrake.geometry import Meshcat
 from pydrake.math import RigidTransform
 from pydrake.perception import BaseField, Fields, PointCloud
-from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import Context, EventStatus, LeafSystem
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.lifetime import weak_callback
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -78,8 +79,8 @@ class BeliefVisualizer(LeafSystem):
             meshcat.AddButton(button)
         meshcat.SetTransform(self._prefix, X_WS)
         self.DeclareAbstractInputPort("belief", AbstractValue.Make(Belief.prior(VoxelGrid())))
-        self.DeclarePeriodicPublishEvent(publish_period, 0.0, self._on_publish)
-        self.DeclareForcedPublishEvent(self._on_publish)
+        self.DeclarePeriodicPublishEvent(publish_period, 0.0, weak_callback(self._on_publish))
+        self.DeclareForcedPublishEvent(weak_callback(self._on_publish))
 
     def semantic_mode(self) -> bool:
         """Whether voxels are currently coloured by class (the flag, flipped per button click)."""

@@ -44,6 +44,7 @@ from pydrake.systems.framework import Context, Diagram, DiagramBuilder, EventSta
 from msdm_drake.config_files import load_config
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.lifetime import weak_callback
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.actions import Policy
 from msdm_drake.planning.policy_config import PolicyConfig
@@ -125,7 +126,10 @@ def load_episode_config(path: str | Path | None = None) -> EpisodeConfig:
             return EpisodeConfig()
         path = EPISODE_YAML
     config = load_config(path, EpisodeConfig, defaults=EpisodeConfig())
-    config.validate()
+    try:
+        config.validate()
+    except MsdmError as e:
+        raise MsdmError(f"{path}: {e}") from None
     return config
 
 
@@ -148,8 +152,8 @@ class StatusHud(LeafSystem):
         self._meshcat, self._print = meshcat, print_lines
         self._shown = ""
         self.DeclareAbstractInputPort("status", AbstractValue.Make(PlannerStatus()))
-        self.DeclarePeriodicPublishEvent(period, 0.0, self._on_publish)
-        self.DeclareForcedPublishEvent(self._on_publish)
+        self.DeclarePeriodicPublishEvent(period, 0.0, weak_callback(self._on_publish))
+        self.DeclareForcedPublishEvent(weak_callback(self._on_publish))
 
     def _on_publish(self, context: Context) -> EventStatus:
         text = self.get_input_port().Eval(context).text

@@ -56,6 +56,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import Context, EventStatus, LeafSystem, State
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.lifetime import weak_callback
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.actions import DecisionInfo, Policy, PushAction, ViewAction
@@ -260,13 +261,16 @@ class PlannerSystem(LeafSystem):
         initial = PlannerState("decide", 0, np.array(q_initial, float))
         self._state_index = self.DeclareAbstractState(AbstractValue.Make(initial))
         state_ticket = {self.abstract_state_ticket(self._state_index)}
-        self.DeclareVectorOutputPort("ur5.desired_state", 12, self._calc_desired,
+        self.DeclareVectorOutputPort("ur5.desired_state", 12, weak_callback(self._calc_desired),
                                      prerequisites_of_calc={self.time_ticket(), *state_ticket})
         self.DeclareAbstractOutputPort("action", lambda: AbstractValue.Make(ActionMessage()),
-                                       self._calc_action, prerequisites_of_calc=state_ticket)
+                                       weak_callback(self._calc_action),
+                                       prerequisites_of_calc=state_ticket)
         self.DeclareAbstractOutputPort("status", lambda: AbstractValue.Make(PlannerStatus()),
-                                       self._calc_status, prerequisites_of_calc=state_ticket)
-        self.DeclarePeriodicUnrestrictedUpdateEvent(config.period, 0.0, self._on_update)
+                                       weak_callback(self._calc_status),
+                                       prerequisites_of_calc=state_ticket)
+        self.DeclarePeriodicUnrestrictedUpdateEvent(config.period, 0.0,
+                                                   weak_callback(self._on_update))
 
     def get_state(self, context: Context) -> PlannerState:
         """The :class:`PlannerState` in this system's ``context``."""

@@ -3,7 +3,7 @@
 Draws the station (shelf, UR5 + gripper at home, objects) with a MeshcatVisualizer, every
 candidate view as a camera frustum at its pose X_WC, and the ground-truth voxels coloured by
 class under ``/ground_truth`` (hide or show it, and the views, in Meshcat's scene tree).
-Meshcat listens on localhost only.
+Meshcat listens on localhost unless the caller names another host.
 """
 
 from __future__ import annotations
@@ -26,9 +26,14 @@ from msdm_drake.systems.belief_visualizer import CLASS_COLORS
 FRUSTUM_DEPTH = 0.08
 
 
-def localhost_meshcat() -> Meshcat:
-    """A Meshcat server bound to localhost (never to all interfaces)."""
-    return Meshcat(MeshcatParams(host="localhost"))
+#: The interface Meshcat listens on unless the user asks for another (``--meshcat-host``).
+MESHCAT_HOST = "localhost"
+
+
+def localhost_meshcat(host: str = MESHCAT_HOST) -> Meshcat:
+    """A Meshcat server bound to ``host``: localhost (never all interfaces, as Drake's own
+    default is) unless the user explicitly names another interface."""
+    return Meshcat(MeshcatParams(host=host))
 
 
 def draw_views(meshcat: Meshcat, station: ShelfStation, prefix: str = "/views") -> None:
@@ -61,11 +66,11 @@ def draw_ground_truth(meshcat: Meshcat, station: ShelfStation, voxel_size: float
 
 
 def show_scene(path: str | Path, wait: bool = True, voxel_size: float = 0.01,
-               meshcat: Meshcat | None = None) -> Meshcat:
+               meshcat: Meshcat | None = None, host: str = MESHCAT_HOST) -> Meshcat:
     """Draws the scene file ``path`` and prints the Meshcat URL; with ``wait``, serves until
-    Ctrl-C."""
+    Ctrl-C. Without ``meshcat`` a server is started on ``host`` (after the file is read)."""
     scene = load_scene(path)
-    meshcat = meshcat or localhost_meshcat()
+    meshcat = meshcat or localhost_meshcat(host)
     station = ShelfStation(scene)
     builder = DiagramBuilder()
     station_system = builder.AddSystem(station.diagram)
