@@ -19,4 +19,5 @@ planner:
 policy:
   gamma: 1.1                            # Eq. (4)
   k_pushes: 10                          # K push candidates per decision
-  stop_completion: 0.95                 # stop once 95 % of the voxels are confident
+  lazy_planning: true                   # plan pushes best first, only while one could win
+  stop_completion: 0.95                 # stop once 95 % of the voxels are confident (p <= 0.1 or >= 0.9)

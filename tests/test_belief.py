@@ -24,9 +24,9 @@ def test_prior_is_valid_and_uniform(voxel_size, shape):
 
 def test_derived_quantities():
     b = Belief.prior(VoxelGrid(0.01))
-    b.alpha[0, 0, 0] = 4.0  # p = 0.8: confident
+    b.alpha[0, 0, 0] = 9.0  # p = 0.9: confident
     b.beta[1, 0, 0] = 9.0  # p = 0.1: confident
-    b.alpha[2, 0, 0] = 3.0  # p = 0.75: not confident
+    b.alpha[2, 0, 0] = 4.0  # p = 0.8: not confident
     b.sem[3, 4, 7] = 20.0
     p = b.p_occupied()
     assert p[0, 0, 0] == pytest.approx(CONFIDENT_P)

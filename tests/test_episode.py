@@ -162,7 +162,9 @@ def test_record_has_the_design_keys_and_metrics_in_range(random_records):
             assert 0.0 <= entry[key] <= 1.0, (key, entry[key])
     for step in record["steps"]:
         assert STEP_KEYS <= set(step) and step["action"] == "view" and step["decision_s"] >= 0
-    assert record["steps"][1]["completion"] > record["steps"][0]["completion"] > 0.0
+    # One naive view leaves every voxel short of the 0.9 confidence; a second one agreeing
+    # with it makes the voxels both saw confident.
+    assert record["steps"][1]["completion"] > record["steps"][0]["completion"] == 0.0
     final = record["final"]
     assert (final["steps"], final["pushes"], final["stop"]) == (2, 0, "budget")
     assert final["occ_iou"] == record["steps"][-1]["occ_iou"]
@@ -209,9 +211,9 @@ def test_arm_moves_to_each_view_in_the_simulated_diagram():
 
 def test_episode_stops_once_the_belief_is_complete_enough():
     config = _config()
-    config.policy.stop_completion = 0.05
-    record = run_episode(SCENE, "random", 3, 0, config)
-    assert record["final"]["steps"] == 1 and record["final"]["stop"] == "completion"
+    config.policy.stop_completion = 0.01  # two naive views reach it, one does not
+    record = run_episode(SCENE, "random", 4, 0, config)
+    assert record["final"]["steps"] == 2 and record["final"]["stop"] == "completion"
 
 
 class PushThenLook:
@@ -249,7 +251,7 @@ def test_push_moves_the_object_and_the_belief_becomes_the_prediction(push_agent)
     assert moved["index"] == 0 and moved["class"] == "master_chef_can"
     assert 0.03 < moved["distance"] < 0.12
     assert push["completion"] == 0.0  # the (prior) prediction replaced the belief
-    assert view["completion"] > 0.0
+    assert view["occ_iou"] > push["occ_iou"] == 0.0  # and the view updated it
     final = record["final"]
     assert (final["pushes"], final["failed_pushes"], final["objects_off_shelf"]) == (1, 0, [])
 

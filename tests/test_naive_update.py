@@ -159,10 +159,13 @@ def test_integrate_weights_and_updater():
     np.testing.assert_array_equal(b.sem, 1.0 + 5.0 * e.sem)
     again = NaiveUpdater(weights).update(b, e)
     np.testing.assert_array_equal(again.alpha, 1.0 + 4.0 * e.hits)
-    default = integrate(Belief.prior(grid), obs, grid, NaiveWeights())
+    once = integrate(Belief.prior(grid), obs, grid, NaiveWeights())
+    twice = integrate(once, obs, grid, NaiveWeights())
     seen = (e.hits + e.free) > 0
-    assert default.confident()[seen].all() and not default.confident()[~seen].any()
-    assert default.completion() == pytest.approx(seen.mean())
+    clean = seen & ((e.hits == 0) | (e.free == 0))        # not hit and seen free at once
+    assert not once.confident().any()
+    assert twice.confident()[clean].all() and not twice.confident()[~seen].any()
+    assert twice.completion() >= clean.mean()
 
 
 def test_configs_load_from_yaml():

@@ -297,7 +297,8 @@ def test_vpp_switches_to_a_heuristic_push_then_looks_again():
     assert isinstance(first, ViewAction)
     reference = info.values["reference_gain"]
     push, info = decide(policy, wall_belief(), VIEWS.q[first.view], 1)
-    assert isinstance(push, PushAction) and info.values["view_gain"] < 0.2 * reference
+    assert info.values["reference_gain"] == reference    # the largest gain so far
+    assert isinstance(push, PushAction) and info.values["view_gain"] < 0.6 * reference
     assert info.values["push_score"] > 0 and push.fallback_view != first.view
     assert push.gain == pytest.approx(info.values["push_gain"])
     after, _ = decide(policy, wall_belief(), Q_AWAY, 2)

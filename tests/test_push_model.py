@@ -10,6 +10,7 @@ from pydrake.common.yaml import yaml_load_typed
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.map_dataset import read_manifest
+from msdm_drake.learning.networks import residual_concentration
 from msdm_drake.learning.push_dataset import (
     PushDataset,
     collate_pushes,
@@ -19,6 +20,7 @@ from msdm_drake.learning.push_dataset import (
 )
 from msdm_drake.learning.push_model import PushModel, PushParams
 from msdm_drake.learning.push_net import ZETA_SIGMA, PushTensors, encode_push
+from msdm_drake.learning.push_prior import push_prior
 from msdm_drake.learning.train_completion import resume_checkpoint
 from msdm_drake.learning.train_push import PushTrainConfig, train_push
 from msdm_drake.learning.weights import card_path
@@ -300,13 +302,22 @@ def test_weights_refusals(tmp_path):
         PushModel.load(push)
 
 
-def test_untrained_push_model_predicts_nothing_moved():
-    """The residual head starts at zero: v_a before training = the pre-push belief."""
+def test_untrained_push_model_predicts_the_geometric_prior():
+    """The residual head starts at zero: v_a before training = the push prior."""
     model = PushModel.create(GRID, base_channels=8, levels=2)
     belief = _random_belief(GRID, 1)
     belief.alpha += 0.5  # above the residual's 0.5 evidence floor
     belief.beta += 0.5
     belief.sem += 0.5
-    post, _ = model.predict(belief, _params(GRID, 0))
-    np.testing.assert_allclose(post.p_occupied(), belief.p_occupied(), atol=1e-4)
-    np.testing.assert_allclose(post.sem, belief.sem, rtol=1e-4)
+    zeta = _params(GRID, 0)
+    post, _ = model.predict(belief, zeta)
+    xs, ys, zs = (torch.tensor(a, dtype=torch.float32) for a in GRID.axis_centres())
+    alpha, beta, sem = push_prior(
+        *(torch.from_numpy(a)[None] for a in (belief.alpha, belief.beta, belief.sem)),
+        torch.from_numpy(zeta.swept.astype(np.float32))[None],
+        torch.from_numpy(zeta.start_S.astype(np.float32))[None],
+        torch.from_numpy(zeta.end_S.astype(np.float32))[None], xs, ys, zs)
+    # The residual's evidence floor applies to the prior too.
+    alpha, beta, sem = (residual_concentration(t, torch.zeros_like(t)) for t in (alpha, beta, sem))
+    np.testing.assert_allclose(post.p_occupied(), (alpha / (alpha + beta))[0].numpy(), atol=1e-4)
+    np.testing.assert_allclose(post.sem, sem[0].numpy(), rtol=1e-4)

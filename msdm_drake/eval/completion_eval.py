@@ -3,7 +3,9 @@
 For every scene of an ``msdm-maps/1`` dataset (use one generated with seeds training never
 saw), ``repeats`` random sequences of ``views`` distinct views (seeded per scene and repeat)
 are integrated from the prior by each updater, and the metrics of
-:func:`~msdm_drake.mapping.metrics.evaluate_belief` are averaged over scenes and repeats.
+:func:`~msdm_drake.mapping.metrics.evaluate_belief` are averaged over scenes and repeats
+(:func:`evaluate_completion`); :func:`completion_curve` follows the share of confident voxels
+view by view for several confidence thresholds (what the 95 % stopping rule reads).
 """
 
 from __future__ import annotations
@@ -22,6 +24,50 @@ from msdm_drake.mapping.metrics import evaluate_belief
 from msdm_drake.mapping.naive_update import Evidence, NaiveUpdater, NaiveWeights
 
 
+def _updaters(models: dict[str, str | Path | None], grid: VoxelGrid) -> dict:
+    return {name: (NaiveUpdater(NaiveWeights()) if path is None
+                   else CompletionModel.load(path, grid))
+            for name, path in models.items()}
+
+
+def _random_evidence(arrays: dict, rng: np.random.Generator, views: int) -> list[Evidence]:
+    chosen = rng.choice(arrays["hits"].shape[0], size=views, replace=False)
+    return [Evidence(arrays["hits"][k].astype(np.float32), arrays["free"][k].astype(np.float32),
+                     arrays["sem"][k].astype(np.float32)) for k in chosen]
+
+
+def completion_curve(data_dir: str | Path, models: dict[str, str | Path | None],
+                     views: int = 10, thresholds: tuple[float, ...] = (0.8, 0.9, 0.95),
+                     scenes: int | None = None, seed: int = 0,
+                     progress: bool = True) -> dict:
+    """Mean share of voxels with ``p <= 1 - c`` or ``p >= c`` after each of ``views`` random
+    views, per updater and threshold ``c``, over the first ``scenes`` scenes (all: None).
+
+    Returns:
+        ``{name: {str(c): [share after view 1, ..., after view N]}}`` plus ``"_protocol"``.
+    """
+    manifest = read_manifest(data_dir)
+    grid = VoxelGrid(manifest.voxel_size)
+    updaters = _updaters(models, grid)
+    shards = manifest.shards[:scenes]
+    sums = {name: np.zeros((len(thresholds), views)) for name in updaters}
+    for s, shard in enumerate(tqdm(shards, desc="scenes", disable=not progress)):
+        arrays = load_npz(manifest.directory / shard, ("hits", "free", "sem"), "map shard")
+        evidence = _random_evidence(arrays, np.random.default_rng([seed, s]), views)
+        for name, updater in updaters.items():
+            belief = Belief.prior(grid)
+            for t, e in enumerate(evidence):
+                belief = updater.update(belief, e)
+                p = belief.p_occupied()
+                for i, c in enumerate(thresholds):
+                    sums[name][i, t] += float(((p >= c) | (p <= 1.0 - c)).mean())
+    result = {name: {str(c): (sums[name][i] / len(shards)).round(4).tolist()
+                     for i, c in enumerate(thresholds)} for name in updaters}
+    result["_protocol"] = {"data": str(data_dir), "scenes": len(shards), "views": views,
+                           "seed": seed}
+    return result
+
+
 def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | None],
                         views: int = 5, repeats: int = 2, seed: int = 0,
                         progress: bool = True) -> dict[str, dict[str, float]]:
@@ -35,9 +81,7 @@ def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | Non
     """
     manifest = read_manifest(data_dir)
     grid = VoxelGrid(manifest.voxel_size)
-    updaters = {name: (NaiveUpdater(NaiveWeights()) if path is None
-                       else CompletionModel.load(path, grid))
-                for name, path in models.items()}
+    updaters = _updaters(models, grid)
     sums: dict[str, dict[str, float]] = {name: {} for name in updaters}
     times = {name: 0.0 for name in updaters}
     count = 0
@@ -45,11 +89,7 @@ def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | Non
         arrays = load_npz(manifest.directory / shard,
                           ("gt_occ", "gt_sem", "hits", "free", "sem"), "map shard")
         for r in range(repeats):
-            rng = np.random.default_rng([seed, s, r])
-            chosen = rng.choice(arrays["hits"].shape[0], size=views, replace=False)
-            evidence = [Evidence(arrays["hits"][k].astype(np.float32),
-                                 arrays["free"][k].astype(np.float32),
-                                 arrays["sem"][k].astype(np.float32)) for k in chosen]
+            evidence = _random_evidence(arrays, np.random.default_rng([seed, s, r]), views)
             for name, updater in updaters.items():
                 belief = Belief.prior(grid)
                 start = time.perf_counter()

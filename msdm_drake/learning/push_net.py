@@ -19,9 +19,14 @@ Input, ``in_channels = 3 Z + K + 7`` channels over (X, Y):
 
 Output, ``out_channels = 4 Z + K``, evidential (concentrations >= 1):
   the post-push belief  alpha, beta per z bin and semantic Dirichlet (K) per column, residual
-                        over the pre-push belief (``networks.residual_concentration``; the
-                        head starts at zero, so an untrained v_a predicts "nothing moved",
-                        the baseline it has to beat, and training learns the change), and
+                        (``networks.residual_concentration``) over the geometric push prior
+                        of ``push_prior``: the pre-push belief with the push corridor's
+                        content shoved along by the push length and the swept voxels made
+                        free. The head starts at zero, so an untrained v_a predicts that
+                        prior and training learns what it misses. (A residual over the
+                        pre-push belief itself, "nothing moved", learnt next to nothing from
+                        179 pushes: val IoU 0.519 against its base's 0.516, and left every
+                        push worth no more than the best view now.) And
   the change Beta       change_alpha, change_beta = softplus(.) + 1 per z bin over "the
                         voxel's occupancy flips".
 
@@ -45,6 +50,7 @@ from msdm_drake.learning.networks import (
     encode_belief,
     residual_concentration,
 )
+from msdm_drake.learning.push_prior import push_prior
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -156,12 +162,18 @@ class PushNet(UNet2d):
             raise ValueError(f"push net shape {config.shape} is not the grid of voxel size "
                              f"{config.voxel_size} m ({grid.shape})")
         self.config = config
-        xs, ys, _ = grid.axis_centres()
+        xs, ys, zs = grid.axis_centres()
         self.register_buffer("xs", torch.as_tensor(xs, dtype=torch.float32), persistent=False)
         self.register_buffer("ys", torch.as_tensor(ys, dtype=torch.float32), persistent=False)
+        self.register_buffer("zs", torch.as_tensor(zs, dtype=torch.float32), persistent=False)
         self.height = float(config.shape[2] * config.voxel_size)
         torch.nn.init.zeros_(self.head.weight)
         torch.nn.init.zeros_(self.head.bias)
+
+    def prior(self, belief: BeliefTensors, zeta: PushTensors) -> BeliefTensors:
+        """The geometric prior post-push belief (``push_prior``), the residual's base."""
+        return BeliefTensors(*push_prior(belief.alpha, belief.beta, belief.sem, zeta.swept,
+                                         zeta.start, zeta.end, self.xs, self.ys, self.zs))
 
     def forward(self, belief: BeliefTensors, zeta: PushTensors) -> PushNetOutput:
         """Belief tensors (B, X, Y, Z) / (B, X, Y, K) and B pushes -> the outputs, batch B."""
@@ -173,7 +185,8 @@ class PushNet(UNet2d):
                           encode_push(zeta, self.xs, self.ys, self.height)), dim=1)
         out = self.trunk(x_in)
         nz, k = self.config.shape[2], self.config.num_classes
-        post = residual_concentration(torch.cat(belief, dim=-1), out[..., :2 * nz + k])
+        base = self.prior(belief, zeta)
+        post = residual_concentration(torch.cat(base, dim=-1), out[..., :2 * nz + k])
         change = F.softplus(out[..., 2 * nz + k:]) + 1.0
         return PushNetOutput(BeliefTensors(alpha=post[..., :nz], beta=post[..., nz:2 * nz],
                                            sem=post[..., 2 * nz:]),

@@ -21,7 +21,9 @@ push) and, on the validation pushes (fixed sequences, no mirroring), the means o
 ``val_occ_iou``, ``val_occ_ece``, ``val_sem_miou`` of the predicted post-push belief against
 the post-push ground truth; ``val_change_iou`` of ``change_p > 0.5`` against the true change;
 and the "nothing moved" baseline ``val_baseline_occ_iou``, ``val_baseline_occ_ece``,
-``val_baseline_sem_miou``: the pre-push belief itself against the post-push ground truth.
+``val_baseline_sem_miou``: the pre-push belief itself against the post-push ground truth;
+and ``val_prior_occ_iou``, ``val_prior_occ_ece``, ``val_prior_sem_miou``: the geometric push
+prior alone (``push_prior``, what an untrained v_a predicts).
 A checkpoint is written atomically after every epoch (``train_completion.save_checkpoint``)
 and a run resumes after its last epoch; the weights and model card are written when all
 epochs are done or ``max_minutes`` ran out (checked after each epoch). The same config and
@@ -66,7 +68,11 @@ from msdm_drake.learning.push_dataset import (
 )
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.learning.push_net import PushNet, PushNetOutput, PushTensors
-from msdm_drake.learning.train_completion import resume_checkpoint, save_checkpoint
+from msdm_drake.learning.train_completion import (
+    check_training_config,
+    resume_checkpoint,
+    save_checkpoint,
+)
 from msdm_drake.learning.weights import sha256_of
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -135,12 +141,12 @@ def train_push(config: PushTrainConfig) -> dict:
     Returns:
         ``{"epochs_completed", "stopped_early", "train_time_s", "train_loss", "val_loss",
         "val_occ_iou", "val_occ_ece", "val_sem_miou", "val_change_iou",
-        "val_baseline_occ_iou", "val_baseline_occ_ece", "val_baseline_sem_miou", "history"}``;
-        ``history`` holds one dict per epoch with the same ten metrics and ``epoch`` (1-based).
+        "val_baseline_occ_iou", "val_baseline_occ_ece", "val_baseline_sem_miou",
+        "val_prior_occ_iou", "val_prior_occ_ece", "val_prior_sem_miou", "history"}``;
+        ``history`` holds one dict per epoch with the same thirteen metrics and ``epoch``
+        (1-based).
     """
-    if config.epochs < 1 or config.batch_size < 1 or config.lr <= 0:
-        raise MsdmError(f"push training config: epochs, batch_size and lr must be positive, "
-                        f"got {config.epochs}, {config.batch_size}, {config.lr}")
+    check_training_config(config)
     manifest = read_push_manifest(config.data_dir)
     grid = VoxelGrid(manifest.voxel_size)
     if grid.shape != manifest.shape or manifest.num_classes != NUM_CLASSES:
@@ -276,6 +282,7 @@ def _validate(net: PushNet, v_o: CompletionNet | None, val_set: PushDataset,
         for batch in loader:
             pre = pre_push_beliefs(v_o, batch)
             out = net(pre, _zeta(batch))
+            prior = net.prior(pre, _zeta(batch))
             loss_sum += float(_push_losses(out, batch, config, kl_weight).sum())
             change_p = out.change_alpha / (out.change_alpha + out.change_beta)
             for i in range(batch.valid.shape[0]):
@@ -283,6 +290,7 @@ def _validate(net: PushNet, v_o: CompletionNet | None, val_set: PushDataset,
                 gt_sem = batch.gt_sem_post[i].numpy()
                 post = evaluate_belief(to_belief(out.belief, i), gt_occ, gt_sem)
                 base = evaluate_belief(to_belief(pre, i), gt_occ, gt_sem)
+                geometric = evaluate_belief(to_belief(prior, i), gt_occ, gt_sem)
                 changed = gt_occ != (batch.gt_occ_pre[i].numpy() > 0.5)
                 per_push.append({
                     "val_occ_iou": post["occ_iou"], "val_occ_ece": post["occ_ece"],
@@ -291,6 +299,9 @@ def _validate(net: PushNet, v_o: CompletionNet | None, val_set: PushDataset,
                     "val_baseline_occ_iou": base["occ_iou"],
                     "val_baseline_occ_ece": base["occ_ece"],
                     "val_baseline_sem_miou": base["sem_miou"],
+                    "val_prior_occ_iou": geometric["occ_iou"],
+                    "val_prior_occ_ece": geometric["occ_ece"],
+                    "val_prior_sem_miou": geometric["sem_miou"],
                 })
     return {"val_loss": loss_sum / len(val_set),
             **{k: float(np.mean([m[k] for m in per_push])) for k in per_push[0]}}

@@ -24,11 +24,17 @@ from msdm_drake.mapping.grid import VoxelGrid
 NUM_CLASSES = 15
 
 #: A voxel is *confident* when p(occupied) >= CONFIDENT_P or p(occupied) <= 1 - CONFIDENT_P,
-#: i.e. when its binary entropy is at most H(0.8) = 0.500 nats (0.722 bits). With the naive
-#: update's default weights one clean observation makes a voxel confident (see
-#: :mod:`msdm_drake.mapping.naive_update`), so :meth:`Belief.completion` reads as the share of
-#: the workspace that is known; the policy stops once it reaches 95 %.
-CONFIDENT_P = 0.8
+#: i.e. when its binary entropy is at most H(0.9) = 0.325 nats (0.469 bits).
+#: :meth:`Belief.completion` is the share of confident voxels, and the policy stops once it
+#: reaches 95 % (paper Sec. II-G). With the naive update's default weights two agreeing clean
+#: observations make a voxel confident (see :mod:`msdm_drake.mapping.naive_update`).
+#: Why 0.9 and not 0.8: at 0.8 the evidential v_o declared 95 % after 1-3 views on the
+#: handcrafted scenes (its completions of unseen space reach p <= 0.2 at once), so every agent
+#: stopped before budget 5, against the paper's Fig. 3 where all agents still improve from 5
+#: to 10 steps. At 0.9, over 10 held-out scenes and random views, v_o passes 95 % after 7
+#: views and its plain twin after 3 (the plain model is the over-confident one, as the paper
+#: argues); the naive map is at 79 % after 10 (``experiments/completion_curve.py``).
+CONFIDENT_P = 0.9
 
 #: Smallest admissible Beta / Dirichlet parameter. The evidential models output
 #: ``1 + evidence >= 1``; anything below this floor (zero, negative) has no proper mean.

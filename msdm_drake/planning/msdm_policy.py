@@ -29,7 +29,8 @@ again with its planned swept volume, and step 6 uses those.
 
 ``info.values``: ``best_view`` (v_t*), ``view_gain``, ``view_pair_gain``, ``next_view``
 (v_t+1*), ``gamma``, ``view_value`` (γ times the pair gain), ``push_candidates``,
-``push_planned`` and, when a push was scored, ``push_gain`` and ``push_view`` (v_θ*).
+``push_planned``, with lazy planning ``push_gain_estimate`` (the best push gain with the
+straight-line sweeps) and, when a push was scored, ``push_gain`` and ``push_view`` (v_θ*).
 """
 
 from __future__ import annotations
@@ -197,6 +198,7 @@ class MsdmPolicy(PolicyBase):
         # Lazy: score with estimated sweeps, plan best first while a push could still win.
         branch.estimate_sweeps(candidates, info)
         gains = branch.gains(branch.predict(belief, candidates, info), info).max(axis=1)
+        info.values["push_gain_estimate"] = float(gains.max())
         for i in np.argsort(-gains, kind="stable"):
             if view_value > gains[i]:
                 break

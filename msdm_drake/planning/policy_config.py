@@ -6,7 +6,7 @@ Load with ``msdm_drake.config_files.load_config(path, PolicyConfig)`` (i.e.
     gamma: 1.1
     k_pushes: 10
     push_sampler: {min_length: 0.05, max_length: 0.15}
-    vpp_threshold: 0.2
+    vpp_threshold: 0.6
 """
 
 # No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
@@ -35,18 +35,19 @@ class PolicyConfig:
             stop_reason`.
         ray_stride: information-gain ray stride, pixels (one ray per stride x stride block).
         device: torch device of the information-gain evaluations.
-        lazy_planning: False (the paper's order): plan all K candidates, predict the planned
-            ones with v_a, score them. True: predict all K with a straight-line gripper swept
-            volume first, then motion-plan them best first, only while one could still beat
-            the view pair, stopping at the first plan found; that one is predicted again
-            with its planned swept volume (much faster: usually 0 or 1 plans a decision).
+        lazy_planning: True (default): predict all K candidates with a straight-line
+            gripper swept volume first, then motion-plan them best first, only while one
+            could still beat the view pair, stopping at the first plan found; that one is
+            predicted again with its planned swept volume (usually 0 or 1 plans a decision:
+            one decision 0.7 s instead of 2.4 s at 1 cm). False (the paper's order): plan all
+            K candidates, predict the planned ones with v_a, score them.
         plan_pushes: motion-plan the pushes with the resources' ``PushPlanner``. False skips
             planning (pushes get the straight-line gripper swept volume and no plan): for
             tests and decision benchmarks only, a system cannot execute such a push.
         view_match_tolerance: the arm is "at view k" when every joint is within this of
             the view's configuration, rad.
         vpp_threshold: the vpp agent pushes once the best view's gain falls below this
-            fraction of the first decision's best view gain.
+            fraction of the largest best view gain of the episode so far.
         vpp_max_consecutive_pushes: pushes the vpp agent makes in a row before it must
             look again.
         push_sampler: push sampling parameters (paper Sec. II-F); ``k`` is ignored.
@@ -57,10 +58,10 @@ class PolicyConfig:
     stop_completion: float = 0.95
     ray_stride: int = DEFAULT_RAY_STRIDE
     device: str = "cpu"
-    lazy_planning: bool = False
+    lazy_planning: bool = True
     plan_pushes: bool = True
     view_match_tolerance: float = 0.05
-    vpp_threshold: float = 0.2
+    vpp_threshold: float = 0.6
     vpp_max_consecutive_pushes: int = 1
     push_sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
 
@@ -68,8 +69,8 @@ class PolicyConfig:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
         if not self.gamma > 0:
             raise MsdmError(f"policy: gamma must be positive, got {self.gamma}")
-        if self.k_pushes < 0:
-            raise MsdmError(f"policy: k_pushes must be >= 0, got {self.k_pushes}")
+        if not 0 <= self.k_pushes <= 1000:
+            raise MsdmError(f"policy: k_pushes must be in 0..1000, got {self.k_pushes}")
         if not 0.0 < self.stop_completion <= 1.0:
             raise MsdmError(f"policy: stop_completion {self.stop_completion} is not in (0, 1]")
         if self.ray_stride < 1:

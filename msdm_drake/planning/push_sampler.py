@@ -48,7 +48,7 @@ from pydrake.systems.framework import DiagramBuilder
 from scipy.ndimage import binary_dilation
 
 from msdm_drake.errors import MsdmError
-from msdm_drake.mapping.belief import CONFIDENT_P, Belief
+from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.swept_volume import Primitive, RobotGeometry, voxelize
 from msdm_drake.scene.robot import X_TOOL0_FINGERTIP, add_ur5_with_gripper
@@ -76,8 +76,10 @@ class PushSamplerConfig:
         push_height: fingertip height above the board top (z_S) during the push, metres.
             The gripper body (radius 0.0375 m) must clear the board by ``wall_clearance``.
         band_half_height: half-height of the push band around ``push_height``, metres.
-        confidence: p(occ) at or above which a voxel is confident-occupied; at or below
-            ``1 - confidence`` it is confident-free.
+        confidence: p(occ) at or above which a voxel is confident-occupied (an obstacle of
+            the collision check, a wall of the frontier); at or below ``1 - confidence`` it is
+            confident-free. Laxer than the completion threshold ``belief.CONFIDENT_P`` on
+            purpose: a voxel at p = 0.8 is already treated as an obstacle.
         frontier_radius: a free column within this distance (x and y) of an unknown column
             is a frontier point, metres.
         likely_occupied: p(occ) above which a column is a push target.
@@ -96,7 +98,7 @@ class PushSamplerConfig:
     max_length: float = 0.15
     push_height: float = 0.05
     band_half_height: float = 0.01
-    confidence: float = CONFIDENT_P
+    confidence: float = 0.8
     frontier_radius: float = 0.06
     likely_occupied: float = 0.5
     target_radius: float = 0.15

@@ -9,8 +9,10 @@ switching baseline on the same belief machinery as the other agents.
 
 Each decision, on the current belief:
 
-1. **Views** (``view_ig``): the available view of largest single OIG, gain ``g``. The first
-   decision of the episode fixes the reference ``g_0``.
+1. **Views** (``view_ig``): the available view of largest single OIG, gain ``g``. The
+   reference ``g_0`` is the largest ``g`` of the episode so far (not the first decision's:
+   on the uniform prior the first view's gain is held down by the half-opaque unknown
+   space, and later gains exceed it).
 2. **Switch**: push only if ``g < vpp_threshold * g_0`` and fewer than
    ``vpp_max_consecutive_pushes`` pushes were chosen in a row (after a push it looks).
    Otherwise take the view.
@@ -89,8 +91,7 @@ class VppPolicy(PolicyBase):
         c = self.config
         gains = self._view_gains(belief, info)
         a, g = gains.best_single(self.memory.available())
-        if self.reference_gain is None:
-            self.reference_gain = g
+        self.reference_gain = max(g, self.reference_gain or 0.0)
         info.values.update(best_view=float(a), view_gain=g, reference_gain=self.reference_gain,
                            vpp_threshold=c.vpp_threshold)
         view = ViewAction(a, g)

@@ -1,0 +1,127 @@
+"""The geometric push prior: the belief v_a's residual starts from (paper Sec. II-E).
+
+"Nothing moved" (the pre-push belief) is the baseline v_a has to beat, but as the residual's
+base it says a push is worth nothing: every view scores on the predicted belief what it scores
+now. This prior encodes what a push does to a packed shelf, and v_a learns the rest:
+
+* **The corridor is shoved along.** Whatever stands in front of the fingers is carried
+  along the push from the moment they touch it: the contact is the first column on the push
+  line whose p(occupied) reaches 0.5 somewhere between the fingertip and ``CONTACT_BAND``
+  above it, and the corridor's content moves by the push length left after it,
+  ``shift = L - gap`` (nothing moves when the line meets nothing). In the corridor, the columns whose centre lies within
+  ``CORRIDOR_HALF_WIDTH`` of the push line and between the start point and ``REACH`` beyond
+  the end point (all heights: a pushed object moves as a whole), each column takes the
+  occupancy and semantic belief of the column ``shift`` behind it (nearest column centre;
+  sources outside the grid are clamped to its edge): what stood ahead of the contact lands
+  ``shift`` further on, and the corridor's start takes the free space the gripper came
+  through.
+* **Swept voxels are free.** The gripper occupied every voxel of the swept volume during the
+  push: each swept voxel gets the free evidence of one clean observation (``SWEPT_FREE``,
+  the naive update's free weight) and keeps ``KEEP`` of its occupied evidence.
+
+Outside the corridor and the swept volume the prior is the pre-push belief. Points and lengths
+are metres in the shelf frame S; tensors are batch first in the grid's ``[x, y, z]`` order.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import Tensor
+
+#: Free evidence added to a swept voxel (one clean free observation, ``NaiveWeights.free``).
+SWEPT_FREE = 4.0
+#: Share of the occupied evidence (alpha above 1) a swept voxel keeps.
+KEEP = 0.2
+#: Half width of the push corridor, m: about half the footprint of a catalogue object.
+CORRIDOR_HALF_WIDTH = 0.05
+#: Height of the fingers above the fingertip, m: the columns' band that the push touches
+#: (``robot.FINGER_LENGTH``).
+CONTACT_BAND = 0.045
+#: Depth of what the fingertip carries ahead of it, m: the corridor's content from the start
+#: point to this far beyond it is shoved by the push length.
+REACH = 0.10
+
+
+def contact_gap(p_column: Tensor, start: Tensor, end: Tensor, xs: Tensor, ys: Tensor) -> Tensor:
+    """(B,) distance, m, from the push start to the first column on the push line whose
+    ``p_column`` reaches 0.5 (the push length where none does).
+
+    Args:
+        p_column: (B, X, Y) the highest p(occupied) of each column over the push band.
+        start, end: (B, 3) fingertip points, m, in S; xs, ys: voxel centres, m, in S.
+    """
+    nx, ny = xs.numel(), ys.numel()
+    step = float(xs[1] - xs[0])
+    delta = end[:, :2] - start[:, :2]
+    length = torch.linalg.norm(delta, dim=1)
+    t = torch.arange(0.0, float(length.max()) + step, step / 2, device=xs.device)   # (T,)
+    points = start[:, None, :2] + t[None, :, None] * delta[:, None] / length.clamp_min(1e-9)[:, None, None]
+    i = torch.round((points[..., 0] - xs[0]) / step).clamp(0, nx - 1).long()
+    j = torch.round((points[..., 1] - ys[0]) / step).clamp(0, ny - 1).long()
+    hit = (p_column.flatten(1).gather(1, i * ny + j) >= 0.5) & (t[None] <= length[:, None])
+    first = torch.where(hit.any(1), t[hit.int().argmax(1)], length)
+    return torch.minimum(first, length)
+
+
+def corridor_sources(start: Tensor, end: Tensor, shift: Tensor, xs: Tensor,
+                     ys: Tensor) -> tuple[Tensor, Tensor]:
+    """Where every column's post-push content comes from.
+
+    Args:
+        start, end: (B, 3) fingertip points at the push start / end, m, in S.
+        shift: (B,) how far the corridor's content moves along the push, m.
+        xs, ys: (X,), (Y,) voxel-centre coordinates, m, in S (uniform spacing).
+
+    Returns:
+        ``(inside, source)``: (B, X, Y) bool, the corridor's columns; (B, X, Y) int64, the
+        flat index ``i * Y + j`` of each column's source column (its own index outside the
+        corridor).
+    """
+    nx, ny = xs.numel(), ys.numel()
+    px, py = xs[None, :, None], ys[None, None, :]
+    sx, sy = start[:, 0, None, None], start[:, 1, None, None]
+    dx, dy = end[:, 0, None, None] - sx, end[:, 1, None, None] - sy
+    length = torch.sqrt(dx**2 + dy**2).clamp_min(1e-9)
+    ux, uy = dx / length, dy / length
+    along = (px - sx) * ux + (py - sy) * uy
+    lateral = torch.abs((px - sx) * uy - (py - sy) * ux)
+    inside = (along >= 0.0) & (along <= length + REACH) & (lateral <= CORRIDOR_HALF_WIDTH)
+    step_x, step_y = xs[1] - xs[0], ys[1] - ys[0]
+    d = shift[:, None, None]
+    i = torch.round((px - d * ux - xs[0]) / step_x).clamp(0, nx - 1).long()
+    j = torch.round((py - d * uy - ys[0]) / step_y).clamp(0, ny - 1).long()
+    own = torch.arange(nx * ny, device=xs.device).view(1, nx, ny)
+    return inside, torch.where(inside, i * ny + j, own)
+
+
+def _gather_columns(values: Tensor, source: Tensor) -> Tensor:
+    """``values[b, source[b, x, y] // Y, source[b, x, y] % Y, :]`` for (B, X, Y, C) values."""
+    b, nx, ny, c = values.shape
+    index = source.reshape(b, nx * ny, 1).expand(b, nx * ny, c)
+    return values.reshape(b, nx * ny, c).gather(1, index).view(b, nx, ny, c)
+
+
+def push_prior(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, start: Tensor,
+               end: Tensor, xs: Tensor, ys: Tensor,
+               zs: Tensor) -> tuple[Tensor, Tensor, Tensor]:
+    """The prior post-push belief ``(alpha, beta, sem)`` of the module docstring.
+
+    Args:
+        alpha, beta: (B, X, Y, Z) pre-push Beta concentrations.
+        sem: (B, X, Y, K) pre-push Dirichlet concentrations.
+        swept: (B, X, Y, Z) 0/1 swept voxels.
+        start, end: (B, 3) fingertip at the push start / end, m, in S.
+        xs, ys, zs: (X,), (Y,), (Z,) voxel-centre coordinates, m, in S.
+    """
+    tip = start[:, 2, None]                                   # (B, 1)
+    half = 0.5 * float(zs[1] - zs[0])
+    band = (zs[None] >= tip - half) & (zs[None] <= tip + CONTACT_BAND)   # (B, Z) finger heights
+    p_column = torch.where(band[:, None, None], alpha / (alpha + beta), 0.0).amax(-1)
+    shift = (torch.linalg.norm(end[:, :2] - start[:, :2], dim=1)
+             - contact_gap(p_column, start, end, xs, ys))
+    _, source = corridor_sources(start, end, shift, xs, ys)
+    alpha, beta, sem = (_gather_columns(t, source) for t in (alpha, beta, sem))
+    swept_mask = swept > 0.5
+    alpha = torch.where(swept_mask, 1.0 + KEEP * (alpha - 1.0), alpha)
+    beta = beta + SWEPT_FREE * swept_mask.to(beta.dtype)
+    return alpha, beta, sem
