@@ -119,11 +119,10 @@ def _training_config(path, defaults):
     if not path:
         return defaults
     from msdm_drake.config_files import load_config
-    from msdm_drake.learning.train_completion import check_training_config
 
     config = load_config(path, type(defaults), defaults=defaults)
     try:
-        check_training_config(config)
+        config.validate()
     except MsdmError as e:
         raise MsdmError(f"{path}: {e}") from None
     return config

@@ -24,7 +24,7 @@ from msdm_drake.learning.networks import (
     CompletionNetConfig,
     EvidenceTensors,
 )
-from msdm_drake.learning.weights import load_weights, save_weights
+from msdm_drake.learning.weights import load_network, save_network
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.naive_update import Evidence
@@ -79,8 +79,7 @@ class CompletionModel:
 
     def save(self, path: str | os.PathLike, card: dict) -> dict:
         """Write the weights file and its model card (``card`` adds the trainer's fields)."""
-        state = {k: v.detach().clone() for k, v in self.net.state_dict().items()}
-        return save_weights(path, state, self.weights_config(), card)
+        return save_network(path, self.net, self.weights_config(), card)
 
     @classmethod
     def load(cls, path: str | os.PathLike, grid: VoxelGrid | None = None,
@@ -93,24 +92,14 @@ class CompletionModel:
             evidential: the model kind the caller wants (True evidential, False plain);
                 checked when given.
         """
-        wf = load_weights(path, kind=MODEL_KIND,
-                          voxel_size=None if grid is None else grid.voxel_size,
-                          shape=None if grid is None else grid.shape, num_classes=NUM_CLASSES)
-        cfg = wf.config
-        arch = cfg.get("architecture", {})
-        if arch.get("name") != ARCHITECTURE:
-            raise MsdmError(f"weights file {path} has architecture {arch.get('name')!r}, "
-                            f"not {ARCHITECTURE!r}")
+        net, cfg = load_network(
+            path, kind=MODEL_KIND, architecture=ARCHITECTURE,
+            build=lambda d: CompletionNet(CompletionNetConfig.from_dict(d)),
+            voxel_size=None if grid is None else grid.voxel_size,
+            shape=None if grid is None else grid.shape, num_classes=NUM_CLASSES)
         if evidential is not None and bool(cfg.get("evidential")) != evidential:
             want, got = ("evidential", "plain") if evidential else ("plain", "evidential")
             raise MsdmError(f"weights file {path} holds a {got} completion model, not {want}")
-        try:
-            net_config = CompletionNetConfig.from_dict({**arch, **cfg})
-            net = CompletionNet(net_config)
-            net.load_state_dict(wf.state_dict)
-        except (KeyError, TypeError, ValueError, RuntimeError) as e:
-            reason = str(e).strip().splitlines()[0]
-            raise MsdmError(f"weights file {path} does not fit its architecture ({reason})") from e
         return cls(net, float(cfg["voxel_size"]))
 
     def update(self, belief: Belief, evidence: Evidence) -> Belief:

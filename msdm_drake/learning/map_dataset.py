@@ -224,7 +224,44 @@ def split_scenes(num_scenes: int, val_fraction: float, seed: int) -> tuple[list[
     return sorted(order[n_val:].tolist()), sorted(order[:n_val].tolist())
 
 
-class MapDataset(Dataset):
+class SequenceDataset(Dataset):
+    """A torch Dataset of manifest samples, each served with a seeded view sequence per epoch
+    (:func:`draw_sequence`); the base of ``MapDataset`` and ``push_dataset.PushDataset``.
+
+    Attributes:
+        manifest: the dataset's manifest.
+        indices: manifest indices of the samples served, in order.
+        max_views, seed, augment: the :func:`draw_sequence` parameters.
+        epoch: the epoch whose sequences are drawn (``set_epoch``).
+    """
+
+    def __init__(self, manifest: MapManifest, indices: list[int] | None, *, max_views: int,
+                 seed: int, augment: bool, what: str):
+        n = len(manifest.shards)
+        self.manifest = manifest
+        self.indices = list(range(n)) if indices is None else list(indices)
+        if any(not 0 <= s < n for s in self.indices):
+            raise MsdmError(f"{what} dataset {manifest.directory} has {n} samples; asked for "
+                            f"{self.indices}")
+        self.max_views = max_views
+        self.seed = seed
+        self.augment = augment
+        self.epoch = 0
+
+    def set_epoch(self, epoch: int) -> None:
+        """Draw the sequences of ``epoch`` (each epoch sees new sequences)."""
+        self.epoch = epoch
+
+    def __len__(self) -> int:
+        return len(self.indices)
+
+    def draw(self, index: int, num_views: int) -> tuple[np.ndarray, bool]:
+        """:func:`draw_sequence` of manifest sample ``index`` in the current epoch."""
+        return draw_sequence(self.seed, self.epoch, index, num_views, self.max_views,
+                             self.augment)
+
+
+class MapDataset(SequenceDataset):
     """Sequences of views per scene (see the module docstring); items are ``MapSequence``."""
 
     def __init__(self, directory: str | os.PathLike, scenes: list[int] | None = None, *,
@@ -237,28 +274,13 @@ class MapDataset(Dataset):
             seed: seeds the view sequences and mirroring together with epoch and scene.
             augment: mirror x with probability 1/2.
         """
-        self.manifest = read_manifest(directory)
-        n = len(self.manifest.shards)
-        self.scenes = list(range(n)) if scenes is None else list(scenes)
-        if any(not 0 <= s < n for s in self.scenes):
-            raise MsdmError(f"map dataset {directory} has {n} scenes; asked for {self.scenes}")
-        self.max_views = max_views
-        self.seed = seed
-        self.augment = augment
-        self.epoch = 0
-
-    def set_epoch(self, epoch: int) -> None:
-        """Draw the sequences of ``epoch`` (each epoch sees new sequences)."""
-        self.epoch = epoch
-
-    def __len__(self) -> int:
-        return len(self.scenes)
+        super().__init__(read_manifest(directory), scenes, max_views=max_views, seed=seed,
+                         augment=augment, what="map")
 
     def __getitem__(self, i: int) -> MapSequence:
-        scene = self.scenes[i]
+        scene = self.indices[i]
         arrays = self._load(scene)
-        chosen, mirror = draw_sequence(self.seed, self.epoch, scene, arrays["views"].shape[0],
-                                       self.max_views, self.augment)
+        chosen, mirror = self.draw(scene, arrays["views"].shape[0])
 
         def tensor(a: np.ndarray, x_axis: int, dtype=torch.float32) -> torch.Tensor:
             a = np.flip(a, axis=x_axis) if mirror else a

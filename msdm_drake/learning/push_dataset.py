@@ -38,12 +38,11 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from torch.utils.data import Dataset
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.map_dataset import (
     MapManifest,
-    draw_sequence,
+    SequenceDataset,
     load_npz,
     read_manifest,
     save_npz_atomic,
@@ -184,7 +183,7 @@ def _check_shapes(path: Path, arrays: dict[str, np.ndarray], shape: tuple[int, i
                             f"expected {want}")
 
 
-class PushDataset(Dataset):
+class PushDataset(SequenceDataset):
     """Pushes with seeded view sequences (see the module docstring); items are ``PushSequence``."""
 
     def __init__(self, directory: str | os.PathLike, samples: list[int] | None = None, *,
@@ -197,28 +196,13 @@ class PushDataset(Dataset):
             seed: seeds the view sequences and mirroring together with epoch and sample.
             augment: mirror x with probability 1/2.
         """
-        self.manifest = read_push_manifest(directory)
-        n = len(self.manifest.shards)
-        self.samples = list(range(n)) if samples is None else list(samples)
-        if any(not 0 <= s < n for s in self.samples):
-            raise MsdmError(f"push dataset {directory} has {n} pushes; asked for {self.samples}")
-        self.max_views = max_views
-        self.seed = seed
-        self.augment = augment
-        self.epoch = 0
-
-    def set_epoch(self, epoch: int) -> None:
-        """Draw the sequences of ``epoch`` (each epoch sees new sequences)."""
-        self.epoch = epoch
-
-    def __len__(self) -> int:
-        return len(self.samples)
+        super().__init__(read_push_manifest(directory), samples, max_views=max_views,
+                         seed=seed, augment=augment, what="push")
 
     def __getitem__(self, i: int) -> PushSequence:
-        sample = self.samples[i]
+        sample = self.indices[i]
         a = read_push_shard(self.manifest, sample)
-        chosen, mirror = draw_sequence(self.seed, self.epoch, sample, a["views"].shape[0],
-                                       self.max_views, self.augment)
+        chosen, mirror = self.draw(sample, a["views"].shape[0])
 
         def tensor(arr: np.ndarray, x_axis: int, dtype=torch.float32) -> torch.Tensor:
             arr = np.flip(arr, axis=x_axis) if mirror else arr

@@ -22,7 +22,7 @@ import torch
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.networks import BeliefTensors
 from msdm_drake.learning.push_net import PushNet, PushNetConfig, PushTensors
-from msdm_drake.learning.weights import load_weights, save_weights
+from msdm_drake.learning.weights import load_network, save_network
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -83,8 +83,7 @@ class PushModel:
 
     def save(self, path: str | os.PathLike, card: dict) -> dict:
         """Write the weights file and its model card (``card`` adds the trainer's fields)."""
-        state = {k: v.detach().clone() for k, v in self.net.state_dict().items()}
-        return save_weights(path, state, self.weights_config(), card)
+        return save_network(path, self.net, self.weights_config(), card)
 
     @classmethod
     def load(cls, path: str | os.PathLike, grid: VoxelGrid | None = None) -> PushModel:
@@ -94,20 +93,11 @@ class PushModel:
             path: the weights file (its model card lies beside it).
             grid: the grid the caller maps on; checked when given.
         """
-        wf = load_weights(path, kind=MODEL_KIND,
-                          voxel_size=None if grid is None else grid.voxel_size,
-                          shape=None if grid is None else grid.shape, num_classes=NUM_CLASSES)
-        cfg = wf.config
-        arch = cfg.get("architecture", {})
-        if arch.get("name") != ARCHITECTURE:
-            raise MsdmError(f"weights file {path} has architecture {arch.get('name')!r}, "
-                            f"not {ARCHITECTURE!r}")
-        try:
-            net = PushNet(PushNetConfig.from_dict({**arch, **cfg}))
-            net.load_state_dict(wf.state_dict)
-        except (KeyError, TypeError, ValueError, RuntimeError) as e:
-            reason = str(e).strip().splitlines()[0]
-            raise MsdmError(f"weights file {path} does not fit its architecture ({reason})") from e
+        net, _ = load_network(
+            path, kind=MODEL_KIND, architecture=ARCHITECTURE,
+            build=lambda d: PushNet(PushNetConfig.from_dict(d)),
+            voxel_size=None if grid is None else grid.voxel_size,
+            shape=None if grid is None else grid.shape, num_classes=NUM_CLASSES)
         return cls(net)
 
     def predict(self, belief: Belief, zeta: PushParams) -> tuple[Belief, np.ndarray]:

@@ -37,7 +37,6 @@ import torch.nn.functional as F
 from torch.utils.data import DataLoader
 from tqdm import tqdm
 
-from msdm_drake.config_files import MAX_SEED
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.evidential_loss import (
@@ -61,6 +60,7 @@ from msdm_drake.learning.networks import (
     NetOutput,
     prior_belief,
 )
+from msdm_drake.learning.training_config import TrainingConfig
 from msdm_drake.learning.weights import atomic_torch_save, safe_torch_load
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -76,49 +76,17 @@ _RESUME_FIELDS = ("plain", "lr", "batch_size", "seed", "anneal_epochs", "base_ch
 
 
 @dataclass
-class CompletionTrainConfig:
-    """Training of v_o (load with ``pydrake.common.yaml.yaml_load_typed``).
+class CompletionTrainConfig(TrainingConfig):
+    """Training of v_o: the fields of ``TrainingConfig`` (``data_dir`` an ``msdm-maps/1``
+    dataset, batches and splits of scenes) and
 
     Attributes:
-        data_dir: the ``msdm-maps/1`` dataset directory.
-        out_file: the weights file to write (its model card gets the same stem, ``.json``).
-        epochs: total epochs (a resumed run continues up to this number).
-        lr: Adam learning rate.
-        batch_size: scenes per optimiser step.
-        seed: seeds initialisation, batch order, view sequences and mirroring.
         plain: train the plain twin (BCE + CE, probabilities) instead of the evidential model.
-        anneal_epochs: KL weight ``min(1, epoch / anneal_epochs)``, epoch 0-based.
-        max_minutes: stop after the epoch that passes this wall time (0: no limit).
-        checkpoint_path: the checkpoint; empty means ``out_file`` with suffix ``.ckpt``.
-        base_channels, levels: the U-Net's width and depth (see ``networks``).
-        max_views: the longest view sequence.
-        val_fraction, split_seed: the seeded train / validation split by scene.
-        occupied_weight: loss weight of occupied voxels relative to free ones.
-        progress: show progress bars.
     """
 
-    data_dir: str = ""
     out_file: str = "models/completion.pt"
-    epochs: int = 30
-    lr: float = 3e-3
-    batch_size: int = 8
-    seed: int = 0
-    plain: bool = False
-    anneal_epochs: int = 10
-    max_minutes: float = 0.0
-    checkpoint_path: str = ""
     base_channels: int = 32
-    levels: int = 3
-    max_views: int = 10
-    val_fraction: float = 0.1
-    split_seed: int = 0
-    occupied_weight: float = 1.0
-    progress: bool = True
-
-    def checkpoint(self) -> Path:
-        """The checkpoint file actually used."""
-        return Path(self.checkpoint_path) if self.checkpoint_path else Path(
-            self.out_file).with_suffix(".ckpt")
+    plain: bool = False
 
 
 def train_completion(config: CompletionTrainConfig) -> dict:
@@ -130,7 +98,7 @@ def train_completion(config: CompletionTrainConfig) -> dict:
         ``history`` holds one dict per epoch with the same six metrics and ``epoch``
         (1-based).
     """
-    check_training_config(config)
+    config.validate()
     manifest = read_manifest(config.data_dir)
     grid = VoxelGrid(manifest.voxel_size)
     if grid.shape != manifest.shape or manifest.num_classes != NUM_CLASSES:
@@ -193,27 +161,6 @@ def train_completion(config: CompletionTrainConfig) -> dict:
               "history": history}
     model.save(config.out_file, _model_card(config, manifest, train_ids, val_ids, result))
     return result
-
-
-#: Ranges of the training-config fields (v_o's and v_a's): (smallest, largest), inclusive.
-_FIELD_RANGES = {
-    "epochs": (1, 100_000), "batch_size": (1, 4096), "seed": (0, MAX_SEED),
-    "split_seed": (0, MAX_SEED), "anneal_epochs": (0, 100_000), "max_minutes": (0.0, 1e6),
-    "base_channels": (1, 512), "levels": (1, 5), "max_views": (1, 1000),
-    "val_fraction": (0.0, 1.0), "occupied_weight": (0.0, 1e6), "changed_weight": (0.0, 1e6),
-}
-
-
-def check_training_config(config) -> None:
-    """Raise :class:`MsdmError` naming the first field of a training config (v_o's or v_a's:
-    any dataclass with these field names) that is out of its range or not finite;
-    ``lr`` must be in (0, 10]."""
-    if not 0.0 < config.lr <= 10.0:  # also refuses NaN
-        raise MsdmError(f"training config: lr must be in (0, 10], got {config.lr}")
-    for name, (low, high) in _FIELD_RANGES.items():
-        value = getattr(config, name, None)
-        if value is not None and not low <= value <= high:
-            raise MsdmError(f"training config: {name} must be in [{low}, {high}], got {value}")
 
 
 def _resume_fields(config: CompletionTrainConfig) -> dict:

@@ -68,11 +68,8 @@ from msdm_drake.learning.push_dataset import (
 )
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.learning.push_net import PushNet, PushNetOutput, PushTensors
-from msdm_drake.learning.train_completion import (
-    check_training_config,
-    resume_checkpoint,
-    save_checkpoint,
-)
+from msdm_drake.learning.train_completion import resume_checkpoint, save_checkpoint
+from msdm_drake.learning.training_config import TrainingConfig
 from msdm_drake.learning.weights import sha256_of
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -87,52 +84,19 @@ _RESUME_FIELDS = ("completion_weights", "lr", "batch_size", "seed", "anneal_epoc
 
 
 @dataclass
-class PushTrainConfig:
-    """Training of v_a (load with ``pydrake.common.yaml.yaml_load_typed``).
+class PushTrainConfig(TrainingConfig):
+    """Training of v_a: the fields of ``TrainingConfig`` (``data_dir`` an ``msdm-pushes/1``
+    dataset, batches and splits of pushes) and
 
     Attributes:
-        data_dir: the ``msdm-pushes/1`` dataset directory.
-        out_file: the weights file to write (its model card gets the same stem, ``.json``).
         completion_weights: the trained v_o that builds the pre-push beliefs; empty: the
             naive update (default ``NaiveWeights``) instead.
-        epochs: total epochs (a resumed run continues up to this number).
-        lr: Adam learning rate.
-        batch_size: pushes per optimiser step.
-        seed: seeds initialisation, batch order, view sequences and mirroring.
-        anneal_epochs: KL weight ``min(1, epoch / anneal_epochs)``, epoch 0-based.
-        max_minutes: stop after the epoch that passes this wall time (0: no limit).
-        checkpoint_path: the checkpoint; empty means ``out_file`` with suffix ``.ckpt``.
-        base_channels, levels: the U-Net's width and depth (see ``push_net``).
-        max_views: the longest view sequence.
-        val_fraction, split_seed: the seeded train / validation split by push.
-        occupied_weight: loss weight of occupied voxels relative to free ones.
         changed_weight: change-loss weight of changed voxels relative to unchanged ones.
-        progress: show progress bars.
     """
 
-    data_dir: str = ""
     out_file: str = "models/push.pt"
     completion_weights: str = "models/completion.pt"
-    epochs: int = 30
-    lr: float = 3e-3
-    batch_size: int = 8
-    seed: int = 0
-    anneal_epochs: int = 10
-    max_minutes: float = 0.0
-    checkpoint_path: str = ""
-    base_channels: int = 16
-    levels: int = 3
-    max_views: int = 10
-    val_fraction: float = 0.1
-    split_seed: int = 0
-    occupied_weight: float = 1.0
     changed_weight: float = 1.0
-    progress: bool = True
-
-    def checkpoint(self) -> Path:
-        """The checkpoint file actually used."""
-        return Path(self.checkpoint_path) if self.checkpoint_path else Path(
-            self.out_file).with_suffix(".ckpt")
 
 
 def train_push(config: PushTrainConfig) -> dict:
@@ -146,7 +110,7 @@ def train_push(config: PushTrainConfig) -> dict:
         ``history`` holds one dict per epoch with the same thirteen metrics and ``epoch``
         (1-based).
     """
-    check_training_config(config)
+    config.validate()
     manifest = read_push_manifest(config.data_dir)
     grid = VoxelGrid(manifest.voxel_size)
     if grid.shape != manifest.shape or manifest.num_classes != NUM_CLASSES:
@@ -333,6 +297,8 @@ def _model_card(config: PushTrainConfig, manifest, train_ids: list[int], val_ids
         "pre_push_beliefs": beliefs,
         "zeta_encoding": "swept mask per z bin; start / end blobs, path direction field, "
                          "start / end heights (push_net)",
+        "residual_base": "geometric push prior: corridor shoved by the push length past "
+                         "contact, swept voxels free (push_prior)",
         "training": {**asdict(config), "epochs_completed": result["epochs_completed"],
                      "stopped_early": result["stopped_early"],
                      "time_s": round(result["train_time_s"], 1)},

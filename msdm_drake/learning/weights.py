@@ -23,6 +23,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -157,6 +158,37 @@ def load_weights(
             f"weights file {path} predicts {config.get('num_classes')} classes, not {num_classes}"
         )
     return WeightFile(path=path, config=config, state_dict=state_dict, card=card)
+
+
+def save_network(path: str | os.PathLike, net: torch.nn.Module, config: dict,
+                 card: dict) -> dict:
+    """``save_weights`` of a network's current tensors (detached copies)."""
+    state = {k: v.detach().clone() for k, v in net.state_dict().items()}
+    return save_weights(path, state, config, card)
+
+
+def load_network(path: str | os.PathLike, *, kind: str, architecture: str,
+                 build: Callable[[dict], torch.nn.Module], voxel_size: float | None = None,
+                 shape: tuple[int, int, int] | None = None,
+                 num_classes: int | None = None) -> tuple[torch.nn.Module, dict]:
+    """Verified weights (``load_weights``) in a network: ``(net, config)``.
+
+    Refuses another ``architecture`` name, and a state that does not fit the network
+    ``build({**architecture fields, **config})`` makes, with an ``MsdmError`` naming the file.
+    """
+    wf = load_weights(path, kind=kind, voxel_size=voxel_size, shape=shape,
+                      num_classes=num_classes)
+    arch = wf.config.get("architecture", {})
+    if not isinstance(arch, dict) or arch.get("name") != architecture:
+        name = arch.get("name") if isinstance(arch, dict) else arch
+        raise MsdmError(f"weights file {path} has architecture {name!r}, not {architecture!r}")
+    try:
+        net = build({**arch, **wf.config})
+        net.load_state_dict(wf.state_dict)
+    except (KeyError, TypeError, ValueError, RuntimeError) as e:
+        reason = str(e).strip().splitlines()[0]
+        raise MsdmError(f"weights file {path} does not fit its architecture ({reason})") from e
+    return net, wf.config
 
 
 def _read_card(weights_path: Path) -> dict:
