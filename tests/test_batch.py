@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 
 import pytest
+from records import untimed_steps
 
 from msdm_drake.cli import main
 from msdm_drake.errors import MsdmError
@@ -71,13 +72,6 @@ def _episode_config() -> EpisodeConfig:
     config = EpisodeConfig(voxel_size=GRID.voxel_size)
     config.planner = dataclasses.replace(config.planner, kinematic_views=True)
     return config
-
-
-def _untimed_steps(steps):
-    steps = json.loads(json.dumps(steps))
-    for s in steps:
-        del s["decision_s"], s["decision"]["timings"]
-    return steps
 
 
 # Configs.
@@ -163,10 +157,10 @@ def test_a_shorter_budget_is_the_first_steps_of_a_longer_episode(assets, agent, 
     shorter = run_episode(SCENES["box"], agent, short, 1, config)
     longer = run_episode(SCENES["box"], agent, short + 1, 1, config)
     assert len(longer["steps"]) == short + 1 and len(shorter["steps"]) == short
-    assert _untimed_steps(longer["steps"][:short]) == _untimed_steps(shorter["steps"])
+    assert untimed_steps(longer["steps"][:short]) == untimed_steps(shorter["steps"])
     derived = derive_record(longer, short)
     assert derived["derived_from"] == short + 1 and derived["budget"] == short
-    assert _untimed_steps(derived["steps"]) == _untimed_steps(shorter["steps"])
+    assert untimed_steps(derived["steps"]) == untimed_steps(shorter["steps"])
     for key in ("occ_iou", "sem_miou", "occ_ece", "sem_mece", "completion"):
         assert derived["final"][key] == pytest.approx(shorter["final"][key], abs=1e-9)
     for key in ("pushes", "steps", "failed_pushes", "stop"):

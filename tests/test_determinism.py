@@ -6,13 +6,13 @@ One one-object scene at 2 cm, budget 3 (msdm and vpp sample, plan and score K = 
 candidates at step 3), tiny untrained v_o and v_a, fast view moves.
 """
 
-import json
 import os
 import subprocess
 import sys
 
 import pytest
 import torch
+from records import untimed
 
 from msdm_drake.eval.results import read_results, record_key
 from msdm_drake.learning.completion_model import CompletionModel
@@ -47,15 +47,6 @@ def batch(tmp_path_factory):
     return root, config
 
 
-def _untimed(record: dict) -> dict:
-    """The record without wall-clock timings (decision times, wall_s)."""
-    record = json.loads(json.dumps(record))
-    for step in record["steps"]:
-        del step["decision_s"], step["decision"]["timings"]
-    del record["final"]["wall_s"]
-    return record
-
-
 def _evaluate(config, out, workers: int) -> dict:
     result = subprocess.run([sys.executable, "-m", "msdm_drake.cli", "evaluate", "--config",
                              str(config), "--out", str(out), "--workers", str(workers),
@@ -64,7 +55,7 @@ def _evaluate(config, out, workers: int) -> dict:
     assert result.returncode == 0, result.stderr[-3000:]
     records = read_results(out).records
     assert all(r["status"] == "ok" for r in records), [r.get("error") for r in records]
-    return {record_key(r): _untimed(r) for r in records}
+    return {record_key(r): untimed(r) for r in records}
 
 
 def test_every_agent_gives_the_same_record_with_one_or_two_workers(batch):

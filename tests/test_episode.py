@@ -12,9 +12,11 @@ import pytest
 from pydrake.math import RigidTransform
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
+from records import untimed
 
 from msdm_drake.cli import main
 from msdm_drake.errors import MsdmError
+from msdm_drake.eval.episode import make_agent, run_episode
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -24,7 +26,12 @@ from msdm_drake.planning.push_sampler import R_SF_PUSH, PushCandidate
 from msdm_drake.scene.robot import Q_HOME, ik_seeds, solve_frame_ik
 from msdm_drake.scene.scene_file import Scene, SceneObject, save_scene
 from msdm_drake.scene.views import load_views, make_kinematic_model
-from msdm_drake.systems.arm_motion import ArmMotionError, ArmMotionPlanner, cubic, retrace
+from msdm_drake.systems.arm_motion import (
+    ArmMotionError,
+    ArmMotionPlanner,
+    cubic,
+    retrace,
+)
 from msdm_drake.systems.episode_diagram import (
     EPISODE_YAML,
     EpisodeConfig,
@@ -32,7 +39,6 @@ from msdm_drake.systems.episode_diagram import (
     load_episode_config,
 )
 from msdm_drake.systems.scene_viewer import localhost_meshcat
-from msdm_drake.eval.episode import make_agent, run_episode
 
 GRID = VoxelGrid(0.02)
 SCENE = Scene((SceneObject("master_chef_can", (0.0, 0.14, 0.0)),
@@ -47,14 +53,6 @@ def _config(kinematic_views: bool = True, **planner) -> EpisodeConfig:
     config.planner = dataclasses.replace(config.planner, kinematic_views=kinematic_views,
                                          **planner)
     return config
-
-
-def _untimed(record: dict) -> dict:
-    record = json.loads(json.dumps(record))
-    for step in record["steps"]:
-        del step["decision_s"], step["decision"]["timings"]
-    del record["final"]["wall_s"]
-    return record
 
 
 @pytest.fixture(scope="module")
@@ -172,7 +170,7 @@ def test_record_has_the_design_keys_and_metrics_in_range(random_records):
 
 
 def test_same_seed_same_record(random_records):
-    assert _untimed(random_records[0]) == _untimed(random_records[1])
+    assert untimed(random_records[0]) == untimed(random_records[1])
 
 
 def test_arm_moves_to_each_view_in_the_simulated_diagram():
