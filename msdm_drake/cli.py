@@ -321,7 +321,7 @@ def _demo(args) -> None:
     from msdm_drake.eval.episode import DEMO_SCENE, locate
 
     scene = args.scene or locate(DEMO_SCENE, "demo scene")
-    _print_record(_episode(args, scene, "msdm", None, 0, print_status=True))
+    _print_record(_episode(args, scene, args.agent, None, 0, print_status=True))
 
 
 def _diagram(args) -> None:
@@ -535,6 +535,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("demo", help="the full msdm agent on a built-in handcrafted scene")
     p.add_argument("--meshcat", action="store_true", help="animate it in Meshcat (localhost)")
     p.add_argument("--scene", help="another scene file")
+    p.add_argument("--agent", default="msdm", choices=["random", "rmc", "msm", "msdm", "vpp"],
+                   help="another agent (default msdm; vpp pushes, e.g. on "
+                        "experiments/scenes/handcrafted/hc_12_wall.yaml)")
     p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
     _add_meshcat_host(p)
     p.set_defaults(func=_demo)

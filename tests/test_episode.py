@@ -312,6 +312,15 @@ def test_msdm_run_prints_the_record_and_saves_the_belief(tmp_path, capsys):
         assert saved["occ_alpha"].shape == GRID.shape and saved["gt_sem"].shape == GRID.shape[:2]
 
 
+def test_demo_takes_another_agent_and_scene_and_exits(tmp_path, capsys):
+    scene, config = _scene_file(tmp_path)
+    config.write_text(config.read_text() + "budget: 1\n")
+    assert main(["demo", "--agent", "random", "--scene", str(scene), "--config",
+                 str(config)]) == 0
+    out = capsys.readouterr().out
+    assert "can_and_box: agent random, budget 1, seed 0" in out and "1 steps" in out
+
+
 def test_missing_weights_are_named_with_a_hint(tmp_path, capsys):
     scene, config = _scene_file(tmp_path)
     assert main(["run", "--scene", str(scene), "--agent", "msm", "--budget", "1", "--seed", "0",
