@@ -3,6 +3,12 @@
     python experiments/evaluate_completion.py --data data/maps_test --views 5 \
         --out experiments/completion_eval.json
 
+With ``--curve``: the map completion (share of confident voxels) view by view for the
+confidence thresholds 0.8 / 0.9 / 0.95, the figures behind ``belief.CONFIDENT_P``:
+
+    python experiments/evaluate_completion.py --curve --data data/maps_test --views 10 \
+        --scenes 10 --out experiments/completion_curve.json
+
 (generate the held-out set first: ``msdm generate maps --scenes 40 --seed 500000
 --out data/maps_test``; training used seeds 0-399).
 """
@@ -11,7 +17,7 @@ import argparse
 import json
 from pathlib import Path
 
-from msdm_drake.eval.completion_eval import evaluate_completion
+from msdm_drake.eval.completion_eval import completion_curve, evaluate_completion
 
 
 def main() -> None:
@@ -19,6 +25,8 @@ def main() -> None:
     parser.add_argument("--data", required=True)
     parser.add_argument("--views", type=int, default=5)
     parser.add_argument("--repeats", type=int, default=2)
+    parser.add_argument("--curve", action="store_true", help="completion view by view")
+    parser.add_argument("--scenes", type=int, help="with --curve: the first N scenes")
     parser.add_argument("--completion", default="models/completion.pt")
     parser.add_argument("--plain", default="models/completion_plain.pt")
     parser.add_argument("--out")
@@ -27,7 +35,10 @@ def main() -> None:
     for name, path in (("v_o", args.completion), ("plain", args.plain)):
         if Path(path).exists():
             models[name] = path
-    result = evaluate_completion(args.data, models, views=args.views, repeats=args.repeats)
+    if args.curve:
+        result = completion_curve(args.data, models, views=args.views, scenes=args.scenes)
+    else:
+        result = evaluate_completion(args.data, models, views=args.views, repeats=args.repeats)
     text = json.dumps(result, indent=2)
     print(text)
     if args.out:

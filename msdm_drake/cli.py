@@ -114,6 +114,15 @@ def _generate_maps(args) -> None:
     print(f"{out}: {args.scenes} scenes")
 
 
+def _add_training_args(p, config_name: str) -> None:
+    """The options both trainers take: a config file and overrides of its common fields."""
+    p.add_argument("--config", help=f"YAML of {config_name} fields")
+    p.add_argument("--epochs", type=_POSITIVE)
+    p.add_argument("--max-minutes", type=_number(), dest="max_minutes")
+    p.add_argument("--seed", type=_SEED)
+    p.add_argument("--batch-size", type=_POSITIVE, dest="batch_size")
+
+
 def _training_config(path, defaults):
     """``defaults`` updated from the training config file ``path`` (if given), checked."""
     if not path:
@@ -479,11 +488,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--data", required=True, help="msdm-maps/1 dataset directory")
     p.add_argument("--out", required=True, help="weights file to write (card: same stem .json)")
     p.add_argument("--plain", action="store_true", help="train the non-evidential twin")
-    p.add_argument("--config", help="YAML of CompletionTrainConfig fields")
-    p.add_argument("--epochs", type=_POSITIVE)
-    p.add_argument("--max-minutes", type=_number(), dest="max_minutes")
-    p.add_argument("--seed", type=_SEED)
-    p.add_argument("--batch-size", type=_POSITIVE, dest="batch_size")
+    _add_training_args(p, "CompletionTrainConfig")
     p.set_defaults(func=_train_completion)
 
     p = train_sub.add_parser("push", help="train v_a (push dynamics); resumes from its checkpoint")
@@ -491,11 +496,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="weights file to write (card: same stem .json)")
     p.add_argument("--completion", help="trained v_o weights building the pre-push beliefs "
                    "(default: models/completion.pt); 'none': the naive update")
-    p.add_argument("--config", help="YAML of PushTrainConfig fields")
-    p.add_argument("--epochs", type=_POSITIVE)
-    p.add_argument("--max-minutes", type=_number(), dest="max_minutes")
-    p.add_argument("--seed", type=_SEED)
-    p.add_argument("--batch-size", type=_POSITIVE, dest="batch_size")
+    _add_training_args(p, "PushTrainConfig")
     p.set_defaults(func=_train_push)
 
     push = sub.add_parser("push", help="sample, plan and execute pushes on a scene file")

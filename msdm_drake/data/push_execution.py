@@ -85,9 +85,8 @@ from msdm_drake.mapping.belief import Belief
 from msdm_drake.planning.push_motion import PushPlan
 from msdm_drake.planning.push_sampler import PushCandidate
 from msdm_drake.scene.scene_file import Scene, SceneObject
-from msdm_drake.scene.scene_geometry import BOUNDS_TOLERANCE, object_bounds_S, penetrating_pairs
-from msdm_drake.scene.settle import FALLEN_DEPTH
-from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
+from msdm_drake.scene.scene_geometry import penetrating_pairs
+from msdm_drake.scene.settle import FALLEN_DEPTH, shelf_exit
 from msdm_drake.scene.station import ShelfStation
 
 #: Largest joint difference (rad) between the station's arm and the plan's q(0) that counts
@@ -204,14 +203,11 @@ def scene_object_at(obj: SceneObject, X_SO) -> SceneObject:
 
 
 def _lost_reason(obj: SceneObject, catalog) -> str | None:
-    if obj.xyz[2] < -FALLEN_DEPTH:
-        return "pushed off the shelf"
-    lo, hi = object_bounds_S(obj, catalog)
-    out = np.maximum(WORKSPACE_MIN - lo, hi - WORKSPACE_MAX)
-    if np.any(out > BOUNDS_TOLERANCE):
-        axis = "xyz"[int(np.argmax(out))]
-        return f"pushed out of the workspace along {axis} by {out.max() * 1000:.0f} mm"
-    return None
+    left = shelf_exit(obj, catalog)
+    if left is None:
+        return None
+    return "pushed off the shelf" if left.fallen else (
+        f"pushed out of the workspace along {left.axis} by {left.overshoot_m * 1000:.0f} mm")
 
 
 class _Sleepers:

@@ -64,7 +64,7 @@ def contact_gap(p_column: Tensor, start: Tensor, end: Tensor, xs: Tensor, ys: Te
 
 
 def corridor_sources(start: Tensor, end: Tensor, shift: Tensor, xs: Tensor,
-                     ys: Tensor) -> tuple[Tensor, Tensor]:
+                     ys: Tensor) -> Tensor:
     """Where every column's post-push content comes from.
 
     Args:
@@ -73,9 +73,8 @@ def corridor_sources(start: Tensor, end: Tensor, shift: Tensor, xs: Tensor,
         xs, ys: (X,), (Y,) voxel-centre coordinates, m, in S (uniform spacing).
 
     Returns:
-        ``(inside, source)``: (B, X, Y) bool, the corridor's columns; (B, X, Y) int64, the
-        flat index ``i * Y + j`` of each column's source column (its own index outside the
-        corridor).
+        (B, X, Y) int64, the flat index ``i * Y + j`` of each column's source column (its own
+        index outside the corridor).
     """
     nx, ny = xs.numel(), ys.numel()
     px, py = xs[None, :, None], ys[None, None, :]
@@ -91,7 +90,7 @@ def corridor_sources(start: Tensor, end: Tensor, shift: Tensor, xs: Tensor,
     i = torch.round((px - d * ux - xs[0]) / step_x).clamp(0, nx - 1).long()
     j = torch.round((py - d * uy - ys[0]) / step_y).clamp(0, ny - 1).long()
     own = torch.arange(nx * ny, device=xs.device).view(1, nx, ny)
-    return inside, torch.where(inside, i * ny + j, own)
+    return torch.where(inside, i * ny + j, own)
 
 
 def _gather_columns(values: Tensor, source: Tensor) -> Tensor:
@@ -119,7 +118,7 @@ def push_prior(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, start: T
     p_column = torch.where(band[:, None, None], alpha / (alpha + beta), 0.0).amax(-1)
     shift = (torch.linalg.norm(end[:, :2] - start[:, :2], dim=1)
              - contact_gap(p_column, start, end, xs, ys))
-    _, source = corridor_sources(start, end, shift, xs, ys)
+    source = corridor_sources(start, end, shift, xs, ys)
     alpha, beta, sem = (_gather_columns(t, source) for t in (alpha, beta, sem))
     swept_mask = swept > 0.5
     alpha = torch.where(swept_mask, 1.0 + KEEP * (alpha - 1.0), alpha)

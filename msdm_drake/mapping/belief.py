@@ -33,7 +33,7 @@ NUM_CLASSES = 15
 #: stopped before budget 5, against the paper's Fig. 3 where all agents still improve from 5
 #: to 10 steps. At 0.9, over 10 held-out scenes and random views, v_o passes 95 % after 7
 #: views and its plain twin after 3 (the plain model is the over-confident one, as the paper
-#: argues); the naive map is at 79 % after 10 (``experiments/completion_curve.py``).
+#: argues); the naive map is at 79 % after 10 (``experiments/evaluate_completion.py --curve``).
 CONFIDENT_P = 0.9
 
 #: Smallest admissible Beta / Dirichlet parameter. The evidential models output

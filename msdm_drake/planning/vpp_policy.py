@@ -84,14 +84,14 @@ class VppPolicy(PolicyBase):
 
     def reset(self, seed: int) -> None:
         super().reset(seed)
-        self.reference_gain: float | None = None
+        self.reference_gain = 0.0
 
     def _decide(self, belief, q, step, info):
         seed = int(self.rng.integers(2**63))
         c = self.config
         gains = self._view_gains(belief, info)
         a, g = gains.best_single(self.memory.available())
-        self.reference_gain = max(g, self.reference_gain or 0.0)
+        self.reference_gain = max(g, self.reference_gain)
         info.values.update(best_view=float(a), view_gain=g, reference_gain=self.reference_gain,
                            vpp_threshold=c.vpp_threshold)
         view = ViewAction(a, g)

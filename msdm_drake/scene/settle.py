@@ -27,6 +27,7 @@ by another settle). The result passes ``scene_geometry.find_geometry_problems``.
 import dataclasses
 import time
 from collections.abc import Iterable
+from typing import NamedTuple
 
 import numpy as np
 from pydrake.math import RigidTransform, RollPitchYaw
@@ -155,15 +156,32 @@ def _simulate(scene: Scene, config: SettleConfig, catalog: Catalog):
     return settled, moving(), t
 
 
-def _problem(obj: SceneObject, moving: bool, catalog: Catalog, max_time: float) -> str | None:
-    """Why a settled object must go (rules 1-3 of the module docstring), or None."""
+class ShelfExit(NamedTuple):
+    """How an object has left the shelf: ``fallen`` (origin more than ``FALLEN_DEPTH`` below
+    the board) or else outside the shelf's interior along ``axis`` by ``overshoot_m`` metres."""
+
+    fallen: bool
+    axis: str = ""
+    overshoot_m: float = 0.0
+
+
+def shelf_exit(obj: SceneObject, catalog: Catalog = DEFAULT_CATALOG) -> ShelfExit | None:
+    """None while ``obj`` is on the shelf (within ``BOUNDS_TOLERANCE`` of its interior)."""
     if obj.xyz[2] < -FALLEN_DEPTH:
-        return "fell off the shelf"
+        return ShelfExit(fallen=True)
     lo, hi = object_bounds_S(obj, catalog)
     out = np.maximum(WORKSPACE_MIN - lo, hi - WORKSPACE_MAX)
     if np.any(out > BOUNDS_TOLERANCE):
-        axis = "xyz"[int(np.argmax(out))]
-        return f"ended outside the shelf along {axis} by {out.max() * 1000:.0f} mm"
+        return ShelfExit(False, "xyz"[int(np.argmax(out))], float(out.max()))
+    return None
+
+
+def _problem(obj: SceneObject, moving: bool, catalog: Catalog, max_time: float) -> str | None:
+    """Why a settled object must go (rules 1-3 of the module docstring), or None."""
+    left = shelf_exit(obj, catalog)
+    if left is not None:
+        return "fell off the shelf" if left.fallen else (
+            f"ended outside the shelf along {left.axis} by {left.overshoot_m * 1000:.0f} mm")
     if moving:
         return f"still moving after {max_time:g} s"
     return None
