@@ -4,7 +4,8 @@
         --out experiments/completion_eval.json
 
 With ``--curve``: the map completion (share of confident voxels) view by view for the
-confidence thresholds 0.8 / 0.9 / 0.95, the figures behind ``belief.CONFIDENT_P``:
+confidence thresholds 0.8 / 0.9 / 0.95, and the share of the objects' voxels called
+confidently free, the figures behind ``belief.CONFIDENT_BELIEF``:
 
     python experiments/evaluate_completion.py --curve --data data/maps_test --views 10 \
         --scenes 10 --out experiments/completion_curve.json

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from msdm_drake.errors import MsdmError
-from msdm_drake.mapping.belief import CONFIDENT_P, NUM_CLASSES, Belief
+from msdm_drake.mapping.belief import CONFIDENT_BELIEF, NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
 
 
@@ -24,18 +24,34 @@ def test_prior_is_valid_and_uniform(voxel_size, shape):
 
 def test_derived_quantities():
     b = Belief.prior(VoxelGrid(0.01))
-    b.alpha[0, 0, 0] = 9.0  # p = 0.9: confident
-    b.beta[1, 0, 0] = 9.0  # p = 0.1: confident
-    b.alpha[2, 0, 0] = 4.0  # p = 0.8: not confident
+    b.alpha[0, 0, 0] = 19.0  # Beta(19, 1): b_occ = 18 / 20 = 0.9, confident
+    b.beta[1, 0, 0] = 19.0  # b_free = 0.9: confident
+    b.alpha[2, 0, 0] = 9.0  # p = 0.9 but b_occ = 8 / 10: not confident
     b.sem[3, 4, 7] = 20.0
-    p = b.p_occupied()
-    assert p[0, 0, 0] == pytest.approx(CONFIDENT_P)
+    b_occ, b_free = b.occupancy_opinion()
+    assert b_occ[0, 0, 0] == pytest.approx(CONFIDENT_BELIEF)
+    assert b_free[1, 0, 0] == pytest.approx(CONFIDENT_BELIEF)
+    assert b_occ[5, 5, 5] == b_free[5, 5, 5] == 0.0  # the prior is all uncertainty
     assert b.confident()[:3, 0, 0].tolist() == [True, True, False]
     assert b.completion() == pytest.approx(2 / b.alpha.size)
-    assert b.entropy()[1, 0, 0] == pytest.approx(-(0.1 * np.log(0.1) + 0.9 * np.log(0.9)), rel=1e-5)
+    assert b.entropy()[1, 0, 0] == pytest.approx(-(0.05 * np.log(0.05) + 0.95 * np.log(0.95)),
+                                             rel=1e-5)
     np.testing.assert_allclose(b.sem_probs().sum(-1), 1.0, rtol=1e-6)
     argmax = b.sem_argmax()
     assert argmax.dtype == np.uint8 and argmax[3, 4] == 7 and argmax[0, 0] == 0
+
+
+def test_dogmatic_belief_is_confident_on_its_mean_alone():
+    """The plain twin's pseudo-counts (total 2) hold no evidence: only p counts."""
+    grid = VoxelGrid(0.01)
+    p = np.full(grid.shape, 0.5, np.float32)
+    p[0, 0, 0], p[1, 0, 0], p[2, 0, 0] = 0.95, 0.05, 0.85
+    plain = Belief(2 * p, 2 * (1 - p), np.ones(grid.shape[:2] + (NUM_CLASSES,), np.float32),
+                   0.01, dogmatic=True)
+    assert plain.confident()[:3, 0, 0].tolist() == [True, True, False]
+    assert plain.copy().dogmatic
+    evidential = Belief(plain.alpha, plain.beta, plain.sem, 0.01)  # the same numbers as evidence
+    assert not evidential.confident().any()
 
 
 def test_copy_is_independent():

@@ -159,13 +159,15 @@ def test_integrate_weights_and_updater():
     np.testing.assert_array_equal(b.sem, 1.0 + 5.0 * e.sem)
     again = NaiveUpdater(weights).update(b, e)
     np.testing.assert_array_equal(again.alpha, 1.0 + 4.0 * e.hits)
-    once = integrate(Belief.prior(grid), obs, grid, NaiveWeights())
-    twice = integrate(once, obs, grid, NaiveWeights())
+    beliefs = [Belief.prior(grid)]
+    for _ in range(5):
+        beliefs.append(integrate(beliefs[-1], obs, grid, NaiveWeights()))
     seen = (e.hits + e.free) > 0
     clean = seen & ((e.hits == 0) | (e.free == 0))        # not hit and seen free at once
-    assert not once.confident().any()
-    assert twice.confident()[clean].all() and not twice.confident()[~seen].any()
-    assert twice.completion() >= clean.mean()
+    assert not beliefs[4].confident().any()               # four agreeing views: b = 16 / 18
+    five = beliefs[5]
+    assert five.confident()[clean].all() and not five.confident()[~seen].any()
+    assert five.completion() >= clean.mean()
 
 
 def test_configs_load_from_yaml():

@@ -18,7 +18,7 @@ from tqdm import tqdm
 
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.map_dataset import load_npz, read_manifest
-from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.belief import CONFIDENT_BELIEF, Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.metrics import evaluate_belief
 from msdm_drake.mapping.naive_update import Evidence, NaiveUpdater, NaiveWeights
@@ -40,31 +40,44 @@ def completion_curve(data_dir: str | Path, models: dict[str, str | Path | None],
                      views: int = 10, thresholds: tuple[float, ...] = (0.8, 0.9, 0.95),
                      scenes: int | None = None, seed: int = 0,
                      progress: bool = True) -> dict:
-    """Mean share of voxels with ``p <= 1 - c`` or ``p >= c`` after each of ``views`` random
-    views, per updater and threshold ``c``, over the first ``scenes`` scenes (all: None).
+    """Map completion view by view: the mean share of voxels whose belief mass on one outcome
+    is at least ``c`` (``Belief.occupancy_opinion``), after each of ``views`` random views, per
+    updater and threshold ``c``, over the first ``scenes`` scenes (all: None).
+
+    Also, per updater at ``c = belief.CONFIDENT_BELIEF``, ``"objects_confident_free"``: the
+    share of the ground truth's occupied voxels that the belief calls confidently free (what
+    a stop at 95 % completion would leave wrongly settled).
 
     Returns:
-        ``{name: {str(c): [share after view 1, ..., after view N]}}`` plus ``"_protocol"``.
+        ``{name: {str(c): [share after view 1, ..., after view N], "objects_confident_free":
+        [...]}}`` plus ``"_protocol"``.
     """
     manifest = read_manifest(data_dir)
     grid = VoxelGrid(manifest.voxel_size)
     updaters = _updaters(models, grid)
     shards = manifest.shards[:scenes]
     sums = {name: np.zeros((len(thresholds), views)) for name in updaters}
+    missed = {name: np.zeros(views) for name in updaters}
     for s, shard in enumerate(tqdm(shards, desc="scenes", disable=not progress)):
-        arrays = load_npz(manifest.directory / shard, ("hits", "free", "sem"), "map shard")
+        arrays = load_npz(manifest.directory / shard, ("gt_occ", "hits", "free", "sem"),
+                          "map shard")
+        gt_occ = arrays["gt_occ"] > 0
         evidence = _random_evidence(arrays, np.random.default_rng([seed, s]), views)
         for name, updater in updaters.items():
             belief = Belief.prior(grid)
             for t, e in enumerate(evidence):
                 belief = updater.update(belief, e)
-                p = belief.p_occupied()
+                b_occ, b_free = belief.occupancy_opinion()
+                mass = np.maximum(b_occ, b_free)
                 for i, c in enumerate(thresholds):
-                    sums[name][i, t] += float(((p >= c) | (p <= 1.0 - c)).mean())
-    result = {name: {str(c): (sums[name][i] / len(shards)).round(4).tolist()
-                     for i, c in enumerate(thresholds)} for name in updaters}
+                    sums[name][i, t] += float((mass >= c).mean())
+                missed[name][t] += float((b_free[gt_occ] >= CONFIDENT_BELIEF).mean())
+    result = {name: {**{str(c): (sums[name][i] / len(shards)).round(4).tolist()
+                        for i, c in enumerate(thresholds)},
+                     "objects_confident_free": (missed[name] / len(shards)).round(4).tolist()}
+              for name in updaters}
     result["_protocol"] = {"data": str(data_dir), "scenes": len(shards), "views": views,
-                           "seed": seed}
+                           "seed": seed, "criterion": "max(b_occ, b_free) >= c"}
     return result
 
 

@@ -6,7 +6,8 @@ never part of its state; only the returned ``Belief`` (numpy) goes into state.
 
 The plain twin returns the same ``Belief`` type, its probabilities times fixed pseudo-counts
 (``alpha + beta = networks.PLAIN_OCC_PSEUDO_COUNT = 2``, semantic total ``NUM_CLASSES``), so
-its mean is the network's probability and its concentration says nothing.
+its mean is the network's probability and its concentration says nothing: it is marked
+``dogmatic`` (see ``belief.CONFIDENT_BELIEF``).
 """
 
 from __future__ import annotations
@@ -53,11 +54,11 @@ class CompletionModel:
 
     @classmethod
     def create(cls, grid: VoxelGrid, *, evidential: bool = True, base_channels: int = 32,
-               levels: int = 3) -> CompletionModel:
+               levels: int = 3, evidence_residual: str = "log") -> CompletionModel:
         """A freshly initialised model (seed torch first for reproducible weights)."""
         config = CompletionNetConfig(shape=grid.shape, num_classes=NUM_CLASSES,
                                      base_channels=base_channels, levels=levels,
-                                     evidential=evidential)
+                                     evidential=evidential, evidence_residual=evidence_residual)
         return cls(CompletionNet(config), grid.voxel_size)
 
     @property
@@ -75,7 +76,8 @@ class CompletionModel:
         return {"kind": MODEL_KIND, "voxel_size": self.voxel_size, "shape": list(cfg.shape),
                 "num_classes": cfg.num_classes, "evidential": cfg.evidential,
                 "architecture": {"name": ARCHITECTURE, "base_channels": cfg.base_channels,
-                                 "levels": cfg.levels}}
+                                 "levels": cfg.levels,
+                                 "evidence_residual": cfg.evidence_residual}}
 
     def save(self, path: str | os.PathLike, card: dict) -> dict:
         """Write the weights file and its model card (``card`` adds the trainer's fields)."""
@@ -142,4 +144,5 @@ class CompletionModel:
             return np.ascontiguousarray(t.numpy(), dtype=np.float32)
 
         return [Belief(alpha=array(out.alpha[i]), beta=array(out.beta[i]), sem=array(out.sem[i]),
-                       voxel_size=self.voxel_size) for i in range(len(beliefs))]
+                       voxel_size=self.voxel_size, dogmatic=not self.evidential)
+                for i in range(len(beliefs))]

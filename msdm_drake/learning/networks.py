@@ -23,8 +23,14 @@ exactly the naive occupancy-grid update and training learns only what completion
 (occluded space, object shapes). This trains in minutes where the direct output needed hours
 on this CPU. (The evidence seen by the inverse softplus is floored at 0.5, so an untouched
 voxel's alpha or beta starts at 1.5 instead of 1: same mean, a trainable slope.)
-  evidential  alpha = 1 + softplus(softplus^-1(n_alpha - 1) + r) per z bin, likewise beta and
-              the semantic alphas: still "evidence + 1" through a softplus, as in Sensoy et al.
+  evidential  ``evidence_residual = "log"`` (the default): alpha = 1 + (n_alpha - 1) exp(r) per
+              z bin, likewise beta and the semantic alphas: "evidence + 1" with an exponential
+              evidence function (one of Sensoy et al.'s), the residual scaling the naive
+              evidence. This is the evidential analogue of the plain twin's logit residual:
+              r = 3 multiplies the evidence by 20, which takes a once-voted class from
+              p = 0.52 to 0.95, where the softplus form needs r = 250.
+              ``"softplus"`` (weights trained before): alpha = 1 + softplus(softplus^-1(
+              n_alpha - 1) + r), additive on the evidence, shared with v_a (``push_net``).
   plain twin  occupancy logits logit(n_p) + r and class logits log(n_sem_p) + r; as a belief,
               the probabilities times a fixed
               pseudo-count: alpha = 2 p, beta = 2 (1 - p) (the total of the uniform prior
@@ -53,6 +59,15 @@ _PLAIN_MIN_PROB = 1e-3
 #: softplus^-1(e) is about e for small e, so evidence the naive update never gave (an occluded
 #: voxel's alpha - 1 = 0) could not be raised by training; at 0.5 the slope is 0.39.
 _MIN_EVIDENCE = 0.5
+#: Bound of the ``"log"`` residual's log-evidence correction, ``R tanh(r / R)`` (exp(8) = 3000
+#: times the base evidence at most).
+_MAX_LOG_RESIDUAL = 8.0
+#: Cap of the ``"log"`` residual's evidence per concentration. The correction multiplies what
+#: the previous step left, so over a sequence it compounds; uncapped, a first training run
+#: overflowed float32 within one epoch.
+_MAX_EVIDENCE = 1e4
+#: The evidential residual forms of ``CompletionNetConfig.evidence_residual``.
+EVIDENCE_RESIDUALS = ("log", "softplus")
 
 
 class BeliefTensors(NamedTuple):
@@ -92,6 +107,9 @@ class CompletionNetConfig:
         base_channels: feature channels at full resolution; doubled at each level.
         levels: number of 2x downsamplings (X and Y are padded to a multiple of 2**levels).
         evidential: True for Beta/Dirichlet outputs, False for the plain twin (logits).
+        evidence_residual: how the evidential head corrects the naive evidence, ``"log"``
+            (multiplicative) or ``"softplus"`` (additive); see the module docstring. Unused
+            by the plain twin.
     """
 
     shape: tuple[int, int, int]
@@ -99,6 +117,12 @@ class CompletionNetConfig:
     base_channels: int = 32
     levels: int = 3
     evidential: bool = True
+    evidence_residual: str = "log"
+
+    def __post_init__(self):
+        if self.evidence_residual not in EVIDENCE_RESIDUALS:
+            raise ValueError(f"evidence_residual {self.evidence_residual!r} is not one of "
+                             f"{EVIDENCE_RESIDUALS}")
 
     @property
     def in_channels(self) -> int:
@@ -121,6 +145,8 @@ class CompletionNetConfig:
             base_channels=int(d["base_channels"]),
             levels=int(d["levels"]),
             evidential=bool(d["evidential"]),
+            # Weights written before the option existed used the additive form.
+            evidence_residual=str(d.get("evidence_residual", "softplus")),
         )
 
 
@@ -226,6 +252,14 @@ def residual_concentration(base: Tensor, out: Tensor) -> Tensor:
     return F.softplus(_inverse_softplus((base - 1.0).clamp_min(_MIN_EVIDENCE)) + out) + 1.0
 
 
+def log_residual_concentration(base: Tensor, out: Tensor) -> Tensor:
+    """``1 + min(max(base - 1, floor) exp(8 tanh(out / 8)), 1e4)``: concentrations in
+    [1, 1 + 1e4] that equal ``base`` (where ``base - 1`` is above the floor and below the cap)
+    when ``out`` is zero."""
+    gain = torch.exp(_MAX_LOG_RESIDUAL * torch.tanh(out / _MAX_LOG_RESIDUAL))
+    return ((base - 1.0).clamp_min(_MIN_EVIDENCE) * gain).clamp_max(_MAX_EVIDENCE) + 1.0
+
+
 def naive_posterior(belief: BeliefTensors, evidence: EvidenceTensors,
                     weights: NaiveWeights = NaiveWeights()) -> BeliefTensors:
     """The naive update (``naive_update.apply_evidence``) on tensors: the residual's base."""
@@ -256,8 +290,9 @@ class CompletionNet(UNet2d):
         """Split the (B, X, Y, out_channels) head output into a belief (and logits)."""
         nz, k = self.config.shape[2], self.config.num_classes
         if self.config.evidential:
-            ev = residual_concentration(torch.cat((naive.alpha, naive.beta, naive.sem), dim=-1),
-                                        out)
+            residual = (log_residual_concentration if self.config.evidence_residual == "log"
+                        else residual_concentration)
+            ev = residual(torch.cat((naive.alpha, naive.beta, naive.sem), dim=-1), out)
             belief = BeliefTensors(alpha=ev[..., :nz], beta=ev[..., nz:2 * nz],
                                    sem=ev[..., 2 * nz:])
             return NetOutput(belief, None, None)

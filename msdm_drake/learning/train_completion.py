@@ -54,6 +54,7 @@ from msdm_drake.learning.map_dataset import (
     split_scenes,
 )
 from msdm_drake.learning.networks import (
+    EVIDENCE_RESIDUALS,
     BeliefTensors,
     CompletionNet,
     EvidenceTensors,
@@ -72,7 +73,8 @@ _CHECKPOINT_VERSION = 1
 _VAL_METRICS = ("occ_iou", "occ_ece", "sem_miou", "sem_mece")
 #: Config fields that must be equal for a checkpoint to be resumed.
 _RESUME_FIELDS = ("plain", "lr", "batch_size", "seed", "anneal_epochs", "base_channels",
-                  "levels", "max_views", "val_fraction", "split_seed", "occupied_weight")
+                  "levels", "evidence_residual", "max_views", "val_fraction", "split_seed",
+                  "occupied_weight")
 
 
 @dataclass
@@ -82,11 +84,21 @@ class CompletionTrainConfig(TrainingConfig):
 
     Attributes:
         plain: train the plain twin (BCE + CE, probabilities) instead of the evidential model.
+        evidence_residual: the evidential head's residual form, ``"log"`` or ``"softplus"``
+            (``networks.CompletionNetConfig``).
     """
 
     out_file: str = "models/completion.pt"
     base_channels: int = 32
     plain: bool = False
+    evidence_residual: str = "log"
+
+    def validate(self) -> None:
+        """``TrainingConfig.validate`` and a known ``evidence_residual``."""
+        super().validate()
+        if self.evidence_residual not in EVIDENCE_RESIDUALS:
+            raise MsdmError(f"training config: evidence_residual must be one of "
+                            f"{list(EVIDENCE_RESIDUALS)}, got {self.evidence_residual!r}")
 
 
 def train_completion(config: CompletionTrainConfig) -> dict:
@@ -115,7 +127,8 @@ def train_completion(config: CompletionTrainConfig) -> dict:
 
     torch.manual_seed(config.seed)
     model = CompletionModel.create(grid, evidential=not config.plain,
-                                   base_channels=config.base_channels, levels=config.levels)
+                                   base_channels=config.base_channels, levels=config.levels,
+                                   evidence_residual=config.evidence_residual)
     optimizer = torch.optim.Adam(model.net.parameters(), lr=config.lr)
     start_epoch, history, train_time = resume_checkpoint(
         config.checkpoint(), resume_fields=_resume_fields(config), net=model.net,
@@ -267,7 +280,8 @@ def _validate(net: CompletionNet, val_set: MapDataset, config: CompletionTrainCo
             loss_sum += batch_loss
             for i in range(batch.valid.shape[0]):
                 b = Belief(alpha=belief.alpha[i].numpy(), beta=belief.beta[i].numpy(),
-                           sem=belief.sem[i].numpy(), voxel_size=voxel_size)
+                           sem=belief.sem[i].numpy(), voxel_size=voxel_size,
+                           dogmatic=not net.config.evidential)
                 per_scene.append(evaluate_belief(b, batch.gt_occ[i].numpy() > 0.5,
                                                  batch.gt_sem[i].numpy()))
     out = {"val_loss": loss_sum / len(val_set)}

@@ -23,18 +23,25 @@ from msdm_drake.mapping.grid import VoxelGrid
 #: Number of semantic classes: background 0 plus the 14 object classes of DESIGN.md.
 NUM_CLASSES = 15
 
-#: A voxel is *confident* when p(occupied) >= CONFIDENT_P or p(occupied) <= 1 - CONFIDENT_P,
-#: i.e. when its binary entropy is at most H(0.9) = 0.325 nats (0.469 bits).
+#: A voxel is *confident* when at least CONFIDENT_BELIEF of its opinion is evidence for one
+#: outcome. In the subjective-logic reading of a Beta (Sensoy et al. 2018), evidence
+#: e_occ = alpha - 1 and e_free = beta - 1 give the belief masses b = e / (alpha + beta) and the
+#: uncertainty mass u = 2 / (alpha + beta), with b_occ + b_free + u = 1; confident means
+#: max(b_occ, b_free) >= CONFIDENT_BELIEF. A *dogmatic* belief (``Belief.dogmatic``: the plain
+#: twin, whose concentrations are fixed pseudo-counts that measure no evidence) has u = 0 and
+#: b = its probabilities, so it is confident when p <= 0.1 or p >= 0.9.
 #: :meth:`Belief.completion` is the share of confident voxels, and the policy stops once it
-#: reaches 95 % (paper Sec. II-G). With the naive update's default weights two agreeing clean
-#: observations make a voxel confident (see :mod:`msdm_drake.mapping.naive_update`).
-#: Why 0.9 and not 0.8: at 0.8 the evidential v_o declared 95 % after 1-3 views on the
-#: handcrafted scenes (its completions of unseen space reach p <= 0.2 at once), so every agent
-#: stopped before budget 5, against the paper's Fig. 3 where all agents still improve from 5
-#: to 10 steps. At 0.9, over 10 held-out scenes and random views, v_o passes 95 % after 7
-#: views and its plain twin after 3 (the plain model is the over-confident one, as the paper
-#: argues); the naive map is at 79 % after 10 (``experiments/evaluate_completion.py --curve``).
-CONFIDENT_P = 0.9
+#: reaches 95 % (paper Sec. II-G).
+#: Why evidence and not the mean alone: shelves are about 3 % occupied, so a completion model
+#: can be calibrated and still put p <= 0.1 on every voxel it never saw. With a mean-only
+#: threshold the evidential v_o declared 95 % after 3-6 views on the handcrafted scenes while
+#: 8-16 % of the objects' voxels sat at p <= 0.1 (Beta concentration ~7, against ~100 for space
+#: it did see), and stopped there at occupancy IoU 0.48-0.87. Its concentration says which
+#: voxels it has not seen, and the rule now reads it: the paper's "improper early termination"
+#: of over-confident completion. With the naive update's default weights five agreeing
+#: observations make a voxel confident (b_free = 20 / 22); see
+#: ``experiments/completion_curve.json`` for the curves of all three updaters.
+CONFIDENT_BELIEF = 0.9
 
 #: Smallest admissible Beta / Dirichlet parameter. The evidential models output
 #: ``1 + evidence >= 1``; anything below this floor (zero, negative) has no proper mean.
@@ -50,12 +57,16 @@ class Belief:
         beta: (X, Y, Z) float32 Beta "free" concentrations.
         sem: (X, Y, NUM_CLASSES) float32 Dirichlet concentrations of the top-down map ``[x, y]``.
         voxel_size: edge of a voxel, metres; fixes the grid and hence the array shapes.
+        dogmatic: True when the concentrations are pseudo-counts that carry a probability but
+            no evidence (the plain twin's output); confidence then rests on the mean alone
+            (see :data:`CONFIDENT_BELIEF`).
     """
 
     alpha: np.ndarray
     beta: np.ndarray
     sem: np.ndarray
     voxel_size: float
+    dogmatic: bool = False
 
     @classmethod
     def prior(cls, grid: VoxelGrid) -> Belief:
@@ -90,18 +101,31 @@ class Belief:
         """(X, Y) uint8 most probable class id of every column (ties: the lowest id)."""
         return np.argmax(self.sem, axis=-1).astype(np.uint8)
 
+    def occupancy_opinion(self) -> tuple[np.ndarray, np.ndarray]:
+        """(b_occ, b_free): (X, Y, Z) float32 belief masses of "occupied" and "free".
+
+        ``(alpha - 1) / (alpha + beta)`` and ``(beta - 1) / (alpha + beta)`` (the rest is the
+        uncertainty mass); for a dogmatic belief p(occupied) and 1 - p.
+        """
+        if self.dogmatic:
+            p = self.p_occupied()
+            return p, 1.0 - p
+        total = self.alpha + self.beta
+        return (self.alpha - 1.0) / total, (self.beta - 1.0) / total
+
     def confident(self) -> np.ndarray:
-        """(X, Y, Z) bool, True where the voxel is confident (see :data:`CONFIDENT_P`)."""
-        p = self.p_occupied()
-        return (p >= CONFIDENT_P) | (p <= 1.0 - CONFIDENT_P)
+        """(X, Y, Z) bool, True where the voxel is confident (see :data:`CONFIDENT_BELIEF`)."""
+        b_occ, b_free = self.occupancy_opinion()
+        return np.maximum(b_occ, b_free) >= CONFIDENT_BELIEF
 
     def completion(self) -> float:
-        """Share of voxels that are confident (see :data:`CONFIDENT_P`), in [0, 1]."""
+        """Share of voxels that are confident (see :data:`CONFIDENT_BELIEF`), in [0, 1]."""
         return float(self.confident().mean())
 
     def copy(self) -> Belief:
         """A deep copy."""
-        return Belief(self.alpha.copy(), self.beta.copy(), self.sem.copy(), self.voxel_size)
+        return Belief(self.alpha.copy(), self.beta.copy(), self.sem.copy(), self.voxel_size,
+                      self.dogmatic)
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless shapes, dtypes and values form a proper belief.

@@ -78,8 +78,9 @@ class PushSamplerConfig:
         band_half_height: half-height of the push band around ``push_height``, metres.
         confidence: p(occ) at or above which a voxel is confident-occupied (an obstacle of
             the collision check, a wall of the frontier); at or below ``1 - confidence`` it is
-            confident-free. Laxer than the completion threshold ``belief.CONFIDENT_P`` on
-            purpose: a voxel at p = 0.8 is already treated as an obstacle.
+            confident-free. It reads the mean alone, unlike the completion threshold
+            ``belief.CONFIDENT_BELIEF``, and on purpose: a voxel at p = 0.8 is already
+            treated as an obstacle, however little evidence backs it.
         frontier_radius: a free column within this distance (x and y) of an unknown column
             is a frontier point, metres.
         likely_occupied: p(occ) above which a column is a push target.
