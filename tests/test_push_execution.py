@@ -7,12 +7,21 @@ import pytest
 
 from msdm_drake.cli import main
 from msdm_drake.data import generate_pushes as gp
-from msdm_drake.data.push_execution import ExecutionConfig, execute_push, valid_scene
+from msdm_drake.data.push_execution import (
+    CONTACT_SLACK,
+    ExecutionConfig,
+    execute_push,
+    place_after_push,
+    valid_scene,
+)
 from msdm_drake.learning.push_dataset import PushDataset, read_push_manifest, read_push_shard
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_sampler import PushCandidate
 from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene, save_scene
+from msdm_drake.scene.catalog import DEFAULT_CATALOG
+from msdm_drake.scene.scene_geometry import object_bounds_S
+from msdm_drake.scene.shelf import WORKSPACE_MAX
 from msdm_drake.scene.station import ShelfStation
 from msdm_drake.scene.views import make_kinematic_model
 
@@ -52,6 +61,25 @@ def test_outcome_scene_round_trips(pushed, tmp_path):
     loaded = load_scene(path)
     assert [o.class_name for o in loaded.objects] == ["wood_block"]
     np.testing.assert_allclose(loaded.objects[0].xyz, scene.objects[0].xyz, atol=1e-4)
+
+
+def test_an_object_just_outside_the_shelf_stays_and_one_far_out_is_lost():
+    box = SceneObject("cracker_box", (0.0, 0.2, -0.006), (0.0, 0.0, 0.0), 1.0)  # 6 mm into the board
+    kept, reason = place_after_push(box, DEFAULT_CATALOG)
+    assert reason is None and kept.xyz[2] == pytest.approx(0.0, abs=1e-6)
+    assert kept.xyz[:2] == box.xyz[:2] and kept.rpy_deg == box.rpy_deg
+    _, hi = object_bounds_S(box, DEFAULT_CATALOG)
+    depth = WORKSPACE_MAX[1] - hi[1]                       # how far the box may still go back
+    for overshoot, lost in ((0.5 * CONTACT_SLACK, False), (3 * CONTACT_SLACK, True)):
+        back = SceneObject("cracker_box", (0.0, 0.2 + depth + overshoot, 0.0), (0.0, 0.0, 0.0), 1.0)
+        placed, reason = place_after_push(back, DEFAULT_CATALOG)
+        if lost:
+            assert reason.startswith("pushed out of the workspace along y") and placed == back
+        else:
+            assert reason is None
+            assert object_bounds_S(placed, DEFAULT_CATALOG)[1][1] <= WORKSPACE_MAX[1] + 1e-9
+    fallen = SceneObject("cracker_box", (0.0, -0.1, -0.5), (0.0, 0.0, 0.0), 1.0)
+    assert place_after_push(fallen, DEFAULT_CATALOG)[1] == "pushed off the shelf"
 
 
 def test_sleeping_does_not_change_a_lone_push(pushed):

@@ -31,8 +31,8 @@ object, also those that left; the outcome's :attr:`PushOutcome.scene` holds the 
 stayed, and :attr:`PushOutcome.lost` every other one, with its index, class, where it went
 and why (never silently dropped). An object is *lost* when, in this order, its origin is more
 than ``settle.FALLEN_DEPTH`` below the board (pushed off the shelf), or it extends outside
-the shelf's interior by more than ``scene_geometry.BOUNDS_TOLERANCE`` (out of the
-workspace). Objects that stay keep their scene order; :func:`valid_scene` also drops objects
+the shelf's interior by more than :data:`CONTACT_SLACK` (out of the workspace); one outside
+by less is moved back inside by its overshoot (the contact's give, not a loss). Objects that stay keep their scene order; :func:`valid_scene` also drops objects
 that interpenetrate (as ``settle`` does) to give a scene that ``load_scene`` accepts.
 
 **Sleeping objects.** Contact between the compliant hydroelastic objects and the board
@@ -85,8 +85,9 @@ from msdm_drake.mapping.belief import Belief
 from msdm_drake.planning.push_motion import PushPlan
 from msdm_drake.planning.push_sampler import PushCandidate
 from msdm_drake.scene.scene_file import Scene, SceneObject
-from msdm_drake.scene.scene_geometry import penetrating_pairs
+from msdm_drake.scene.scene_geometry import object_bounds_S, penetrating_pairs
 from msdm_drake.scene.settle import FALLEN_DEPTH, shelf_exit
+from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
 from msdm_drake.scene.station import ShelfStation
 
 #: Largest joint difference (rad) between the station's arm and the plan's q(0) that counts
@@ -130,6 +131,15 @@ class ExecutionConfig:
     wake_distance: float = 0.02
     wake_speed: float = 0.01
     rest_checks: int = 5
+
+
+#: Largest overshoot of the shelf's interior, metres, after which a pushed object still stays
+#: (moved back inside by it, :func:`place_after_push`). Compliant contact lets an object pressed
+#: on the board or against a wall sink in by millimetres, and a tilted one reaches a little
+#: past the board with its lower edge: in the first 465 dataset pushes 27 of 46 "lost"
+#: objects were outside by 2-10 mm, still standing on the shelf, and were missing from the
+#: post-push ground truth.
+CONTACT_SLACK = 0.01
 
 
 @dataclass(frozen=True)
@@ -202,11 +212,22 @@ def scene_object_at(obj: SceneObject, X_SO) -> SceneObject:
                        tuple(float(v) for v in rpy_deg), obj.scale)
 
 
-def _lost_reason(obj: SceneObject, catalog) -> str | None:
+def place_after_push(obj: SceneObject, catalog) -> tuple[SceneObject, str | None]:
+    """``obj`` where a push left it, as the scene after the push holds it, and why it is lost
+    (None: it stays).
+
+    An object outside the shelf's interior by at most :data:`CONTACT_SLACK` stays, translated
+    back inside by its overshoot along each axis; beyond that, or fallen, it is lost.
+    """
     left = shelf_exit(obj, catalog)
     if left is None:
-        return None
-    return "pushed off the shelf" if left.fallen else (
+        return obj, None
+    if not left.fallen and left.overshoot_m <= CONTACT_SLACK:
+        lo, hi = object_bounds_S(obj, catalog)
+        shift = np.maximum(WORKSPACE_MIN - lo, 0.0) - np.maximum(hi - WORKSPACE_MAX, 0.0)
+        return SceneObject(obj.class_name, tuple(float(v) for v in np.add(obj.xyz, shift)),
+                           obj.rpy_deg, obj.scale), None
+    return obj, "pushed off the shelf" if left.fallen else (
         f"pushed out of the workspace along {left.axis} by {left.overshoot_m * 1000:.0f} mm")
 
 
@@ -456,8 +477,7 @@ class PushExecutor:
         X_after = station.object_poses()
         kept, objects, lost = [], [], []
         for k, (obj, X) in enumerate(zip(scene_before.objects, X_after)):
-            moved = scene_object_at(obj, X)
-            reason = _lost_reason(moved, station.catalog)
+            moved, reason = place_after_push(scene_object_at(obj, X), station.catalog)
             if reason is None:
                 kept.append(k)
                 objects.append(moved)
