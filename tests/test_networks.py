@@ -104,7 +104,8 @@ def test_completion_model_refuses_mismatched_inputs():
         model.update_batch([Belief.prior(grid)], [])
 
 
-def test_untrained_completion_net_is_the_naive_update():
+@pytest.mark.parametrize("residual", ["log", "softplus"])
+def test_untrained_completion_net_is_the_naive_update(residual):
     """The residual head starts at zero: v_o before training = naive occupancy-grid mapping
     (wherever the naive evidence is above the 0.5 floor of the residual's base)."""
     from msdm_drake.learning.networks import (BeliefTensors, CompletionNet, CompletionNetConfig,
@@ -118,8 +119,34 @@ def test_untrained_completion_net_is_the_naive_update():
     evidence = EvidenceTensors(torch.rand(1, *shape, generator=g).round(),
                                torch.rand(1, *shape, generator=g).round(),
                                torch.rand(1, 8, 4, 15, generator=g).round())
-    net = CompletionNet(CompletionNetConfig(shape=shape, base_channels=8, levels=2))
+    net = CompletionNet(CompletionNetConfig(shape=shape, base_channels=8, levels=2,
+                                            evidence_residual=residual))
     out = net(belief, evidence).belief
     naive = naive_posterior(belief, evidence)
     for a, b in zip(out, naive):
         torch.testing.assert_close(a, b, rtol=1e-4, atol=1e-4)
+
+
+def test_log_residual_scales_evidence_and_stays_bounded():
+    """The "log" form multiplies the evidence by exp(8 tanh(r / 8)): a factor 20 takes one
+    semantic vote (evidence 14 against 14 classes at 1) to p = 0.95; huge outputs stay
+    finite."""
+    from msdm_drake.learning.networks import log_residual_concentration
+
+    r = 8.0 * np.arctanh(np.log(20.0) / 8.0)                  # 3.1
+    base = torch.tensor([15.0, 1.0, 1.0e9])
+    out = log_residual_concentration(base, torch.tensor([r, 0.0, 1.0e6]))
+    assert out[0] == pytest.approx(1 + 14 * 20, rel=1e-4)
+    assert out[0] / (out[0] + 14.0) > 0.95
+    assert out[1] == pytest.approx(1.5)          # unseen: the 0.5 evidence floor
+    assert torch.isfinite(out).all() and out[2] == pytest.approx(1.0 + 1e4)
+
+
+def test_weights_config_without_the_residual_field_loads_as_softplus():
+    """Weights written before ``evidence_residual`` existed used the additive form."""
+    d = CompletionNetConfig(shape=(8, 4, 4)).to_dict()
+    assert d["evidence_residual"] == "log"
+    del d["evidence_residual"]
+    assert CompletionNetConfig.from_dict(d).evidence_residual == "softplus"
+    with pytest.raises(ValueError, match="evidence_residual"):
+        CompletionNetConfig(shape=(8, 4, 4), evidence_residual="relu")

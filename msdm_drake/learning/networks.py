@@ -23,12 +23,13 @@ exactly the naive occupancy-grid update and training learns only what completion
 (occluded space, object shapes). This trains in minutes where the direct output needed hours
 on this CPU. (The evidence seen by the inverse softplus is floored at 0.5, so an untouched
 voxel's alpha or beta starts at 1.5 instead of 1: same mean, a trainable slope.)
-  evidential  ``evidence_residual = "log"`` (the default): alpha = 1 + (n_alpha - 1) exp(r) per
-              z bin, likewise beta and the semantic alphas: "evidence + 1" with an exponential
-              evidence function (one of Sensoy et al.'s), the residual scaling the naive
-              evidence. This is the evidential analogue of the plain twin's logit residual:
-              r = 3 multiplies the evidence by 20, which takes a once-voted class from
-              p = 0.52 to 0.95, where the softplus form needs r = 250.
+  evidential  ``evidence_residual = "log"`` (the default): alpha = 1 + (n_alpha - 1) exp(r')
+              per z bin, r' = 8 tanh(r / 8), evidence capped at 1e4, likewise beta and the
+              semantic alphas: "evidence + 1" with an exponential evidence function (one of
+              Sensoy et al.'s), the residual scaling the naive evidence. This is the
+              evidential analogue of the plain twin's logit residual: r = 3.1 multiplies the
+              evidence by 20, which takes a once-voted class from p = 0.52 to 0.95, where the
+              softplus form needs r = 250.
               ``"softplus"`` (weights trained before): alpha = 1 + softplus(softplus^-1(
               n_alpha - 1) + r), additive on the evidence, shared with v_a (``push_net``).
   plain twin  occupancy logits logit(n_p) + r and class logits log(n_sem_p) + r; as a belief,
