@@ -215,6 +215,6 @@ def test_own_camera_example_wires_a_plain_rgbd_sensor(capsys):
     assert np.count_nonzero((p < 0.5) & gt_occ) < 0.01 * gt_occ.sum()  # hardly any carving
     assert np.all(p[:, :, 0][gt_sem == 0] <= 0.5)  # the board (kDontCare) gives no hits
     metrics = evaluate_belief(belief, gt_occ, gt_sem)
-    # One naive observation takes seen voxels to p = 0.83 / 0.17, short of the 0.9 confidence
-    # that completion counts (two agreeing observations reach it).
+    # One naive observation takes seen voxels to Beta(5, 1) / Beta(1, 5), belief mass 4 / 6,
+    # short of the 0.9 that completion counts (five agreeing observations reach it).
     assert metrics["sem_miou"] > 0.5 and metrics["completion"] == 0.0

@@ -160,9 +160,8 @@ def test_record_has_the_design_keys_and_metrics_in_range(random_records):
             assert 0.0 <= entry[key] <= 1.0, (key, entry[key])
     for step in record["steps"]:
         assert STEP_KEYS <= set(step) and step["action"] == "view" and step["decision_s"] >= 0
-    # One naive view leaves every voxel short of the 0.9 confidence; a second one agreeing
-    # with it makes the voxels both saw confident.
-    assert record["steps"][1]["completion"] > record["steps"][0]["completion"] == 0.0
+    # A naive voxel needs five agreeing views to be confident (belief mass 20 / 22 >= 0.9).
+    assert record["steps"][1]["completion"] == record["steps"][0]["completion"] == 0.0
     final = record["final"]
     assert (final["steps"], final["pushes"], final["stop"]) == (2, 0, "budget")
     assert final["occ_iou"] == record["steps"][-1]["occ_iou"]
@@ -203,15 +202,17 @@ def test_arm_moves_to_each_view_in_the_simulated_diagram():
         assert np.max(np.abs(x[:6] - q_views[view])) < config.planner.settle_position_tolerance
         assert np.max(np.abs(x[6:])) < config.planner.settle_velocity_tolerance
     assert np.max(np.abs(arm[0][1][:6] - arm[1][1][:6])) > 0.1
-    assert 0.0 < episode.belief_system.get_belief(
-        episode.belief_system.GetMyContextFromRoot(context)).completion() < 1.0
+    belief = episode.belief_system.get_belief(episode.belief_system.GetMyContextFromRoot(context))
+    assert (belief.alpha + belief.beta > 2.0).any()  # both observations were integrated
 
 
 def test_episode_stops_once_the_belief_is_complete_enough():
     config = _config()
-    config.policy.stop_completion = 0.01  # two naive views reach it, one does not
-    record = run_episode(SCENE, "random", 4, 0, config)
-    assert record["final"]["steps"] == 2 and record["final"]["stop"] == "completion"
+    config.policy.stop_completion = 0.001
+    record = run_episode(SCENE, "random", 9, 0, config)
+    # A naive voxel is confident after five agreeing views, so no earlier stop is possible.
+    assert 5 <= record["final"]["steps"] < 9 and record["final"]["stop"] == "completion"
+    assert record["steps"][3]["completion"] == 0.0 < record["steps"][-1]["completion"]
 
 
 class PushThenLook:
