@@ -32,8 +32,9 @@ stayed, and :attr:`PushOutcome.lost` every other one, with its index, class, whe
 and why (never silently dropped). An object is *lost* when, in this order, its origin is more
 than ``settle.FALLEN_DEPTH`` below the board (pushed off the shelf), or it extends outside
 the shelf's interior by more than :data:`CONTACT_SLACK` (out of the workspace); one outside
-by less is moved back inside by its overshoot (the contact's give, not a loss). Objects that stay keep their scene order; :func:`valid_scene` also drops objects
-that interpenetrate (as ``settle`` does) to give a scene that ``load_scene`` accepts.
+by less is moved back inside by its overshoot (the contact's give, not a loss). Objects that
+stay keep their scene order; :func:`valid_scene` also drops objects that interpenetrate (as
+``settle`` does) to give a scene that ``load_scene`` accepts.
 
 **Sleeping objects.** Contact between the compliant hydroelastic objects and the board
 dominates the simulation's cost (measured here: ~0.3 s per simulated second for the arm
@@ -136,7 +137,7 @@ class ExecutionConfig:
 #: Largest overshoot of the shelf's interior, metres, after which a pushed object still stays
 #: (moved back inside by it, :func:`place_after_push`). Compliant contact lets an object pressed
 #: on the board or against a wall sink in by millimetres, and a tilted one reaches a little
-#: past the board with its lower edge: in the first 465 dataset pushes 27 of 46 "lost"
+#: past the board with its lower edge: in the first 465 dataset pushes 22 of 46 "lost"
 #: objects were outside by 2-10 mm, still standing on the shelf, and were missing from the
 #: post-push ground truth.
 CONTACT_SLACK = 0.01
@@ -225,8 +226,7 @@ def place_after_push(obj: SceneObject, catalog) -> tuple[SceneObject, str | None
     if not left.fallen and left.overshoot_m <= CONTACT_SLACK:
         lo, hi = object_bounds_S(obj, catalog)
         shift = np.maximum(WORKSPACE_MIN - lo, 0.0) - np.maximum(hi - WORKSPACE_MAX, 0.0)
-        return SceneObject(obj.class_name, tuple(float(v) for v in np.add(obj.xyz, shift)),
-                           obj.rpy_deg, obj.scale), None
+        return dataclasses.replace(obj, xyz=tuple(float(v) for v in np.add(obj.xyz, shift))), None
     return obj, "pushed off the shelf" if left.fallen else (
         f"pushed out of the workspace along {left.axis} by {left.overshoot_m * 1000:.0f} mm")
 

@@ -35,7 +35,7 @@ NUM_CLASSES = 15
 #: Why evidence and not the mean alone: shelves are about 3 % occupied, so a completion model
 #: can be calibrated and still put p <= 0.1 on every voxel it never saw. With a mean-only
 #: threshold the evidential v_o declared 95 % after 3-6 views on the handcrafted scenes while
-#: 8-16 % of the objects' voxels sat at p <= 0.1 (Beta concentration ~7, against ~100 for space
+#: 1-16 % of the objects' voxels sat at p <= 0.1 (Beta concentration ~7, against ~100 for space
 #: it did see), and stopped there at occupancy IoU 0.48-0.87. Its concentration says which
 #: voxels it has not seen, and the rule now reads it: the paper's "improper early termination"
 #: of over-confident completion. With the naive update's default weights five agreeing
