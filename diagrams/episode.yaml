@@ -12,7 +12,7 @@ max_wall_time: 3600.0                   # s; likewise
 planner:
   period: 0.05                          # s between planner updates
   kinematic_views: false                # batch setting: fast view moves (`--kinematic-views`)
-  kinematic_view_duration: 0.2          # s per view move with kinematic_views
+  kinematic_view_duration: 0.2          # s, shortest view move with kinematic_views (full joint speed)
   motion:
     speed_factor: 0.5                   # share of the joint velocity limits
     min_clearance: 0.005                # m, robot vs shelf and robot vs itself

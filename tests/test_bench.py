@@ -34,16 +34,20 @@ def test_record_frames_and_views(recording):
 def test_naive_integration_figures(recording):
     result = bench.bench_integration(GRID, recording.frames[0], repeats=1, octomap=False)
     assert result["pixels"] == 640 * 480 and result["naive_s"] > 0
+    assert result["naive_end_point_s"] > 0 and "octomap_s" not in result
 
 
 def test_octomap_side_by_side(recording):
     pytest.importorskip("octomap")
     result = bench.bench_integration(GRID, recording.frames[0], repeats=1)
     assert result["octomap_s"] > 0 and result["ratio"] == pytest.approx(
-        result["octomap_s"] / result["naive_s"])
-    occupied = result["occupied"]
-    assert 0 < occupied["iou"] <= occupied["within_one_voxel"] <= 1
-    assert occupied["ours"] > 0 and occupied["theirs"] > 0
+        result["octomap_s"] / result["naive_end_point_s"])
+    assert result["ratio_surface_band"] == pytest.approx(result["octomap_s"] / result["naive_s"])
+    same_rule = result["occupied"]  # OctoMap's own sensor model: the same voxels
+    assert same_rule["iou"] >= 0.99 and same_rule["ours"] > 0
+    band = result["occupied_surface_band"]
+    assert 0 < band["iou"] <= band["within_one_voxel"] <= 1
+    assert band["ours"] > 0 and band["theirs"] == same_rule["theirs"]
 
 
 def test_reference_and_vectorised_information_gain_agree(recording):

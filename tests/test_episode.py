@@ -86,8 +86,9 @@ def test_direct_motion_is_within_velocity_limits_and_at_rest_at_its_ends(motion,
     speed = max(np.max(np.abs(trajectory.EvalDerivative(t, 1).ravel()) / motion.velocity_limits)
                 for t in np.linspace(2.0, trajectory.end_time(), 200))
     assert speed <= motion.config.speed_factor + 1e-6
-    fast = motion.plan(views.q[0], views.q[35], duration=0.2).trajectory
-    assert fast.end_time() == pytest.approx(0.2)
+    fast = motion.plan(views.q[0], views.q[35], speed_factor=1.0, min_duration=0.2).trajectory
+    assert fast.end_time() == pytest.approx(max(0.2, (trajectory.end_time() - 2.0)
+                                                * motion.config.speed_factor))
 
 
 def test_folded_view_is_reached_by_turning_a_wrist_the_other_way(motion, model, views):
@@ -172,11 +173,21 @@ def test_same_seed_same_record(random_records):
     assert untimed(random_records[0]) == untimed(random_records[1])
 
 
-def test_arm_moves_to_each_view_in_the_simulated_diagram():
-    config = _config(kinematic_views=False)
-    config.budget = 2
-    policy, _ = make_agent("random", config)
-    policy.reset(1)
+class ScriptedViews:
+    """A naive-update policy that takes the given views in order."""
+
+    name, uses_completion = "scripted", False
+
+    def __init__(self, views):
+        self.views = list(views)
+
+    def decide(self, belief, q, step, info):
+        return ViewAction(self.views[step])
+
+
+def _views_reached(config, policy, until=20.0):
+    """Runs the episode Diagram; the planner's final state and (view, arm state [q, v]) at
+    each recorded step."""
     episode = build_episode_diagram(SCENE, policy, config)
     simulator = Simulator(episode.diagram, episode.create_context())
     context = simulator.get_mutable_context()
@@ -194,8 +205,16 @@ def test_arm_moves_to_each_view_in_the_simulated_diagram():
         return EventStatus.Succeeded()
 
     simulator.set_monitor(monitor)
-    simulator.AdvanceTo(20.0)
-    state = episode.planner.get_state(planner_context)
+    simulator.AdvanceTo(until)
+    return episode, context, episode.planner.get_state(planner_context), arm
+
+
+def test_arm_moves_to_each_view_in_the_simulated_diagram():
+    config = _config(kinematic_views=False)
+    config.budget = 2
+    policy, _ = make_agent("random", config)
+    policy.reset(1)
+    episode, context, state, arm = _views_reached(config, policy)
     assert state.phase == "done" and state.stop == "budget" and len(arm) == 2
     q_views = episode.station.views.q
     for view, x in arm:
@@ -204,6 +223,18 @@ def test_arm_moves_to_each_view_in_the_simulated_diagram():
     assert np.max(np.abs(arm[0][1][:6] - arm[1][1][:6])) > 0.1
     belief = episode.belief_system.get_belief(episode.belief_system.GetMyContextFromRoot(context))
     assert (belief.alpha + belief.beta > 2.0).any()  # both observations were integrated
+
+
+def test_kinematic_view_moves_are_tracked_to_the_view():
+    # 1 -> 15 is a 1.9 rad move via home; squeezed into 0.2 s the real arm cut the corner,
+    # stuck in the shelf and never reached view 15.
+    config = _config(kinematic_views=True)
+    config.budget = 4
+    episode, _, state, arm = _views_reached(config, ScriptedViews([16, 14, 1, 15]))
+    assert state.stop == "budget" and [view for view, _ in arm] == [16, 14, 1, 15]
+    q_views = episode.station.views.q
+    for view, x in arm:
+        assert np.max(np.abs(x[:6] - q_views[view])) < config.planner.settle_position_tolerance
 
 
 def test_episode_stops_once_the_belief_is_complete_enough():

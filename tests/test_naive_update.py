@@ -70,6 +70,33 @@ def test_frontal_wall_marks_surface_hit_and_front_free(voxel_size):
     assert e.sem[..., 1:].sum() == e.sem[..., 3].sum()
 
 
+def test_end_point_rule_hits_the_voxels_holding_the_end_points():
+    grid = VoxelGrid(0.01)
+    wall = ([-0.3, 0.205, 0.0], [0.3, 0.35, 0.4], 3)  # front face in the middle of layer 20
+    obs = observation(EYE, TARGET, [wall])
+    e = observation_evidence(grid, obs, SensorModel(hit_rule="end_point"))
+    band = observation_evidence(grid, obs)
+    xs, _, zs = grid.axis_centres()
+    region = (np.abs(xs) < 0.15)[:, None] & (np.abs(zs - 0.2) < 0.15)[None, :]
+    region &= pixel_of(grid, obs)[:, 20]
+    np.testing.assert_array_equal(e.hits[:, 20][region], 1.0)  # every voxel on the face
+    assert e.hits.sum() == e.hits[:, 20].sum() > 0  # and no other layer
+    assert not np.any((e.hits > 0) & (e.free > 0))
+    np.testing.assert_array_equal(e.free[:, :20], band.free[:, :20])
+    assert e.sem[:, 20, 3][region.any(-1)].min() == 1.0
+    assert e.sem[..., 1:].sum() == e.sem[..., 3].sum()
+
+
+def test_sensor_model_is_checked():
+    grid = VoxelGrid(0.02)
+    obs = observation(EYE, TARGET, [WALL], width=32, height=24)
+    for sensor, match in [(SensorModel(hit_rule="centre"), "hit_rule"),
+                          (SensorModel(behind_voxels=float("nan")), "behind_voxels"),
+                          (SensorModel(max_range=0.0), "max_range")]:
+        with pytest.raises(MsdmError, match=match):
+            observation_evidence(grid, obs, sensor)
+
+
 @pytest.mark.parametrize("voxel_size", [0.01, 0.005])
 def test_grazing_top_face_and_board(voxel_size):
     boxes = [([-0.1, 0.1, 0.0], [0.05, 0.2, 0.2], 2), ([0.15, 0.15, 0.0], [0.25, 0.3, 0.1], 5)]

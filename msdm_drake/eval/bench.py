@@ -8,12 +8,15 @@ Each figure is the median wall time of ``repeats`` runs after one untimed warm-u
 * **Integration** of one frame: the naive update (:func:`~msdm_drake.mapping.naive_update.
   integrate`) and OctoMap's ``insertPointCloud`` at the same resolution, with the same rays
   and maximum range (:mod:`~msdm_drake.eval.octomap_compare`), their ratio and the agreement
-  of the two occupied-voxel sets. The two sensor models differ by design: the naive update
-  marks the voxels whose *centre* lies on or just behind the measured surface (the ground
-  truth counts a voxel occupied when its centre is inside an object), OctoMap the voxel that
-  *contains* a ray's end point; so a surface lands in voxels up to one apart, and the exact
-  IoU stays well below 1 while nearly every occupied voxel of either has one of the other's
-  within one voxel (``within_one_voxel``).
+  of the two occupied-voxel sets. The naive update runs under both of its hit rules
+  (:class:`~msdm_drake.mapping.naive_update.SensorModel`). Under ``end_point``, OctoMap's own
+  sensor model (the voxel that *contains* a ray's end point is hit), the two must agree:
+  that is ``ratio`` and ``occupied``. The default ``surface_band`` rule marks the voxels whose
+  *centre* lies on or just behind the measured surface (the ground truth counts a voxel
+  occupied when its centre is inside an object), so a surface lands in voxels up to one apart
+  from OctoMap's: ``ratio_surface_band`` and ``occupied_surface_band``, whose exact IoU stays
+  well below 1 while nearly every occupied voxel of either has one of the other's within one
+  voxel (``within_one_voxel``).
 * **Information gain** (:class:`~msdm_drake.planning.information_gain.ViewRays`): the
   precomputation, all |V| single views, all view pairs and all views on K beliefs (the K
   predicted post-push beliefs of a decision), against the per-ray Python loop of
@@ -69,6 +72,7 @@ from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.naive_update import (
     NaiveWeights,
+    SensorModel,
     integrate,
     observation_evidence,
 )
@@ -272,11 +276,18 @@ def belief_of(grid: VoxelGrid, frames: Sequence[Observation], models: Models) ->
 
 def bench_integration(grid: VoxelGrid, obs: Observation, repeats: int,
                       octomap: bool = True) -> dict:
-    """Naive update and (with ``octomap``) OctoMap on one frame (module docstring)."""
+    """Naive update under both hit rules and (with ``octomap``) OctoMap on one frame (module
+    docstring). ``naive_s`` / ``occupied_surface_band`` are the default rule's; ``ratio`` and
+    ``occupied`` compare OctoMap with the naive update under its own ``end_point`` rule."""
     weights = NaiveWeights()
+    end_point = SensorModel(hit_rule="end_point")
+
+    def ours(sensor: SensorModel | None = None) -> Belief:
+        return integrate(Belief.prior(grid), obs, grid, weights, sensor)
+
     result = {"pixels": int(np.asarray(obs.depth).size),
-              "naive_s": median_time(lambda: integrate(Belief.prior(grid), obs, grid, weights),
-                                     repeats)}
+              "naive_s": median_time(ours, repeats),
+              "naive_end_point_s": median_time(lambda: ours(end_point), repeats)}
     if not octomap:
         return result
     module = import_octomap()
@@ -284,10 +295,13 @@ def bench_integration(grid: VoxelGrid, obs: Observation, repeats: int,
     result["octomap_rays"] = len(points)
     result["octomap_s"] = median_time(
         lambda: insert_frame(module, grid.voxel_size, points, origin), repeats)
-    result["ratio"] = result["octomap_s"] / result["naive_s"]
-    ours = integrate(Belief.prior(grid), obs, grid, weights).p_occupied() > 0.5
+    result["ratio"] = result["octomap_s"] / result["naive_end_point_s"]
+    result["ratio_surface_band"] = result["octomap_s"] / result["naive_s"]
     theirs = octomap_occupied(insert_frame(module, grid.voxel_size, points, origin), grid)
-    result["occupied"] = occupied_agreement(ours, theirs, points, on_object, grid)
+    result["occupied"] = occupied_agreement(ours(end_point).p_occupied() > 0.5, theirs, points,
+                                            on_object, grid)
+    result["occupied_surface_band"] = occupied_agreement(ours().p_occupied() > 0.5, theirs,
+                                                         points, on_object, grid)
     return result
 
 

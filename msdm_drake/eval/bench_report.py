@@ -37,13 +37,19 @@ def markdown(result: dict) -> str:
         lines.append(f"| {t['target']} | {value} | {t['kind']} {t['limit']:g} | "
                      f"{'yes' if t['met'] else 'no'} |")
     occ = integration.get("occupied", {})
+    band = integration.get("occupied_surface_band", {})
+    nan = float("nan")
     lines += ["", "| What | ms |", "|---|---|",
-              (f"| naive integration of one {integration['pixels']}-pixel frame | "
-              f"{_ms(integration['naive_s'])} |"),
+              (f"| naive integration of one {integration['pixels']}-pixel frame (default "
+              f"surface_band rule) | {_ms(integration['naive_s'])} |"),
+              (f"| naive integration, end_point rule (OctoMap's) | "
+              f"{_ms(integration.get('naive_end_point_s'))} |"),
               (f"| OctoMap insertPointCloud, same {integration.get('octomap_rays', '–')} rays "
-              f"(ratio {integration.get('ratio', float('nan')):.0f}x; occupied IoU "
-              f"{occ.get('iou', float('nan')):.2f}, within one voxel "
-              f"{occ.get('within_one_voxel', float('nan')):.2f}) | "
+              f"(ratio {integration.get('ratio', nan):.0f}x and occupied IoU "
+              f"{occ.get('iou', nan):.2f} against end_point; "
+              f"{integration.get('ratio_surface_band', nan):.0f}x and IoU "
+              f"{band.get('iou', nan):.2f}, within one voxel "
+              f"{band.get('within_one_voxel', nan):.2f}, against surface_band) | "
               f"{_ms(integration.get('octomap_s'))} |"),
               f"| OIG precomputation ({ig['steps']} ray steps) | {_ms(ig['build_s'])} |",
               f"| OIG all {ig['views']} views | {_ms(ig['views_s'])} |",

@@ -21,6 +21,10 @@ margins of :class:`SensorModel` (h = voxel size):
   A label outside 0..14 is a surface of unknown class: a hit without semantic evidence.
 * deeper behind the surface (occluded), behind the camera or outside the image -> untouched.
 
+That is the default ``surface_band`` hit rule. ``SensorModel(hit_rule="end_point")`` instead
+hits the voxel that contains each object pixel's end point, as OctoMap does; free evidence is
+the same under both, and a voxel hit in a frame is never also free in it.
+
 Depth values: NaN, -inf, 0 (too near) and negative depths give no evidence. +inf (too far)
 and finite depths beyond ``max_range`` mean that the ray met nothing within the trusted range,
 as Drake's renderer reports it: that pixel's voxels up to ``max_range`` are free, none is hit.
@@ -49,6 +53,8 @@ from msdm_drake.scene.observation import Observation
 
 #: Largest trusted depth, metres (the wrist camera's range).
 MAX_RANGE = 1.5
+#: The hit rules of :class:`SensorModel`.
+HIT_RULES = ("surface_band", "end_point")
 #: Voxel centres closer than this to the camera plane (z_C, metres) are never projected.
 _MIN_Z = 1e-3
 
@@ -58,6 +64,13 @@ class SensorModel:
     """Geometry of the projective update (load with ``yaml_load_typed``).
 
     Attributes:
+        hit_rule: which voxels an object pixel hits. ``surface_band`` (the default, the
+            module docstring): those whose *centre* lies on or just behind the measured
+            surface, as the ground truth counts a voxel occupied when its centre is inside an
+            object. ``end_point``: the voxel that *contains* the ray's end point, OctoMap's
+            (and the textbook inverse sensor model's) rule; the bench runs it side by side
+            with OctoMap. The other attributes but ``max_range`` and ``board_voxels`` shape
+            the band only; free evidence is the same under both rules.
         max_range: largest trusted depth, metres; farther or +inf returns are "free up to
             max_range".
         behind_voxels: thickness of the hit band behind the measured surface, along the
@@ -72,11 +85,24 @@ class SensorModel:
             z_S = 0 counts as seeing the board (background vote).
     """
 
+    hit_rule: str = "surface_band"
     max_range: float = MAX_RANGE
     behind_voxels: float = 1.0
     max_behind_voxels: float = 3.0
     tolerance_voxels: float = 0.25
     board_voxels: float = 0.5
+
+    def validate(self) -> None:
+        """Raise :class:`MsdmError` on an unknown hit rule or a non-finite or negative
+        margin, or a range that is not positive."""
+        if self.hit_rule not in HIT_RULES:
+            raise MsdmError(f"sensor model: hit_rule {self.hit_rule!r} is not one of {HIT_RULES}")
+        for name in ("behind_voxels", "max_behind_voxels", "tolerance_voxels", "board_voxels"):
+            value = getattr(self, name)
+            if not np.isfinite(value) or value < 0:
+                raise MsdmError(f"sensor model: {name} = {value} must be finite and >= 0")
+        if not np.isfinite(self.max_range) or self.max_range <= 0:
+            raise MsdmError(f"sensor model: max_range = {self.max_range} must be finite and > 0")
 
 
 @dataclass
@@ -173,6 +199,7 @@ def observation_evidence(
         MsdmError: when the images or K are malformed (junk values are fine).
     """
     sensor = sensor or SensorModel()
+    sensor.validate()
     depth, label, K = _check_observation(obs)
     h = grid.voxel_size
     H, W = depth.shape
@@ -219,25 +246,56 @@ def observation_evidence(
             & (d <= sensor.max_range)
             & (lab != 0)
         )
-    cand = np.flatnonzero(band)
-    ix, iy, iz = np.unravel_index(cand, band.shape)
-    p_C = np.stack([axes[0][ix], axes[1][iy], axes[2][iz]], -1) @ X_CS.rotation().matrix().T
-    p_C += X_CS.translation()
-    confirmed = _on_surface(
-        depth, K, p_C, pix.ravel()[cand], sensor.behind_voxels * h, tolerance, max_slack=h
-    )
+    if sensor.hit_rule == "end_point":
+        hit_flat, hit_lab = _end_point_hits(grid, depth, label, K, obs.X_SC, sensor.max_range)
+    else:
+        cand = np.flatnonzero(band)
+        ix, iy, iz = np.unravel_index(cand, band.shape)
+        p_C = np.stack([axes[0][ix], axes[1][iy], axes[2][iz]], -1) @ X_CS.rotation().matrix().T
+        p_C += X_CS.translation()
+        confirmed = _on_surface(
+            depth, K, p_C, pix.ravel()[cand], sensor.behind_voxels * h, tolerance, max_slack=h
+        )
+        hit_flat = cand[confirmed]
+        hit_lab = lab.ravel()[hit_flat]
     hits = np.zeros(band.shape, bool)
-    hits.ravel()[cand[confirmed]] = True
+    hits.ravel()[hit_flat] = True
+    free &= ~hits  # a voxel hit in this frame is not also free in it (as in OctoMap)
 
     sem = np.zeros(grid.shape[:2] + (NUM_CLASSES,), np.float32)
-    hit_flat = cand[confirmed]
     ix, iy, _ = np.unravel_index(hit_flat, hits.shape)
-    hit_lab = lab.ravel()[hit_flat]
     known = (hit_lab >= 1) & (hit_lab < NUM_CLASSES)
     sem[ix[known], iy[known], hit_lab[known]] = 1.0
     bx, by = _board_columns(grid, depth, label, M, m, K, obs.X_SC, sensor)
     sem[bx, by, 0] = 1.0
     return Evidence(hits=hits.astype(np.float32), free=free.astype(np.float32), sem=sem)
+
+
+def _end_point_hits(
+    grid: VoxelGrid,
+    depth: np.ndarray,
+    label: np.ndarray,
+    K: np.ndarray,
+    X_SC: RigidTransform,
+    max_range: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The ``end_point`` hit rule: flat indices of the voxels that contain the end point
+    ``X_SC (d K^-1 [u, v, 1])`` of an object pixel's ray (label != 0, 0 < d <= max_range),
+    and each one's label (that of the pixel whose end point was binned last into it)."""
+    with np.errstate(invalid="ignore"):
+        keep = (label != 0) & (depth <= max_range)  # NaN (no return) compares False
+    v, u = np.nonzero(keep)
+    rays_C = np.stack([u, v, np.ones_like(u)], axis=1) @ np.linalg.inv(K).T
+    p_S = (depth[v, u].astype(np.float64)[:, None] * rays_C) @ X_SC.rotation().matrix().T
+    p_S += X_SC.translation()
+    index = np.floor((p_S - grid.lower) / grid.voxel_size).astype(np.int64)
+    inside = np.all((index >= 0) & (index < grid.shape), axis=1)
+    flat = np.ravel_multi_index(tuple(index[inside].T), grid.shape)
+    labels = label[v, u][inside]
+    order = np.argsort(flat, kind="stable")
+    flat, labels = flat[order], labels[order]
+    last = np.append(flat[1:] != flat[:-1], True)
+    return flat[last], labels[last]
 
 
 def _on_surface(

@@ -112,12 +112,15 @@ class ArmMotionPlanner:
         self._lower = plant.GetPositionLowerLimits()[indices]
         self._upper = plant.GetPositionUpperLimits()[indices]
 
-    def duration(self, q_a: np.ndarray, q_b: np.ndarray) -> float:
-        """Duration of the cubic q_a → q_b within ``speed_factor`` of the velocity limits, s."""
+    def duration(self, q_a: np.ndarray, q_b: np.ndarray, speed_factor: float | None = None,
+                 min_duration: float | None = None) -> float:
+        """Duration of the cubic q_a → q_b within ``speed_factor`` of the velocity limits
+        and at least ``min_duration``, seconds (both default to the config's)."""
         c = self.config
-        peak = 1.5 * np.abs(np.asarray(q_b) - np.asarray(q_a)) / (c.speed_factor
-                                                                  * self.velocity_limits)
-        return max(float(np.max(peak)), c.min_duration)
+        factor = c.speed_factor if speed_factor is None else speed_factor
+        shortest = c.min_duration if min_duration is None else min_duration
+        peak = 1.5 * np.abs(np.asarray(q_b) - np.asarray(q_a)) / (factor * self.velocity_limits)
+        return max(float(np.max(peak)), shortest)
 
     def clearance(self, trajectory, required: float = -np.inf) -> float:
         """Smallest signed distance at samples at most ``check_step`` rad apart, metres
@@ -161,15 +164,14 @@ class ArmMotionPlanner:
         return [q_b, *others]
 
     def plan(self, q_a: np.ndarray, q_b: np.ndarray, t0: float = 0.0,
-             via: Sequence[np.ndarray] = (Q_HOME,),
-             duration: float | None = None) -> ArmMotion:
+             via: Sequence[np.ndarray] = (Q_HOME,), speed_factor: float | None = None,
+             min_duration: float | None = None) -> ArmMotion:
         """A collision-free motion from ``q_a`` (at ``t0`` s) to ``q_b``, both at rest.
 
         Args:
             via: safe intermediate configurations tried after the direct cubic.
-            duration: when given, every cubic takes this long, seconds, whatever the velocity
-                limits (fast moves that the arm's controllers track as well as their effort
-                limits allow); else :meth:`duration`.
+            speed_factor, min_duration: override the config's for this motion (each cubic
+                lasts :meth:`duration`).
 
         Raises:
             ArmMotionError: an end is in collision, or no route is clear.
@@ -184,7 +186,7 @@ class ArmMotionPlanner:
         required = min(c.min_clearance, *ends) - 1e-6
 
         def segment(qa, qb, t):
-            return cubic(qa, qb, t, self.duration(qa, qb) if duration is None else duration)
+            return cubic(qa, qb, t, self.duration(qa, qb, speed_factor, min_duration))
 
         for goal in self.goals(q_a, q_b):
             direct = segment(q_a, goal, t0)

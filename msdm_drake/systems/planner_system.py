@@ -35,12 +35,16 @@ unrestricted update (every ``period`` seconds) by a small state machine:
 A motion that cannot be planned for a view ends the episode (phase ``done``, ``stop``
 starting with ``error``).
 
-**Batch setting** ``kinematic_views``: every view ``move`` leg takes
-``kinematic_view_duration`` seconds whatever the velocity limits; the stiff joint PD tracks
-it as fast as the actuators' effort limits allow and the settle test waits for it, so the
-camera jumps between views in a fraction of the simulated time. Pushes are always
-simulated with their planned timing. Same Diagram, same state machine: only the leg
-durations change.
+**Batch setting** ``kinematic_views``: every view ``move`` leg runs at the joints' full
+velocity limits (not ``motion.speed_factor`` of them) and takes at least
+``kinematic_view_duration`` seconds; the stiff joint PD tracks it and the settle test waits
+for it, so the camera jumps between views in a fraction of the simulated time. (Faster
+moves are not tracked: a 1.9 rad move squeezed into 0.2 s left the arm's real path off the
+checked one, stuck against the shelf.) Pushes are always simulated with their planned
+timing. Same Diagram, same state machine: only the leg durations change.
+
+Each motion is planned from the commanded configuration ``q_hold`` while the arm rests
+within ``settle_position_tolerance`` of it (:meth:`PlannerSystem._plan_start`).
 
 Ports: see :class:`PlannerSystem`.
 """
@@ -79,8 +83,8 @@ class PlannerConfig:
 
     Attributes:
         period: seconds between state-machine updates.
-        kinematic_views: the batch setting: view moves take ``kinematic_view_duration``.
-        kinematic_view_duration: duration of a view move with ``kinematic_views``, seconds.
+        kinematic_views: the batch setting: view moves at the full velocity limits.
+        kinematic_view_duration: shortest view move with ``kinematic_views``, seconds.
         motion: joint-space motions (speed, clearance).
         settle_position_tolerance: largest joint error of an arm at rest, rad.
         settle_velocity_tolerance: largest joint speed of an arm at rest, rad/s.
@@ -316,11 +320,24 @@ class PlannerSystem(LeafSystem):
         if s.phase == "integrate" and self._count_port.Eval(context)[0] >= s.message.count:
             s = self._record(s, t)
         if s.phase == "decide":
-            s = self._decide(s, t, q, self._belief_port.Eval(context))
+            s = self._decide(s, t, self._plan_start(s, q), self._belief_port.Eval(context))
         if s is self.get_state(context):
             return EventStatus.DidNothing()
         state.get_mutable_abstract_state(self._state_index).set_value(s)
         return EventStatus.Succeeded()
+
+    def _plan_start(self, s: PlannerState, q: np.ndarray) -> np.ndarray:
+        """Where the next motion starts: the commanded ``q_hold`` while the measured ``q``
+        rests within ``settle_position_tolerance`` of it, else ``q`` (a settle that timed out).
+
+        Starting at the command makes each new trajectory continue the reference the joint
+        controllers already track (no step in the reference), and the start-collision check
+        is made on the configuration that was checked when it was planned, not on one
+        shifted by the controllers' tracking error.
+        """
+        if np.max(np.abs(q - s.q_hold)) < self._config.settle_position_tolerance:
+            return s.q_hold.copy()
+        return q
 
     def _decide(self, s: PlannerState, t: float, q: np.ndarray, belief: Belief) -> PlannerState:
         reason = stop_reason(belief, s.step, self._budget, self._stop_config)
@@ -343,8 +360,11 @@ class PlannerSystem(LeafSystem):
         if not 0 <= view < len(self._views):
             raise ArmMotionError(f"view {view} does not exist ({len(self._views)} views)")
         c = self._config
-        duration = c.kinematic_view_duration if c.kinematic_views else None
-        motion = self._motion.plan(q_from, self._views.q[view], duration=duration)
+        if c.kinematic_views:
+            motion = self._motion.plan(q_from, self._views.q[view], speed_factor=1.0,
+                                       min_duration=c.kinematic_view_duration)
+        else:
+            motion = self._motion.plan(q_from, self._views.q[view])
         return Leg("move", motion.trajectory)
 
     def _start_view(self, s: PlannerState, t: float, q: np.ndarray, action: ViewAction,
