@@ -65,6 +65,17 @@ def test_reference_and_vectorised_information_gain_agree(recording):
     assert reference["views_ratio"] > 1  # the loop is slower
 
 
+def test_push_execution_figures(recording):
+    belief = bench.belief_of(GRID, recording.frames, bench.load_models(GRID, "", "", 0))
+    q = recording.views.q[recording.frames[-1].view]
+    result = bench.bench_push_execution(bench.DEMO_SCENE, GRID, belief, q, k=6, count=2, seed=0)
+    assert result["pushes"] == len(result["runs"]) >= 1
+    for run in result["runs"]:
+        assert run["completed"] and run["sim_s"] > 1.0 and run["wall_s"] > 0
+        assert 0 <= run["simulated_objects"] <= run["objects"] == 5  # hc_00_wall
+    assert result["max_wall_s"] == max(r["wall_s"] for r in result["runs"])
+
+
 def test_cuda_without_a_gpu_is_a_clear_error(capsys):
     if torch.cuda.is_available():
         pytest.skip("a CUDA GPU is visible")
@@ -88,6 +99,7 @@ def test_run_bench_writes_the_schema(tmp_path):
     assert {"integration", "information_gain", "networks", "pushes", "decision",
             "targets"} <= set(head)
     assert "total" in head["decision"]["stages_s"]
+    assert head["push_execution"]["pushes"] == len(head["push_execution"]["runs"]) <= 1
     assert [t["target"] for t in head["targets"]][:2] == [
         "naive integration speed-up over OctoMap", "occupied-set IoU with OctoMap"]
     assert all(isinstance(t["met"], bool) for t in head["targets"])

@@ -9,6 +9,7 @@ from pydrake.geometry import Mesh, Role
 from pydrake.math import RigidTransform, RollPitchYaw
 from scipy.spatial import ConvexHull
 
+from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.push_motion import (
     SEGMENTS,
@@ -111,6 +112,19 @@ def test_fingertip_follows_the_push_line(planner, front_push):
     np.testing.assert_allclose(plan.trajectory.value(retreat[0]).ravel(), plan.q_end, atol=1e-9)
     X_end = _fingertip_S(planner, plan.trajectory.value(retreat[1]).ravel())
     np.testing.assert_allclose(X_end.translation(), c.pre_push_S, atol=2e-3)
+    # ... retreat_speedup times faster, along the same path.
+    speedup = PushMotionConfig().retreat_speedup
+    forward = plan.segments["push"][1] - plan.segments["entry"][0]
+    assert retreat[1] - retreat[0] == pytest.approx(forward / speedup)
+    for s in np.linspace(0.0, 1.0, 9):
+        np.testing.assert_allclose(
+            plan.trajectory.value(retreat[0] + s * (retreat[1] - retreat[0])).ravel(),
+            plan.trajectory.value(plan.segments["push"][1] - s * forward).ravel(), atol=1e-9)
+
+
+def test_retreat_speedup_beyond_the_velocity_limits_is_refused():
+    with pytest.raises(MsdmError, match="retreat_speedup"):
+        PushPlanner(make_kinematic_model(), PushMotionConfig(retreat_speedup=3.0), GRID)
 
 
 def test_swept_volume_covers_the_push_and_stays_near_the_gripper(planner, front_push):

@@ -24,7 +24,9 @@ Each figure is the median wall time of ``repeats`` runs after one untimed warm-u
   the first ``reference_pair_views`` views built from the reference's per-view visibilities):
   the largest relative difference and the ratio.
 * **Networks**: v_o (one belief update) and v_a (K predicted pushes in one batch).
-* **Pushes**: sampling and motion planning of K candidates.
+* **Pushes**: sampling and motion planning of K candidates; at the headline voxel size, the
+  simulated execution of the ``slow_repeats`` best-ranked ones on the bench scene
+  (:func:`bench_push_execution`).
 * **Decision**: one full ``msdm`` decision with its stages (``DecisionInfo.timings``).
 * **Episode**: the wall time of a ``msdm`` episode of ``episode_budget`` actions in the
   episode Diagram (the arm simulated between views, pushes executed in physics; the 95 %
@@ -57,6 +59,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from msdm_drake.data.push_execution import execute_push, rank_pushes
 from msdm_drake.errors import MsdmError
 from msdm_drake.eval.episode import DEMO_SCENE, locate, run_episode
 from msdm_drake.eval.octomap_compare import (
@@ -408,6 +411,33 @@ def bench_pushes(grid: VoxelGrid, belief: Belief, planner: PushPlanner, q: np.nd
             "candidates": statistics.median(counts), "planned": statistics.median(planned)}
 
 
+def bench_push_execution(scene: str, grid: VoxelGrid, belief: Belief, q: np.ndarray, k: int,
+                         count: int, seed: int) -> dict:
+    """Simulated execution of the ``count`` best-ranked (:func:`~msdm_drake.data.
+    push_execution.rank_pushes`) of K candidates planned from ``q`` on ``scene``, each from
+    the scene's resting state. Wall times are those of the simulation loop
+    (``PushOutcome.wall_time``); ``max_wall_s`` is the slowest push."""
+    station = ShelfStation(load_scene(locate(scene, "bench scene")))
+    planner = PushPlanner(make_kinematic_model(), grid=grid)
+    planned = planner.plan_candidates(sample_pushes(belief, PushSamplerConfig(k=k), seed), q)
+    ranked = rank_pushes(belief, planned)[:count]
+    start = station.context.Clone()
+    runs = []
+    for candidate in ranked:
+        station.context.SetStateAndParametersFrom(start)
+        outcome = execute_push(station, candidate.plan)
+        runs.append({"wall_s": outcome.wall_time, "sim_s": outcome.sim_time,
+                     "objects": len(station.scene.objects),
+                     "simulated_objects": len(outcome.simulated),
+                     "completed": outcome.completed})
+    walls = [r["wall_s"] for r in runs]
+    return {"pushes": len(runs),
+            "median_wall_s": statistics.median(walls) if walls else None,
+            "max_wall_s": max(walls) if walls else None,
+            "median_sim_s": statistics.median(r["sim_s"] for r in runs) if runs else None,
+            "runs": runs}
+
+
 def bench_decision(grid: VoxelGrid, views: CandidateViews, models: Models, belief: Belief,
                    q: np.ndarray, k: int, repeats: int, seed: int, device: str) -> dict:
     """Median stage timings of one ``msdm`` decision (fresh episode each repeat, step 1)."""
@@ -486,6 +516,9 @@ def targets(headline: dict) -> list[dict]:
             row("IG all views (s)", ig.get("views_s"), 0.1, "<="),
             row("IG all view pairs (s)", ig.get("pairs_s"), 0.3, "<="),
             row("one msdm decision (s)", headline.get("decision", {}).get("total_s"), 1.0, "<=")]
+    if headline.get("push_execution", {}).get("pushes"):
+        rows.append(row("slowest simulated push (s)", headline["push_execution"]["max_wall_s"],
+                        5.0, "<="))
     if "episode" in headline:
         rows.append(row("msdm episode wall time (s)", headline["episode"]["wall_s"], 45.0, "<="))
     if "decision_5mm" in headline:
@@ -541,6 +574,9 @@ def run_bench(config: BenchConfig, progress: Callable[[str], None] = lambda _: N
                         "integration": row["integration"], "information_gain": ig,
                         "networks": row["networks"], "pushes": row["pushes"],
                         "decision": row["decision"]}
+            progress(f"push execution, {config.slow_repeats} pushes")
+            headline["push_execution"] = bench_push_execution(
+                config.scene, grid, belief, q, config.k_pushes, config.slow_repeats, config.seed)
             if config.episode_budget:
                 progress(f"msdm episode, {config.episode_budget} actions")
                 headline["episode"] = bench_episode(config.scene, config.episode_budget,

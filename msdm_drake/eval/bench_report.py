@@ -72,6 +72,11 @@ def markdown(result: dict) -> str:
     for stage, seconds in decision["stages_s"].items():
         if stage != "total":
             lines.append(f"| &nbsp;&nbsp;{stage} | {_ms(seconds)} |")
+    execution = head.get("push_execution", {})
+    for r in execution.get("runs", []):
+        lines.append(f"| one simulated push: {r['sim_s']:.1f} s simulated, "
+                     f"{r['simulated_objects']} of {r['objects']} objects awake | "
+                     f"{_ms(r['wall_s'])} |")
     if "episode" in head:
         e = head["episode"]
         lines.append(f"| msdm episode: {e['steps']} steps, {e['pushes']} pushes, stop "

@@ -15,8 +15,11 @@ A plan has four segments, each starting and ending at rest:
    with ``KinematicTrajectoryOptimization`` and collision constraints.
 2. **entry**: straight into the shelf along +y_S, from the pre-push pose to the push start.
 3. **push**: straight from the start to the end.
-4. **retreat**: the push and the entry retraced backwards, so that the arm leaves through
-   the space it came in by (known free, or already pushed clear).
+4. **retreat**: the push and the entry retraced backwards, ``retreat_speedup`` times faster
+   (the same path, so the joints stay within ``retreat_speedup · velocity_fraction`` of
+   their limits), so that the arm leaves through the space it came in by (known free, or
+   already pushed clear). Backing away from what it pushed drags nothing along, and the
+   retreat was the longest segment (about 45 % of a plan's time at the original timing).
 
 The in-shelf segments (entry, push) are each one ``KinematicTrajectoryOptimization`` (cubic
 B-spline, ``num_control_points``) with joint position and velocity bounds, a duration cost
@@ -59,6 +62,7 @@ from pydrake.planning import KinematicTrajectoryOptimization
 from pydrake.solvers import IpoptSolver, SnoptSolver, Solve, SolverOptions
 from pydrake.trajectories import BsplineTrajectory, CompositeTrajectory
 
+from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.push_sampler import (
     R_SF_PUSH,
@@ -103,6 +107,8 @@ class PushMotionConfig:
         velocity_fraction: share of the joint velocity limits the plan may use.
         entry_speed: largest mean fingertip speed entering the shelf, m/s.
         push_speed: largest mean fingertip speed along the push, m/s.
+        retreat_speedup: the retreat runs the push and the entry backwards this many times
+            faster, in [1, 1 / velocity_fraction].
         max_segment_duration: longest optimized segment, seconds.
         check_step: largest joint motion between clearance checks, rad.
         ik_seeds: IK seeds besides the neighbouring solution (perturbations of ``Q_HOME``).
@@ -123,6 +129,7 @@ class PushMotionConfig:
     velocity_fraction: float = 0.5
     entry_speed: float = 0.2
     push_speed: float = 0.1
+    retreat_speedup: float = 2.0
     max_segment_duration: float = 10.0
     check_step: float = 0.01
     ik_seeds: int = 4
@@ -172,10 +179,10 @@ def _shifted(spline: BsplineTrajectory, t0: float) -> BsplineTrajectory:
                              spline.control_points())
 
 
-def _reversed(spline: BsplineTrajectory, t0: float) -> BsplineTrajectory:
-    """``spline`` run backwards in time, starting at ``t0``."""
+def _reversed(spline: BsplineTrajectory, t0: float, speedup: float = 1.0) -> BsplineTrajectory:
+    """``spline`` run backwards in time, ``speedup`` times faster, starting at ``t0``."""
     knots = np.asarray(spline.basis().knots())
-    knots = t0 + (knots[-1] - knots)[::-1]
+    knots = t0 + (knots[-1] - knots)[::-1] / speedup
     return BsplineTrajectory(BsplineBasis(spline.basis().order(), knots),
                              spline.control_points()[::-1])
 
@@ -196,6 +203,9 @@ class PushPlanner:
     def __init__(self, model: KinematicModel, config: PushMotionConfig | None = None,
                  grid: VoxelGrid = VoxelGrid()):
         config = config or PushMotionConfig()
+        if not 1.0 <= config.retreat_speedup <= 1.0 / config.velocity_fraction:
+            raise MsdmError(f"push motion: retreat_speedup {config.retreat_speedup} not in "
+                            f"[1, 1 / velocity_fraction = {1.0 / config.velocity_fraction:g}]")
         self.model, self.config, self.grid = model, config, grid
         plant = model.plant
         indices = arm_position_indices(plant, model.handles)
@@ -445,7 +455,7 @@ class PushPlanner:
             t = pieces[-1].end_time()
         retreat_start = t
         for spline in (push, entry):
-            pieces.append(_reversed(spline, t))
+            pieces.append(_reversed(spline, t, c.retreat_speedup))
             t = pieces[-1].end_time()
         segments["retreat"] = (retreat_start, t)
         return PushPlan(CompositeTrajectory(pieces), segments, q_pre, q_start, q_end, optimized,
