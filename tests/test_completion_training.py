@@ -122,6 +122,15 @@ def test_sequences_are_seeded_without_replacement_and_mirrored(dataset):
     assert batch.valid.sum(1).tolist() == [plain[0].hits.shape[0], plain[1].hits.shape[0]]
 
 
+def test_min_views_bounds_the_sequence_lengths(dataset):
+    lengths = set()
+    long_only = MapDataset(dataset, max_views=5, seed=3, min_views=4)
+    for epoch in range(6):
+        long_only.set_epoch(epoch)
+        lengths |= {long_only[i].hits.shape[0] for i in range(len(long_only))}
+    assert lengths == {4, 5}
+
+
 def test_bad_datasets_are_refused(tmp_path):
     with pytest.raises(MsdmError, match="has no manifest.json"):
         read_manifest(tmp_path)
@@ -178,6 +187,32 @@ def test_time_limit_stops_after_an_epoch_and_still_writes_weights(dataset, tmp_p
     metrics = train_completion(_config(dataset, out, epochs=3, max_minutes=1e-6))
     assert metrics["epochs_completed"] == 1 and metrics["stopped_early"]
     assert json.loads(card_path(out).read_text())["training"]["stopped_early"]
+
+
+def test_fine_tuning_starts_from_the_weights_and_records_them(dataset, tmp_path):
+    parent = tmp_path / "parent.pt"
+    trained = train_completion(_config(dataset, parent, epochs=1))
+    parent_card = json.loads(card_path(parent).read_text())
+    # One epoch at a tiny learning rate keeps the parent's weights and validation loss.
+    child = tmp_path / "child.pt"
+    tuned = train_completion(_config(dataset, child, epochs=1, lr=1e-9, min_views=3,
+                                     init_weights=str(parent)))
+    fresh = train_completion(_config(dataset, tmp_path / "fresh.pt", epochs=1, lr=1e-9))
+    a = CompletionModel.load(parent).net.state_dict()
+    b = CompletionModel.load(child).net.state_dict()
+    assert all(torch.allclose(a[k].float(), b[k].float(), atol=1e-5) for k in a)
+    assert tuned["val_loss"] == pytest.approx(trained["val_loss"], rel=1e-4)
+    assert tuned["val_loss"] != pytest.approx(fresh["val_loss"], rel=1e-3)  # not a random start
+    card = json.loads(card_path(child).read_text())["training"]
+    assert card["initialised_from"]["sha256"] == parent_card["sha256"]
+    assert card["min_views"] == 3
+    with pytest.raises(MsdmError, match="init_weights .* differs"):
+        train_completion(_config(dataset, tmp_path / "wide.pt", epochs=1, base_channels=4,
+                                 init_weights=str(parent)))
+    with pytest.raises(MsdmError, match="init_weights .*: no such weights file"):
+        train_completion(_config(dataset, tmp_path / "x.pt", init_weights=str(tmp_path / "no")))
+    with pytest.raises(MsdmError, match="min_views 5 exceeds max_views 4"):
+        train_completion(_config(dataset, tmp_path / "x.pt", min_views=5))
 
 
 def test_plain_twin_trains(dataset, tmp_path):

@@ -20,7 +20,7 @@ from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.map_dataset import load_npz, read_manifest
 from msdm_drake.mapping.belief import CONFIDENT_BELIEF, Belief
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.mapping.metrics import evaluate_belief
+from msdm_drake.mapping.metrics import evaluate_belief, occupancy_iou
 from msdm_drake.mapping.naive_update import Evidence, NaiveUpdater, NaiveWeights
 
 
@@ -46,11 +46,13 @@ def completion_curve(data_dir: str | Path, models: dict[str, str | Path | None],
 
     Also, per updater at ``c = belief.CONFIDENT_BELIEF``, ``"objects_confident_free"``: the
     share of the ground truth's occupied voxels that the belief calls confidently free (what
-    a stop at 95 % completion would leave wrongly settled).
+    a stop at 95 % completion would leave wrongly settled); and view by view the occupancy
+    IoU (``"occ_iou"``, p > 0.5) and the voxels wrongly called occupied, as a share of the
+    ground truth's occupied ones (``"false_occupied"``).
 
     Returns:
         ``{name: {str(c): [share after view 1, ..., after view N], "objects_confident_free":
-        [...]}}`` plus ``"_protocol"``.
+        [...], "occ_iou": [...], "false_occupied": [...]}}`` plus ``"_protocol"``.
     """
     manifest = read_manifest(data_dir)
     grid = VoxelGrid(manifest.voxel_size)
@@ -58,6 +60,8 @@ def completion_curve(data_dir: str | Path, models: dict[str, str | Path | None],
     shards = manifest.shards[:scenes]
     sums = {name: np.zeros((len(thresholds), views)) for name in updaters}
     missed = {name: np.zeros(views) for name in updaters}
+    iou = {name: np.zeros(views) for name in updaters}
+    false = {name: np.zeros(views) for name in updaters}
     for s, shard in enumerate(tqdm(shards, desc="scenes", disable=not progress)):
         arrays = load_npz(manifest.directory / shard, ("gt_occ", "hits", "free", "sem"),
                           "map shard")
@@ -72,9 +76,15 @@ def completion_curve(data_dir: str | Path, models: dict[str, str | Path | None],
                 for i, c in enumerate(thresholds):
                     sums[name][i, t] += float((mass >= c).mean())
                 missed[name][t] += float((b_free[gt_occ] >= CONFIDENT_BELIEF).mean())
+                p = belief.p_occupied()
+                iou[name][t] += occupancy_iou(p, gt_occ)
+                occupied = p > 0.5
+                false[name][t] += float((occupied & ~gt_occ).sum() / max(gt_occ.sum(), 1))
     result = {name: {**{str(c): (sums[name][i] / len(shards)).round(4).tolist()
                         for i, c in enumerate(thresholds)},
-                     "objects_confident_free": (missed[name] / len(shards)).round(4).tolist()}
+                     "objects_confident_free": (missed[name] / len(shards)).round(4).tolist(),
+                     "occ_iou": (iou[name] / len(shards)).round(4).tolist(),
+                     "false_occupied": (false[name] / len(shards)).round(4).tolist()}
               for name in updaters}
     result["_protocol"] = {"data": str(data_dir), "scenes": len(shards), "views": views,
                            "seed": seed, "criterion": "max(b_occ, b_free) >= c"}

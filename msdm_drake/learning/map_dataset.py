@@ -174,14 +174,16 @@ def load_npz(path: Path, names: tuple[str, ...], what: str) -> dict[str, np.ndar
 
 
 def draw_sequence(seed: int, epoch: int, item: int, num_views: int, max_views: int,
-                  augment: bool) -> tuple[np.ndarray, bool]:
+                  augment: bool, min_views: int = 1) -> tuple[np.ndarray, bool]:
     """The views of one item's sequence and whether to mirror it, seeded by (seed, epoch, item).
 
     Returns ``(chosen, mirror)``: ``l`` distinct view rows, ``l`` uniform in
-    ``[1, min(max_views, num_views)]``, and, with ``augment``, a fair coin (else False).
+    ``[min(min_views, n), n]`` with ``n = min(max_views, num_views)``, and, with ``augment``,
+    a fair coin (else False).
     """
     rng = np.random.default_rng([seed, epoch, item])
-    length = int(rng.integers(1, min(max_views, num_views) + 1))
+    longest = min(max_views, num_views)
+    length = int(rng.integers(min(min_views, longest), longest + 1))
     chosen = rng.choice(num_views, size=length, replace=False)
     return chosen, augment and bool(rng.integers(2))
 
@@ -231,12 +233,12 @@ class SequenceDataset(Dataset):
     Attributes:
         manifest: the dataset's manifest.
         indices: manifest indices of the samples served, in order.
-        max_views, seed, augment: the :func:`draw_sequence` parameters.
+        max_views, seed, augment, min_views: the :func:`draw_sequence` parameters.
         epoch: the epoch whose sequences are drawn (``set_epoch``).
     """
 
     def __init__(self, manifest: MapManifest, indices: list[int] | None, *, max_views: int,
-                 seed: int, augment: bool, what: str):
+                 seed: int, augment: bool, what: str, min_views: int = 1):
         n = len(manifest.shards)
         self.manifest = manifest
         self.indices = list(range(n)) if indices is None else list(indices)
@@ -244,6 +246,7 @@ class SequenceDataset(Dataset):
             raise MsdmError(f"{what} dataset {manifest.directory} has {n} samples; asked for "
                             f"{self.indices}")
         self.max_views = max_views
+        self.min_views = min_views
         self.seed = seed
         self.augment = augment
         self.epoch = 0
@@ -258,24 +261,26 @@ class SequenceDataset(Dataset):
     def draw(self, index: int, num_views: int) -> tuple[np.ndarray, bool]:
         """:func:`draw_sequence` of manifest sample ``index`` in the current epoch."""
         return draw_sequence(self.seed, self.epoch, index, num_views, self.max_views,
-                             self.augment)
+                             self.augment, self.min_views)
 
 
 class MapDataset(SequenceDataset):
     """Sequences of views per scene (see the module docstring); items are ``MapSequence``."""
 
     def __init__(self, directory: str | os.PathLike, scenes: list[int] | None = None, *,
-                 max_views: int = 10, seed: int = 0, augment: bool = False):
+                 max_views: int = 10, seed: int = 0, augment: bool = False,
+                 min_views: int = 1):
         """
         Args:
             directory: the dataset directory (holding ``manifest.json``).
             scenes: manifest indices of the scenes to serve (all when None).
             max_views: the longest sequence, ``l <= min(max_views, V)``.
+            min_views: the shortest sequence (where the sample has that many views).
             seed: seeds the view sequences and mirroring together with epoch and scene.
             augment: mirror x with probability 1/2.
         """
         super().__init__(read_manifest(directory), scenes, max_views=max_views, seed=seed,
-                         augment=augment, what="map")
+                         augment=augment, what="map", min_views=min_views)
 
     def __getitem__(self, i: int) -> MapSequence:
         scene = self.indices[i]

@@ -187,17 +187,19 @@ class PushDataset(SequenceDataset):
     """Pushes with seeded view sequences (see the module docstring); items are ``PushSequence``."""
 
     def __init__(self, directory: str | os.PathLike, samples: list[int] | None = None, *,
-                 max_views: int = 10, seed: int = 0, augment: bool = False):
+                 max_views: int = 10, seed: int = 0, augment: bool = False,
+                 min_views: int = 1):
         """
         Args:
             directory: the dataset directory (holding ``manifest.json``).
             samples: manifest indices of the pushes to serve (all when None).
             max_views: the longest sequence, ``l <= min(max_views, V)``.
+            min_views: the shortest sequence (where the sample has that many views).
             seed: seeds the view sequences and mirroring together with epoch and sample.
             augment: mirror x with probability 1/2.
         """
         super().__init__(read_push_manifest(directory), samples, max_views=max_views,
-                         seed=seed, augment=augment, what="push")
+                         seed=seed, augment=augment, what="push", min_views=min_views)
 
     def __getitem__(self, i: int) -> PushSequence:
         sample = self.indices[i]

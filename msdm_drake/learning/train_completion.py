@@ -1,6 +1,6 @@
 """Training of the map-completion model v_o (paper Sec. II-D.2) on an ``msdm-maps/1`` dataset.
 
-Every epoch, every training scene gives a sequence of ``l`` in [1, max_views = 10] of its
+Every epoch, every training scene gives a sequence of ``l`` in [min_views = 1, max_views = 10] of its
 views (drawn without replacement, seeded by seed, epoch and scene; see ``map_dataset``),
 mirrored in x with probability 1/2. Starting from the uniform prior (alpha = beta = 1, sem = 1), the network is
 applied recursively, ``belief_t = v_o(belief_{t-1}, evidence_t)``, and the losses of all steps
@@ -27,6 +27,7 @@ with ``weights.save_weights``. The same config and seed give the same weights.
 ``save_checkpoint`` and ``resume_checkpoint`` are shared with the push trainer (``train_push``).
 """
 
+import json
 import logging
 import time
 from dataclasses import asdict, dataclass
@@ -62,7 +63,7 @@ from msdm_drake.learning.networks import (
     prior_belief,
 )
 from msdm_drake.learning.training_config import TrainingConfig
-from msdm_drake.learning.weights import atomic_torch_save, safe_torch_load
+from msdm_drake.learning.weights import atomic_torch_save, card_path, safe_torch_load
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.metrics import evaluate_belief
@@ -71,10 +72,12 @@ _LOG = logging.getLogger(__name__)
 _CHECKPOINT_VERSION = 1
 #: ``mapping.metrics.evaluate_belief`` keys reported (with prefix ``val_``) each epoch.
 _VAL_METRICS = ("occ_iou", "occ_ece", "sem_miou", "sem_mece")
+#: Resume fields added later, with the value older checkpoints (which lack them) were made with.
+_LATER_RESUME_FIELDS = {"min_views": 1, "init_weights": ""}
 #: Config fields that must be equal for a checkpoint to be resumed.
 _RESUME_FIELDS = ("plain", "lr", "batch_size", "seed", "anneal_epochs", "base_channels",
-                  "levels", "evidence_residual", "max_views", "val_fraction", "split_seed",
-                  "occupied_weight")
+                  "levels", "evidence_residual", "max_views", "min_views", "init_weights",
+                  "val_fraction", "split_seed", "occupied_weight")
 
 
 @dataclass
@@ -122,13 +125,15 @@ def train_completion(config: CompletionTrainConfig) -> dict:
         raise MsdmError(f"map dataset {config.data_dir}: {len(manifest.shards)} scenes cannot be "
                         f"split into training and validation (val_fraction {config.val_fraction})")
     train_set = MapDataset(config.data_dir, train_ids, max_views=config.max_views,
-                           seed=config.seed, augment=True)
+                           seed=config.seed, augment=True, min_views=config.min_views)
     val_set = MapDataset(config.data_dir, val_ids, max_views=config.max_views, seed=config.seed)
 
     torch.manual_seed(config.seed)
     model = CompletionModel.create(grid, evidential=not config.plain,
                                    base_channels=config.base_channels, levels=config.levels,
                                    evidence_residual=config.evidence_residual)
+    initial = start_from_weights(model.net, config,
+                                 lambda path: CompletionModel.load(path, grid))
     optimizer = torch.optim.Adam(model.net.parameters(), lr=config.lr)
     start_epoch, history, train_time = resume_checkpoint(
         config.checkpoint(), resume_fields=_resume_fields(config), net=model.net,
@@ -172,7 +177,8 @@ def train_completion(config: CompletionTrainConfig) -> dict:
     result = {"epochs_completed": final["epoch"], "stopped_early": stopped_early,
               "train_time_s": train_time, **{k: v for k, v in final.items() if k != "epoch"},
               "history": history}
-    model.save(config.out_file, _model_card(config, manifest, train_ids, val_ids, result))
+    model.save(config.out_file, _model_card(config, manifest, train_ids, val_ids, result,
+                                            initial))
     return result
 
 
@@ -197,6 +203,26 @@ def save_checkpoint(path: Path, *, epoch: int, net: torch.nn.Module,
     )
 
 
+def start_from_weights(net: torch.nn.Module, config: TrainingConfig, load) -> dict:
+    """Copy the weights of ``config.init_weights`` (``load(path)`` returns a model with a
+    ``net``) into ``net`` and return what the model card records of them ({} without one).
+
+    Raises:
+        MsdmError: when the file's network differs from ``net`` (architecture, grid, head).
+    """
+    if not config.init_weights:
+        return {}
+    source = load(config.init_weights).net
+    if source.config != net.config:
+        raise MsdmError(f"init_weights {config.init_weights}: its network {source.config} "
+                        f"differs from the configured one {net.config}")
+    net.load_state_dict(source.state_dict())
+    card = json.loads(card_path(config.init_weights).read_text())  # verified by ``load``
+    return {"file": str(config.init_weights), "sha256": card.get("sha256"),
+            "time_s": card.get("training", {}).get("time_s"),
+            "epochs_completed": card.get("training", {}).get("epochs_completed")}
+
+
 def resume_checkpoint(path: Path, *, resume_fields: dict, net: torch.nn.Module,
                       optimizer: torch.optim.Optimizer,
                       what: str) -> tuple[int, list[dict], float]:
@@ -215,10 +241,11 @@ def resume_checkpoint(path: Path, *, resume_fields: dict, net: torch.nn.Module,
                         f"{what} checkpoint")
     if ck.get("trainer", "completion") != what:
         raise MsdmError(f"checkpoint {path} is a {ck.get('trainer')} checkpoint, not {what}")
-    differ = [k for k in resume_fields if ck["resume_fields"].get(k) != resume_fields[k]]
+    made_with = {**_LATER_RESUME_FIELDS, **ck["resume_fields"]}
+    differ = [k for k in resume_fields if made_with.get(k) != resume_fields[k]]
     if differ:
         k = differ[0]
-        raise MsdmError(f"checkpoint {path} was made with {k} = {ck['resume_fields'].get(k)!r}, "
+        raise MsdmError(f"checkpoint {path} was made with {k} = {made_with.get(k)!r}, "
                         f"this config has {resume_fields[k]!r}; delete the checkpoint or "
                         f"restore {k}")
     try:
@@ -291,7 +318,7 @@ def _validate(net: CompletionNet, val_set: MapDataset, config: CompletionTrainCo
 
 
 def _model_card(config: CompletionTrainConfig, manifest, train_ids: list[int],
-                val_ids: list[int], result: dict) -> dict:
+                val_ids: list[int], result: dict, initial: dict) -> dict:
     """The trainer's fields of the model card (``weights.save_weights`` adds the rest)."""
     return {
         "model": "map completion v_o (" + ("plain" if config.plain else "evidential") + ")",
@@ -302,7 +329,8 @@ def _model_card(config: CompletionTrainConfig, manifest, train_ids: list[int],
         "training": {**asdict(config), "epochs_completed": result["epochs_completed"],
                      "stopped_early": result["stopped_early"],
                      "time_s": round(result["train_time_s"], 1),
-                     "recursion": "belief detached between steps"},
+                     "recursion": "belief detached between steps",
+                     **({"initialised_from": initial} if initial else {})},
         "metrics": {k: v for k, v in result.items()
                     if k == "train_loss" or k.startswith("val_")},
     }

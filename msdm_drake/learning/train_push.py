@@ -68,7 +68,11 @@ from msdm_drake.learning.push_dataset import (
 )
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.learning.push_net import PushNet, PushNetOutput, PushTensors
-from msdm_drake.learning.train_completion import resume_checkpoint, save_checkpoint
+from msdm_drake.learning.train_completion import (
+    resume_checkpoint,
+    save_checkpoint,
+    start_from_weights,
+)
 from msdm_drake.learning.training_config import TrainingConfig
 from msdm_drake.learning.weights import sha256_of
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
@@ -79,8 +83,8 @@ from msdm_drake.mapping.naive_update import NaiveWeights
 _LOG = logging.getLogger(__name__)
 #: Config fields that must be equal for a checkpoint to be resumed.
 _RESUME_FIELDS = ("completion_weights", "lr", "batch_size", "seed", "anneal_epochs",
-                  "base_channels", "levels", "max_views", "val_fraction", "split_seed",
-                  "occupied_weight", "changed_weight")
+                  "base_channels", "levels", "max_views", "min_views", "init_weights",
+                  "val_fraction", "split_seed", "occupied_weight", "changed_weight")
 
 
 @dataclass
@@ -123,7 +127,7 @@ def train_push(config: PushTrainConfig) -> dict:
                         f"be split into training and validation (val_fraction "
                         f"{config.val_fraction})")
     train_set = PushDataset(config.data_dir, train_ids, max_views=config.max_views,
-                            seed=config.seed, augment=True)
+                            seed=config.seed, augment=True, min_views=config.min_views)
     val_set = PushDataset(config.data_dir, val_ids, max_views=config.max_views, seed=config.seed)
     v_o = None
     if config.completion_weights:
@@ -131,6 +135,7 @@ def train_push(config: PushTrainConfig) -> dict:
 
     torch.manual_seed(config.seed)
     model = PushModel.create(grid, base_channels=config.base_channels, levels=config.levels)
+    initial = start_from_weights(model.net, config, lambda path: PushModel.load(path, grid))
     optimizer = torch.optim.Adam(model.net.parameters(), lr=config.lr)
     start_epoch, history, train_time = resume_checkpoint(
         config.checkpoint(), resume_fields=_resume_fields(config), net=model.net,
@@ -176,7 +181,8 @@ def train_push(config: PushTrainConfig) -> dict:
     result = {"epochs_completed": final["epoch"], "stopped_early": stopped_early,
               "train_time_s": train_time, **{k: v for k, v in final.items() if k != "epoch"},
               "history": history}
-    model.save(config.out_file, _model_card(config, manifest, train_ids, val_ids, result))
+    model.save(config.out_file, _model_card(config, manifest, train_ids, val_ids, result,
+                                            initial))
     return result
 
 
@@ -281,7 +287,7 @@ def _resume_fields(config: PushTrainConfig) -> dict:
 
 
 def _model_card(config: PushTrainConfig, manifest, train_ids: list[int], val_ids: list[int],
-                result: dict) -> dict:
+                result: dict, initial: dict) -> dict:
     """The trainer's fields of the model card (``weights.save_weights`` adds the rest)."""
     if config.completion_weights:
         beliefs = {"source": "completion model v_o", "weights": str(config.completion_weights),
@@ -301,7 +307,8 @@ def _model_card(config: PushTrainConfig, manifest, train_ids: list[int], val_ids
                          "contact, swept voxels free (push_prior)",
         "training": {**asdict(config), "epochs_completed": result["epochs_completed"],
                      "stopped_early": result["stopped_early"],
-                     "time_s": round(result["train_time_s"], 1)},
+                     "time_s": round(result["train_time_s"], 1),
+                     **({"initialised_from": initial} if initial else {})},
         "metrics": {k: v for k, v in result.items()
                     if k == "train_loss" or k.startswith("val_")},
     }

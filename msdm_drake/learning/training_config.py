@@ -17,7 +17,7 @@ from msdm_drake.errors import MsdmError
 _FIELD_RANGES = {
     "epochs": (1, 100_000), "batch_size": (1, 4096), "seed": (0, MAX_SEED),
     "split_seed": (0, MAX_SEED), "anneal_epochs": (0, 100_000), "max_minutes": (0.0, 1e6),
-    "base_channels": (1, 512), "levels": (1, 5), "max_views": (1, 1000),
+    "base_channels": (1, 512), "levels": (1, 5), "max_views": (1, 1000), "min_views": (1, 1000),
     "val_fraction": (0.0, 1.0), "occupied_weight": (0.0, 1e6), "changed_weight": (0.0, 1e6),
 }
 
@@ -38,6 +38,9 @@ class TrainingConfig:
         checkpoint_path: the checkpoint; empty means ``out_file`` with suffix ``.ckpt``.
         base_channels, levels: the U-Net's width and depth.
         max_views: the longest view sequence.
+        min_views: the shortest view sequence (lengths are uniform in [min_views, max_views]).
+        init_weights: a weights file of the same network to start from (fine-tuning); empty:
+            seeded random initialisation. Its sha256 and training time go into the card.
         val_fraction, split_seed: the seeded train / validation split by sample.
         occupied_weight: loss weight of occupied voxels relative to free ones.
         progress: show progress bars.
@@ -55,6 +58,8 @@ class TrainingConfig:
     base_channels: int = 16
     levels: int = 3
     max_views: int = 10
+    min_views: int = 1
+    init_weights: str = ""
     val_fraction: float = 0.1
     split_seed: int = 0
     occupied_weight: float = 1.0
@@ -75,3 +80,9 @@ class TrainingConfig:
             if value is not None and not low <= value <= high:
                 raise MsdmError(f"training config: {name} must be in [{low}, {high}], "
                                 f"got {value}")
+        if self.min_views > self.max_views:
+            raise MsdmError(f"training config: min_views {self.min_views} exceeds max_views "
+                            f"{self.max_views}")
+        if self.init_weights and not Path(self.init_weights).is_file():
+            raise MsdmError(f"training config: init_weights {self.init_weights}: no such "
+                            f"weights file")
