@@ -4,7 +4,7 @@
 # grew with every view (0.05 -> 0.22 of the objects' volume from 1 to 10 views, the plain
 # twin's stayed at 0.06): with l uniform in [1, 10], steps 8-10 are trained in 10-30 % of
 # the sequences only.
-#   OMP_NUM_THREADS=2 msdm train completion --data data/maps --out models/completion_ft.pt --config experiments/train/completion_finetune.yaml
+#   OMP_NUM_THREADS=2 msdm train completion --data data/maps --out models/completion_ft.pt   # then renamed to models/completion.pt --config experiments/train/completion_finetune.yaml
 init_weights: models/completion.pt
 epochs: 8
 max_minutes: 20
