@@ -286,6 +286,19 @@ def test_push_moves_the_object_and_the_belief_becomes_the_prediction(push_agent)
     assert (final["pushes"], final["failed_pushes"], final["objects_off_shelf"]) == (1, 0, [])
 
 
+def test_a_predicted_belief_never_ends_the_episode_on_completion(push_agent):
+    confident = Belief.prior(GRID)
+    confident.beta[:] = 1000.0  # complete (everything confidently free) and wrong
+    agent = PushThenLook(push_agent.planner, push_agent.candidate)
+    agent.predicted = confident
+    config = _config()
+    config.policy.stop_completion = 0.5
+    record = run_episode(SCENE, agent, 3, 0, config)
+    assert [s["action"] for s in record["steps"]] == ["push", "view"]
+    assert record["steps"][0]["completion"] == 1.0  # complete, yet the view was taken
+    assert record["final"]["stop"] == "completion"  # ... and counts once observed
+
+
 def test_blocked_push_is_aborted_and_the_fallback_view_taken(push_agent):
     config = _config(max_tracking_error=1e-4)  # any tracking lag counts as blocked
     record = run_episode(SCENE, push_agent, 1, 0, config)

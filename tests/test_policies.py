@@ -136,6 +136,9 @@ def test_config_from_yaml_and_stop_reason(tmp_path):
     assert stop_reason(belief, 5, 5) == "budget"
     assert stop_reason(belief, 1, 5) is None  # ~47 % of the voxels are unknown.
     assert stop_reason(belief, 1, 5, PolicyConfig(stop_completion=0.5)) == "completion"
+    # A predicted (post-push) belief is never complete; the budget still ends the episode.
+    assert stop_reason(belief, 1, 5, PolicyConfig(stop_completion=0.5), after_push=True) is None
+    assert stop_reason(belief, 5, 5, after_push=True) == "budget"
 
 
 def _run_views(policy, belief, n):

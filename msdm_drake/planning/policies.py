@@ -175,13 +175,18 @@ def make_policy(name: str, resources: PolicyResources) -> Policy:
 
 
 def stop_reason(belief: Belief, steps_taken: int, budget: int,
-                config: PolicyConfig = PolicyConfig()) -> str | None:
+                config: PolicyConfig = PolicyConfig(), after_push: bool = False) -> str | None:
     """Why an episode stops before its next action: ``"budget"`` once ``budget`` actions
     were taken, ``"completion"`` once ``belief.completion() >= config.stop_completion``
-    (paper Sec. II-G), else None."""
+    (paper Sec. II-G), else None.
+
+    ``after_push``: the last action was a push, so ``belief`` is v_a's prediction, not an
+    observed map; it never counts as complete. A push is chosen for the view that follows it
+    (Eq. 3-4 score the pair push + view), and a predicted belief confident enough to stop on
+    would end the episode before anything confirmed what the push did."""
     if steps_taken >= budget:
         return "budget"
-    if belief.completion() >= config.stop_completion:
+    if not after_push and belief.completion() >= config.stop_completion:
         return "completion"
     return None
 

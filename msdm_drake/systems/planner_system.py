@@ -340,7 +340,8 @@ class PlannerSystem(LeafSystem):
         return q
 
     def _decide(self, s: PlannerState, t: float, q: np.ndarray, belief: Belief) -> PlannerState:
-        reason = stop_reason(belief, s.step, self._budget, self._stop_config)
+        after_push = bool(s.records) and s.records[-1].action == "push"
+        reason = stop_reason(belief, s.step, self._budget, self._stop_config, after_push)
         if reason is not None:
             return dataclasses.replace(s, phase="done", stop=reason)
         info = DecisionInfo()
