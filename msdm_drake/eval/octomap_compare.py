@@ -29,7 +29,7 @@ from scipy.ndimage import binary_dilation
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.mapping.naive_update import MAX_RANGE
+from msdm_drake.mapping.naive_update import MAX_RANGE, pixel_points_S
 from msdm_drake.scene.observation import Observation
 
 
@@ -54,12 +54,10 @@ def frame_rays(obs: Observation, max_range: float = MAX_RANGE) -> tuple[np.ndarr
     label = label[:, :, 0] if label.ndim == 3 else label
     with np.errstate(invalid="ignore"):
         keep = (depth > 0) & ~np.isnan(depth)
-    d = np.where(np.isfinite(depth) & (depth <= max_range), depth, 2.0 * max_range)[keep]
+    d = np.where(np.isfinite(depth) & (depth <= max_range), depth, 2.0 * max_range)
     v, u = np.nonzero(keep)
-    rays_C = np.stack([u, v, np.ones_like(u)], axis=1) @ np.linalg.inv(obs.K).T
-    X_SC = obs.X_SC
-    points = (d[:, None] * rays_C) @ X_SC.rotation().matrix().T + X_SC.translation()
-    return points, np.asarray(X_SC.translation(), float), label[keep] != 0
+    points = pixel_points_S(d, obs.K, obs.X_SC, v, u)
+    return points, np.asarray(obs.X_SC.translation(), float), label[keep] != 0
 
 
 def insert_frame(octomap, resolution: float, points: np.ndarray, origin: np.ndarray,
@@ -90,8 +88,7 @@ def octomap_occupied(tree, grid: VoxelGrid) -> np.ndarray:
 def _voxels_of(points: np.ndarray, grid: VoxelGrid) -> np.ndarray:
     """Bool grid of the voxels holding any of ``points`` (S, metres)."""
     out = np.zeros(grid.shape, bool)
-    index = np.floor((points - grid.lower) / grid.voxel_size).astype(np.int64)
-    inside = np.all((index >= 0) & (index < grid.shape), axis=1)
+    index, inside = grid.index_of(points)
     out[tuple(index[inside].T)] = True
     return out
 

@@ -240,15 +240,16 @@ def observation_evidence(
         sdf = np.minimum(d, np.float32(sensor.max_range))  # +inf / beyond range: free up to it
         sdf -= z
         free = sdf > tolerance
-        band = (
-            (sdf <= tolerance)
-            & (sdf >= -sensor.max_behind_voxels * h)
-            & (d <= sensor.max_range)
-            & (lab != 0)
-        )
     if sensor.hit_rule == "end_point":
         hit_flat, hit_lab = _end_point_hits(grid, depth, label, K, obs.X_SC, sensor.max_range)
     else:
+        with np.errstate(invalid="ignore"):
+            band = (
+                (sdf <= tolerance)
+                & (sdf >= -sensor.max_behind_voxels * h)
+                & (d <= sensor.max_range)
+                & (lab != 0)
+            )
         cand = np.flatnonzero(band)
         ix, iy, iz = np.unravel_index(cand, band.shape)
         p_C = np.stack([axes[0][ix], axes[1][iy], axes[2][iz]], -1) @ X_CS.rotation().matrix().T
@@ -258,7 +259,7 @@ def observation_evidence(
         )
         hit_flat = cand[confirmed]
         hit_lab = lab.ravel()[hit_flat]
-    hits = np.zeros(band.shape, bool)
+    hits = np.zeros(free.shape, bool)
     hits.ravel()[hit_flat] = True
     free &= ~hits  # a voxel hit in this frame is not also free in it (as in OctoMap)
 
@@ -271,6 +272,15 @@ def observation_evidence(
     return Evidence(hits=hits.astype(np.float32), free=free.astype(np.float32), sem=sem)
 
 
+def pixel_points_S(depth: np.ndarray, K: np.ndarray, X_SC: RigidTransform, v: np.ndarray,
+                   u: np.ndarray) -> np.ndarray:
+    """End points ``X_SC (d K^-1 [u, v, 1])`` (N, 3) in S, metres, of pixels (v, u) (depth d
+    along z_C, pixel centres at integer coordinates)."""
+    rays_C = np.stack([u, v, np.ones_like(u)], axis=1) @ np.linalg.inv(K).T
+    p_S = (np.asarray(depth[v, u], np.float64)[:, None] * rays_C) @ X_SC.rotation().matrix().T
+    return p_S + X_SC.translation()
+
+
 def _end_point_hits(
     grid: VoxelGrid,
     depth: np.ndarray,
@@ -279,17 +289,13 @@ def _end_point_hits(
     X_SC: RigidTransform,
     max_range: float,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The ``end_point`` hit rule: flat indices of the voxels that contain the end point
-    ``X_SC (d K^-1 [u, v, 1])`` of an object pixel's ray (label != 0, 0 < d <= max_range),
-    and each one's label (that of the pixel whose end point was binned last into it)."""
+    """The ``end_point`` hit rule: flat indices of the voxels that contain the end point of
+    an object pixel's ray (label != 0, 0 < d <= max_range), and each one's label (that of
+    the pixel whose end point was binned last into it)."""
     with np.errstate(invalid="ignore"):
         keep = (label != 0) & (depth <= max_range)  # NaN (no return) compares False
     v, u = np.nonzero(keep)
-    rays_C = np.stack([u, v, np.ones_like(u)], axis=1) @ np.linalg.inv(K).T
-    p_S = (depth[v, u].astype(np.float64)[:, None] * rays_C) @ X_SC.rotation().matrix().T
-    p_S += X_SC.translation()
-    index = np.floor((p_S - grid.lower) / grid.voxel_size).astype(np.int64)
-    inside = np.all((index >= 0) & (index < grid.shape), axis=1)
+    index, inside = grid.index_of(pixel_points_S(depth, K, X_SC, v, u))
     flat = np.ravel_multi_index(tuple(index[inside].T), grid.shape)
     labels = label[v, u][inside]
     order = np.argsort(flat, kind="stable")
