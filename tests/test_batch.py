@@ -16,6 +16,7 @@ from records import untimed_steps
 from msdm_drake.cli import main
 from msdm_drake.errors import MsdmError
 from msdm_drake.eval.batch import (
+    derivable,
     derive_record,
     expected_keys,
     plan_tasks,
@@ -145,9 +146,9 @@ def test_dry_run_prints_the_plan(tmp_path, assets, capsys):
 @pytest.mark.parametrize("agent, short", [("random", 2), ("rmc", 2), ("msm", 2),
                                           ("msdm", 3), ("vpp", 3)])
 def test_a_shorter_budget_is_the_first_steps_of_a_longer_episode(assets, agent, short):
-    """No policy reads the budget: budget ``short`` = the first ``short`` steps of budget
-    ``short + 1`` (untrained models, K = 2 push candidates; msdm samples, plans and scores
-    pushes from step 3 on, its untrained v_a makes them worth less than the views)."""
+    """Budget ``short`` = the first ``short`` steps of budget ``short + 1`` (untrained
+    models, K = 2 push candidates; msdm samples, plans and scores pushes from step 3 on, its
+    untrained v_a makes them worth less than the views)."""
     import dataclasses
 
     config = _episode_config()
@@ -157,10 +158,17 @@ def test_a_shorter_budget_is_the_first_steps_of_a_longer_episode(assets, agent, 
     shorter = run_episode(SCENES["box"], agent, short, 1, config)
     longer = run_episode(SCENES["box"], agent, short + 1, 1, config)
     assert len(longer["steps"]) == short + 1 and len(shorter["steps"]) == short
-    assert untimed_steps(longer["steps"][:short]) == untimed_steps(shorter["steps"])
+    assert derivable(longer, short)
     derived = derive_record(longer, short)
     assert derived["derived_from"] == short + 1 and derived["budget"] == short
-    assert untimed_steps(derived["steps"]) == untimed_steps(shorter["steps"])
+    for steps in (longer["steps"][:short], derived["steps"]):
+        a, b = untimed_steps(steps), untimed_steps(shorter["steps"])
+        assert a[:-1] == b[:-1]
+        # The last step: the same action and metrics; its decision values differ where the
+        # longer episode weighed pushes that the shorter one's last step does not consider.
+        for last in (a[-1], b[-1]):
+            del last["decision"]
+        assert a[-1] == b[-1]
     for key in ("occ_iou", "sem_miou", "occ_ece", "sem_mece", "completion"):
         assert derived["final"][key] == pytest.approx(shorter["final"][key], abs=1e-9)
     for key in ("pushes", "steps", "failed_pushes", "stop"):
@@ -195,6 +203,14 @@ def test_derived_records_follow_the_stopping_rule():
     assert exact["final"]["stop"] == "budget" and exact["final"]["reliability"]
     with pytest.raises(ValueError):
         derive_record(_record(5, 5, "budget"), 10)
+
+
+def test_a_push_at_the_shorter_budget_s_last_step_is_not_derived():
+    record = _record(8, 10, "budget")
+    record["steps"][4]["action"] = "push"  # Step 5: with budget 5 it would have looked.
+    assert not derivable(record, 5)
+    assert derivable(record, 4) and derivable(record, 6) and derivable(record, 10)
+    assert derivable(_record(3, 10, "completion"), 5)  # Stopped before step 5.
 
 
 def test_reliability_summary_bins_match_the_metrics():

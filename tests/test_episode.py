@@ -181,7 +181,7 @@ class ScriptedViews:
     def __init__(self, views):
         self.views = list(views)
 
-    def decide(self, belief, q, step, info):
+    def decide(self, belief, q, step, info, steps_left=None):
         return ViewAction(self.views[step])
 
 
@@ -259,7 +259,7 @@ class PushThenLook:
     def reset(self, seed):
         pass
 
-    def decide(self, belief, q, step, info):
+    def decide(self, belief, q, step, info, steps_left=None):
         if step > 0:
             return ViewAction(9)
         (planned,) = self.planner.plan_candidates([dataclasses.replace(self.candidate)], q)
@@ -400,7 +400,7 @@ class LookAt:
     def reset(self, seed):
         pass
 
-    def decide(self, belief, q, step, info):
+    def decide(self, belief, q, step, info, steps_left=None):
         return ViewAction(self.view)
 
 

@@ -21,6 +21,7 @@ from msdm_drake.planning.policies import (
     stop_reason,
 )
 from msdm_drake.planning.push_motion import PushPlanner
+from msdm_drake.planning.push_reset import PushResetConfig, disturbed_columns
 from msdm_drake.scene.robot import Q_HOME
 from msdm_drake.scene.shelf import ShelfPlacement
 from msdm_drake.scene.views import CandidateViews, ViewSetConfig, make_kinematic_model, view_specs
@@ -102,9 +103,9 @@ def resources(push_model=None, planner=None, **config) -> PolicyResources:
                                  push_planner=planner)
 
 
-def decide(policy, belief, q=Q_AWAY, step=0):
+def decide(policy, belief, q=Q_AWAY, step=0, steps_left=None):
     info = DecisionInfo()
-    return policy.decide(belief, q, step, info), info
+    return policy.decide(belief, q, step, info, steps_left), info
 
 
 def test_make_policy_agents_and_errors():
@@ -214,7 +215,14 @@ def test_msdm_pushes_when_only_a_push_reveals_space():
     v = info.values
     assert v["push_gain"] > v["gamma"] * v["view_pair_gain"]
     assert action.gain == v["push_gain"] and action.fallback_view == v["best_view"]
-    assert action.predicted.alpha[:, 10].max() == 1.0  # v_a's belief, wall gone.
+    # The map takes v_a's belief (wall gone, known free) with the disturbed region forgotten.
+    region = disturbed_columns(GRID, action.candidate.start_S, action.candidate.end_S,
+                               PushResetConfig())
+    assert region[:, 10].any() and not region[:, 10].all()
+    assert action.predicted.alpha[:, 10].max() == 1.0
+    assert (action.predicted.beta[:, 10][~region[:, 10]] == E).all()
+    assert (action.predicted.alpha[region] == 1.0).all()
+    assert (action.predicted.beta[region] == 1.0).all()
     assert action.candidate.swept is not None and v["push_candidates"] == 10
     assert model.batches == [10]  # One batch for all candidates.
     assert STAGES <= set(info.timings) and info.failed_pushes == []
@@ -223,6 +231,21 @@ def test_msdm_pushes_when_only_a_push_reveals_space():
     again, _ = decide(policy, wall_belief())
     np.testing.assert_array_equal(again.candidate.start_S, action.candidate.start_S)
     np.testing.assert_array_equal(again.candidate.end_S, action.candidate.end_S)
+
+
+@pytest.mark.parametrize("agent", ["msdm", "vpp"])
+def test_no_push_on_the_budget_s_last_step(agent):
+    """A push is worth the view after it (Eq. 3): with one action left, the agents look."""
+    policy = make_policy(agent, resources(push_model=RevealingModel()))
+    if agent == "vpp":
+        decide(policy, Belief.prior(GRID))  # Sets the reference gain; vpp then pushes.
+    for steps_left, kind in ((1, ViewAction), (2, PushAction), (None, PushAction)):
+        policy.memory.reset()
+        action, info = decide(policy, wall_belief(), Q_AWAY, 1, steps_left)
+        assert isinstance(action, kind), steps_left
+    policy.memory.reset()
+    action, info = decide(policy, wall_belief(), Q_AWAY, 1, 1)
+    assert "push_candidates" not in info.values  # Nothing sampled.
 
 
 def test_msdm_views_when_a_view_pays_more():

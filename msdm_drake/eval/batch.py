@@ -4,7 +4,8 @@ results file (``msdm evaluate``).
 A batch (:func:`~msdm_drake.eval.batch_config.load_batch`) is split into *runs*
 (:class:`EpisodeTask`): one episode of one agent on one scene with one seed, at the largest of
 the budgets it still needs. A run yields one record per budget: the episode's own, and those
-read from its first steps (:func:`derive_record`; see ``batch_config`` for why that is exact).
+read from its first steps (:func:`derive_record`; see ``batch_config`` for why that is exact),
+or run on their own where the run pushed at a smaller budget's last step (:func:`derivable`).
 The records of a run are appended to the results file together, durably
 (:class:`~msdm_drake.eval.results.ResultsWriter`), as soon as the run ends.
 
@@ -248,40 +249,56 @@ def _failed_records(task: EpisodeTask, error: str, trace: str, wall_s: float) ->
             for b in task.budgets]
 
 
-def run_task(task: EpisodeTask) -> list[dict]:
-    """Runs one run and returns its records (one per budget of the task); an exception
-    becomes failed records (``status: failed``), never a raise (KeyboardInterrupt aside)."""
+def derivable(record: dict, budget: int) -> bool:
+    """Whether the record of ``budget`` is ``record``'s first steps: not when ``record``
+    pushed at step ``budget`` (< its budget), because with one action left there the agents
+    look instead (a push needs the view after it; ``Policy.decide``'s ``steps_left``)."""
+    steps = record["steps"]
+    return not (budget < int(record["budget"]) and len(steps) >= budget
+                and steps[budget - 1]["action"] == "push")
+
+
+def _run_record(task: EpisodeTask, budget: int) -> dict:
+    """One episode of the task at ``budget``, its final reliability bins added."""
     from msdm_drake.eval.episode import run_episode
 
-    started = time.perf_counter()
-    try:
-        scene = load_task_scene(task.scene, task.scene_cache)
-        if task.belief_dir is not None:
-            Path(task.belief_dir).mkdir(parents=True, exist_ok=True)
-            belief_path = Path(task.belief_dir) / (
-                f"{task.scene.name}__{task.agent}__b{task.run_budget}__s{task.seed}.npz")
-            record = run_episode(scene, task.policy, task.run_budget, task.seed,
-                                 task.episode_config, save_belief=belief_path)
+    scene = load_task_scene(task.scene, task.scene_cache)
+    if task.belief_dir is not None:
+        Path(task.belief_dir).mkdir(parents=True, exist_ok=True)
+        belief_path = Path(task.belief_dir) / (
+            f"{task.scene.name}__{task.agent}__b{budget}__s{task.seed}.npz")
+        record = run_episode(scene, task.policy, budget, task.seed, task.episode_config,
+                             save_belief=belief_path)
+        with np.load(belief_path) as saved:
+            reliability = reliability_summary(**{k: saved[k] for k in saved.files})
+    else:
+        with tempfile.TemporaryDirectory(prefix="msdm_belief_") as tmp:
+            belief_path = Path(tmp) / "belief.npz"
+            record = run_episode(scene, task.policy, budget, task.seed, task.episode_config,
+                                 save_belief=belief_path)
             with np.load(belief_path) as saved:
                 reliability = reliability_summary(**{k: saved[k] for k in saved.files})
-        else:
-            with tempfile.TemporaryDirectory(prefix="msdm_belief_") as tmp:
-                belief_path = Path(tmp) / "belief.npz"
-                record = run_episode(scene, task.policy, task.run_budget, task.seed,
-                                     task.episode_config, save_belief=belief_path)
-                with np.load(belief_path) as saved:
-                    reliability = reliability_summary(**{k: saved[k] for k in saved.files})
+    record["final"]["reliability"] = reliability
+    return {"scene": task.scene.name, "agent": task.agent, "budget": record["budget"],
+            "seed": record["seed"], "steps": record["steps"], "final": record["final"],
+            "status": "ok", "scene_set": task.scene.scene_set, "policy": task.policy,
+            "models": task.models}
+
+
+def run_task(task: EpisodeTask) -> list[dict]:
+    """Runs one run and returns its records (one per budget of the task: read from the run
+    where :func:`derivable`, else run at that budget too); an exception becomes failed
+    records (``status: failed``), never a raise (KeyboardInterrupt aside)."""
+    started = time.perf_counter()
+    try:
+        record = _run_record(task, task.run_budget)
+        return [derive_record(record, b) if derivable(record, b) else _run_record(task, b)
+                for b in task.budgets]
     except Exception as e:  # noqa: BLE001 - a failing episode must not stop the batch.
         message = str(e).strip().splitlines()[0] if str(e).strip() else ""
         error = f"{type(e).__name__}: {message}" if message else type(e).__name__
         trace = "".join(traceback.format_exception(e)[-12:])
         return _failed_records(task, error, trace, time.perf_counter() - started)
-    record["final"]["reliability"] = reliability
-    record = {"scene": task.scene.name, "agent": task.agent, "budget": record["budget"],
-              "seed": record["seed"], "steps": record["steps"], "final": record["final"],
-              "status": "ok", "scene_set": task.scene.scene_set, "policy": task.policy,
-              "models": task.models}
-    return [derive_record(record, b) for b in task.budgets]
 
 
 # Backends.
@@ -614,6 +631,7 @@ def expected_keys(batch: Batch) -> set[tuple]:
 __all__ = [
     "BatchSummary",
     "EpisodeTask",
+    "derivable",
     "derive_record",
     "expected_keys",
     "load_task_scene",

@@ -42,13 +42,14 @@ it runs (``random``, ``rmc``, ``msm``, ``msdm``, ``vpp``; default: ``name``);
 
 **Budgets.** With ``derive_budgets`` (default) each (scene, agent, seed) runs once at the
 largest budget and every smaller budget's record is read from that episode's first steps
-(:func:`~msdm_drake.eval.batch.derive_record`). This is exact because no policy reads the
-budget: ``Policy.decide`` gets the belief, the arm configuration and the step index only,
-the budget enters solely through the stopping rule (``stop_reason``: budget first, then
-completion), so a budget-5 episode is the budget-10 episode stopped after step 5.
-``tests/test_batch.py`` checks it (budget 2 vs the first two steps of budget 3, for
-``random`` and ``msm``). :data:`BUDGET_AWARE_AGENTS` lists policies for which it would not hold
-(none); they are run once per budget.
+(:func:`~msdm_drake.eval.batch.derive_record`). This is exact because the budget enters a
+decision only through ``Policy.decide``'s ``steps_left``, and only to rule out a push when
+one action is left (a push needs the view after it); the stopping rule (``stop_reason``:
+budget first, then completion) does the rest. So a budget-5 episode is the budget-10
+episode stopped after step 5 unless the latter pushed at step 5; such a record is run on its
+own (:func:`~msdm_drake.eval.batch.derivable`). ``tests/test_batch.py`` checks it (budget 2
+vs the first two steps of budget 3, for every agent). :data:`BUDGET_AWARE_AGENTS` lists
+policies for which it would not hold (none); they are run once per budget.
 
 Paths (scene folders, weights, the scenario) are looked up in the working directory, then in
 the source checkout (:func:`~msdm_drake.eval.episode.locate`); ``results`` is relative to the

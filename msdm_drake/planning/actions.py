@@ -37,8 +37,9 @@ class PushAction:
 
     Attributes:
         candidate: the push, planned (``candidate.plan`` and ``candidate.swept`` set).
-        predicted: the belief after the push as predicted by v_a; the belief becomes this
-            once the push has been executed.
+        predicted: the belief the map becomes once the push has been executed: v_a's
+            prediction with the disturbed region forgotten (:mod:`~msdm_drake.planning.
+            push_reset`).
         fallback_view: the view to take instead if the push cannot be executed.
         gain: IG(best view | predicted belief) that made the policy choose the push.
     """
@@ -79,7 +80,9 @@ class Policy(Protocol):
     def reset(self, seed: int) -> None:
         """Starts an episode; all randomness of the episode derives from ``seed``."""
 
-    def decide(self, belief: Belief, q: np.ndarray, step: int,
-               info: DecisionInfo) -> ViewAction | PushAction:
+    def decide(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
+               steps_left: int | None = None) -> ViewAction | PushAction:
         """The next action given the belief, the arm configuration q (rad) and the 0-based
-        step; fills ``info``."""
+        step; fills ``info``. ``steps_left`` counts the actions the budget still allows,
+        this one included (None: unbounded); a push is scored with the view after it
+        (Eq. 3), so no push is chosen when it is 1."""

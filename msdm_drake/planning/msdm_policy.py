@@ -17,8 +17,10 @@ Each decision, on the current belief Φ_t:
    call; ``θ*, v_θ* = argmax_θ max_v IG(v | Φ̃_θ)`` (Eq. 3). After a push every view may be
    taken (the camera has left the views; see "Views visited").
 6. **Decision** (Eq. 4): the view ``v_t*`` if ``γ IG(v_t*, v_t+1*) > IG(v_θ* | Φ̃_θ*)``, else
-   the push θ* (a :class:`PushAction` carrying Φ̃_θ* and ``fallback_view = v_t*``). No
-   candidate, or none planned, means the view.
+   the push θ* (a :class:`PushAction` carrying Φ̃_θ*, its disturbed region forgotten
+   (:mod:`~msdm_drake.planning.push_reset`), and ``fallback_view = v_t*``). No
+   candidate, or none planned, means the view; so does the budget's last step (steps 2-5
+   are skipped: a push is worth the view after it, and none is left).
 
 With ``lazy_planning`` steps 3-5 are reordered to plan as little as possible: every
 candidate gets the swept volume of the gripper moved along its straight entry and push
@@ -45,6 +47,7 @@ from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.actions import DecisionInfo, PushAction, ViewAction
 from msdm_drake.planning.policies import PolicyBase, PolicyResources
+from msdm_drake.planning.push_reset import reset_disturbed
 from msdm_drake.planning.push_sampler import PushCandidate, gripper_footprint, sample_pushes
 
 #: Push timing stages, always present in ``info.timings`` of the agents that push.
@@ -136,6 +139,14 @@ class PushBranch:
         info.timings["push_prediction"] += time.perf_counter() - started
         return [b for b, _ in out]
 
+    def action(self, candidate: PushCandidate, predicted: Belief, fallback_view: int,
+               gain: float) -> PushAction:
+        """The push action: the map takes ``predicted`` (v_a's) with the push's disturbed
+        region forgotten (``push_reset``)."""
+        after = reset_disturbed(predicted, candidate.start_S, candidate.end_S,
+                                self.resources.config.push_reset)
+        return PushAction(candidate, after, fallback_view=fallback_view, gain=gain)
+
     def gains(self, beliefs: list[Belief], info: DecisionInfo) -> np.ndarray:
         """(B, V) OIG of every view on every belief, one batched call."""
         started = time.perf_counter()
@@ -173,14 +184,16 @@ class MsdmPolicy(PolicyBase):
         a, _, pair = self._pair_choice(gains, info)
         view_value = self.config.gamma * pair
         info.values.update(gamma=self.config.gamma, view_value=view_value)
-        push = self._best_push(belief, q, seed, view_value, info)
         view = ViewAction(a, float(gains.single[a]))
+        if not self._may_push():
+            return view
+        push = self._best_push(belief, q, seed, view_value, info)
         if push is None:
             return view
         info.values.update(push_gain=push.gain, push_view=float(push.view))
         if view_value > push.gain:  # Eq. (4)
             return view
-        return PushAction(push.candidate, push.predicted, fallback_view=a, gain=push.gain)
+        return self.branch.action(push.candidate, push.predicted, a, push.gain)
 
     def _best_push(self, belief: Belief, q: np.ndarray, seed: int, view_value: float,
                    info: DecisionInfo) -> ScoredPush | None:

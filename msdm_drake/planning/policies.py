@@ -326,10 +326,12 @@ class PolicyBase:
         self.seed = int(seed)
         self.rng = np.random.default_rng(self.seed)
         self.memory.reset()
+        self.steps_left: int | None = None
 
-    def decide(self, belief: Belief, q: np.ndarray, step: int,
-               info: DecisionInfo) -> ViewAction | PushAction:
+    def decide(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
+               steps_left: int | None = None) -> ViewAction | PushAction:
         started = time.perf_counter()
+        self.steps_left = steps_left
         self.memory.observe(q)
         action = self._decide(belief, np.asarray(q, float), step, info)
         info.timings["total"] = time.perf_counter() - started
@@ -339,6 +341,10 @@ class PolicyBase:
 
     def _decide(self, belief, q, step, info):
         raise NotImplementedError
+
+    def _may_push(self) -> bool:
+        """Whether a push fits the budget: it needs the view after it (Eq. 3)."""
+        return self.steps_left is None or self.steps_left >= 2
 
     def _view_gains(self, belief: Belief, info: DecisionInfo) -> ViewGains:
         started = time.perf_counter()

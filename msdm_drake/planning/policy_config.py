@@ -7,6 +7,7 @@ Load with ``msdm_drake.config_files.load_config(path, PolicyConfig)`` (i.e.
     k_pushes: 10
     push_sampler: {min_length: 0.05, max_length: 0.15}
     vpp_threshold: 0.6
+    push_reset: {keep: 0.0, reach: 0.15}
 """
 
 # No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
@@ -15,6 +16,7 @@ from dataclasses import dataclass, field
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE
+from msdm_drake.planning.push_reset import PushResetConfig
 from msdm_drake.planning.push_sampler import PushSamplerConfig
 
 #: Agent names, in the order of the paper's Fig. 3.
@@ -51,6 +53,8 @@ class PolicyConfig:
         vpp_max_consecutive_pushes: pushes the vpp agent makes in a row before it must
             look again.
         push_sampler: push sampling parameters (paper Sec. II-F); ``k`` is ignored.
+        push_reset: what the map keeps of v_a's prediction in the region an executed push
+            disturbed (:mod:`~msdm_drake.planning.push_reset`; default: nothing).
     """
 
     gamma: float = 1.1
@@ -64,6 +68,7 @@ class PolicyConfig:
     vpp_threshold: float = 0.6
     vpp_max_consecutive_pushes: int = 1
     push_sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
+    push_reset: PushResetConfig = field(default_factory=PushResetConfig)
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
@@ -84,3 +89,4 @@ class PolicyConfig:
             raise MsdmError(f"policy: vpp_max_consecutive_pushes must be >= 0, got "
                             f"{self.vpp_max_consecutive_pushes}")
         self.push_sampler.validate()
+        self.push_reset.validate()

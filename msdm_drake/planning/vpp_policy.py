@@ -14,8 +14,8 @@ Each decision, on the current belief:
    on the uniform prior the first view's gain is held down by the half-opaque unknown
    space, and later gains exceed it).
 2. **Switch**: push only if ``g < vpp_threshold * g_0`` and fewer than
-   ``vpp_max_consecutive_pushes`` pushes were chosen in a row (after a push it looks).
-   Otherwise take the view.
+   ``vpp_max_consecutive_pushes`` pushes were chosen in a row (after a push it looks) and
+   it is not the budget's last step. Otherwise take the view.
 3. **Heuristic push**: sample K candidates (as ``msdm``), give each the straight-line
    gripper sweep, and score it by :func:`occlusion_score`: the uncertain voxels hidden
    behind confident-occupied ones that lie in the shadow (seen from the opening, along
@@ -23,9 +23,10 @@ Each decision, on the current belief:
    push could uncover by moving an occluder. Candidates with a positive score are
    motion-planned best first until one plan succeeds (failures go to
    ``info.failed_pushes``); that one is scored again with its planned sweep.
-4. The push's post-push belief is v_a's prediction (one network pass), like ``msdm``'s;
-   ``PushAction.gain`` is the best view's OIG on it. No candidate with a positive score, or
-   none planned: the view.
+4. The push's post-push belief is v_a's prediction (one network pass), like ``msdm``'s, and
+   the map forgets its disturbed region likewise (:mod:`~msdm_drake.planning.push_reset`);
+   ``PushAction.gain`` is the best view's OIG on the prediction. No candidate with a
+   positive score, or none planned: the view.
 
 ``info.values``: ``best_view``, ``view_gain``, ``reference_gain`` (``g_0``),
 ``vpp_threshold`` and, when it considered pushing, ``push_candidates``, ``push_planned``,
@@ -39,7 +40,7 @@ import time
 import numpy as np
 from scipy.ndimage import binary_dilation
 
-from msdm_drake.planning.actions import PushAction, ViewAction
+from msdm_drake.planning.actions import ViewAction
 from msdm_drake.planning.msdm_policy import PUSH_STAGES, PushBranch
 from msdm_drake.planning.policies import PolicyBase, PolicyResources
 from msdm_drake.planning.push_sampler import PushSamplerConfig
@@ -96,7 +97,8 @@ class VppPolicy(PolicyBase):
                            vpp_threshold=c.vpp_threshold)
         view = ViewAction(a, g)
         if (g >= c.vpp_threshold * self.reference_gain
-                or self.memory.pushes_in_a_row >= c.vpp_max_consecutive_pushes):
+                or self.memory.pushes_in_a_row >= c.vpp_max_consecutive_pushes
+                or not self._may_push()):
             return view
         for stage in PUSH_STAGES:
             info.timings.setdefault(stage, 0.0)
@@ -109,7 +111,7 @@ class VppPolicy(PolicyBase):
         info.timings["push_ig"] += time.perf_counter() - started
         v = int(np.argmax(post))
         info.values.update(push_gain=float(post[v]), push_view=float(v))
-        return PushAction(candidate, predicted, fallback_view=a, gain=float(post[v]))
+        return self.branch.action(candidate, predicted, a, float(post[v]))
 
     def _heuristic_push(self, belief, q, seed, info):
         branch = self.branch

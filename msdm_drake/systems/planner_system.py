@@ -7,8 +7,8 @@ unrestricted update (every ``period`` seconds) by a small state machine:
 ``decide``
     Stop (phase ``done``) when :func:`~msdm_drake.planning.policies.stop_reason` says so
     (``budget`` actions taken, or the belief's completion reached ``stop_completion``).
-    Otherwise call ``policy.decide(belief, q, step, info)`` (wall time = the step's
-    ``decision_s``) and plan the action's *legs*, trajectories followed one after the
+    Otherwise call ``policy.decide(belief, q, step, info, steps_left)`` (``steps_left`` =
+    budget - step; wall time = the step's ``decision_s``) and plan the action's *legs*, trajectories followed one after the
     other:
 
     * :class:`ViewAction` → one ``move`` leg to the view (:mod:`~msdm_drake.systems.
@@ -346,7 +346,8 @@ class PlannerSystem(LeafSystem):
             return dataclasses.replace(s, phase="done", stop=reason)
         info = DecisionInfo()
         started = time.perf_counter()
-        action = self.policy.decide(belief, q.copy(), s.step, info)
+        action = self.policy.decide(belief, q.copy(), s.step, info,
+                                    steps_left=self._budget - s.step)
         decision_s = time.perf_counter() - started
         s = dataclasses.replace(s, action=action, push=None, failed_push="", info=info,
                                 decision_s=decision_s)

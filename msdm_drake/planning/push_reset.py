@@ -1,0 +1,93 @@
+"""What the map keeps of v_a's prediction once a push has been executed.
+
+The policies value a push by v_a's predicted belief (Eq. 3). After the push is executed the
+map takes that prediction, except in the *disturbed region*, where the map forgets: there
+every concentration keeps only ``keep`` of its evidence above the uniform prior,
+``alpha <- 1 + keep (alpha - 1)``, ``beta <- 1 + keep (beta - 1)`` and likewise each
+semantic concentration of the region's columns. With the default ``keep = 0`` the region
+is unknown again, so the 95 % completion rule cannot end the episode before the region has
+been looked at again, and v_o rebuilds it from the views that follow, as it builds any
+unobserved space.
+
+Why: v_a cannot yet say where a pushed object went (on held-out pushes its predicted
+occupancy IoU is below "nothing moved"; README, v_a). A thin object shoved along its thin
+axis by a few centimetres leaves hardly a voxel where it was, and v_o, trained on static
+scenes, trusts a confident prior: on hc_00_wall a push took the map from IoU 0.85 to 0.34,
+the view after it only back to 0.52, and completion stayed at 95 %, so the episode ended
+there. With the region forgotten the same push and the views after it ended at 0.84
+(five pushed handcrafted episodes: mean 0.60 with v_a's prediction kept, 0.82 forgotten,
+when, in addition, no push is taken on a budget's last step).
+
+The region: the columns whose centre lies within ``half_width`` of the push line (the
+fingertip's start -> end in the plane) and between ``behind`` before the start and
+``reach`` beyond the end, all heights: the gripper, what it shoves, and what that shoves.
+Points and lengths are metres in the shelf frame S; arrays are in the grid's ``[x, y, z]``
+order.
+"""
+
+# No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.grid import VoxelGrid
+
+
+@dataclass
+class PushResetConfig:
+    """The disturbed region of an executed push and what the map keeps there.
+
+    Attributes:
+        keep: share of the evidence above the prior kept in the region, in [0, 1]
+            (0: forget it, 1: keep v_a's prediction unchanged).
+        behind: the region starts this far before the push start, m.
+        reach: the region ends this far beyond the push end, m.
+        half_width: the region's half width across the push line, m.
+    """
+
+    keep: float = 0.0
+    behind: float = 0.05
+    reach: float = 0.15
+    half_width: float = 0.10
+
+    def validate(self) -> None:
+        """Raise :class:`MsdmError` unless the parameters are consistent."""
+        if not 0.0 <= self.keep <= 1.0:
+            raise MsdmError(f"policy: push_reset.keep {self.keep} is not in [0, 1]")
+        for name in ("behind", "reach", "half_width"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value >= 0.0):
+                raise MsdmError(f"policy: push_reset.{name} must be a finite length >= 0 m, "
+                                f"got {value}")
+
+
+def disturbed_columns(grid: VoxelGrid, start_S: np.ndarray, end_S: np.ndarray,
+                      config: PushResetConfig) -> np.ndarray:
+    """(X, Y) bool: the columns of the disturbed region of the push ``start_S -> end_S``
+    (fingertip points, m, in S; only x and y are used)."""
+    start, end = np.asarray(start_S, float)[:2], np.asarray(end_S, float)[:2]
+    length = float(np.linalg.norm(end - start))
+    if not length > 0.0:
+        raise MsdmError(f"push reset: the push from {start_S} to {end_S} has no length")
+    ux, uy = (end - start) / length
+    xs, ys, _ = grid.axis_centres()
+    dx, dy = xs[:, None] - start[0], ys[None, :] - start[1]
+    along = dx * ux + dy * uy
+    across = np.abs(dx * uy - dy * ux)
+    return ((along >= -config.behind) & (along <= length + config.reach)
+            & (across <= config.half_width))
+
+
+def reset_disturbed(belief: Belief, start_S: np.ndarray, end_S: np.ndarray,
+                    config: PushResetConfig) -> Belief:
+    """A copy of ``belief`` with the disturbed region of the push discounted to ``keep``
+    (module docstring); the belief outside the region is unchanged."""
+    columns = disturbed_columns(VoxelGrid(belief.voxel_size), start_S, end_S, config)
+    out = belief.copy()
+    keep = np.float32(config.keep)
+    for field in (out.alpha, out.beta, out.sem):
+        field[columns] = 1.0 + keep * (field[columns] - 1.0)
+    return out
