@@ -6,7 +6,11 @@ import pytest
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.planning.push_reset import PushResetConfig, disturbed_columns, reset_disturbed
+from msdm_drake.planning.push_reset import (
+    PushResetConfig,
+    disturbed_columns,
+    reset_disturbed,
+)
 
 GRID = VoxelGrid(0.01)
 START, END = np.array([0.0, 0.10, 0.05]), np.array([0.10, 0.10, 0.05])  # 10 cm along +x_S
