@@ -81,7 +81,7 @@ def main() -> None:
     _, val_ids = split_scenes(len(manifest.shards), 0.2, 0)
     grid = VoxelGrid(manifest.voxel_size)
     xs, ys, zs = (torch.as_tensor(c, dtype=torch.float32) for c in grid.axis_centres())
-    v_o = CompletionModel.load(args.completion, grid).net.eval()
+    v_o = CompletionModel.load(args.completion, grid)
     rows = {"belief": [], "truth": []}
     loader = DataLoader(PushDataset(args.data, val_ids, max_views=10, seed=0), batch_size=8,
                         collate_fn=collate_pushes)

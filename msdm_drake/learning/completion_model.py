@@ -4,6 +4,12 @@
 gradients in float32 on the CPU. The object is a plain Python member of a Drake system,
 never part of its state; only the returned ``Belief`` (numpy) goes into state.
 
+An evidential model may carry a post-hoc semantic calibration, ``semantic_evidence_scale``
+s (the weights config's ``calibration``; 1 when absent): every update's semantic evidence is
+multiplied by s, ``sem <- 1 + s (sem - 1)``, before the belief goes out (and hence into the
+next update). The trained semantic head is under-confident (its evidence is held down by the
+KL term on misleading evidence); ``experiments/fit_semantic_scale.py`` fits s on training maps.
+
 The plain twin returns the same ``Belief`` type, its probabilities times fixed pseudo-counts
 (``alpha + beta = networks.PLAIN_OCC_PSEUDO_COUNT = 2``, semantic total ``NUM_CLASSES``), so
 its mean is the network's probability and its concentration says nothing: it is marked
@@ -42,15 +48,24 @@ class CompletionModel:
     Attributes:
         net: the torch module (train it directly; ``update`` uses it as it is).
         voxel_size: the grid's voxel edge, metres.
+        semantic_evidence_scale: s of the module docstring (1: none).
     """
 
-    def __init__(self, net: CompletionNet, voxel_size: float):
+    def __init__(self, net: CompletionNet, voxel_size: float,
+                 semantic_evidence_scale: float = 1.0):
         grid = VoxelGrid(voxel_size)
         if grid.shape != net.config.shape:
             raise MsdmError(f"network grid {net.config.shape} does not match voxel size "
                             f"{voxel_size} m (grid {grid.shape})")
+        scale = float(semantic_evidence_scale)
+        if not (np.isfinite(scale) and scale > 0.0):
+            raise MsdmError(f"semantic_evidence_scale must be a positive number, got {scale}")
+        if scale != 1.0 and not net.config.evidential:
+            raise MsdmError("a plain (non-evidential) completion model has no semantic "
+                            "evidence to scale")
         self.net = net
         self.voxel_size = float(voxel_size)
+        self.semantic_evidence_scale = scale
 
     @classmethod
     def create(cls, grid: VoxelGrid, *, evidential: bool = True, base_channels: int = 32,
@@ -77,7 +92,8 @@ class CompletionModel:
                 "num_classes": cfg.num_classes, "evidential": cfg.evidential,
                 "architecture": {"name": ARCHITECTURE, "base_channels": cfg.base_channels,
                                  "levels": cfg.levels,
-                                 "evidence_residual": cfg.evidence_residual}}
+                                 "evidence_residual": cfg.evidence_residual},
+                "calibration": {"semantic_evidence_scale": self.semantic_evidence_scale}}
 
     def save(self, path: str | os.PathLike, card: dict) -> dict:
         """Write the weights file and its model card (``card`` adds the trainer's fields)."""
@@ -102,7 +118,16 @@ class CompletionModel:
         if evidential is not None and bool(cfg.get("evidential")) != evidential:
             want, got = ("evidential", "plain") if evidential else ("plain", "evidential")
             raise MsdmError(f"weights file {path} holds a {got} completion model, not {want}")
-        return cls(net, float(cfg["voxel_size"]))
+        calibration = cfg.get("calibration", {})
+        scale = calibration.get("semantic_evidence_scale", 1.0) \
+            if isinstance(calibration, dict) else None
+        if not isinstance(scale, (int, float)) or isinstance(scale, bool):
+            raise MsdmError(f"weights file {path}: calibration.semantic_evidence_scale must be "
+                            f"a number, got {scale!r}")
+        try:
+            return cls(net, float(cfg["voxel_size"]), scale)
+        except MsdmError as e:
+            raise MsdmError(f"weights file {path}: {e}") from None
 
     def update(self, belief: Belief, evidence: Evidence) -> Belief:
         """The posterior belief after one observation's evidence (numpy float32 in and out)."""
@@ -139,10 +164,13 @@ class CompletionModel:
                                      stack(e.sem for e in evidences))
         with torch.no_grad():
             out = self.net(belief_t, evidence_t).belief
+        sem = out.sem
+        if self.semantic_evidence_scale != 1.0:
+            sem = 1.0 + self.semantic_evidence_scale * (sem - 1.0)
 
         def array(t):
             return np.ascontiguousarray(t.numpy(), dtype=np.float32)
 
-        return [Belief(alpha=array(out.alpha[i]), beta=array(out.beta[i]), sem=array(out.sem[i]),
+        return [Belief(alpha=array(out.alpha[i]), beta=array(out.beta[i]), sem=array(sem[i]),
                        voxel_size=self.voxel_size, dogmatic=not self.evidential)
                 for i in range(len(beliefs))]

@@ -56,7 +56,6 @@ from msdm_drake.learning.evidential_loss import (
 from msdm_drake.learning.map_dataset import split_scenes
 from msdm_drake.learning.networks import (
     BeliefTensors,
-    CompletionNet,
     EvidenceTensors,
     prior_belief,
 )
@@ -131,7 +130,8 @@ def train_push(config: PushTrainConfig) -> dict:
     val_set = PushDataset(config.data_dir, val_ids, max_views=config.max_views, seed=config.seed)
     v_o = None
     if config.completion_weights:
-        v_o = CompletionModel.load(config.completion_weights, grid).net.eval()
+        v_o = CompletionModel.load(config.completion_weights, grid)
+        v_o.net.eval()
 
     torch.manual_seed(config.seed)
     model = PushModel.create(grid, base_channels=config.base_channels, levels=config.levels)
@@ -186,11 +186,12 @@ def train_push(config: PushTrainConfig) -> dict:
     return result
 
 
-def pre_push_beliefs(v_o: CompletionNet | None, batch: PushBatch) -> BeliefTensors:
+def pre_push_beliefs(v_o: CompletionModel | None, batch: PushBatch) -> BeliefTensors:
     """The belief after each sequence's views, from the uniform prior, without gradients.
 
     Args:
-        v_o: the completion network, applied once per view; None for the naive update
+        v_o: the completion model, applied once per view as ``CompletionModel.update``
+            applies it (its ``semantic_evidence_scale`` included); None for the naive update
             (``NaiveWeights`` defaults: the prior plus the weighted sums of the evidence).
         batch: the pushes; padded views (``valid`` False) leave the belief unchanged.
 
@@ -204,13 +205,15 @@ def pre_push_beliefs(v_o: CompletionNet | None, batch: PushBatch) -> BeliefTenso
         return BeliefTensors(belief.alpha + w.hit * batch.hits.sum(1),
                              belief.beta + w.free * batch.free.sum(1),
                              belief.sem + w.semantic * batch.sem.sum(1))
+    scale = v_o.semantic_evidence_scale
     with torch.no_grad():
         for t in range(steps):
             idx = batch.valid[:, t].nonzero().squeeze(1)
-            out = v_o(BeliefTensors(*(f[idx] for f in belief)),
-                      EvidenceTensors(batch.hits[idx, t], batch.free[idx, t], batch.sem[idx, t]))
-            belief = BeliefTensors(*(f.index_copy(0, idx, new)
-                                     for f, new in zip(belief, out.belief)))
+            out = v_o.net(BeliefTensors(*(f[idx] for f in belief)),
+                          EvidenceTensors(batch.hits[idx, t], batch.free[idx, t],
+                                          batch.sem[idx, t])).belief
+            out = out._replace(sem=1.0 + scale * (out.sem - 1.0))
+            belief = BeliefTensors(*(f.index_copy(0, idx, new) for f, new in zip(belief, out)))
     return belief
 
 
@@ -235,7 +238,7 @@ def _push_losses(out: PushNetOutput, batch: PushBatch, config: PushTrainConfig,
             + chg.sum(dims) / change_weight.sum(dims))
 
 
-def _validate(net: PushNet, v_o: CompletionNet | None, val_set: PushDataset,
+def _validate(net: PushNet, v_o: CompletionModel | None, val_set: PushDataset,
               config: PushTrainConfig, kl_weight: float) -> dict:
     """Validation loss, post-push metrics and the "nothing moved" baseline, means over pushes."""
     net.eval()
