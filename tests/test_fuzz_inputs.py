@@ -33,8 +33,8 @@ from synthetic_depth import intrinsics, look_at
 
 from msdm_drake.cli import main
 from msdm_drake.errors import MsdmError
+from msdm_drake.learning.checkpoints import resume_checkpoint
 from msdm_drake.learning.completion_model import CompletionModel
-from msdm_drake.learning.train_completion import resume_checkpoint
 from msdm_drake.learning.weights import card_path, save_weights, sha256_of
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid

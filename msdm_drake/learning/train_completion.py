@@ -27,7 +27,6 @@ with ``weights.save_weights``. The same config and seed give the same weights.
 ``save_checkpoint`` and ``resume_checkpoint`` are shared with the push trainer (``train_push``).
 """
 
-import json
 import logging
 import time
 from dataclasses import asdict, dataclass
@@ -39,6 +38,11 @@ from torch.utils.data import DataLoader
 from tqdm import tqdm
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.learning.checkpoints import (
+    resume_checkpoint,
+    save_checkpoint,
+    start_from_weights,
+)
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.evidential_loss import (
     annealing_coefficient,
@@ -63,17 +67,13 @@ from msdm_drake.learning.networks import (
     prior_belief,
 )
 from msdm_drake.learning.training_config import TrainingConfig
-from msdm_drake.learning.weights import atomic_torch_save, card_path, safe_torch_load
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.metrics import evaluate_belief
 
 _LOG = logging.getLogger(__name__)
-_CHECKPOINT_VERSION = 1
 #: ``mapping.metrics.evaluate_belief`` keys reported (with prefix ``val_``) each epoch.
 _VAL_METRICS = ("occ_iou", "occ_ece", "sem_miou", "sem_mece")
-#: Resume fields added later, with the value older checkpoints (which lack them) were made with.
-_LATER_RESUME_FIELDS = {"min_views": 1, "init_weights": ""}
 #: Config fields that must be equal for a checkpoint to be resumed.
 _RESUME_FIELDS = ("plain", "lr", "batch_size", "seed", "anneal_epochs", "base_channels",
                   "levels", "evidence_residual", "max_views", "min_views", "init_weights",
@@ -186,75 +186,6 @@ def _resume_fields(config: CompletionTrainConfig) -> dict:
     fields = {name: getattr(config, name) for name in _RESUME_FIELDS}
     fields["data_dir"] = str(Path(config.data_dir).resolve())
     return fields
-
-
-def save_checkpoint(path: Path, *, epoch: int, net: torch.nn.Module,
-                    optimizer: torch.optim.Optimizer, history: list[dict], train_time_s: float,
-                    resume_fields: dict, what: str) -> None:
-    """Write a checkpoint atomically: model, optimiser, ``epoch`` (epochs done), the torch RNG
-    state, ``history``, training seconds, the config fields a resume must match and the
-    trainer ``what`` (``"completion"``, ``"push"``)."""
-    atomic_torch_save(
-        {"version": _CHECKPOINT_VERSION, "trainer": what, "epoch": epoch,
-         "model": net.state_dict(),
-         "optimizer": optimizer.state_dict(), "torch_rng": torch.get_rng_state(),
-         "history": history, "train_time_s": train_time_s, "resume_fields": resume_fields},
-        path,
-    )
-
-
-def start_from_weights(net: torch.nn.Module, config: TrainingConfig, load) -> dict:
-    """Copy the weights of ``config.init_weights`` (``load(path)`` returns a model with a
-    ``net``) into ``net`` and return what the model card records of them ({} without one).
-
-    Raises:
-        MsdmError: when the file's network differs from ``net`` (architecture, grid, head).
-    """
-    if not config.init_weights:
-        return {}
-    source = load(config.init_weights).net
-    if source.config != net.config:
-        raise MsdmError(f"init_weights {config.init_weights}: its network {source.config} "
-                        f"differs from the configured one {net.config}")
-    net.load_state_dict(source.state_dict())
-    card = json.loads(card_path(config.init_weights).read_text())  # verified by ``load``
-    return {"file": str(config.init_weights), "sha256": card.get("sha256"),
-            "time_s": card.get("training", {}).get("time_s"),
-            "epochs_completed": card.get("training", {}).get("epochs_completed")}
-
-
-def resume_checkpoint(path: Path, *, resume_fields: dict, net: torch.nn.Module,
-                      optimizer: torch.optim.Optimizer,
-                      what: str) -> tuple[int, list[dict], float]:
-    """Load the checkpoint at ``path`` if there is one into ``net``, ``optimizer`` and the
-    torch RNG: (next epoch, history, training seconds so far); (0, [], 0) without one.
-
-    Refuses (``MsdmError``) another version, another trainer ``what`` (``"completion"``,
-    ``"push"``; checkpoints without the field are completion ones), a ``resume_fields`` value
-    that differs, or a state that does not fit.
-    """
-    if not path.exists():
-        return 0, [], 0.0
-    ck = safe_torch_load(path, "checkpoint")
-    if not isinstance(ck, dict) or ck.get("version") != _CHECKPOINT_VERSION:
-        raise MsdmError(f"checkpoint {path} is not a version {_CHECKPOINT_VERSION} "
-                        f"{what} checkpoint")
-    if ck.get("trainer", "completion") != what:
-        raise MsdmError(f"checkpoint {path} is a {ck.get('trainer')} checkpoint, not {what}")
-    made_with = {**_LATER_RESUME_FIELDS, **ck["resume_fields"]}
-    differ = [k for k in resume_fields if made_with.get(k) != resume_fields[k]]
-    if differ:
-        k = differ[0]
-        raise MsdmError(f"checkpoint {path} was made with {k} = {made_with.get(k)!r}, "
-                        f"this config has {resume_fields[k]!r}; delete the checkpoint or "
-                        f"restore {k}")
-    try:
-        net.load_state_dict(ck["model"])
-        optimizer.load_state_dict(ck["optimizer"])
-    except (KeyError, RuntimeError, ValueError) as e:
-        raise MsdmError(f"checkpoint {path} does not fit the model ({e})") from e
-    torch.set_rng_state(ck["torch_rng"])
-    return int(ck["epoch"]), list(ck["history"]), float(ck["train_time_s"])
 
 
 def _step_losses(out: NetOutput, gt_occ: torch.Tensor, gt_sem_onehot: torch.Tensor,

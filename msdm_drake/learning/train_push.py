@@ -47,6 +47,11 @@ from torch.utils.data import DataLoader
 from tqdm import tqdm
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.learning.checkpoints import (
+    resume_checkpoint,
+    save_checkpoint,
+    start_from_weights,
+)
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.evidential_loss import (
     annealing_coefficient,
@@ -67,11 +72,6 @@ from msdm_drake.learning.push_dataset import (
 )
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.learning.push_net import PushNet, PushNetOutput, PushTensors
-from msdm_drake.learning.train_completion import (
-    resume_checkpoint,
-    save_checkpoint,
-    start_from_weights,
-)
 from msdm_drake.learning.training_config import TrainingConfig
 from msdm_drake.learning.weights import sha256_of
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief

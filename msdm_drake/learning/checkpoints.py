@@ -1,0 +1,91 @@
+"""Training checkpoints and warm starts, shared by the v_o and v_a trainers.
+
+A checkpoint (``save_checkpoint``, written atomically after every epoch) holds the network and
+optimiser states, the epochs done, the torch RNG state, the per-epoch history, the training
+seconds so far, the trainer (``"completion"``, ``"push"``) and the config fields a resume must
+match; ``resume_checkpoint`` refuses, with an ``MsdmError`` naming the file, any other.
+``start_from_weights`` copies a shipped weights file into a new network (``init_weights``).
+"""
+
+import json
+from pathlib import Path
+
+import torch
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.training_config import TrainingConfig
+from msdm_drake.learning.weights import atomic_torch_save, card_path, safe_torch_load
+
+_CHECKPOINT_VERSION = 1
+
+#: Resume fields added later, with the value older checkpoints (which lack them) were made with.
+_LATER_RESUME_FIELDS = {"min_views": 1, "init_weights": ""}
+
+
+def save_checkpoint(path: Path, *, epoch: int, net: torch.nn.Module,
+                    optimizer: torch.optim.Optimizer, history: list[dict], train_time_s: float,
+                    resume_fields: dict, what: str) -> None:
+    """Write a checkpoint atomically: model, optimiser, ``epoch`` (epochs done), the torch RNG
+    state, ``history``, training seconds, the config fields a resume must match and the
+    trainer ``what`` (``"completion"``, ``"push"``)."""
+    atomic_torch_save(
+        {"version": _CHECKPOINT_VERSION, "trainer": what, "epoch": epoch,
+         "model": net.state_dict(),
+         "optimizer": optimizer.state_dict(), "torch_rng": torch.get_rng_state(),
+         "history": history, "train_time_s": train_time_s, "resume_fields": resume_fields},
+        path,
+    )
+
+
+def start_from_weights(net: torch.nn.Module, config: TrainingConfig, load) -> dict:
+    """Copy the weights of ``config.init_weights`` (``load(path)`` returns a model with a
+    ``net``) into ``net`` and return what the model card records of them ({} without one).
+
+    Raises:
+        MsdmError: when the file's network differs from ``net`` (architecture, grid, head).
+    """
+    if not config.init_weights:
+        return {}
+    source = load(config.init_weights).net
+    if source.config != net.config:
+        raise MsdmError(f"init_weights {config.init_weights}: its network {source.config} "
+                        f"differs from the configured one {net.config}")
+    net.load_state_dict(source.state_dict())
+    card = json.loads(card_path(config.init_weights).read_text())  # verified by ``load``
+    return {"file": str(config.init_weights), "sha256": card.get("sha256"),
+            "time_s": card.get("training", {}).get("time_s"),
+            "epochs_completed": card.get("training", {}).get("epochs_completed")}
+
+
+def resume_checkpoint(path: Path, *, resume_fields: dict, net: torch.nn.Module,
+                      optimizer: torch.optim.Optimizer,
+                      what: str) -> tuple[int, list[dict], float]:
+    """Load the checkpoint at ``path`` if there is one into ``net``, ``optimizer`` and the
+    torch RNG: (next epoch, history, training seconds so far); (0, [], 0) without one.
+
+    Refuses (``MsdmError``) another version, another trainer ``what`` (``"completion"``,
+    ``"push"``; checkpoints without the field are completion ones), a ``resume_fields`` value
+    that differs, or a state that does not fit.
+    """
+    if not path.exists():
+        return 0, [], 0.0
+    ck = safe_torch_load(path, "checkpoint")
+    if not isinstance(ck, dict) or ck.get("version") != _CHECKPOINT_VERSION:
+        raise MsdmError(f"checkpoint {path} is not a version {_CHECKPOINT_VERSION} "
+                        f"{what} checkpoint")
+    if ck.get("trainer", "completion") != what:
+        raise MsdmError(f"checkpoint {path} is a {ck.get('trainer')} checkpoint, not {what}")
+    made_with = {**_LATER_RESUME_FIELDS, **ck["resume_fields"]}
+    differ = [k for k in resume_fields if made_with.get(k) != resume_fields[k]]
+    if differ:
+        k = differ[0]
+        raise MsdmError(f"checkpoint {path} was made with {k} = {made_with.get(k)!r}, "
+                        f"this config has {resume_fields[k]!r}; delete the checkpoint or "
+                        f"restore {k}")
+    try:
+        net.load_state_dict(ck["model"])
+        optimizer.load_state_dict(ck["optimizer"])
+    except (KeyError, RuntimeError, ValueError) as e:
+        raise MsdmError(f"checkpoint {path} does not fit the model ({e})") from e
+    torch.set_rng_state(ck["torch_rng"])
+    return int(ck["epoch"]), list(ck["history"]), float(ck["train_time_s"])
