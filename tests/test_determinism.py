@@ -29,7 +29,7 @@ ENV = {k: v for k, v in os.environ.items() if k != "OMP_NUM_THREADS"}
 
 @pytest.fixture(scope="module")
 def batch(tmp_path_factory):
-    """A batch config (every agent, one seed each, budget 3) and where its results go."""
+    """A batch config (every agent, one seed each, budget 4) and where its results go."""
     root = tmp_path_factory.mktemp("determinism")
     save_scene(Scene((SceneObject("cracker_box", (-0.2, 0.2, 0.0), (0, 0, 10)),), "box"),
                root / "box.yaml")
@@ -41,7 +41,7 @@ def batch(tmp_path_factory):
         f"push_weights: {root / 'push.pt'}\npolicy:\n  k_pushes: 2\n")
     config = root / "batch.yaml"
     config.write_text(
-        f"episode_config: {root / 'episode.yaml'}\nkinematic_views: true\nbudgets: [3]\n"
+        f"episode_config: {root / 'episode.yaml'}\nkinematic_views: true\nbudgets: [4]\n"
         f"repeats: 1\nseed: 7\nscene_sets:\n  - name: one\n    files: [{root / 'box.yaml'}]\n"
         "agents:\n" + "".join(f"  - name: {a}\n" for a in AGENTS))
     return root, config
@@ -65,5 +65,6 @@ def test_every_agent_gives_the_same_record_with_one_or_two_workers(batch):
     assert sorted(k[1] for k in one) == sorted(AGENTS) and one.keys() == two.keys()
     for key in one:
         assert two[key] == one[key], f"{key}: --workers 2 differs from --workers 1"
-    msdm = one[("box", "msdm", 3, 7)]
-    assert msdm["steps"][2]["decision"]["values"]["push_candidates"] > 0  # Pushes were scored.
+    msdm = one[("box", "msdm", 4, 7)]
+    # Pushes were scored at step 3 (not on the last step, step 4: a push needs a view after it).
+    assert msdm["steps"][2]["decision"]["values"]["push_candidates"] > 0
