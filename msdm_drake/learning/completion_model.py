@@ -8,7 +8,8 @@ An evidential model may carry a post-hoc semantic calibration, ``semantic_eviden
 s (the weights config's ``calibration``; 1 when absent): every update's semantic evidence is
 multiplied by s, ``sem <- 1 + s (sem - 1)``, before the belief goes out (and hence into the
 next update). The trained semantic head is under-confident (its evidence is held down by the
-KL term on misleading evidence); ``experiments/fit_semantic_scale.py`` fits s on training maps.
+KL term on misleading evidence); ``experiments/fit_semantic_scale.py`` fits s on the model's
+validation scenes.
 
 The plain twin returns the same ``Belief`` type, its probabilities times fixed pseudo-counts
 (``alpha + beta = networks.PLAIN_OCC_PSEUDO_COUNT = 2``, semantic total ``NUM_CLASSES``), so
@@ -129,6 +130,12 @@ class CompletionModel:
         except MsdmError as e:
             raise MsdmError(f"weights file {path}: {e}") from None
 
+    def scaled_semantics(self, sem: torch.Tensor) -> torch.Tensor:
+        """The network's semantic concentrations with their evidence times
+        ``semantic_evidence_scale``, ``1 + s (sem - 1)`` (``sem`` itself when s = 1)."""
+        s = self.semantic_evidence_scale
+        return sem if s == 1.0 else 1.0 + s * (sem - 1.0)
+
     def update(self, belief: Belief, evidence: Evidence) -> Belief:
         """The posterior belief after one observation's evidence (numpy float32 in and out)."""
         return self.update_batch([belief], [evidence])[0]
@@ -164,9 +171,7 @@ class CompletionModel:
                                      stack(e.sem for e in evidences))
         with torch.no_grad():
             out = self.net(belief_t, evidence_t).belief
-        sem = out.sem
-        if self.semantic_evidence_scale != 1.0:
-            sem = 1.0 + self.semantic_evidence_scale * (sem - 1.0)
+        sem = self.scaled_semantics(out.sem)
 
         def array(t):
             return np.ascontiguousarray(t.numpy(), dtype=np.float32)

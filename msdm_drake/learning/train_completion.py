@@ -24,7 +24,7 @@ is written atomically after every epoch; a run finds it and resumes after its la
 or ``max_minutes`` ran out (checked after each epoch), the weights and model card are written
 with ``weights.save_weights``. The same config and seed give the same weights.
 
-``save_checkpoint`` and ``resume_checkpoint`` are shared with the push trainer (``train_push``).
+Checkpoints and ``init_weights`` go through ``checkpoints``, shared with the push trainer.
 """
 
 import logging

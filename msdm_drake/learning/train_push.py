@@ -205,14 +205,13 @@ def pre_push_beliefs(v_o: CompletionModel | None, batch: PushBatch) -> BeliefTen
         return BeliefTensors(belief.alpha + w.hit * batch.hits.sum(1),
                              belief.beta + w.free * batch.free.sum(1),
                              belief.sem + w.semantic * batch.sem.sum(1))
-    scale = v_o.semantic_evidence_scale
     with torch.no_grad():
         for t in range(steps):
             idx = batch.valid[:, t].nonzero().squeeze(1)
             out = v_o.net(BeliefTensors(*(f[idx] for f in belief)),
                           EvidenceTensors(batch.hits[idx, t], batch.free[idx, t],
                                           batch.sem[idx, t])).belief
-            out = out._replace(sem=1.0 + scale * (out.sem - 1.0))
+            out = out._replace(sem=v_o.scaled_semantics(out.sem))
             belief = BeliefTensors(*(f.index_copy(0, idx, new) for f, new in zip(belief, out)))
     return belief
 

@@ -15,8 +15,9 @@ axis by a few centimetres leaves hardly a voxel where it was, and v_o, trained o
 scenes, trusts a confident prior: on hc_00_wall a push took the map from IoU 0.85 to 0.34,
 the view after it only back to 0.52, and completion stayed at 95 %, so the episode ended
 there. With the region forgotten the same push and the views after it ended at 0.84
-(five pushed handcrafted episodes: mean 0.60 with v_a's prediction kept, 0.82 forgotten,
-when, in addition, no push is taken on a budget's last step).
+(the five handcrafted episodes that pushed in the committed evaluation: mean 0.60 with
+v_a's prediction kept, 0.80 forgotten, when, in addition, no push is taken on a budget's
+last step).
 
 The region: the columns whose centre lies within ``half_width`` of the push line (the
 fingertip's start -> end in the plane) and between ``behind`` before the start and
