@@ -15,9 +15,13 @@ planner:
   kinematic_view_duration: 0.2          # s, shortest view move with kinematic_views (full joint speed)
   motion:
     speed_factor: 0.5                   # share of the joint velocity limits
+    acceleration_limit: 8.0             # rad/s², every joint (trapezoidal velocity profile)
     min_clearance: 0.005                # m, robot vs shelf and robot vs itself
 policy:
   gamma: 1.1                            # Eq. (4)
   k_pushes: 10                          # K push candidates per decision
   lazy_planning: true                   # plan pushes best first, only while one could win
   stop_completion: 0.95                 # stop once 95 % of the voxels are confident (p <= 0.1 or >= 0.9)
+sleep:                                  # resting objects asleep until the arm or a moving object comes near
+  enabled: true
+  wake_distance: 0.02                   # m

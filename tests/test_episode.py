@@ -29,7 +29,7 @@ from msdm_drake.scene.views import load_views, make_kinematic_model
 from msdm_drake.systems.arm_motion import (
     ArmMotionError,
     ArmMotionPlanner,
-    cubic,
+    rest_to_rest,
     retrace,
 )
 from msdm_drake.systems.episode_diagram import (
@@ -83,12 +83,38 @@ def test_direct_motion_is_within_velocity_limits_and_at_rest_at_its_ends(motion,
                                atol=1e-12)
     for t in (trajectory.start_time(), trajectory.end_time()):
         np.testing.assert_allclose(trajectory.EvalDerivative(t, 1).ravel(), 0.0, atol=1e-9)
+    times = np.linspace(2.0, trajectory.end_time(), 401)
     speed = max(np.max(np.abs(trajectory.EvalDerivative(t, 1).ravel()) / motion.velocity_limits)
-                for t in np.linspace(2.0, trajectory.end_time(), 200))
+                for t in times)
+    acceleration = max(np.max(np.abs(trajectory.EvalDerivative(t, 2).ravel())) for t in times)
     assert speed <= motion.config.speed_factor + 1e-6
+    assert acceleration <= motion.config.acceleration_limit + 1e-6
+    # Time-optimal for the straight segment: the slowest joint reaches one of its limits.
+    assert (speed > motion.config.speed_factor - 1e-3
+            or acceleration > motion.config.acceleration_limit - 1e-3)
+    # Along the straight joint-space segment (what the clearance check samples).
+    dq = views.q[35] - views.q[0]
+    for t in times[::40]:
+        step = trajectory.value(t).ravel() - views.q[0]
+        np.testing.assert_allclose(step, (step @ dq) / (dq @ dq) * dq, atol=1e-9)
     fast = motion.plan(views.q[0], views.q[35], speed_factor=1.0, min_duration=0.2).trajectory
-    assert fast.end_time() == pytest.approx(max(0.2, (trajectory.end_time() - 2.0)
-                                                * motion.config.speed_factor))
+    assert fast.end_time() == pytest.approx(motion.duration(views.q[0], views.q[35], 1.0, 0.2))
+    assert fast.end_time() < trajectory.end_time() - 2.0
+
+
+def test_a_short_move_is_a_triangle_at_the_acceleration_limit(motion):
+    q_a = Q_HOME.copy()
+    q_b = q_a + np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.2])  # 0.2 rad of the last wrist joint
+    duration, _ = motion.profile(q_a, q_b, min_duration=0.0)
+    assert duration == pytest.approx(2.0 * np.sqrt(0.2 / motion.config.acceleration_limit))
+    trajectory = rest_to_rest(q_a, q_b, 0.0, duration, motion.config.acceleration_limit / 0.2)
+    peak = trajectory.EvalDerivative(0.5 * duration, 1).ravel()[5]
+    assert peak == pytest.approx(np.sqrt(0.2 * motion.config.acceleration_limit))
+    np.testing.assert_allclose(trajectory.value(duration).ravel(), q_b, atol=1e-12)
+    # Held to min_duration, the same move cruises slower and still ends at rest at q_b.
+    slow = motion.plan(q_a, q_b, min_duration=1.0).trajectory
+    assert slow.end_time() == pytest.approx(1.0)
+    np.testing.assert_allclose(slow.EvalDerivative(1.0, 1).ravel(), 0.0, atol=1e-9)
 
 
 def test_folded_view_is_reached_by_turning_a_wrist_the_other_way(motion, model, views):
@@ -128,7 +154,7 @@ def test_a_start_in_collision_is_refused(motion, views):
 
 
 def test_retrace_goes_back_along_the_path(views):
-    trajectory = cubic(views.q[0], views.q[5], 0.0, 2.0)
+    trajectory = rest_to_rest(views.q[0], views.q[5], 0.0, 2.0, acceleration=2.0)
     q_now = trajectory.value(1.2).ravel() + 0.01
     back = retrace(trajectory, 1.2, q_now, t0=5.0)
     assert back.start_time() == 5.0 and back.end_time() == pytest.approx(6.2)

@@ -22,6 +22,7 @@ from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene, save_sce
 from msdm_drake.scene.catalog import DEFAULT_CATALOG
 from msdm_drake.scene.scene_geometry import object_bounds_S
 from msdm_drake.scene.shelf import WORKSPACE_MAX
+from msdm_drake.scene.sleeping_objects import SleepConfig
 from msdm_drake.scene.station import ShelfStation
 from msdm_drake.scene.views import make_kinematic_model
 
@@ -85,7 +86,7 @@ def test_an_object_just_outside_the_shelf_stays_and_one_far_out_is_lost():
 def test_sleeping_does_not_change_a_lone_push(pushed):
     station, planned, outcome = pushed
     station.set_scene(BOX)
-    awake = execute_push(station, planned.plan, ExecutionConfig(sleep_resting_objects=False))
+    awake = execute_push(station, planned.plan, ExecutionConfig(sleep=SleepConfig(enabled=False)))
     np.testing.assert_allclose(awake.displacement, outcome.displacement, atol=2e-3)
 
 

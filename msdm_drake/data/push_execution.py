@@ -22,8 +22,9 @@ object), otherwise it is an error.
 **Stopping.** The trajectory runs to its end (approach, entry, push, retreat; the source
 holds the last configuration at zero velocity afterwards), then up to ``settle_time`` more
 seconds, stopping early, after ``min_settle_time``, once every object still on the board is
-slower than the rest tolerances (checked every ``check_interval``). ``max_wall_s`` caps the
-wall-clock time; a simulation cut short returns ``completed = False``.
+slower than the rest tolerances (``sleep.rest_speed``, ``sleep.rest_angular_speed``; checked
+every ``sleep.check_interval``). ``max_wall_s`` caps the wall-clock time; a simulation cut
+short returns ``completed = False``.
 
 **Afterwards** the final state of the station diagram is copied back into the station's
 context, so ``station.observe`` renders the new configuration. The station keeps every
@@ -36,27 +37,13 @@ by less is moved back inside by its overshoot (the contact's give, not a loss). 
 stay keep their scene order; :func:`valid_scene` also drops objects that interpenetrate (as
 ``settle`` does) to give a scene that ``load_scene`` accepts.
 
-**Sleeping objects.** Contact between the compliant hydroelastic objects and the board
-dominates the simulation's cost (measured here: ~0.3 s per simulated second for the arm
-alone, +0.1 to +1 s per resting object, cylinders dearest). Most objects are far from the
-push, so at the start every resting object is put to sleep: it is set to zero velocity,
-made weightless (an ``applied_spatial_force`` on the plant cancels its weight at its centre
-of mass, so it floats exactly where it rests) and transient collision filters in the outer
-context exclude its pairs with the shelf and with the other sleepers. A sleeper still
-collides with the robot and with awake objects, and wakes (filters removed, weight back) as
-soon as the robot, or an awake object moving faster than ``wake_speed``, comes within
-``wake_distance`` (signed-distance query every ``check_interval``; at the default 2 cm and
-20 ms a body must move faster than 1 m/s to reach a sleeper unnoticed). An awake object
-that rests (rest tolerances) for ``rest_checks`` checks in a row, farther than
-``wake_distance`` from the robot and from moving objects, falls asleep again (several
-checks, so that an object toppling over is not frozen at the top of its arc). The filters
-and forces are removed before the state is copied back. :attr:`PushOutcome.simulated`
-lists the objects that were ever awake; ``sleep_resting_objects = False`` simulates every
-object throughout. (Locking the sleepers' joints, ``Joint.Lock``, instead crashed Drake
-1.51's SAP solver with a segmentation fault as soon as a locked body touched anything.)
+**Sleeping objects.** At the start every resting object is put to sleep, and it wakes when
+the robot or a moving object comes near (:mod:`msdm_drake.scene.sleeping_objects`, settings
+``ExecutionConfig.sleep``). :attr:`PushOutcome.simulated` lists the objects that were ever
+awake; ``sleep.enabled = False`` simulates every object throughout.
 
 **Tracking error** is the largest distance between the fingertip's actual position and its
-position at the desired ``q(t)``, sampled every ``check_interval`` while the trajectory
+position at the desired ``q(t)``, sampled every ``sleep.check_interval`` while the trajectory
 runs, metres.
 
 :func:`rank_pushes` orders planned candidates by the belief's uncertainty around their swept
@@ -68,14 +55,10 @@ volumes (what ``msdm push execute`` executes first).
 import dataclasses
 import time
 import weakref
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
 from pydrake.math import RollPitchYaw
-from pydrake.multibody.math import SpatialForce, SpatialVelocity
-from pydrake.multibody.plant import ExternallyAppliedSpatialForce
-from pydrake.multibody.tree import BodyIndex
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import TrajectorySource
@@ -89,6 +72,7 @@ from msdm_drake.scene.scene_file import Scene, SceneObject
 from msdm_drake.scene.scene_geometry import object_bounds_S, penetrating_pairs
 from msdm_drake.scene.settle import FALLEN_DEPTH, shelf_exit
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
+from msdm_drake.scene.sleeping_objects import SleepConfig, SleepingObjects
 from msdm_drake.scene.station import ShelfStation
 
 #: Largest joint difference (rad) between the station's arm and the plan's q(0) that counts
@@ -103,35 +87,21 @@ class ExecutionConfig:
     Attributes:
         settle_time: most simulated time after the trajectory's end.
         min_settle_time: least simulated time after the trajectory's end.
-        check_interval: simulated time between checks (tracking error, waking, rest).
-        rest_speed: an object rests when its origin is slower than this, m/s ...
-        rest_angular_speed: ... and it turns slower than this, rad/s.
         max_wall_s: wall-clock limit of one execution (0: none).
         move_arm_to_start: move the arm kinematically to the plan's q(0) when it is
             elsewhere (module docstring); False: that is an error.
         realtime_rate: Simulator target realtime rate (0: as fast as possible; 1 to watch
             it in Meshcat).
-        sleep_resting_objects: let resting objects sleep until something comes near
-            (module docstring, "Sleeping objects").
-        wake_distance: a sleeping object wakes when the robot or a moving object comes
-            this near, metres.
-        wake_speed: an awake object counts as moving above this speed, m/s.
-        rest_checks: an awake object falls asleep again after resting for this many checks
-            in a row away from the robot and from moving objects.
+        sleep: sleeping objects; also the interval of every check (tracking error,
+            settling) and the rest tolerances of settling.
     """
 
     settle_time: float = 1.0
     min_settle_time: float = 0.1
-    check_interval: float = 0.02
-    rest_speed: float = 0.005
-    rest_angular_speed: float = 0.05
     max_wall_s: float = 60.0
     move_arm_to_start: bool = True
     realtime_rate: float = 0.0
-    sleep_resting_objects: bool = True
-    wake_distance: float = 0.02
-    wake_speed: float = 0.01
-    rest_checks: int = 5
+    sleep: SleepConfig = field(default_factory=SleepConfig)
 
 
 #: Largest overshoot of the shelf's interior, metres, after which a pushed object still stays
@@ -231,139 +201,6 @@ def place_after_push(obj: SceneObject, catalog) -> tuple[SceneObject, str | None
         f"pushed out of the workspace along {left.axis} by {left.overshoot_m * 1000:.0f} mm")
 
 
-class _Sleepers:
-    """Resting objects asleep: weightless and at rest, without contact with the shelf or
-    with other sleepers (see the module docstring).
-
-    Owns the outer context's transient collision filters and the plant's applied forces for
-    one execution; :meth:`release` undoes all of them.
-    """
-
-    def __init__(self, station: ShelfStation, context, config: ExecutionConfig):
-        plant, scene_graph = station.plant, station.scene_graph
-        self.plant, self.config = plant, config
-        self.plant_context = plant.GetMyMutableContextFromRoot(context)
-        self.scene_graph, self.sg_context = scene_graph, scene_graph.GetMyMutableContextFromRoot(
-            context)
-        self.bodies = [plant.get_body(b) for b in station.object_bodies]
-        self.owner = {}  # geometry id -> object index, or -1 for the robot
-        for k, body in enumerate(self.bodies):
-            for g in plant.GetCollisionGeometriesForBody(body):
-                self.owner[g] = k
-        robot = set(plant.GetBodyIndices(station.handles.model_instance))
-        static = []
-        for i in range(plant.num_bodies()):
-            body = plant.get_body(BodyIndex(i))
-            for g in plant.GetCollisionGeometriesForBody(body):
-                if body.index() in robot:
-                    self.owner[g] = -1
-                elif g not in self.owner:
-                    static.append(g)
-        self.geometries = [plant.GetCollisionGeometriesForBody(b) for b in self.bodies]
-        self.static = GeometrySet(static)
-        g_W = plant.gravity_field().gravity_vector()
-        self.lift = []  # The force that cancels each object's weight, at its centre of mass.
-        for body in self.bodies:
-            force = ExternallyAppliedSpatialForce()
-            force.body_index = body.index()
-            force.p_BoBq_B = body.CalcCenterOfMassInBodyFrame(self.plant_context)
-            force.F_Bq_W = SpatialForce(np.zeros(3), -body.get_mass(self.plant_context) * g_W)
-            self.lift.append(force)
-        self.filters: dict[int, list] = {}
-        self.asleep: set[int] = set()
-        self.slept: set[int] = set()  # Asleep at the start.
-        self.woken: set[int] = set()
-        self.rest_count: dict[int, int] = {}  # Checks in a row at rest, of awake objects.
-        self._forces()
-
-    def _forces(self) -> None:
-        self.plant.get_applied_spatial_force_input_port().FixValue(
-            self.plant_context, [self.lift[k] for k in sorted(self.asleep)])
-
-    def _at_rest(self, k: int) -> bool:
-        V = self.plant.EvalBodySpatialVelocityInWorld(self.plant_context, self.bodies[k])
-        return bool(np.linalg.norm(V.translational()) <= self.config.rest_speed
-                    and np.linalg.norm(V.rotational()) <= self.config.rest_angular_speed)
-
-    def _sleep(self, k: int) -> None:
-        manager = self.scene_graph.collision_filter_manager(self.sg_context)
-        self.plant.SetFreeBodySpatialVelocity(self.plant_context, self.bodies[k],
-                                              SpatialVelocity.Zero())
-        mine = GeometrySet(self.geometries[k])
-        ids = [manager.ApplyTransient(CollisionFilterDeclaration().ExcludeBetween(
-            mine, self.static))]
-        for j in self.asleep:
-            ids.append(manager.ApplyTransient(CollisionFilterDeclaration().ExcludeBetween(
-                mine, GeometrySet(self.geometries[j]))))
-            self.filters[j].append(ids[-1])
-        self.filters[k] = ids
-        self.asleep.add(k)
-
-    def fall_asleep(self) -> None:
-        """Puts every resting object (and only those) to sleep, at zero velocity."""
-        if not self.config.sleep_resting_objects:
-            return
-        for k in range(len(self.bodies)):
-            if self._at_rest(k):
-                self._sleep(k)
-        self.slept = set(self.asleep)
-        self._forces()
-
-    def _wake(self, k: int) -> None:
-        manager = self.scene_graph.collision_filter_manager(self.sg_context)
-        for filter_id in self.filters.pop(k):
-            if manager.IsActive(filter_id):
-                manager.RemoveDeclaration(filter_id)
-        self.asleep.discard(k)
-
-    def simulated(self) -> tuple[int, ...]:
-        """Objects awake at some time: never asleep or woken by :meth:`check`."""
-        return tuple(k for k in range(len(self.bodies)) if k not in self.slept or k in self.woken)
-
-    def check(self) -> None:
-        """Wakes sleepers within ``wake_distance`` of the robot or of a moving object; puts
-        awake objects to sleep again that rested for ``rest_checks`` checks in a row away
-        from both."""
-        if not self.config.sleep_resting_objects:
-            return
-        moving, resting = set(), []
-        for k in range(len(self.bodies)):
-            if k in self.asleep:
-                continue
-            V = self.plant.EvalBodySpatialVelocityInWorld(self.plant_context, self.bodies[k])
-            if np.linalg.norm(V.translational()) > self.config.wake_speed:
-                moving.add(k)
-            self.rest_count[k] = self.rest_count.get(k, 0) + 1 if self._at_rest(k) else 0
-            if self.rest_count[k] >= self.config.rest_checks:
-                resting.append(k)
-        if not self.asleep and not resting:
-            return
-        query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
-        wake, near = set(), set()
-        for pair in query.ComputeSignedDistancePairwiseClosestPoints(self.config.wake_distance):
-            a, b = self.owner.get(pair.id_A, -2), self.owner.get(pair.id_B, -2)
-            for one, other in ((a, b), (b, a)):
-                if other == -1 or other in moving:
-                    (wake if one in self.asleep else near).add(one)
-        changed = bool(wake)
-        for k in wake:
-            self._wake(k)
-            self.woken.add(k)
-        for k in resting:
-            if k not in near:
-                self._sleep(k)
-                self.rest_count[k] = 0
-                changed = True
-        if changed:
-            self._forces()
-
-    def release(self) -> None:
-        """Wakes everyone (no filters or forces left in the context)."""
-        for k in list(self.asleep):
-            self._wake(k)
-        self._forces()
-
-
 class PushExecutor:
     """The outer Diagram (station + trajectory source [+ Meshcat]) and its Simulator.
 
@@ -436,20 +273,20 @@ class PushExecutor:
                                                               body).translation())
                 V = plant.EvalBodySpatialVelocityInWorld(self.plant_context, body)
                 if p_S[2] > -FALLEN_DEPTH and (
-                        np.linalg.norm(V.translational()) > config.rest_speed
-                        or np.linalg.norm(V.rotational()) > config.rest_angular_speed):
+                        np.linalg.norm(V.translational()) > config.sleep.rest_speed
+                        or np.linalg.norm(V.rotational()) > config.sleep.rest_angular_speed):
                     out.append(k)
             return out
 
         started = time.perf_counter()
-        sleepers = _Sleepers(station, self.context, config)
+        sleepers = SleepingObjects(station, self.context, config.sleep)
         sleepers.fall_asleep()
         completed, tracking, still = True, 0.0, []
         t = trajectory.start_time()
         t_stop = t_end + config.settle_time
         try:
             while t < t_stop - 1e-9:
-                t = min(t + config.check_interval, t_end if t < t_end - 1e-9 else t_stop)
+                t = min(t + config.sleep.check_interval, t_end if t < t_end - 1e-9 else t_stop)
                 self.simulator.AdvanceTo(t)
                 sleepers.check()
                 if t <= t_end + 1e-9:  # Tracking the trajectory.
@@ -537,9 +374,9 @@ def execute_push(station: ShelfStation, plan: PushPlan,
         config.settle_time = settle_time
     if max_wall_s is not None:
         config.max_wall_s = max_wall_s
-    if config.settle_time < 0 or config.min_settle_time < 0 or config.check_interval <= 0:
-        raise MsdmError(f"push execution: settle times must be >= 0 and intervals > 0, got "
-                        f"{config}")
+    if config.settle_time < 0 or config.min_settle_time < 0:
+        raise MsdmError(f"push execution: settle times must be >= 0, got {config}")
+    config.sleep.validate()
     return push_executor(station, meshcat).run(station, plan, config)
 
 

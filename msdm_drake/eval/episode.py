@@ -56,6 +56,7 @@ from msdm_drake.planning.policies import PolicyResources, make_policy
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
+from msdm_drake.scene.sleeping_objects import SleepingObjects
 from msdm_drake.scene.views import load_views, make_kinematic_model
 from msdm_drake.systems.episode_diagram import (
     EpisodeConfig,
@@ -71,8 +72,6 @@ MODELS_NEEDED = {"random": (), "rmc": ("completion",), "msm": ("completion",),
 CHECKOUT = Path(__file__).resolve().parents[2]
 #: The scene of ``msdm demo``.
 DEMO_SCENE = "experiments/scenes/handcrafted/hc_00_wall.yaml"
-#: Simulated seconds between checks of the wall-clock limit.
-_CHUNK = 1.0
 #: An object whose origin is farther than this outside the shelf's box has left it, m.
 _OFF_SHELF_MARGIN = 0.02
 #: An object whose origin moved farther than this during a step has moved, m.
@@ -280,15 +279,23 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
 
     simulator.set_monitor(monitor)
     simulator.Initialize()
+    sleepers = SleepingObjects(episode.station, context, config.sleep)
+    sleepers.fall_asleep()
     error = ""
-    while episode.planner.get_state(planner_context).phase != "done":
-        if context.get_time() >= config.max_sim_time:
-            error = f"error: still running at the simulated-time limit {config.max_sim_time} s"
-            break
-        if time.perf_counter() - started >= config.max_wall_time:
-            error = f"error: still running at the wall-clock limit {config.max_wall_time} s"
-            break
-        simulator.AdvanceTo(min(context.get_time() + _CHUNK, config.max_sim_time))
+    try:
+        while episode.planner.get_state(planner_context).phase != "done":
+            if context.get_time() >= config.max_sim_time:
+                error = (f"error: still running at the simulated-time limit "
+                         f"{config.max_sim_time} s")
+                break
+            if time.perf_counter() - started >= config.max_wall_time:
+                error = f"error: still running at the wall-clock limit {config.max_wall_time} s"
+                break
+            simulator.AdvanceTo(min(context.get_time() + config.sleep.check_interval,
+                                    config.max_sim_time))
+            sleepers.check()
+    finally:
+        sleepers.release()
     episode.diagram.ForcedPublish(context)  # Displays show the final belief and status.
     state = episode.planner.get_state(planner_context)
     belief = episode.belief_system.get_belief(belief_context)

@@ -6,12 +6,15 @@ arm joints q (rad, joint order of ``UR5_JOINT_NAMES``); the shelf lives in the
 
 :meth:`ArmMotionPlanner.plan` tries, in order:
 
-1. **direct**: the joint-space cubic from ``q_a`` to ``q_b``, at rest at both ends. A cubic
-   of duration T that is at rest at its ends peaks at velocity ``1.5 |Δq| / T`` halfway, so
-   ``T = 1.5 max_j |Δq_j| / (speed_factor · v_max_j)`` (at least ``min_duration``) keeps
-   every joint within ``speed_factor`` of its velocity limit.
+1. **direct**: the straight joint-space segment from ``q_a`` to ``q_b``, at rest at both
+   ends, timed by a synchronized trapezoidal velocity profile (:func:`rest_to_rest`): every
+   joint accelerates, cruises and decelerates together, the slowest one at ``speed_factor``
+   of its velocity limit and at ``acceleration_limit`` (a triangle when the move is too short
+   to reach that speed). Against a cubic of the same peak velocity it arrives in
+   ``Δq / v + v / a`` instead of ``1.5 Δq / v`` (about a quarter sooner for the big wrist
+   turns between views).
 2. **via** each safe intermediate configuration in turn (by default ``Q_HOME``, the posture
-   every view and push is solved around): two such cubics, stopping at the intermediate.
+   every view and push is solved around): two such motions, stopping at the intermediate.
 
 Each route is tried towards the goal, then towards its 2π-equivalents (joints with ±2π limits
 turned a full revolution, the same physical pose), nearest first: some views (the top-left one) are
@@ -19,9 +22,9 @@ reached from everywhere else only by turning a wrist the other way round, the st
 interpolation folding the arm into itself. (The collision-constrained
 ``KinematicTrajectoryOptimization`` of the push planner fails from there.)
 
-Every piece is a rest-to-rest cubic, which moves along the straight joint-space segment
-between its ends (``q(t) = q_a + s(t) (q_b - q_a)``, s a smoothstep), so checking the
-segment's clearance checks the motion exactly.
+Every piece moves along the straight joint-space segment between its ends
+(``q(t) = q_a + s(t) (q_b - q_a)``, s from 0 to 1), so checking the segment's clearance
+checks the motion exactly.
 
 A candidate motion is accepted when its clearance (smallest signed distance between
 unfiltered robot/shelf and robot/robot geometry pairs), checked at samples at most
@@ -29,7 +32,7 @@ unfiltered robot/shelf and robot/robot geometry pairs), checked at samples at mo
 q_a, clearance at q_b)``: it never goes nearer than the threshold, or than its own ends
 where these already are nearer (the end of a push retreat, just in front of the opening).
 
-The result is a ``PiecewisePolynomial`` (cubic) starting at ``t0`` seconds.
+The result is a ``PiecewisePolynomial`` (piecewise cubic) starting at ``t0`` seconds.
 """
 
 # No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
@@ -53,6 +56,8 @@ class ArmMotionConfig:
 
     Attributes:
         speed_factor: share of each joint's velocity limit the motion may reach, in (0, 1].
+        acceleration_limit: largest joint acceleration, rad/s² (every joint; the UR5's
+            joints allow several times more).
         min_duration: shortest motion, seconds.
         check_step: largest joint motion between clearance checks, rad.
         min_clearance: smallest robot–shelf / robot–robot signed distance, metres (see the
@@ -60,9 +65,24 @@ class ArmMotionConfig:
     """
 
     speed_factor: float = 0.5
+    acceleration_limit: float = 8.0
     min_duration: float = 0.3
     check_step: float = 0.02
     min_clearance: float = 0.005
+
+    def validate(self) -> None:
+        """Raise :class:`MsdmError` unless every value is in its range."""
+        if not 0.0 < self.speed_factor <= 1.0:
+            raise MsdmError(f"arm motion config: speed_factor must be in (0, 1], got "
+                            f"{self.speed_factor}")
+        for name in ("acceleration_limit", "check_step"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value > 0.0):
+                raise MsdmError(f"arm motion config: {name} must be a positive number, "
+                                f"got {value}")
+        if not (self.min_duration > 0.0 and np.isfinite(self.min_duration)):
+            raise MsdmError(f"arm motion config: min_duration must be a positive number of "
+                            f"seconds, got {self.min_duration}")
 
 
 class ArmMotionError(Exception):
@@ -86,10 +106,28 @@ class ArmMotion:
     goal: np.ndarray
 
 
-def cubic(q_a: np.ndarray, q_b: np.ndarray, t0: float, duration: float) -> PiecewisePolynomial:
-    """The cubic from ``q_a`` at ``t0`` to ``q_b`` at ``t0 + duration``, at rest at both ends."""
-    return PiecewisePolynomial.CubicWithContinuousSecondDerivatives(
-        [t0, t0 + duration], np.column_stack([q_a, q_b]), np.zeros(6), np.zeros(6))
+def rest_to_rest(q_a: np.ndarray, q_b: np.ndarray, t0: float, duration: float,
+                 acceleration: float) -> PiecewisePolynomial:
+    """The straight joint-space motion from ``q_a`` at ``t0`` to ``q_b`` at ``t0 +
+    duration``, at rest at both ends, with a trapezoidal velocity profile.
+
+    The path parameter s(t) accelerates at the constant ``acceleration`` (1/s², of s) for
+    ``t_a``, cruises, and decelerates for ``t_a``, where ``acceleration t_a (duration - t_a)
+    = 1``; ``duration`` must be at least ``2 / sqrt(acceleration)`` (the triangle). Each
+    phase is a cubic Hermite piece, which reproduces the quadratic and linear phases exactly.
+    """
+    q_a, q_b = np.asarray(q_a, float), np.asarray(q_b, float)
+    T, A = float(duration), float(acceleration)
+    t_a = 0.5 * (T - np.sqrt(max(T * T - 4.0 / A, 0.0)))
+    s_a, v = 0.5 * A * t_a * t_a, A * t_a
+    if T - 2.0 * t_a > 1e-9:
+        breaks, s, ds = [0.0, t_a, T - t_a, T], [0.0, s_a, 1.0 - s_a, 1.0], [0.0, v, v, 0.0]
+    else:
+        breaks, s, ds = [0.0, 0.5 * T, T], [0.0, 0.5, 1.0], [0.0, v, 0.0]
+    dq = q_b - q_a
+    return PiecewisePolynomial.CubicHermite(
+        t0 + np.array(breaks), np.column_stack([q_a + si * dq for si in s]),
+        np.column_stack([di * dq for di in ds]))
 
 
 def _concatenate(pieces: Sequence[PiecewisePolynomial]) -> PiecewisePolynomial:
@@ -103,8 +141,7 @@ class ArmMotionPlanner:
     """Plans :class:`ArmMotion` s on a :class:`KinematicModel` (whose context it changes)."""
 
     def __init__(self, model: KinematicModel, config: ArmMotionConfig = ArmMotionConfig()):
-        if not 0.0 < config.speed_factor <= 1.0:
-            raise MsdmError(f"arm motion speed_factor {config.speed_factor} not in (0, 1]")
+        config.validate()
         self.model, self.config = model, config
         plant = model.plant
         indices = arm_position_indices(plant, model.handles)
@@ -112,15 +149,28 @@ class ArmMotionPlanner:
         self._lower = plant.GetPositionLowerLimits()[indices]
         self._upper = plant.GetPositionUpperLimits()[indices]
 
-    def duration(self, q_a: np.ndarray, q_b: np.ndarray, speed_factor: float | None = None,
-                 min_duration: float | None = None) -> float:
-        """Duration of the cubic q_a → q_b within ``speed_factor`` of the velocity limits
-        and at least ``min_duration``, seconds (both default to the config's)."""
+    def profile(self, q_a: np.ndarray, q_b: np.ndarray, speed_factor: float | None = None,
+                min_duration: float | None = None) -> tuple[float, float]:
+        """Duration (s) and path acceleration (1/s²) of the trapezoidal motion q_a → q_b:
+        the shortest within ``speed_factor`` of the velocity limits and the config's
+        ``acceleration_limit``, and at least ``min_duration`` (both default to the config's).
+        """
         c = self.config
         factor = c.speed_factor if speed_factor is None else speed_factor
         shortest = c.min_duration if min_duration is None else min_duration
-        peak = 1.5 * np.abs(np.asarray(q_b) - np.asarray(q_a)) / (factor * self.velocity_limits)
-        return max(float(np.max(peak)), shortest)
+        dq = np.abs(np.asarray(q_b, float) - np.asarray(q_a, float))
+        moving = dq > 1e-12
+        if not np.any(moving):
+            return shortest, 4.0 / max(shortest, 1e-6) ** 2
+        V = float(np.min(factor * self.velocity_limits[moving] / dq[moving]))  # of s, 1/s
+        A = float(np.min(c.acceleration_limit / dq[moving]))  # of s, 1/s²
+        fastest = 1.0 / V + V / A if V * V / A <= 1.0 else 2.0 / np.sqrt(A)
+        return max(fastest, shortest), A
+
+    def duration(self, q_a: np.ndarray, q_b: np.ndarray, speed_factor: float | None = None,
+                 min_duration: float | None = None) -> float:
+        """Duration of the motion q_a → q_b (:meth:`profile`), seconds."""
+        return self.profile(q_a, q_b, speed_factor, min_duration)[0]
 
     def clearance(self, trajectory, required: float = -np.inf) -> float:
         """Smallest signed distance at samples at most ``check_step`` rad apart, metres
@@ -169,8 +219,8 @@ class ArmMotionPlanner:
         """A collision-free motion from ``q_a`` (at ``t0`` s) to ``q_b``, both at rest.
 
         Args:
-            via: safe intermediate configurations tried after the direct cubic.
-            speed_factor, min_duration: override the config's for this motion (each cubic
+            via: safe intermediate configurations tried after the direct motion.
+            speed_factor, min_duration: override the config's for this motion (each piece
                 lasts :meth:`duration`).
 
         Raises:
@@ -186,7 +236,8 @@ class ArmMotionPlanner:
         required = min(c.min_clearance, *ends) - 1e-6
 
         def segment(qa, qb, t):
-            return cubic(qa, qb, t, self.duration(qa, qb, speed_factor, min_duration))
+            duration, acceleration = self.profile(qa, qb, speed_factor, min_duration)
+            return rest_to_rest(qa, qb, t, duration, acceleration)
 
         for goal in self.goals(q_a, q_b):
             direct = segment(q_a, goal, t0)

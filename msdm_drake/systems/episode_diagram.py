@@ -22,7 +22,11 @@ prediction (a push) and reports it on ``action_count``, and the planner decides 
 
 ``msdm run``, ``msdm demo`` and evaluation batches all build this Diagram
 (:func:`build_episode_diagram`); the batch speed-up ``planner.kinematic_views`` is an option
-of its planner, not another diagram.
+of its planner, not another diagram. They simulate it with
+:func:`~msdm_drake.eval.episode.run_episode`, which advances the ``Simulator`` in steps of
+``sleep.check_interval`` and lets the resting objects sleep in between
+(:mod:`~msdm_drake.scene.sleeping_objects`: 15 times cheaper view moves); a ``Simulator`` of
+your own runs the Diagram as well, every object awake.
 
 **Scenario file** ``diagrams/episode.yaml``: an :class:`EpisodeConfig`, loaded with
 :func:`load_episode_config` (``yaml_load_typed``; every key optional, defaults below).
@@ -49,6 +53,7 @@ from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.actions import Policy
 from msdm_drake.planning.policy_config import PolicyConfig
 from msdm_drake.scene.scene_file import Scene
+from msdm_drake.scene.sleeping_objects import SleepConfig
 from msdm_drake.scene.station import ShelfStation, StationConfig
 from msdm_drake.scene.views import make_kinematic_model
 from msdm_drake.systems.belief_system import BeliefSystem
@@ -78,6 +83,8 @@ class EpisodeConfig:
         planner: how actions are carried out (``kinematic_views`` is the batch setting).
         policy: how the agents decide (``gamma``, ``k_pushes`` = K, ``stop_completion``).
         station: the simulated world (shelf placement, camera, views, contact, arm gains).
+        sleep: resting objects asleep while nothing comes near (``sleep.enabled: false``
+            simulates every object throughout).
     """
 
     voxel_size: float = 0.01
@@ -92,6 +99,7 @@ class EpisodeConfig:
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     policy: PolicyConfig = field(default_factory=PolicyConfig)
     station: StationConfig = field(default_factory=StationConfig)
+    sleep: SleepConfig = field(default_factory=SleepConfig)
 
     @property
     def grid(self) -> VoxelGrid:
@@ -110,6 +118,7 @@ class EpisodeConfig:
                             "reads class ids)")
         self.planner.validate()
         self.policy.validate()
+        self.sleep.validate()
 
 
 #: The default scenario file, in the source checkout.

@@ -112,6 +112,7 @@ class PlannerConfig:
                      "max_tracking_error"):
             if not getattr(self, name) > 0:
                 raise MsdmError(f"planner config: {name} must be > 0, got {getattr(self, name)}")
+        self.motion.validate()
 
 
 @dataclass(frozen=True)
