@@ -33,7 +33,7 @@ from msdm_drake.learning.networks import (
     EvidenceTensors,
 )
 from msdm_drake.learning.weights import load_network, save_network
-from msdm_drake.mapping.belief import NUM_CLASSES, Belief
+from msdm_drake.mapping.belief import NUM_CLASSES, Belief, scaled_evidence
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.naive_update import Evidence
 
@@ -134,7 +134,7 @@ class CompletionModel:
         """The network's semantic concentrations with their evidence times
         ``semantic_evidence_scale``, ``1 + s (sem - 1)`` (``sem`` itself when s = 1)."""
         s = self.semantic_evidence_scale
-        return sem if s == 1.0 else 1.0 + s * (sem - 1.0)
+        return sem if s == 1.0 else scaled_evidence(sem, s)
 
     def update(self, belief: Belief, evidence: Evidence) -> Belief:
         """The posterior belief after one observation's evidence (numpy float32 in and out)."""

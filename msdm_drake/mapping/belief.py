@@ -48,6 +48,13 @@ CONFIDENT_BELIEF = 0.9
 MIN_CONCENTRATION = 1e-3
 
 
+def scaled_evidence(concentration, factor):
+    """Concentrations of a Beta or Dirichlet over the uniform prior (1 + evidence) with their
+    evidence multiplied by ``factor``: ``1 + factor (concentration - 1)`` (numpy arrays and
+    torch tensors alike; factor 0 gives the prior, 1 the concentrations themselves)."""
+    return 1.0 + factor * (concentration - 1.0)
+
+
 @dataclass(eq=False)
 class Belief:
     """Occupancy and semantic belief over the grid of one voxel size.

@@ -176,7 +176,7 @@ class MsdmPolicy(PolicyBase):
         self.branch = PushBranch(resources)
         super().__init__(resources)
 
-    def _decide(self, belief, q, step, info):
+    def _decide(self, belief, q, step, info, steps_left):
         seed = int(self.rng.integers(2**63))
         for stage in PUSH_STAGES:
             info.timings.setdefault(stage, 0.0)
@@ -185,7 +185,7 @@ class MsdmPolicy(PolicyBase):
         view_value = self.config.gamma * pair
         info.values.update(gamma=self.config.gamma, view_value=view_value)
         view = ViewAction(a, float(gains.single[a]))
-        if not self._may_push():
+        if not self._may_push(steps_left):
             return view
         push = self._best_push(belief, q, seed, view_value, info)
         if push is None:

@@ -326,25 +326,24 @@ class PolicyBase:
         self.seed = int(seed)
         self.rng = np.random.default_rng(self.seed)
         self.memory.reset()
-        self.steps_left: int | None = None
 
     def decide(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
                steps_left: int | None = None) -> ViewAction | PushAction:
         started = time.perf_counter()
-        self.steps_left = steps_left
         self.memory.observe(q)
-        action = self._decide(belief, np.asarray(q, float), step, info)
+        action = self._decide(belief, np.asarray(q, float), step, info, steps_left)
         info.timings["total"] = time.perf_counter() - started
         if isinstance(action, ViewAction):
             info.values["view"] = float(action.view)
         return self.memory.record(action)
 
-    def _decide(self, belief, q, step, info):
+    def _decide(self, belief, q, step, info, steps_left):
         raise NotImplementedError
 
-    def _may_push(self) -> bool:
+    @staticmethod
+    def _may_push(steps_left: int | None) -> bool:
         """Whether a push fits the budget: it needs the view after it (Eq. 3)."""
-        return self.steps_left is None or self.steps_left >= 2
+        return steps_left is None or steps_left >= 2
 
     def _view_gains(self, belief: Belief, info: DecisionInfo) -> ViewGains:
         started = time.perf_counter()
@@ -369,7 +368,7 @@ class RandomPolicy(PolicyBase):
         self.name, self.uses_completion = name, uses_completion
         super().__init__(resources)
 
-    def _decide(self, belief, q, step, info):
+    def _decide(self, belief, q, step, info, steps_left):
         return ViewAction(int(self.rng.choice(np.flatnonzero(self.memory.available()))))
 
 
@@ -379,7 +378,7 @@ class MsmPolicy(PolicyBase):
     name = "msm"
     uses_completion = True
 
-    def _decide(self, belief, q, step, info):
+    def _decide(self, belief, q, step, info, steps_left):
         a, _, _ = self._pair_choice(self._view_gains(belief, info), info)
         return ViewAction(a, float(info.values["view_gain"]))
 

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from msdm_drake.errors import MsdmError
-from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.belief import Belief, scaled_evidence
 from msdm_drake.mapping.grid import VoxelGrid
 
 
@@ -90,5 +90,5 @@ def reset_disturbed(belief: Belief, start_S: np.ndarray, end_S: np.ndarray,
     out = belief.copy()
     keep = np.float32(config.keep)
     for field in (out.alpha, out.beta, out.sem):
-        field[columns] = 1.0 + keep * (field[columns] - 1.0)
+        field[columns] = scaled_evidence(field[columns], keep)
     return out

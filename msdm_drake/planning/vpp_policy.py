@@ -87,7 +87,7 @@ class VppPolicy(PolicyBase):
         super().reset(seed)
         self.reference_gain = 0.0
 
-    def _decide(self, belief, q, step, info):
+    def _decide(self, belief, q, step, info, steps_left):
         seed = int(self.rng.integers(2**63))
         c = self.config
         gains = self._view_gains(belief, info)
@@ -98,7 +98,7 @@ class VppPolicy(PolicyBase):
         view = ViewAction(a, g)
         if (g >= c.vpp_threshold * self.reference_gain
                 or self.memory.pushes_in_a_row >= c.vpp_max_consecutive_pushes
-                or not self._may_push()):
+                or not self._may_push(steps_left)):
             return view
         for stage in PUSH_STAGES:
             info.timings.setdefault(stage, 0.0)
