@@ -4,9 +4,10 @@
 #   msdm evaluate --config experiments/fig3.yaml --workers 2      # resumable: add --resume
 #   msdm report experiments/results/fig3.jsonl --out experiments/reports/fig3
 #
-# Budget 5 is read from the first 5 steps of each budget-10 episode (derive_budgets: no
-# policy reads its budget; see msdm_drake/eval/batch_config.py). That is
-# 126 scenes x (4 + 4 + 1 + 1 + 1) seeds = 1386 episodes, 2772 records.
+# Budget 5 is read from the first 5 steps of each budget-10 episode (derive_budgets; an
+# episode that pushed at step 5 is run at budget 5 as well, see
+# msdm_drake/eval/batch_config.py). That is 126 scenes x (4 + 4 + 1 + 1 + 1) seeds = 1386
+# episodes, 2772 records.
 results: experiments/results/fig3.jsonl
 episode_config: diagrams/episode.yaml
 kinematic_views: true          # batch setting: fast view-to-view moves (pushes simulated)
