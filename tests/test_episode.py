@@ -207,8 +207,26 @@ class ScriptedViews:
     def __init__(self, views):
         self.views = list(views)
 
+    def reset(self, seed):
+        pass
+
     def decide(self, belief, q, step, info, steps_left=None):
         return ViewAction(self.views[step])
+
+
+def test_sleeping_objects_leave_a_view_only_episode_as_it_was():
+    # The same views with every object simulated throughout: the maps agree (the arm never
+    # touches the objects, so it settles at the views alike).
+    records = []
+    for enabled in (True, False):
+        config = _config()
+        config.sleep = dataclasses.replace(config.sleep, enabled=enabled)
+        records.append(run_episode(SCENE, ScriptedViews([0, 18, 35]), 3, 0, config))
+    asleep, awake = records
+    for a, b in zip([*asleep["steps"], asleep["final"]], [*awake["steps"], awake["final"]]):
+        for key in METRICS:
+            assert a[key] == pytest.approx(b[key], abs=1e-3), key
+    assert asleep["final"]["objects_off_shelf"] == awake["final"]["objects_off_shelf"] == []
 
 
 def _views_reached(config, policy, until=20.0):

@@ -88,6 +88,15 @@ def test_a_sleeper_wakes_when_a_moving_object_comes_near_and_sleeps_again(views)
     assert after[1][2] < before[1][2] - 0.02  # The box fell onto the board.
 
 
+def test_an_object_placed_in_the_air_is_not_put_to_sleep_but_falls(views):
+    q = views.q[0]
+    hold = PiecewisePolynomial.FirstOrderHold([0.0, 1.0], np.column_stack([q, q]))
+    scene = Scene((SCENE.objects[0], SceneObject("pudding_box", (0.2, 0.14, 0.05))))
+    sleepers, (start, end), before, after = _simulate(hold, SleepConfig(), scene)
+    assert start == {0} and end == {0, 1}  # It sleeps once it rests on the board.
+    assert after[1][2] == pytest.approx(before[1][2] - 0.05, abs=2e-3)
+
+
 def test_bad_sleep_settings_are_refused():
     for name in ("check_interval", "wake_distance", "rest_checks"):
         config = SleepConfig(**{name: 0})

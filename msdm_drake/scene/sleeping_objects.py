@@ -5,7 +5,9 @@ Contact between the compliant hydroelastic objects and the board dominates the c
 simulating the station (measured here: ~0.08 s per simulated second for the arm alone, 1.2 to
 1.5 s with the five objects of a handcrafted scene at rest, cylinders dearest). Most objects
 are far from the arm most of the time, so :meth:`SleepingObjects.fall_asleep` puts every
-resting object to sleep: it is set to zero velocity, made weightless (an
+resting object to sleep (one at rest now that stays at rest over 10 ms simulated in a
+scratch context: an object placed in the air has zero velocity too): it is set to zero
+velocity, made weightless (an
 ``applied_spatial_force`` on the plant cancels its weight at its centre of mass, so it floats
 exactly where it rests) and transient collision filters in the context exclude its pairs with
 the shelf and with the other sleepers. A sleeper still collides with the robot and with awake
@@ -30,9 +32,15 @@ from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
 from pydrake.multibody.math import SpatialForce, SpatialVelocity
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce
 from pydrake.multibody.tree import BodyIndex
+from pydrake.systems.analysis import Simulator
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.scene.station import ShelfStation
+
+
+#: Simulated time, seconds, over which an object must stay at rest to be put to sleep at the
+#: start (:meth:`SleepingObjects.fall_asleep`): an unsupported object is 0.1 m/s fast by then.
+PROBE_TIME = 0.01
 
 
 @dataclass
@@ -79,7 +87,7 @@ class SleepingObjects:
 
     def __init__(self, station: ShelfStation, context, config: SleepConfig):
         plant, scene_graph = station.plant, station.scene_graph
-        self.plant, self.config = plant, config
+        self.station, self.plant, self.config, self.context = station, plant, config, context
         self.plant_context = plant.GetMyMutableContextFromRoot(context)
         self.scene_graph, self.sg_context = scene_graph, scene_graph.GetMyMutableContextFromRoot(
             context)
@@ -137,13 +145,39 @@ class SleepingObjects:
         self.filters[k] = ids
         self.asleep.add(k)
 
+    def _in_equilibrium(self) -> set[int]:
+        """The objects that stay at rest over :data:`PROBE_TIME` of simulation from the
+        current state (the arm held where it is), simulated in a scratch context of the
+        station's diagram: zero velocity alone also holds for an object placed in the air."""
+        station = self.station
+        probe = station.diagram.CreateDefaultContext()
+        probe.SetTimeStateAndParametersFrom(station.diagram.GetMyContextFromRoot(self.context))
+        q = self.plant.GetPositions(self.plant_context, station.handles.model_instance)
+        station.diagram.GetInputPort("ur5.desired_state").FixValue(
+            probe, np.concatenate([q, np.zeros(len(q))]))
+        simulator = Simulator(station.diagram, probe)
+        simulator.AdvanceTo(probe.get_time() + PROBE_TIME)
+        plant_probe = station.diagram.GetSubsystemContext(self.plant, probe)
+        still = set()
+        for k, body in enumerate(self.bodies):
+            V = self.plant.EvalBodySpatialVelocityInWorld(plant_probe, body)
+            if (np.linalg.norm(V.translational()) <= self.config.rest_speed
+                    and np.linalg.norm(V.rotational()) <= self.config.rest_angular_speed):
+                still.add(k)
+        return still
+
     def fall_asleep(self) -> None:
-        """Puts every resting object (and only those) to sleep, at zero velocity."""
+        """Puts every object to sleep, at zero velocity, that rests now and stays at rest
+        when simulated a little (:meth:`_in_equilibrium`); the others stay awake until
+        :meth:`check` finds them resting."""
         if not self.config.enabled:
             return
-        for k in range(len(self.bodies)):
-            if self._at_rest(k):
-                self._sleep(k)
+        resting = [k for k in range(len(self.bodies)) if self._at_rest(k)]
+        if resting:
+            still = self._in_equilibrium()
+            for k in resting:
+                if k in still:
+                    self._sleep(k)
         self.slept = set(self.asleep)
         self._forces()
 
