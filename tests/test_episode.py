@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -43,6 +44,7 @@ from msdm_drake.systems.scene_viewer import localhost_meshcat
 GRID = VoxelGrid(0.02)
 SCENE = Scene((SceneObject("master_chef_can", (0.0, 0.14, 0.0)),
                SceneObject("cracker_box", (-0.2, 0.2, 0.0), (0, 0, 10))), "can_and_box")
+HANDCRAFTED = Path(__file__).resolve().parents[1] / "experiments/scenes/handcrafted/hc_00_wall.yaml"
 METRICS = ("occ_iou", "sem_miou", "occ_ece", "sem_mece", "completion")
 STEP_KEYS = {"t", "action", *METRICS, "decision_s"}
 FINAL_KEYS = {*METRICS, "pushes", "steps"}
@@ -214,19 +216,23 @@ class ScriptedViews:
         return ViewAction(self.views[step])
 
 
-def test_sleeping_objects_leave_a_view_only_episode_as_it_was():
-    # The same views with every object simulated throughout: the maps agree (the arm never
-    # touches the objects, so it settles at the views alike).
-    records = []
+def test_sleeping_objects_leave_a_view_only_episode_as_it_was(tmp_path):
+    # A settled scene, the same views with every object simulated throughout: the maps are
+    # the same (the arm never touches the objects and settles at the views alike). The
+    # ground truth may differ by a face of voxels: awake, the resting objects drift by
+    # hundredths of a millimetre, and this scene's faces lie on voxel centres.
+    saved = []
     for enabled in (True, False):
         config = _config()
         config.sleep = dataclasses.replace(config.sleep, enabled=enabled)
-        records.append(run_episode(SCENE, ScriptedViews([0, 18, 35]), 3, 0, config))
-    asleep, awake = records
-    for a, b in zip([*asleep["steps"], asleep["final"]], [*awake["steps"], awake["final"]]):
-        for key in METRICS:
-            assert a[key] == pytest.approx(b[key], abs=1e-3), key
-    assert asleep["final"]["objects_off_shelf"] == awake["final"]["objects_off_shelf"] == []
+        path = tmp_path / f"sleep_{enabled}.npz"
+        run_episode(HANDCRAFTED, ScriptedViews([0, 18, 35]), 3, 0, config, save_belief=path)
+        saved.append(np.load(path))
+    asleep, awake = saved
+    for key in ("occ_alpha", "occ_beta", "sem_alpha"):
+        np.testing.assert_allclose(asleep[key], awake[key], atol=1e-4)
+    assert np.count_nonzero(asleep["gt_occ"] != awake["gt_occ"]) <= 0.002 * awake["gt_occ"].size
+    np.testing.assert_array_equal(asleep["gt_sem"], awake["gt_sem"])
 
 
 def _views_reached(config, policy, until=20.0):
