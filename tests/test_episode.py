@@ -100,7 +100,7 @@ def test_direct_motion_is_within_velocity_limits_and_at_rest_at_its_ends(motion,
         step = trajectory.value(t).ravel() - views.q[0]
         np.testing.assert_allclose(step, (step @ dq) / (dq @ dq) * dq, atol=1e-9)
     fast = motion.plan(views.q[0], views.q[35], speed_factor=1.0, min_duration=0.2).trajectory
-    assert fast.end_time() == pytest.approx(motion.duration(views.q[0], views.q[35], 1.0, 0.2))
+    assert fast.end_time() == pytest.approx(motion.profile(views.q[0], views.q[35], 1.0, 0.2)[0])
     assert fast.end_time() < trajectory.end_time() - 2.0
 
 

@@ -272,9 +272,7 @@ class PushExecutor:
                 p_S = X_SW.multiply(plant.EvalBodyPoseInWorld(self.plant_context,
                                                               body).translation())
                 V = plant.EvalBodySpatialVelocityInWorld(self.plant_context, body)
-                if p_S[2] > -FALLEN_DEPTH and (
-                        np.linalg.norm(V.translational()) > config.sleep.rest_speed
-                        or np.linalg.norm(V.rotational()) > config.sleep.rest_angular_speed):
+                if p_S[2] > -FALLEN_DEPTH and not config.sleep.at_rest(V):
                     out.append(k)
             return out
 

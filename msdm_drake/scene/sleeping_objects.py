@@ -75,6 +75,12 @@ class SleepConfig:
             if not (np.isfinite(value) and value > 0):
                 raise MsdmError(f"sleep config: {name} must be > 0, got {value}")
 
+    def at_rest(self, V: SpatialVelocity) -> bool:
+        """Whether a body of spatial velocity ``V`` rests (``rest_speed``,
+        ``rest_angular_speed``)."""
+        return bool(np.linalg.norm(V.translational()) <= self.rest_speed
+                    and np.linalg.norm(V.rotational()) <= self.rest_angular_speed)
+
 
 class SleepingObjects:
     """Resting objects asleep: weightless and at rest, without contact with the shelf or
@@ -127,9 +133,8 @@ class SleepingObjects:
             self.plant_context, [self.lift[k] for k in sorted(self.asleep)])
 
     def _at_rest(self, k: int) -> bool:
-        V = self.plant.EvalBodySpatialVelocityInWorld(self.plant_context, self.bodies[k])
-        return bool(np.linalg.norm(V.translational()) <= self.config.rest_speed
-                    and np.linalg.norm(V.rotational()) <= self.config.rest_angular_speed)
+        return self.config.at_rest(
+            self.plant.EvalBodySpatialVelocityInWorld(self.plant_context, self.bodies[k]))
 
     def _sleep(self, k: int) -> None:
         manager = self.scene_graph.collision_filter_manager(self.sg_context)
@@ -158,13 +163,8 @@ class SleepingObjects:
         simulator = Simulator(station.diagram, probe)
         simulator.AdvanceTo(probe.get_time() + PROBE_TIME)
         plant_probe = station.diagram.GetSubsystemContext(self.plant, probe)
-        still = set()
-        for k, body in enumerate(self.bodies):
-            V = self.plant.EvalBodySpatialVelocityInWorld(plant_probe, body)
-            if (np.linalg.norm(V.translational()) <= self.config.rest_speed
-                    and np.linalg.norm(V.rotational()) <= self.config.rest_angular_speed):
-                still.add(k)
-        return still
+        return {k for k, body in enumerate(self.bodies) if self.config.at_rest(
+            self.plant.EvalBodySpatialVelocityInWorld(plant_probe, body))}
 
     def fall_asleep(self) -> None:
         """Puts every object to sleep, at zero velocity, that rests now and stays at rest
@@ -172,12 +172,10 @@ class SleepingObjects:
         :meth:`check` finds them resting."""
         if not self.config.enabled:
             return
-        resting = [k for k in range(len(self.bodies)) if self._at_rest(k)]
-        if resting:
-            still = self._in_equilibrium()
-            for k in resting:
-                if k in still:
-                    self._sleep(k)
+        resting = {k for k in range(len(self.bodies)) if self._at_rest(k)}
+        still = self._in_equilibrium() if resting else set()
+        for k in sorted(resting & still):
+            self._sleep(k)
         self.slept = set(self.asleep)
         self._forces()
 

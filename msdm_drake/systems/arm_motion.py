@@ -75,14 +75,11 @@ class ArmMotionConfig:
         if not 0.0 < self.speed_factor <= 1.0:
             raise MsdmError(f"arm motion config: speed_factor must be in (0, 1], got "
                             f"{self.speed_factor}")
-        for name in ("acceleration_limit", "check_step"):
+        for name in ("acceleration_limit", "min_duration", "check_step"):
             value = getattr(self, name)
             if not (np.isfinite(value) and value > 0.0):
                 raise MsdmError(f"arm motion config: {name} must be a positive number, "
                                 f"got {value}")
-        if not (self.min_duration > 0.0 and np.isfinite(self.min_duration)):
-            raise MsdmError(f"arm motion config: min_duration must be a positive number of "
-                            f"seconds, got {self.min_duration}")
 
 
 class ArmMotionError(Exception):
@@ -167,11 +164,6 @@ class ArmMotionPlanner:
         fastest = 1.0 / V + V / A if V * V / A <= 1.0 else 2.0 / np.sqrt(A)
         return max(fastest, shortest), A
 
-    def duration(self, q_a: np.ndarray, q_b: np.ndarray, speed_factor: float | None = None,
-                 min_duration: float | None = None) -> float:
-        """Duration of the motion q_a → q_b (:meth:`profile`), seconds."""
-        return self.profile(q_a, q_b, speed_factor, min_duration)[0]
-
     def clearance(self, trajectory, required: float = -np.inf) -> float:
         """Smallest signed distance at samples at most ``check_step`` rad apart, metres
         (pairs beyond ``min_clearance`` count as ``min_clearance``).
@@ -221,7 +213,7 @@ class ArmMotionPlanner:
         Args:
             via: safe intermediate configurations tried after the direct motion.
             speed_factor, min_duration: override the config's for this motion (each piece
-                lasts :meth:`duration`).
+                lasts :meth:`profile`'s duration).
 
         Raises:
             ArmMotionError: an end is in collision, or no route is clear.
