@@ -22,6 +22,9 @@ policy:
   k_pushes: 10                          # K push candidates per decision
   lazy_planning: true                   # plan pushes best first, only while one could win
   stop_completion: 0.95                 # stop once 95 % of the voxels are confident (p <= 0.1 or >= 0.9)
+  push_reset:                           # what the map forgets after an executed push
+    region: map                         # map: all of it; corridor: the columns along the push
+    keep: 0.0                           # share of the evidence kept there (1: v_a's prediction as is)
 sleep:                                  # resting objects asleep until the arm or a moving object comes near
   enabled: true
   wake_distance: 0.02                   # m

@@ -215,9 +215,18 @@ def test_msdm_pushes_when_only_a_push_reveals_space():
     v = info.values
     assert v["push_gain"] > v["gamma"] * v["view_pair_gain"]
     assert action.gain == v["push_gain"] and action.fallback_view == v["best_view"]
-    # The map takes v_a's belief (wall gone, known free) with the disturbed region forgotten.
-    region = disturbed_columns(GRID, action.candidate.start_S, action.candidate.end_S,
-                               PushResetConfig())
+    # By default the map forgets everything after a push (push_reset).
+    for field in (action.predicted.alpha, action.predicted.beta, action.predicted.sem):
+        assert (field == 1.0).all()
+    # With the corridor, the map takes v_a's belief (wall gone, known free) with the
+    # disturbed region forgotten.
+    corridor = PushResetConfig(region="corridor")
+    model = RevealingModel()
+    policy = make_policy("msdm", resources(push_model=model, push_reset=corridor))
+    policy.reset(0)
+    action, info = decide(policy, wall_belief())
+    v = info.values
+    region = disturbed_columns(GRID, action.candidate.start_S, action.candidate.end_S, corridor)
     assert region[:, 10].any() and not region[:, 10].all()
     assert action.predicted.alpha[:, 10].max() == 1.0
     assert (action.predicted.beta[:, 10][~region[:, 10]] == E).all()

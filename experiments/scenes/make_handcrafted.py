@@ -4,6 +4,11 @@ Draws candidates from the templates of :mod:`msdm_drake.scene.handcrafted` (seed
 and keeps the first 26 in which the hidden object shows zero pixels in every candidate view,
 cycling through the templates so that each is represented. Writes
 ``experiments/scenes/handcrafted/hc_<nn>_<template>.yaml``.
+
+A tuning set that the evaluation never sees (other seeds, another folder)::
+
+    python experiments/scenes/make_handcrafted.py --first-seed 100000 --count 20 \
+        --out data/handcrafted_tuning
 """
 
 import argparse
@@ -20,14 +25,18 @@ OUT = Path(__file__).with_name("handcrafted")
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--count", type=int, default=26)
-    parser.add_argument("--max-seed", type=int, default=2000)
+    parser.add_argument("--first-seed", type=int, default=0)
+    parser.add_argument("--max-seed", type=int, default=2000,
+                        help="seeds tried: first-seed, ..., first-seed + max-seed - 1")
+    parser.add_argument("--out", type=Path, default=OUT)
     args = parser.parse_args()
-    OUT.mkdir(parents=True, exist_ok=True)
-    for old in OUT.glob("hc_*.yaml"):
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    for old in out.glob("hc_*.yaml"):
         old.unlink()
     station = ShelfStation(config=StationConfig(label_mode="object"))
     kept = 0
-    for seed in range(args.max_seed):
+    for seed in range(args.first_seed, args.first_seed + args.max_seed):
         if kept == args.count:
             break
         template = TEMPLATES[kept % len(TEMPLATES)]
@@ -38,7 +47,7 @@ def main() -> None:
         if visible_pixels(scene, station)[hidden] > 0:
             continue
         name = f"hc_{kept:02d}_{template}"
-        save_scene(Scene(scene.objects, name), OUT / f"{name}.yaml")
+        save_scene(Scene(scene.objects, name), out / f"{name}.yaml")
         print(f"{name}: seed {seed}, {len(scene.objects)} objects, hidden "
               f"{scene.objects[hidden].class_name}")
         kept += 1

@@ -39,7 +39,7 @@ class PushAction:
         candidate: the push, planned (``candidate.plan`` and ``candidate.swept`` set).
         predicted: the belief the map becomes once the push has been executed: v_a's
             prediction with the disturbed region forgotten (:mod:`~msdm_drake.planning.
-            push_reset`).
+            push_reset`; by default the region is the whole map).
         fallback_view: the view to take instead if the push cannot be executed.
         gain: IG(best view | predicted belief) that made the policy choose the push.
     """

@@ -18,7 +18,8 @@ Each decision, on the current belief Φ_t:
    taken (the camera has left the views; see "Views visited").
 6. **Decision** (Eq. 4): the view ``v_t*`` if ``γ IG(v_t*, v_t+1*) > IG(v_θ* | Φ̃_θ*)``, else
    the push θ* (a :class:`PushAction` carrying Φ̃_θ*, its disturbed region forgotten
-   (:mod:`~msdm_drake.planning.push_reset`), and ``fallback_view = v_t*``). No
+   (:mod:`~msdm_drake.planning.push_reset`; by default the whole map), and
+   ``fallback_view = v_t*``). No
    candidate, or none planned, means the view; so does the budget's last step (steps 2-5
    are skipped: a push is worth the view after it, and none is left).
 
@@ -142,7 +143,7 @@ class PushBranch:
     def action(self, candidate: PushCandidate, predicted: Belief, fallback_view: int,
                gain: float) -> PushAction:
         """The push action: the map takes ``predicted`` (v_a's) with the push's disturbed
-        region forgotten (``push_reset``)."""
+        region forgotten (``push_reset``; by default the whole map)."""
         after = reset_disturbed(predicted, candidate.start_S, candidate.end_S,
                                 self.resources.config.push_reset)
         return PushAction(candidate, after, fallback_view=fallback_view, gain=gain)

@@ -7,7 +7,7 @@ Load with ``msdm_drake.config_files.load_config(path, PolicyConfig)`` (i.e.
     k_pushes: 10
     push_sampler: {min_length: 0.05, max_length: 0.15}
     vpp_threshold: 0.6
-    push_reset: {keep: 0.0, reach: 0.15}
+    push_reset: {keep: 0.0, region: corridor, reach: 0.15}
 """
 
 # No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
@@ -54,7 +54,8 @@ class PolicyConfig:
             look again.
         push_sampler: push sampling parameters (paper Sec. II-F); ``k`` is ignored.
         push_reset: what the map keeps of v_a's prediction in the region an executed push
-            disturbed (:mod:`~msdm_drake.planning.push_reset`; default: nothing).
+            disturbed (:mod:`~msdm_drake.planning.push_reset`; default: nothing of the
+            whole map).
     """
 
     gamma: float = 1.1

@@ -10,18 +10,28 @@ been looked at again, and v_o rebuilds it from the views that follow, as it buil
 unobserved space.
 
 Why: v_a cannot yet say where a pushed object went (on held-out pushes its predicted
-occupancy IoU is below "nothing moved"; README, v_a). A thin object shoved along its thin
-axis by a few centimetres leaves hardly a voxel where it was, and v_o, trained on static
-scenes, trusts a confident prior: on hc_00_wall a push took the map from IoU 0.85 to 0.34,
-the view after it only back to 0.52, and completion stayed at 95 %, so the episode ended
-there. With the region forgotten the same push and the views after it ended at 0.84
-(the five handcrafted episodes that pushed in the committed evaluation: mean 0.60 with
-v_a's prediction kept, 0.80 forgotten, when, in addition, no push is taken on a budget's
-last step).
+occupancy IoU is below "nothing moved"; README, v_a), and v_o, trained on static scenes,
+trusts a confident prior: evidence left where an object has gone misleads it, and the views
+after the push do not correct it.
 
-The region: the columns whose centre lies within ``half_width`` of the push line (the
-fingertip's start -> end in the plane) and between ``behind`` before the start and
-``reach`` beyond the end, all heights: the gripper, what it shoves, and what that shoves.
+The region (``region``):
+
+* ``"map"`` (the default): every column. The map starts over from the prior after a push.
+* ``"corridor"``: the columns whose centre lies within ``half_width`` of the push line (the
+  fingertip's start -> end in the plane) and between ``behind`` before the start and
+  ``reach`` beyond the end, all heights: the gripper, what it shoves, and what that shoves.
+
+Why the whole map: on the shelf the occluders stand in rows, and a push shoves the whole
+row, often 3 or 4 objects by about 10 cm, some of them out of any corridor drawn around the
+push line. Measured on 20 handcrafted tuning scenes that the evaluation never sees
+(``experiments/scenes/make_handcrafted.py --first-seed 100000``), budget 10, in the 5
+episodes where ``msdm`` pushed, the mean final occupancy IoU was 0.793 with the corridor,
+0.796 with a wider one (15 cm, 25 cm past the end), 0.811 with the corridor and the
+columns of every occupied blob the gripper touches swept along the push, 0.775 keeping 20 %
+of the evidence everywhere, and **0.851 with the whole map forgotten** (better than the
+corridor in each of the 5; ``msm`` reached 0.886 in the same scenes without pushing). The corridor with ``keep = 1`` is the
+paper's rule, the map taking v_a's prediction as it is.
+
 Points and lengths are metres in the shelf frame S; arrays are in the grid's ``[x, y, z]``
 order.
 """
@@ -37,6 +47,10 @@ from msdm_drake.mapping.belief import Belief, scaled_evidence
 from msdm_drake.mapping.grid import VoxelGrid
 
 
+#: Values of ``PushResetConfig.region``.
+REGIONS = ("map", "corridor")
+
+
 @dataclass
 class PushResetConfig:
     """The disturbed region of an executed push and what the map keeps there.
@@ -44,12 +58,14 @@ class PushResetConfig:
     Attributes:
         keep: share of the evidence above the prior kept in the region, in [0, 1]
             (0: forget it, 1: keep v_a's prediction unchanged).
+        region: ``"map"`` (every column) or ``"corridor"`` (the next three lengths).
         behind: the region starts this far before the push start, m.
         reach: the region ends this far beyond the push end, m.
         half_width: the region's half width across the push line, m.
     """
 
     keep: float = 0.0
+    region: str = "map"
     behind: float = 0.05
     reach: float = 0.15
     half_width: float = 0.10
@@ -58,6 +74,9 @@ class PushResetConfig:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
         if not 0.0 <= self.keep <= 1.0:
             raise MsdmError(f"policy: push_reset.keep {self.keep} is not in [0, 1]")
+        if self.region not in REGIONS:
+            raise MsdmError(f"policy: push_reset.region {self.region!r} is not one of "
+                            f"{', '.join(REGIONS)}")
         for name in ("behind", "reach", "half_width"):
             value = getattr(self, name)
             if not (np.isfinite(value) and value >= 0.0):
@@ -73,6 +92,8 @@ def disturbed_columns(grid: VoxelGrid, start_S: np.ndarray, end_S: np.ndarray,
     length = float(np.linalg.norm(end - start))
     if not length > 0.0:
         raise MsdmError(f"push reset: the push from {start_S} to {end_S} has no length")
+    if config.region == "map":
+        return np.ones(grid.shape[:2], bool)
     ux, uy = (end - start) / length
     xs, ys, _ = grid.axis_centres()
     dx, dy = xs[:, None] - start[0], ys[None, :] - start[1]

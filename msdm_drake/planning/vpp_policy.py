@@ -24,7 +24,7 @@ Each decision, on the current belief:
    motion-planned best first until one plan succeeds (failures go to
    ``info.failed_pushes``); that one is scored again with its planned sweep.
 4. The push's post-push belief is v_a's prediction (one network pass), like ``msdm``'s, and
-   the map forgets its disturbed region likewise (:mod:`~msdm_drake.planning.push_reset`);
+   the map forgets likewise (:mod:`~msdm_drake.planning.push_reset`; by default all of it);
    ``PushAction.gain`` is the best view's OIG on the prediction. No candidate with a
    positive score, or none planned: the view.
 
