@@ -154,11 +154,11 @@ def test_a_shorter_budget_is_the_first_steps_of_a_longer_episode(assets, agent, 
     config = _episode_config()
     config.completion_weights = str(assets / "completion.pt")
     config.push_weights = str(assets / "push.pt")
-    config.policy = dataclasses.replace(config.policy, k_pushes=2)
+    config.policy = dataclasses.replace(config.policy, k_pushes=2, views_after_push=1)
     shorter = run_episode(SCENES["box"], agent, short, 1, config)
     longer = run_episode(SCENES["box"], agent, short + 1, 1, config)
     assert len(longer["steps"]) == short + 1 and len(shorter["steps"]) == short
-    assert derivable(longer, short)
+    assert derivable(longer, short, 1)
     derived = derive_record(longer, short)
     assert derived["derived_from"] == short + 1 and derived["budget"] == short
     for steps in (longer["steps"][:short], derived["steps"]):
@@ -205,12 +205,14 @@ def test_derived_records_follow_the_stopping_rule():
         derive_record(_record(5, 5, "budget"), 10)
 
 
-def test_a_push_at_the_shorter_budget_s_last_step_is_not_derived():
+def test_a_push_the_shorter_budget_would_not_take_is_not_derived():
     record = _record(8, 10, "budget")
     record["steps"][4]["action"] = "push"  # Step 5: with budget 5 it would have looked.
-    assert not derivable(record, 5)
-    assert derivable(record, 4) and derivable(record, 6) and derivable(record, 10)
-    assert derivable(_record(3, 10, "completion"), 5)  # Stopped before step 5.
+    assert not derivable(record, 5, 1)
+    assert derivable(record, 4, 1) and derivable(record, 6, 1) and derivable(record, 10, 1)
+    # With 3 views needed after a push: budgets 5, 6 and 7 would not push at step 5.
+    assert [b for b in range(1, 11) if not derivable(record, b, 3)] == [5, 6, 7]
+    assert derivable(_record(3, 10, "completion"), 5, 3)  # Stopped before step 5.
 
 
 def test_reliability_summary_bins_match_the_metrics():

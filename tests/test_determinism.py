@@ -2,8 +2,8 @@
 ``msdm evaluate``, one with ``--workers 1`` (episodes in the command's process, torch on all
 cores) and one with ``--workers 2`` (two spawned worker processes, one torch thread each).
 
-One one-object scene at 2 cm, budget 3 (msdm and vpp sample, plan and score K = 2 push
-candidates at step 3), tiny untrained v_o and v_a, fast view moves.
+One one-object scene at 2 cm, budget 4 (msdm and vpp sample, plan and score K = 2 push
+candidates at step 3; ``views_after_push: 1``), tiny untrained v_o and v_a, fast view moves.
 """
 
 import os
@@ -38,7 +38,7 @@ def batch(tmp_path_factory):
     PushModel.create(GRID, base_channels=4, levels=2).save(root / "push.pt", {})
     (root / "episode.yaml").write_text(
         f"voxel_size: 0.02\ncompletion_weights: {root / 'completion.pt'}\n"
-        f"push_weights: {root / 'push.pt'}\npolicy:\n  k_pushes: 2\n")
+        f"push_weights: {root / 'push.pt'}\npolicy:\n  k_pushes: 2\n  views_after_push: 1\n")
     config = root / "batch.yaml"
     config.write_text(
         f"episode_config: {root / 'episode.yaml'}\nkinematic_views: true\nbudgets: [4]\n"
@@ -66,5 +66,5 @@ def test_every_agent_gives_the_same_record_with_one_or_two_workers(batch):
     for key in one:
         assert two[key] == one[key], f"{key}: --workers 2 differs from --workers 1"
     msdm = one[("box", "msdm", 4, 7)]
-    # Pushes were scored at step 3 (not on the last step, step 4: a push needs a view after it).
+    # Pushes were scored at step 3 (not on the last step, step 4: views_after_push is 1).
     assert msdm["steps"][2]["decision"]["values"]["push_candidates"] > 0

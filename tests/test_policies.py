@@ -243,18 +243,26 @@ def test_msdm_pushes_when_only_a_push_reveals_space():
 
 
 @pytest.mark.parametrize("agent", ["msdm", "vpp"])
-def test_no_push_on_the_budget_s_last_step(agent):
-    """A push is worth the view after it (Eq. 3): with one action left, the agents look."""
-    policy = make_policy(agent, resources(push_model=RevealingModel()))
+@pytest.mark.parametrize("views_after_push", [1, 3])
+def test_no_push_without_views_after_it(agent, views_after_push):
+    """A push needs ``views_after_push`` steps after it: with fewer left, the agents look."""
+    policy = make_policy(agent, resources(push_model=RevealingModel(),
+                                          views_after_push=views_after_push))
     if agent == "vpp":
         decide(policy, Belief.prior(GRID))  # Sets the reference gain; vpp then pushes.
-    for steps_left, kind in ((1, ViewAction), (2, PushAction), (None, PushAction)):
+    n = views_after_push
+    for steps_left, kind in ((n, ViewAction), (n + 1, PushAction), (None, PushAction)):
         policy.memory.reset()
         action, info = decide(policy, wall_belief(), Q_AWAY, 1, steps_left)
         assert isinstance(action, kind), steps_left
     policy.memory.reset()
-    action, info = decide(policy, wall_belief(), Q_AWAY, 1, 1)
+    action, info = decide(policy, wall_belief(), Q_AWAY, 1, n)
     assert "push_candidates" not in info.values  # Nothing sampled.
+
+
+def test_views_after_push_must_be_positive():
+    with pytest.raises(MsdmError, match="views_after_push"):
+        PolicyConfig(views_after_push=0).validate()
 
 
 def test_msdm_views_when_a_view_pays_more():

@@ -5,7 +5,7 @@ A batch (:func:`~msdm_drake.eval.batch_config.load_batch`) is split into *runs*
 (:class:`EpisodeTask`): one episode of one agent on one scene with one seed, at the largest of
 the budgets it still needs. A run yields one record per budget: the episode's own, and those
 read from its first steps (:func:`derive_record`; see ``batch_config`` for why that is exact),
-or run on their own where the run pushed at a smaller budget's last step (:func:`derivable`).
+or run on their own where the run pushed where a smaller budget would not (:func:`derivable`).
 The records of a run are appended to the results file together, durably
 (:class:`~msdm_drake.eval.results.ResultsWriter`), as soon as the run ends.
 
@@ -249,13 +249,15 @@ def _failed_records(task: EpisodeTask, error: str, trace: str, wall_s: float) ->
             for b in task.budgets]
 
 
-def derivable(record: dict, budget: int) -> bool:
+def derivable(record: dict, budget: int, views_after_push: int) -> bool:
     """Whether the record of ``budget`` is ``record``'s first steps: not when ``record``
-    pushed at step ``budget`` (< its budget), because with one action left there the agents
-    look instead (a push needs the view after it; ``Policy.decide``'s ``steps_left``)."""
-    steps = record["steps"]
-    return not (budget < int(record["budget"]) and len(steps) >= budget
-                and steps[budget - 1]["action"] == "push")
+    (of a larger budget) pushed within the last ``views_after_push`` steps up to step
+    ``budget``, because with budget ``budget`` the agents look there instead (a push needs
+    ``views_after_push`` steps after it; ``PolicyConfig.views_after_push``)."""
+    if budget >= int(record["budget"]):
+        return True
+    first = max(budget - views_after_push, 0)  # Steps first + 1 .. budget, 0-based below.
+    return not any(s["action"] == "push" for s in record["steps"][first:budget])
 
 
 def _run_record(task: EpisodeTask, budget: int) -> dict:
@@ -292,7 +294,8 @@ def run_task(task: EpisodeTask) -> list[dict]:
     started = time.perf_counter()
     try:
         record = _run_record(task, task.run_budget)
-        return [derive_record(record, b) if derivable(record, b) else _run_record(task, b)
+        n = task.episode_config.policy.views_after_push
+        return [derive_record(record, b) if derivable(record, b, n) else _run_record(task, b)
                 for b in task.budgets]
     except Exception as e:  # noqa: BLE001 - a failing episode must not stop the batch.
         message = str(e).strip().splitlines()[0] if str(e).strip() else ""

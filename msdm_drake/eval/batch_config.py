@@ -44,10 +44,11 @@ it runs (``random``, ``rmc``, ``msm``, ``msdm``, ``vpp``; default: ``name``);
 largest budget and every smaller budget's record is read from that episode's first steps
 (:func:`~msdm_drake.eval.batch.derive_record`). This is exact because the budget enters a
 decision only through ``Policy.decide``'s ``steps_left``, and only to rule out a push when
-one action is left (a push needs the view after it); the stopping rule (``stop_reason``:
-budget first, then completion) does the rest. So a budget-5 episode is the budget-10
-episode stopped after step 5 unless the latter pushed at step 5; such a record is run on its
-own (:func:`~msdm_drake.eval.batch.derivable`). ``tests/test_batch.py`` checks it (budget 2
+``views_after_push`` or fewer actions are left (``PolicyConfig``); the stopping rule
+(``stop_reason``: budget first, then completion) does the rest. So a budget-5 episode is the
+budget-10 episode stopped after step 5 unless the latter pushed within steps 3-5 (with the
+default ``views_after_push: 3``); such a record is run on its own
+(:func:`~msdm_drake.eval.batch.derivable`). ``tests/test_batch.py`` checks it (budget 2
 vs the first two steps of budget 3, for every agent). :data:`BUDGET_AWARE_AGENTS` lists
 policies for which it would not hold (none); they are run once per budget.
 

@@ -19,9 +19,9 @@ Each decision, on the current belief Φ_t:
 6. **Decision** (Eq. 4): the view ``v_t*`` if ``γ IG(v_t*, v_t+1*) > IG(v_θ* | Φ̃_θ*)``, else
    the push θ* (a :class:`PushAction` carrying Φ̃_θ*, its disturbed region forgotten
    (:mod:`~msdm_drake.planning.push_reset`; by default the whole map), and
-   ``fallback_view = v_t*``). No
-   candidate, or none planned, means the view; so does the budget's last step (steps 2-5
-   are skipped: a push is worth the view after it, and none is left).
+   ``fallback_view = v_t*``). No candidate, or none planned, means the view; so do the
+   budget's last ``views_after_push`` steps (steps 2-5 are skipped: after a push the map
+   starts over, and the views after it rebuild it).
 
 With ``lazy_planning`` steps 3-5 are reordered to plan as little as possible: every
 candidate gets the swept volume of the gripper moved along its straight entry and push

@@ -340,10 +340,9 @@ class PolicyBase:
     def _decide(self, belief, q, step, info, steps_left):
         raise NotImplementedError
 
-    @staticmethod
-    def _may_push(steps_left: int | None) -> bool:
-        """Whether a push fits the budget: it needs the view after it (Eq. 3)."""
-        return steps_left is None or steps_left >= 2
+    def _may_push(self, steps_left: int | None) -> bool:
+        """Whether a push fits the budget: ``views_after_push`` steps must remain after it."""
+        return steps_left is None or steps_left > self.config.views_after_push
 
     def _view_gains(self, belief: Belief, info: DecisionInfo) -> ViewGains:
         started = time.perf_counter()

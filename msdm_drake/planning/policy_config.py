@@ -56,6 +56,10 @@ class PolicyConfig:
         push_reset: what the map keeps of v_a's prediction in the region an executed push
             disturbed (:mod:`~msdm_drake.planning.push_reset`; default: nothing of the
             whole map).
+        views_after_push: the pushing agents push only while at least this many steps of
+            the budget remain after the push (>= 1: a push is scored with the view after
+            it, Eq. 3). After a push the map starts over, and v_o needs about 3 views to
+            rebuild it (README, "Pushes and the map").
     """
 
     gamma: float = 1.1
@@ -70,6 +74,7 @@ class PolicyConfig:
     vpp_max_consecutive_pushes: int = 1
     push_sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
     push_reset: PushResetConfig = field(default_factory=PushResetConfig)
+    views_after_push: int = 3
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
@@ -86,6 +91,9 @@ class PolicyConfig:
                             f"{self.view_match_tolerance}")
         if not 0.0 <= self.vpp_threshold <= 1.0:
             raise MsdmError(f"policy: vpp_threshold {self.vpp_threshold} is not in [0, 1]")
+        if self.views_after_push < 1:
+            raise MsdmError(f"policy: views_after_push must be >= 1, got "
+                            f"{self.views_after_push}")
         if self.vpp_max_consecutive_pushes < 0:
             raise MsdmError(f"policy: vpp_max_consecutive_pushes must be >= 0, got "
                             f"{self.vpp_max_consecutive_pushes}")

@@ -15,7 +15,7 @@ Each decision, on the current belief:
    space, and later gains exceed it).
 2. **Switch**: push only if ``g < vpp_threshold * g_0`` and fewer than
    ``vpp_max_consecutive_pushes`` pushes were chosen in a row (after a push it looks) and
-   it is not the budget's last step. Otherwise take the view.
+   more than ``views_after_push`` steps of the budget are left. Otherwise take the view.
 3. **Heuristic push**: sample K candidates (as ``msdm``), give each the straight-line
    gripper sweep, and score it by :func:`occlusion_score`: the uncertain voxels hidden
    behind confident-occupied ones that lie in the shadow (seen from the opening, along
