@@ -29,8 +29,8 @@ episodes where ``msdm`` pushed, the mean final occupancy IoU was 0.793 with the 
 0.796 with a wider one (15 cm, 25 cm past the end), 0.811 with the corridor and the
 columns of every occupied blob the gripper touches swept along the push, 0.775 keeping 20 %
 of the evidence everywhere, and **0.851 with the whole map forgotten** (better than the
-corridor in each of the 5; ``msm`` reached 0.886 in the same scenes without pushing). The corridor with ``keep = 1`` is the
-paper's rule, the map taking v_a's prediction as it is.
+corridor in each of the 5; ``msm`` reached 0.886 in the same scenes without pushing). With
+``keep = 1`` (any region) the map takes v_a's prediction as it is: the paper's rule.
 
 Points and lengths are metres in the shelf frame S; arrays are in the grid's ``[x, y, z]``
 order.
