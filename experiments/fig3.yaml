@@ -5,8 +5,8 @@
 #   msdm report experiments/results/fig3.jsonl --out experiments/reports/fig3
 #
 # Budget 5 is read from the first 5 steps of each budget-10 episode (derive_budgets; an
-# episode that pushed at step 5 is run at budget 5 as well, see
-# msdm_drake/eval/batch_config.py). That is 126 scenes x (4 + 4 + 1 + 1 + 1) seeds = 1386
+# episode that pushed within steps 3-5, where budget 5 leaves too few views after a push,
+# is run at budget 5 as well, see msdm_drake/eval/batch_config.py). That is 126 scenes x (4 + 4 + 1 + 1 + 1) seeds = 1386
 # episodes, 2772 records.
 results: experiments/results/fig3.jsonl
 episode_config: diagrams/episode.yaml
