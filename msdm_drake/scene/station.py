@@ -85,7 +85,11 @@ class StationConfig:
         shelf_xyz: position of the shelf frame S in W, metres (:class:`ShelfPlacement`).
         camera: the wrist camera.
         views: the candidate view grid.
-        time_step: discrete plant step, seconds.
+        time_step: discrete plant step, seconds. 4 ms: a push's outcome is chaotic at any
+            step (the bench pushes of hc_00_wall moved an object 1.8 cm at 1 ms, 4.4 cm
+            at 2 ms, 0.8 cm at 3 ms and 1.8 cm at 4 ms), so a smaller step buys no
+            accuracy, and 4 ms halves the cost of a push (slowest bench push 5.0 s at
+            2 ms, 2.6 s at 4 ms). ``settle`` keeps its own 2 ms step.
         hydroelastic_modulus: of every (compliant) geometry, Pa.
         resolution_hint: hydroelastic mesh resolution of curved shapes, metres.
         arm_kp: PD stiffness per arm joint, N·m/rad (q order of ``UR5_JOINT_NAMES``).
@@ -96,7 +100,7 @@ class StationConfig:
     shelf_xyz: list[float] = field(default_factory=lambda: list(ShelfPlacement().xyz))
     camera: WristCameraConfig = field(default_factory=WristCameraConfig)
     views: ViewSetConfig = field(default_factory=ViewSetConfig)
-    time_step: float = 0.002
+    time_step: float = 0.004
     hydroelastic_modulus: float = 1e7
     resolution_hint: float = 0.01
     arm_kp: list[float] = field(default_factory=lambda: [2000.0, 2000.0, 1000.0, 200.0,
