@@ -2,8 +2,9 @@
 simulation of the shelf (push execution, episodes).
 
 Contact between the compliant hydroelastic objects and the board dominates the cost of
-simulating the station (measured here: ~0.08 s per simulated second for the arm alone, 1.2 to
-1.5 s with the five objects of a handcrafted scene at rest, cylinders dearest). Most objects
+simulating the station (measured here at a 2 ms plant step: ~0.08 s per simulated second for
+the arm alone, 1.2 to 1.5 s with the five objects of a handcrafted scene at rest, cylinders
+dearest; about half at the 4 ms default). Most objects
 are far from the arm most of the time, so :meth:`SleepingObjects.fall_asleep` puts every
 resting object to sleep (one at rest now that stays at rest over 10 ms simulated in a
 scratch context: an object placed in the air has zero velocity too): it is set to zero
