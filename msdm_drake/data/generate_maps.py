@@ -1,7 +1,7 @@
 """``msdm generate maps``: the map-completion dataset (format ``msdm-maps/1``).
 
-Per scene ``i`` (kind alternating random / structured, seed ``seed + i``): sample and settle the
-scene, compute its ground truth on the grid, observe it from every candidate view with the
+Per scene ``i`` (kind ``kinds[i % len(kinds)]``, by default alternating random / structured;
+seed ``seed + i``): sample (:func:`scene_of_kind`) and settle the scene, compute its ground truth on the grid, observe it from every candidate view with the
 station (camera moved kinematically) and store each view's naive evidence from a prior of
 zero (:func:`~msdm_drake.mapping.naive_update.observation_evidence`), one shard per scene
 (:func:`~msdm_drake.learning.map_dataset.write_map_shard`).
@@ -24,9 +24,16 @@ from msdm_drake.learning.map_dataset import write_manifest, write_map_shard
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
+from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.naive_update import observation_evidence
-from msdm_drake.scene.settle import sample_settled_scene
+from msdm_drake.scene.handcrafted import sample_handcrafted
+from msdm_drake.scene.scene_file import Scene
+from msdm_drake.scene.settle import sample_settled_scene, settle_scene
 from msdm_drake.scene.station import ShelfStation
+
+#: Scene kinds a dataset can mix: the sampler's two, and the handcrafted templates (an
+#: occluder row hiding an object, :func:`~msdm_drake.scene.handcrafted.sample_handcrafted`).
+KINDS = ("random", "structured", "handcrafted")
 
 
 @dataclass(frozen=True)
@@ -39,6 +46,7 @@ class MapGenerationJob:
         seed: seed of scene 0 (scene ``i`` uses ``seed + i``).
         voxel_size: grid voxel size, metres.
         workers: processes (each renders with its own station).
+        kinds: the scene kinds, cycled over the scene index (each of :data:`KINDS`).
     """
 
     out: str
@@ -46,25 +54,41 @@ class MapGenerationJob:
     seed: int = 0
     voxel_size: float = 0.01
     workers: int = 1
+    kinds: tuple[str, ...] = ("random", "structured")
+
+    def validate(self) -> None:
+        """Raise :class:`MsdmError` on an unknown or missing scene kind."""
+        bad = [k for k in self.kinds if k not in KINDS]
+        if bad or not self.kinds:
+            raise MsdmError(f"generate maps: scene kinds must be some of {', '.join(KINDS)}, "
+                            f"got {', '.join(self.kinds) or 'none'}")
 
 
 def shard_name(i: int) -> str:
     return f"scene_{i:05d}.npz"
 
 
-def scene_kind(i: int) -> str:
-    """Scene ``i``'s kind: even indices random, odd structured."""
-    return "random" if i % 2 == 0 else "structured"
+def scene_kind(i: int, kinds: tuple[str, ...] = ("random", "structured")) -> str:
+    """Scene ``i``'s kind: ``kinds`` cycled (by default even indices random, odd
+    structured)."""
+    return kinds[i % len(kinds)]
+
+
+def scene_of_kind(kind: str, seed: int) -> Scene:
+    """The settled scene of ``kind`` (one of :data:`KINDS`) for ``seed``."""
+    if kind == "handcrafted":
+        return settle_scene(sample_handcrafted(seed)).scene
+    return sample_settled_scene(kind, seed).scene
 
 
 _station: ShelfStation | None = None
 
 
-def _generate_one(args: tuple[int, int, float, str]) -> str:
-    i, seed, voxel_size, out = args
+def _generate_one(args: tuple[int, int, float, str, tuple[str, ...]]) -> str:
+    i, seed, voxel_size, out, kinds = args
     global _station
     grid = VoxelGrid(voxel_size)
-    scene = sample_settled_scene(scene_kind(i), seed + i).scene
+    scene = scene_of_kind(scene_kind(i, kinds), seed + i)
     if _station is None:
         _station = ShelfStation(scene)
     else:
@@ -81,12 +105,13 @@ def _generate_one(args: tuple[int, int, float, str]) -> str:
 
 def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:
     """Generates (or completes) the dataset; returns its directory."""
+    job.validate()
     out = Path(job.out)
     out.mkdir(parents=True, exist_ok=True)
     grid = VoxelGrid(job.voxel_size)
     num_views = len(ShelfStation().views)
     done = sorted(shard_name(i) for i in range(job.scenes) if (out / shard_name(i)).exists())
-    todo = [(i, job.seed, job.voxel_size, str(out)) for i in range(job.scenes)
+    todo = [(i, job.seed, job.voxel_size, str(out), tuple(job.kinds)) for i in range(job.scenes)
             if not (out / shard_name(i)).exists()]
 
     def record(name: str) -> None:

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from msdm_drake.errors import MsdmError
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
 from msdm_drake.scene.scene_file import Scene, SceneObject
 from msdm_drake.scene.scene_geometry import find_geometry_problems
@@ -132,3 +133,22 @@ def handcrafted_candidate(seed: int, template: str | None = None, distractors: i
     objects = [SceneObject(o.class_name, tuple(float(v) for v in o.xyz),
                            tuple(float(v) for v in o.rpy_deg), o.scale) for o in objects]
     return Scene(tuple(objects), f"handcrafted_{template}_{seed}"), 0
+
+
+#: Candidate seeds :func:`sample_handcrafted` draws from: above those of the committed
+#: handcrafted scenes and of the tuning set (``experiments/scenes/make_handcrafted.py``, seeds
+#: below 200000), so a training scene is never one of them.
+TRAINING_SEEDS = (10_000_000, 2**31 - 1)
+
+
+def sample_handcrafted(seed: int, catalog: Catalog = DEFAULT_CATALOG) -> Scene:
+    """A valid handcrafted-template scene for training data, deterministic in ``seed``: the
+    first valid :func:`handcrafted_candidate` among candidate seeds drawn from
+    :data:`TRAINING_SEEDS` (the template cycles with the candidate seed; the hidden object may
+    be visible, unlike in the committed set)."""
+    rng = np.random.default_rng([0x4843, seed])
+    for _ in range(1000):
+        candidate = handcrafted_candidate(int(rng.integers(*TRAINING_SEEDS)), catalog=catalog)
+        if candidate is not None:
+            return candidate[0]
+    raise MsdmError(f"no valid handcrafted scene in 1000 draws for seed {seed}")

@@ -1,0 +1,46 @@
+"""``msdm generate maps``: scene kinds, the handcrafted training scenes, one shard."""
+
+import numpy as np
+import pytest
+
+from msdm_drake.data.generate_maps import MapGenerationJob, generate_maps, scene_kind
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.map_dataset import load_npz, read_manifest
+from msdm_drake.scene.handcrafted import TRAINING_SEEDS, sample_handcrafted
+from msdm_drake.scene.scene_geometry import find_geometry_problems
+
+
+def test_kinds_cycle_over_the_scene_index():
+    assert [scene_kind(i) for i in range(4)] == ["random", "structured"] * 2
+    kinds = ("random", "structured", "handcrafted")
+    assert [scene_kind(i, kinds) for i in range(4)] == [*kinds, "random"]
+
+
+def test_handcrafted_training_scenes_are_valid_deterministic_and_apart_from_the_committed_set():
+    scenes = [sample_handcrafted(seed) for seed in range(6)]
+    assert sample_handcrafted(3) == scenes[3]
+    for scene in scenes:
+        assert not find_geometry_problems(scene)
+        template, candidate_seed = scene.name.split("_")[1:]
+        assert TRAINING_SEEDS[0] <= int(candidate_seed) < TRAINING_SEEDS[1]
+        assert len(scene.objects) >= 3  # the hidden object, its occluders, distractors
+    assert len({s.name.split("_")[1] for s in scenes}) > 1  # more than one template
+
+
+def test_unknown_kind_is_a_clear_error(tmp_path):
+    with pytest.raises(MsdmError, match="scene kinds must be some of random, structured, "
+                                        "handcrafted, got bogus"):
+        generate_maps(MapGenerationJob(out=str(tmp_path), scenes=1, kinds=("bogus",)),
+                      progress=False)
+    with pytest.raises(MsdmError, match="got none"):
+        generate_maps(MapGenerationJob(out=str(tmp_path), scenes=1, kinds=()), progress=False)
+
+
+def test_a_handcrafted_shard_holds_its_objects_and_every_view(tmp_path):
+    generate_maps(MapGenerationJob(out=str(tmp_path), scenes=1, seed=7, kinds=("handcrafted",)),
+                  progress=False)
+    manifest = read_manifest(tmp_path)
+    arrays = load_npz(tmp_path / manifest.shards[0], ("gt_occ", "gt_sem", "hits"), "map shard")
+    assert arrays["gt_occ"].sum() > 0 and (arrays["gt_sem"] > 0).any()
+    assert arrays["hits"].shape[0] == manifest.num_views
+    assert np.any(arrays["hits"].reshape(manifest.num_views, -1).sum(1) > 0)
