@@ -1,9 +1,10 @@
 """``msdm generate maps``: the map-completion dataset (format ``msdm-maps/1``).
 
 Per scene ``i`` (kind ``kinds[i % len(kinds)]``, by default alternating random / structured;
-seed ``seed + i``): sample (:func:`scene_of_kind`) and settle the scene, compute its ground truth on the grid, observe it from every candidate view with the
-station (camera moved kinematically) and store each view's naive evidence from a prior of
-zero (:func:`~msdm_drake.mapping.naive_update.observation_evidence`), one shard per scene
+seed ``seed + i``): sample and settle the scene (:func:`scene_of_kind`), compute its ground
+truth on the grid, observe it from every candidate view with the station (camera moved
+kinematically) and store each view's naive evidence from a prior of zero
+(:func:`~msdm_drake.mapping.naive_update.observation_evidence`), one shard per scene
 (:func:`~msdm_drake.learning.map_dataset.write_map_shard`).
 
 Interrupting loses nothing: shards are written atomically under their final name only when
@@ -20,11 +21,11 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from msdm_drake.errors import MsdmError
 from msdm_drake.learning.map_dataset import write_manifest, write_map_shard
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
-from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.naive_update import observation_evidence
 from msdm_drake.scene.handcrafted import sample_handcrafted
 from msdm_drake.scene.scene_file import Scene
