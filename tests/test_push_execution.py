@@ -1,6 +1,7 @@
 """Push execution in the station's physics, push-dataset generation, and the push commands."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -184,3 +185,24 @@ def test_cli_train_push_names_missing_completion_weights(tmp_path, capsys):
                  "--completion", str(missing)]) == 2
     err = capsys.readouterr().err
     assert str(missing) in err and "--completion none" in err and err.count("\n") == 1
+
+
+def test_retried_samples_never_draw_the_evaluation_scenes():
+    """A retry's scene seed stays out of every random-scene range the committed batches
+    evaluate on (for datasets seeded from 0 up to a million samples)."""
+    from msdm_drake.config_files import load_config
+    from msdm_drake.eval.batch_config import BatchConfig
+
+    ranges = []
+    for name in ("fig3", "small", "table1"):
+        path = Path(__file__).parents[1] / "experiments" / f"{name}.yaml"
+        for scene_set in load_config(path, BatchConfig, defaults=BatchConfig()).scene_sets:
+            if scene_set.random is not None:
+                ranges.append((scene_set.random.first_seed,
+                               scene_set.random.first_seed + scene_set.random.count))
+    assert ranges  # fig3, small, table1
+    job = gp.PushGenerationJob(out="unused", scenes=1)
+    for lo, hi in ranges:
+        for attempt in range(1, job.max_attempts):
+            first = attempt * gp.RETRY_SEED_STRIDE  # seed 0, sample 0
+            assert first >= hi or first + 10**6 <= lo, (lo, hi, attempt)

@@ -60,8 +60,11 @@ from msdm_drake.scene.settle import sample_settled_scene
 from msdm_drake.scene.station import ShelfStation
 from msdm_drake.scene.views import make_kinematic_model
 
-#: Attempt ``a`` of sample ``i`` uses the scene seed ``seed + i + a * RETRY_SEED_STRIDE``.
-RETRY_SEED_STRIDE = 1_000_000
+#: Attempt ``a`` of sample ``i`` uses the scene seed ``seed + i + a * RETRY_SEED_STRIDE``: far
+#: above the seeds datasets and evaluations start from (the evaluation's random scenes are
+#: 1000000-1000099). With a stride of 10^6, retries of a dataset seeded 0 had drawn 4 of the
+#: first 465 pushes (samples 0, 14, 30 and 80) in evaluation scenes.
+RETRY_SEED_STRIDE = 1_000_000_000
 SKIPPED_FILE = "skipped.jsonl"
 
 
