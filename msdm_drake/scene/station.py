@@ -87,7 +87,7 @@ class StationConfig:
         views: the candidate view grid.
         time_step: discrete plant step, seconds. 4 ms: a push's outcome is chaotic at any
             step (the bench pushes of hc_00_wall moved an object 1.8 cm at 1 ms, 4.4 cm
-            at 2 ms, 0.8 cm at 3 ms and 1.8 cm at 4 ms), so a smaller step buys no
+            at 2 ms, 0.9 cm at 3 ms and 1.8 cm at 4 ms), so a smaller step buys no
             accuracy, and 4 ms halves the cost of a push (slowest bench push 5.0 s at
             2 ms, 2.6 s at 4 ms). ``settle`` keeps its own 2 ms step.
         hydroelastic_modulus: of every (compliant) geometry, Pa.
