@@ -109,10 +109,10 @@ def _views(args) -> None:
 def _generate_maps(args) -> None:
     from msdm_drake.data.generate_maps import MapGenerationJob, generate_maps
 
-    kinds = tuple(k.strip() for k in args.kinds.split(",") if k.strip())
+    kinds = {} if args.kinds is None else {
+        "kinds": tuple(k.strip() for k in args.kinds.split(",") if k.strip())}
     out = generate_maps(MapGenerationJob(out=args.out, scenes=args.scenes, seed=args.seed,
-                                         voxel_size=args.voxel, workers=args.workers,
-                                         kinds=kinds))
+                                         voxel_size=args.voxel, workers=args.workers, **kinds))
     print(f"{out}: {args.scenes} scenes")
 
 
@@ -470,8 +470,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=_POSITIVE, default=1)
     p.add_argument("--seed", type=_SEED, default=0, help="seed of scene 0 (scene i: seed + i)")
     p.add_argument("--voxel", type=_number(), default=0.01, help="voxel size, m")
-    p.add_argument("--kinds", default="random,structured",
-                   help="scene kinds cycled over the scenes: random, structured, handcrafted")
+    p.add_argument("--kinds", help="scene kinds cycled over the scenes, comma-separated: "
+                                   "random, structured, handcrafted (default: random,structured)")
     p.set_defaults(func=_generate_maps)
 
     p = generate_sub.add_parser("pushes", help="push-dynamics dataset (msdm-pushes/1)")

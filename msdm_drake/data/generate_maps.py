@@ -35,6 +35,8 @@ from msdm_drake.scene.station import ShelfStation
 #: Scene kinds a dataset can mix: the sampler's two, and the handcrafted templates (an
 #: occluder row hiding an object, :func:`~msdm_drake.scene.handcrafted.sample_handcrafted`).
 KINDS = ("random", "structured", "handcrafted")
+#: The kinds of a dataset that names none (and of every push dataset).
+DEFAULT_KINDS = ("random", "structured")
 
 
 @dataclass(frozen=True)
@@ -55,7 +57,7 @@ class MapGenerationJob:
     seed: int = 0
     voxel_size: float = 0.01
     workers: int = 1
-    kinds: tuple[str, ...] = ("random", "structured")
+    kinds: tuple[str, ...] = DEFAULT_KINDS
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` on an unknown or missing scene kind."""
@@ -69,7 +71,7 @@ def shard_name(i: int) -> str:
     return f"scene_{i:05d}.npz"
 
 
-def scene_kind(i: int, kinds: tuple[str, ...] = ("random", "structured")) -> str:
+def scene_kind(i: int, kinds: tuple[str, ...] = DEFAULT_KINDS) -> str:
     """Scene ``i``'s kind: ``kinds`` cycled (by default even indices random, odd
     structured)."""
     return kinds[i % len(kinds)]
@@ -112,7 +114,7 @@ def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:
     grid = VoxelGrid(job.voxel_size)
     num_views = len(ShelfStation().views)
     done = sorted(shard_name(i) for i in range(job.scenes) if (out / shard_name(i)).exists())
-    todo = [(i, job.seed, job.voxel_size, str(out), tuple(job.kinds)) for i in range(job.scenes)
+    todo = [(i, job.seed, job.voxel_size, str(out), job.kinds) for i in range(job.scenes)
             if not (out / shard_name(i)).exists()]
 
     def record(name: str) -> None:
