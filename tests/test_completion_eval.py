@@ -45,3 +45,24 @@ def test_curve_follows_iou_and_false_occupied_view_by_view(dataset):
 def test_evaluate_completion_scores_the_naive_map(dataset):
     result = evaluate_completion(dataset, {"naive": None}, views=2, repeats=1, progress=False)
     assert result["naive"]["occ_iou"] == pytest.approx(1.0)
+
+
+def test_every_two_updaters_are_compared_scene_by_scene(dataset, monkeypatch):
+    from msdm_drake.eval import completion_eval
+    from msdm_drake.mapping.naive_update import NaiveUpdater, NaiveWeights
+
+    class Blind:  # Keeps the prior: p = 0.5 everywhere, nothing above the 0.5 threshold.
+        def update(self, belief, evidence):
+            return belief
+
+    monkeypatch.setattr(completion_eval, "_updaters",
+                        lambda models, grid: {"naive": NaiveUpdater(NaiveWeights()),
+                                              "blind": Blind()})
+    result = evaluate_completion(dataset, {"naive": None, "blind": None}, views=2, repeats=2,
+                                 progress=False)
+    d = result["_paired"]["naive - blind"]
+    assert d["occ_iou"]["n"] == 1 and d["occ_iou"]["mean"] == pytest.approx(1.0)
+    assert d["occ_iou"]["better"] == 1
+    assert d["occ_ece"]["mean"] == pytest.approx(result["naive"]["occ_ece"]
+                                                 - result["blind"]["occ_ece"])
+    assert (d["occ_ece"]["better"] == 1) == (d["occ_ece"]["mean"] < 0)

@@ -134,3 +134,22 @@ def test_missing_results_file_is_one_line_exit_2(tmp_path, capsys):
     assert main(["report", str(tmp_path / "none.jsonl"), "--out", str(tmp_path / "r")]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "no such results file" in err
+
+
+def test_paired_differences_pair_scenes_and_average_repeats(tmp_path, results):
+    summary = make_report([results], tmp_path / "r")
+    rows = {(r["scene_set"], r["budget"], r["first"], r["second"]): r
+            for r in summary["paired"]}
+    # msdm 0.95 against msm 0.86 on both random scenes: +0.09 in each, won in both.
+    d = rows[("random", 10, "msdm", "msm")]["occ_iou"]
+    assert d["n"] == 2 and d["mean"] == pytest.approx(0.09) and d["low"] == d["high"]
+    assert (d["better"], d["worse"]) == (2, 0)
+    # rmc ran seeds 0 and 1 (0.70, 0.71): msm - rmc pairs each scene's mean, 0.86 - 0.705.
+    assert rows[("handcrafted", 10, "msm", "rmc")]["occ_iou"]["mean"] == pytest.approx(0.155)
+    # vpp's failed episode is not paired: its scene keeps the one it completed.
+    assert rows[("handcrafted", 10, "msdm", "vpp")]["occ_iou"]["n"] == 2
+    # Table I's pair, pooled over the sets: lower ECE is better, so evidential wins.
+    ece = rows[("pooled", 10, "msm", "msm_plain")]["occ_ece"]
+    assert ece["n"] == 4 and ece["mean"] < 0 and ece["better"] == 4
+    md = (tmp_path / "r" / "report.md").read_text()
+    assert "## Paired differences" in md and "| random | 10 | msdm − msm | 2 |" in md

@@ -4,18 +4,22 @@ For every scene of an ``msdm-maps/1`` dataset (use one generated with seeds trai
 saw), ``repeats`` random sequences of ``views`` distinct views (seeded per scene and repeat)
 are integrated from the prior by each updater, and the metrics of
 :func:`~msdm_drake.mapping.metrics.evaluate_belief` are averaged over scenes and repeats
-(:func:`evaluate_completion`); :func:`completion_curve` follows the share of confident voxels
+(:func:`evaluate_completion`), and every two updaters are compared scene by scene
+(:mod:`~msdm_drake.eval.paired`: the mean per-scene difference with its bootstrap interval
+over the scenes); :func:`completion_curve` follows the share of confident voxels
 view by view for several confidence thresholds (what the 95 % stopping rule reads).
 """
 
 from __future__ import annotations
 
+import itertools
 import time
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
+from msdm_drake.eval.paired import LOWER_IS_BETTER, paired_difference
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.map_dataset import load_npz, read_manifest
 from msdm_drake.mapping.belief import CONFIDENT_BELIEF, Belief
@@ -99,13 +103,16 @@ def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | Non
     Args:
         models: name -> weights file, or None for the naive update.
     Returns:
-        name -> {occ_iou, sem_miou, occ_ece, sem_mece, completion, update_s}, plus
-        ``"_protocol"`` describing the run.
+        name -> {occ_iou, sem_miou, occ_ece, sem_mece, completion, update_s}; ``"_paired"``:
+        ``"a - b"`` -> metric -> :class:`~msdm_drake.eval.paired.PairedDifference` as a dict,
+        for every two updaters ``a`` before ``b`` in ``models`` (per scene the mean over its
+        repeats); and ``"_protocol"`` describing the run.
     """
     manifest = read_manifest(data_dir)
     grid = VoxelGrid(manifest.voxel_size)
     updaters = _updaters(models, grid)
     sums: dict[str, dict[str, float]] = {name: {} for name in updaters}
+    per_scene: dict[str, dict[str, dict[int, float]]] = {name: {} for name in updaters}
     times = {name: 0.0 for name in updaters}
     count = 0
     for s, shard in enumerate(tqdm(manifest.shards, desc="scenes", disable=not progress)):
@@ -122,9 +129,17 @@ def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | Non
                 for key, value in evaluate_belief(belief, arrays["gt_occ"] > 0,
                                                   arrays["gt_sem"]).items():
                     sums[name][key] = sums[name].get(key, 0.0) + value
+                    scenes = per_scene[name].setdefault(key, {})
+                    scenes[s] = scenes.get(s, 0.0) + value / repeats
             count += 1
     result = {name: {**{k: v / count for k, v in sums[name].items()},
                      "update_s": times[name] / count} for name in updaters}
+    result["_paired"] = {
+        f"{a} - {b}": {key: paired_difference(per_scene[a][key], per_scene[b][key],
+                                              higher_is_better=key not in LOWER_IS_BETTER
+                                              ).to_dict()
+                       for key in ("occ_iou", "sem_miou", "occ_ece", "sem_mece")}
+        for a, b in itertools.combinations(updaters, 2)}
     result["_protocol"] = {"data": str(data_dir), "scenes": len(manifest.shards),
                            "views": views, "repeats": repeats, "seed": seed}
     return result

@@ -18,6 +18,11 @@ wins, failed records are listed, not averaged) and writes to ``DIR``:
   set;
 * ``steps.png``: occupancy IoU and semantic mIoU versus step (mean ± std over the
   episodes run at the largest budget; an episode that stopped early keeps its last value);
+* a table of paired differences (:mod:`~msdm_drake.eval.paired`): per scene set and
+  budget, msdm − msm, msdm − vpp and msm − rmc, and Table I's evidential − plain msm, per
+  metric the mean over the scenes of the per-scene difference with its 95 % bootstrap
+  interval and the scenes won / lost, which says whether a difference between two agents'
+  means is more than the scenes' noise;
 * ``summary.json``: every number of the tables.
 
 The paper's Fig. 3 is a plot whose values are not in its text; the report sets beside ours
@@ -35,6 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.eval.paired import LOWER_IS_BETTER, paired_difference, scene_means
 from msdm_drake.eval.results import (
     failed,
     latest_records,
@@ -59,6 +65,10 @@ PAPER_MSDM_IOU_AT_5 = 0.90
 #: The paper's protocol (experiments/fig3.yaml): scenes and repeats of random and rmc.
 FULL_PROTOCOL_SCENES = 126
 FULL_PROTOCOL_REPEATS = 4
+#: The paired comparisons of the report, (first, second) agent: the full agent against its
+#: ablation without pushes and against the other pushing agent, and view selection against
+#: random views (both with v_o).
+PAIRED = (("msdm", "msm"), ("msdm", "vpp"), ("msm", "rmc"))
 
 
 def _side_meta(path: Path) -> dict | None:
@@ -215,6 +225,62 @@ def targets(summary: dict, t1: dict) -> list[dict]:
         add("evidential msm better calibrated than plain (Table I)", None,
             "no msm runs with both an evidential and a plain completion model")
     return out
+
+
+# Paired differences.
+
+
+def _scene_key(r: dict) -> tuple:
+    return (r.get("scene_set", "all"), r["scene"])
+
+
+def _paired_row(first: list[dict], second: list[dict]) -> dict:
+    out = {}
+    for m in METRICS:
+        a = scene_means(first, lambda r: r["final"].get(m), _scene_key)
+        b = scene_means(second, lambda r: r["final"].get(m), _scene_key)
+        if set(a) & set(b):
+            out[m] = paired_difference(a, b, higher_is_better=m not in LOWER_IS_BETTER
+                                       ).to_dict()
+    return out
+
+
+def paired(records: list[dict], t1: dict) -> list[dict]:
+    """The paired differences of :data:`PAIRED` per scene set and budget, and of Table I's
+    evidential against plain msm per budget (pooled over the sets): ``[{"scene_set",
+    "budget", "first", "second", metric: PairedDifference dict}]``, rows whose agents share
+    no scene left out."""
+    groups = defaultdict(list)
+    for r in records:
+        groups[(r.get("scene_set", "all"), r["agent"], int(r["budget"]))].append(r)
+    sets = list(dict.fromkeys(s for s, _, _ in groups))
+    budgets = sorted({b for _, _, b in groups})
+    rows = []
+    for s in sets:
+        for b in budgets:
+            for first, second in PAIRED:
+                row = _paired_row(groups.get((s, first, b), []), groups.get((s, second, b), []))
+                if row:
+                    rows.append({"scene_set": s, "budget": b, "first": first,
+                                 "second": second, **row})
+    names = t1["agents"]
+    if "evidential" in names and "plain" in names:
+        for b in budgets:
+            pooled = {k: [r for s in sets for r in groups.get((s, names[k], b), [])]
+                      for k in ("evidential", "plain")}
+            row = _paired_row(pooled["evidential"], pooled["plain"])
+            if row:
+                rows.append({"scene_set": "pooled", "budget": b, "first": names["evidential"],
+                             "second": names["plain"], **row})
+    return rows
+
+
+def _fmt_diff(d: dict | None) -> str:
+    if not d:
+        return "–"
+    digits = 3 if abs(d["mean"]) >= 0.01 or d["high"] - d["low"] >= 0.01 else 4
+    return (f"{d['mean']:+.{digits}f} [{d['low']:+.{digits}f}, {d['high']:+.{digits}f}] "
+            f"{d['better']}/{d['worse']}")
 
 
 # Reliability and steps.
@@ -458,6 +524,7 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
     summary = aggregate(ok)
     t1 = table1(ok)
     goals = targets(summary, t1)
+    pairs = paired(ok, t1)
     rel = reliability(ok)
     curves = {m: step_curves(ok, m) for m in ("occ_iou", "sem_miou")}
     cost = _cost(ok)
@@ -477,7 +544,8 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
             _steps_fig(curves, sets, agents, out / "steps.png")
             figures["steps"] = "steps.png"
 
-    md = _markdown(paths, data, sets, agents, budgets, summary, t1, goals, rel, cost, figures)
+    md = _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel, cost,
+                   figures)
     (out / "report.md").write_text(md, encoding="utf-8")
     result = {"results": [str(p) for p in paths], "records": len(ok),
               "failed": len(data["failed"]), "scene_sets": sets, "agents": agents,
@@ -486,13 +554,13 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
                          "rows": {f"{k}_{b}": v for (k, b), v in t1["rows"].items()},
                          "paper": {f"{k}_{b}": dict(zip(METRICS, v))
                                    for (k, b), v in PAPER_TABLE1.items()}},
-              "targets": goals, "reliability": rel, "steps": curves, "cost": cost,
+              "targets": goals, "paired": pairs, "reliability": rel, "steps": curves, "cost": cost,
               "figures": figures}
     write_json_atomic(out / "summary.json", result)
     return result
 
 
-def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, rel, cost,
+def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel, cost,
               figures) -> str:
     ok, bad = data["ok"], data["failed"]
     lines = ["# Evaluation report", ""]
@@ -569,6 +637,25 @@ def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, rel, cost,
     missed = [g for g in goals if g["status"] == "MISSED"]
     lines += ["", f"{len(missed)} of {sum(g['status'] != 'n/a' for g in goals)} checked "
               f"targets missed." if missed else "All checked targets met.", ""]
+
+    lines += ["## Paired differences", ""]
+    if pairs:
+        lines += ["First agent minus second over the scenes both ran (each scene's repeats "
+                  "averaged first): mean difference [95 % bootstrap interval over the scenes] "
+                  "and scenes won / lost by the first agent (higher IoU, lower ECE). An "
+                  "interval that contains 0 means the two agents' means differ by less than "
+                  "these scenes can tell apart.", "",
+                  "| scene set | budget | first − second | n | " + " | ".join(
+                      LABELS[m] for m in METRICS) + " |", "|---|---|---|---|" + "---|" * len(
+                      METRICS)]
+        for row in pairs:
+            n = max(row[m]["n"] for m in METRICS if m in row)
+            lines.append(f"| {row['scene_set']} | {row['budget']} | {row['first']} − "
+                         f"{row['second']} | {n} | " + " | ".join(
+                             _fmt_diff(row.get(m)) for m in METRICS) + " |")
+        lines.append("")
+    else:
+        lines += ["No two compared agents ran the same scenes.", ""]
 
     lines += ["## Reliability diagrams", ""]
     if rel:
