@@ -1,5 +1,7 @@
 """``msdm generate maps``: scene kinds, the handcrafted training scenes, one shard."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -44,3 +46,28 @@ def test_a_handcrafted_shard_holds_its_objects_and_every_view(tmp_path):
     assert arrays["gt_occ"].sum() > 0 and (arrays["gt_sem"] > 0).any()
     assert arrays["hits"].shape[0] == manifest.num_views
     assert np.any(arrays["hits"].reshape(manifest.num_views, -1).sum(1) > 0)
+
+
+def test_a_rerun_with_other_parameters_is_refused_before_anything_is_written(tmp_path):
+    job = MapGenerationJob(out=str(tmp_path), scenes=1, seed=7, kinds=("handcrafted",))
+    generate_maps(job, progress=False)
+    assert read_manifest(tmp_path).generation == {"seed": 7, "kinds": ["handcrafted"]}
+    before = {p.name: p.stat().st_mtime_ns for p in tmp_path.iterdir()}
+    for other, named in ((dict(seed=8), "seed 7 there, 8 asked"),
+                         (dict(kinds=("random",)), "kinds ['handcrafted'] there"),
+                         (dict(voxel_size=0.02), "voxel_size 0.01 there, 0.02 asked")):
+        with pytest.raises(MsdmError, match=named.replace("[", r"\[").replace("]", r"\]")):
+            generate_maps(MapGenerationJob(**{**job.__dict__, "scenes": 2, **other}),
+                          progress=False)
+    assert {p.name: p.stat().st_mtime_ns for p in tmp_path.iterdir()} == before
+    generate_maps(job, progress=False)  # The same arguments resume (here: nothing left).
+    # A manifest from before the record existed: only its voxel size can be checked.
+    manifest = json.loads((tmp_path / "manifest.json").read_text())
+    del manifest["generation"]
+    (tmp_path / "manifest.json").write_text(json.dumps(manifest))
+    generate_maps(MapGenerationJob(**{**job.__dict__, "seed": 9}), progress=False)
+    with pytest.raises(MsdmError, match="voxel_size"):
+        generate_maps(MapGenerationJob(**{**job.__dict__, "voxel_size": 0.02}), progress=False)
+    (tmp_path / "manifest.json").write_text('{"format": "msdm-pushes/1"}')
+    with pytest.raises(MsdmError, match="holds no msdm-maps/1 dataset"):
+        generate_maps(job, progress=False)

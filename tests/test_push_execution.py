@@ -15,7 +15,13 @@ from msdm_drake.data.push_execution import (
     place_after_push,
     valid_scene,
 )
-from msdm_drake.learning.push_dataset import PushDataset, read_push_manifest, read_push_shard
+from msdm_drake.errors import MsdmError
+from msdm_drake.learning.push_dataset import (
+    PushDataset,
+    read_push_manifest,
+    read_push_shard,
+    write_push_manifest,
+)
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_sampler import PushCandidate
@@ -24,7 +30,7 @@ from msdm_drake.scene.catalog import DEFAULT_CATALOG
 from msdm_drake.scene.scene_geometry import object_bounds_S
 from msdm_drake.scene.shelf import WORKSPACE_MAX
 from msdm_drake.scene.sleeping_objects import SleepConfig
-from msdm_drake.scene.station import ShelfStation
+from msdm_drake.scene.station import ShelfStation, StationConfig
 from msdm_drake.scene.views import make_kinematic_model
 
 BOX = Scene((SceneObject("wood_block", (0.0, 0.12, 0.0)),), name="one_box")
@@ -108,6 +114,8 @@ def test_tiny_generation_writes_readable_shards_and_resumes(tmp_path, monkeypatc
     assert result == {"out": str(out), "shards": 1, "skipped": []}
     manifest = read_push_manifest(out)
     assert list(manifest.shards) == [gp.shard_name(0)]
+    assert manifest.generation == json.loads(json.dumps(gp.generation_record(job)))
+    assert manifest.generation["retry_seed_stride"] == gp.RETRY_SEED_STRIDE
     arrays = read_push_shard(manifest, 0)
     assert arrays["views"].shape[0] == manifest.num_views >= 30  # Every candidate view.
     assert arrays["swept"].any() and arrays["gt_occ_pre"].any() and arrays["hits"].any()
@@ -128,6 +136,24 @@ def test_tiny_generation_writes_readable_shards_and_resumes(tmp_path, monkeypatc
     for name in stamp:
         if name.endswith(".npz"):
             assert (out / name).stat().st_mtime_ns == stamp[name]
+
+
+def test_a_rerun_with_another_seed_or_plant_step_is_refused(tmp_path, monkeypatch):
+    job = gp.PushGenerationJob(out=str(tmp_path), scenes=2, seed=3)
+    write_push_manifest(tmp_path, voxel_size=job.voxel_size, shape=(80, 40, 40),
+                        num_classes=15, num_views=36, shards=[],
+                        generation=gp.generation_record(job))
+
+    def no_run(*args, **kwargs):
+        raise AssertionError("generation ran")
+
+    monkeypatch.setattr(gp, "_generate_one", no_run)
+    with pytest.raises(MsdmError, match="seed 3 there, 4 asked"):
+        gp.generate_pushes(gp.PushGenerationJob(out=str(tmp_path), scenes=2, seed=4),
+                           progress=False)
+    monkeypatch.setattr(gp, "StationConfig", lambda: StationConfig(time_step=0.002))
+    with pytest.raises(MsdmError, match="time_step 0.004 there, 0.002 asked"):
+        gp.generate_pushes(job, progress=False)
 
 
 def test_a_sample_without_push_is_skipped_and_recorded(tmp_path, monkeypatch):

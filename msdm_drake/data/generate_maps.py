@@ -10,6 +10,8 @@ kinematically) and store each view's naive evidence from a prior of zero
 Interrupting loses nothing: shards are written atomically under their final name only when
 complete, the manifest is rewritten (atomically) after every shard, and a rerun skips the
 shards that exist. The same arguments give the same dataset, with any number of workers.
+The manifest records the seed and the kinds (``generation``), and a rerun into a directory
+generated with other ones (or another voxel size) is refused before anything is written.
 """
 
 from __future__ import annotations
@@ -22,7 +24,12 @@ import numpy as np
 from tqdm import tqdm
 
 from msdm_drake.errors import MsdmError
-from msdm_drake.learning.map_dataset import write_manifest, write_map_shard
+from msdm_drake.learning.map_dataset import (
+    MAPS_FORMAT,
+    check_generation,
+    write_manifest,
+    write_map_shard,
+)
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
@@ -106,10 +113,23 @@ def _generate_one(args: tuple[int, int, float, str, tuple[str, ...]]) -> str:
     return shard_name(i)
 
 
+def generation_record(job: MapGenerationJob) -> dict:
+    """The parameters every shard of the job's dataset shares (the manifest's
+    ``generation``; the number of scenes is not one: a rerun may grow the dataset)."""
+    return {"seed": job.seed, "kinds": list(job.kinds)}
+
+
 def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:
-    """Generates (or completes) the dataset; returns its directory."""
+    """Generates (or completes) the dataset; returns its directory.
+
+    Raises:
+        MsdmError: bad job parameters, or ``job.out`` holds a dataset generated with other
+            ones (:func:`~msdm_drake.learning.map_dataset.check_generation`).
+    """
     job.validate()
     out = Path(job.out)
+    generation = generation_record(job)
+    check_generation(out, MAPS_FORMAT, job.voxel_size, generation)
     out.mkdir(parents=True, exist_ok=True)
     grid = VoxelGrid(job.voxel_size)
     num_views = len(ShelfStation().views)
@@ -120,7 +140,8 @@ def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:
     def record(name: str) -> None:
         done.append(name)
         write_manifest(out, voxel_size=job.voxel_size, shape=grid.shape,
-                       num_classes=NUM_CLASSES, num_views=num_views, shards=sorted(done))
+                       num_classes=NUM_CLASSES, num_views=num_views, shards=sorted(done),
+                       generation=generation)
 
     bar = tqdm(total=job.scenes, initial=len(done), desc="scenes", disable=not progress)
     if job.workers <= 1:
@@ -136,5 +157,6 @@ def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:
     if not todo:
         record_all = sorted(done)
         write_manifest(out, voxel_size=job.voxel_size, shape=grid.shape,
-                       num_classes=NUM_CLASSES, num_views=num_views, shards=record_all)
+                       num_classes=NUM_CLASSES, num_views=num_views, shards=record_all,
+                       generation=generation)
     return out

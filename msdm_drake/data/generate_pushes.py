@@ -30,7 +30,10 @@ Interrupting loses nothing: files are written atomically under their final names
 manifest (shards in sample order) is rewritten atomically after every sample, and a rerun
 skips the samples that have a shard or a ``skipped.jsonl`` line (delete that file to retry
 them). The same arguments give the same dataset with any number of workers (each a spawned
-process with its own station and planner), as long as no execution hits ``max_wall_s``.
+process with its own station and planner), as long as no execution hits ``max_wall_s``. The
+manifest records those arguments (``generation``: seed, retry stride, kinds, plant step,
+sampling and execution settings; :func:`generation_record`), and a rerun into a directory
+generated with other ones is refused before anything is written.
 """
 
 from __future__ import annotations
@@ -39,16 +42,21 @@ import json
 import multiprocessing
 import os
 import time
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
-from msdm_drake.data.generate_maps import scene_kind
+from msdm_drake.data.generate_maps import DEFAULT_KINDS, scene_kind
 from msdm_drake.data.push_execution import ExecutionConfig, execute_push
 from msdm_drake.errors import MsdmError
-from msdm_drake.learning.push_dataset import write_push_manifest, write_push_shard
+from msdm_drake.learning.map_dataset import check_generation
+from msdm_drake.learning.push_dataset import (
+    PUSHES_FORMAT,
+    write_push_manifest,
+    write_push_shard,
+)
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
@@ -57,7 +65,7 @@ from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_sampler import PushCandidate, PushSamplerConfig, sample_pushes
 from msdm_drake.scene.scene_file import scene_to_dict
 from msdm_drake.scene.settle import sample_settled_scene
-from msdm_drake.scene.station import ShelfStation
+from msdm_drake.scene.station import ShelfStation, StationConfig
 from msdm_drake.scene.views import make_kinematic_model
 
 #: Attempt ``a`` of sample ``i`` uses the scene seed ``seed + i + a * RETRY_SEED_STRIDE``: far
@@ -266,10 +274,30 @@ def read_skipped(out: Path) -> dict[int, dict]:
     return records
 
 
+def generation_record(job: PushGenerationJob) -> dict:
+    """The parameters every sample of the job's dataset shares (the manifest's
+    ``generation``): seeds and retry stride, scene kinds, belief views, attempts, objects,
+    the station's plant step and the sampling and execution settings (not the number of
+    samples: a rerun may grow the dataset; nor the realtime rate, which changes no sample)."""
+    return {"seed": job.seed, "retry_seed_stride": RETRY_SEED_STRIDE,
+            "kinds": list(DEFAULT_KINDS), "views_before": job.views_before,
+            "max_attempts": job.max_attempts, "objects": job.objects,
+            "time_step": StationConfig().time_step, "sampler": asdict(job.sampler),
+            "execution": {k: v for k, v in asdict(job.execution).items()
+                          if k != "realtime_rate"}}
+
+
 def generate_pushes(job: PushGenerationJob, progress: bool = True) -> dict:
-    """Generates (or completes) the dataset; returns ``{"out", "shards", "skipped"}``."""
+    """Generates (or completes) the dataset; returns ``{"out", "shards", "skipped"}``.
+
+    Raises:
+        MsdmError: bad job parameters, or ``job.out`` holds a dataset generated with other
+            ones (:func:`~msdm_drake.learning.map_dataset.check_generation`).
+    """
     job.validate()
     out = Path(job.out)
+    generation = generation_record(job)
+    check_generation(out, PUSHES_FORMAT, job.voxel_size, generation)
     out.mkdir(parents=True, exist_ok=True)
     grid = VoxelGrid(job.voxel_size)
     num_views = len(ShelfStation().views)
@@ -282,7 +310,8 @@ def generate_pushes(job: PushGenerationJob, progress: bool = True) -> dict:
             return
         write_push_manifest(out, voxel_size=job.voxel_size, shape=grid.shape,
                             num_classes=NUM_CLASSES, num_views=num_views,
-                            shards=[shard_name(i) for i in sorted(done)])
+                            shards=[shard_name(i) for i in sorted(done)],
+                            generation=generation)
 
     def record(result: tuple[int, str | None, dict | None]) -> None:
         i, name, skip = result

@@ -62,6 +62,7 @@ class MapManifest:
     num_classes: int
     num_views: int
     shards: tuple[str, ...]
+    generation: dict | None = None
 
 
 @dataclass(frozen=True)
@@ -104,13 +105,20 @@ class MapBatch:
 
 def write_manifest(directory: str | os.PathLike, *, voxel_size: float,
                    shape: tuple[int, int, int], num_classes: int, num_views: int,
-                   shards: list[str], dataset_format: str = MAPS_FORMAT) -> Path:
-    """Write ``directory/manifest.json`` atomically; return its path."""
+                   shards: list[str], dataset_format: str = MAPS_FORMAT,
+                   generation: dict | None = None) -> Path:
+    """Write ``directory/manifest.json`` atomically; return its path.
+
+    ``generation``: the generator's parameters that every shard shares (JSON-able; recorded
+    as ``"generation"``, checked by :func:`check_generation` when a run resumes).
+    """
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     manifest = {"format": dataset_format, "voxel_size": float(voxel_size),
                 "shape": [int(n) for n in shape], "num_classes": int(num_classes),
                 "num_views": int(num_views), "shards": [str(s) for s in shards]}
+    if generation is not None:
+        manifest["generation"] = json.loads(json.dumps(generation))
     path = directory / MANIFEST_NAME
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(json.dumps(manifest, indent=2) + "\n")
@@ -205,15 +213,45 @@ def read_manifest(directory: str | os.PathLike,
         manifest = MapManifest(
             directory=directory, voxel_size=float(m["voxel_size"]),
             shape=tuple(int(n) for n in m["shape"]), num_classes=int(m["num_classes"]),
-            num_views=int(m["num_views"]), shards=tuple(str(s) for s in m["shards"]))
+            num_views=int(m["num_views"]), shards=tuple(str(s) for s in m["shards"]),
+            generation=m.get("generation"))
     except (KeyError, TypeError, ValueError) as e:
         raise MsdmError(f"{path} lacks or mistypes a field ({e})") from e
+    if manifest.generation is not None and not isinstance(manifest.generation, dict):
+        raise MsdmError(f"{path}: generation must be an object")
     if len(manifest.shape) != 3 or manifest.num_views < 1 or not manifest.shards:
         raise MsdmError(f"{path} needs a 3-D shape, num_views >= 1 and at least one shard")
     for name in manifest.shards:
         if not (directory / name).is_file():
             raise MsdmError(f"{path} names shard {name}, which does not exist")
     return manifest
+
+
+def check_generation(directory: str | os.PathLike, dataset_format: str, voxel_size: float,
+                     generation: dict) -> None:
+    """Before a generator adds shards to ``directory``: raise :class:`MsdmError` when the
+    manifest already there is of another format, another voxel size, or records (manifests
+    written before ``generation`` existed do not) other generation parameters than
+    ``generation``, naming each difference. A directory without a manifest passes."""
+    path = Path(directory) / MANIFEST_NAME
+    if not path.is_file():
+        return
+    try:
+        m = json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise MsdmError(f"{path} is not valid JSON ({e}); use an empty directory") from e
+    if not isinstance(m, dict) or m.get("format") != dataset_format:
+        raise MsdmError(f"{directory} holds no {dataset_format} dataset; use another "
+                        f"directory")
+    wanted = {"voxel_size": float(voxel_size), **json.loads(json.dumps(generation))}
+    recorded = {"voxel_size": m.get("voxel_size"), **(m.get("generation") or {})}
+    keys = ["voxel_size"] + (sorted(wanted.keys() - {"voxel_size"})
+                             if "generation" in m else [])
+    differ = [f"{k} {recorded.get(k)!r} there, {wanted[k]!r} asked" for k in keys
+              if recorded.get(k) != wanted[k]]
+    if differ:
+        raise MsdmError(f"{directory} was generated with other parameters ({'; '.join(differ)}):"
+                        f" resume it with the same ones, or write to another directory")
 
 
 def split_scenes(num_scenes: int, val_fraction: float, seed: int) -> tuple[list[int], list[int]]:

@@ -109,11 +109,12 @@ class PushBatch:
 
 def write_push_manifest(directory: str | os.PathLike, *, voxel_size: float,
                         shape: tuple[int, int, int], num_classes: int, num_views: int,
-                        shards: list[str]) -> Path:
-    """Write ``directory/manifest.json`` (format ``msdm-pushes/1``) atomically; its path."""
+                        shards: list[str], generation: dict | None = None) -> Path:
+    """Write ``directory/manifest.json`` (format ``msdm-pushes/1``) atomically; its path
+    (``generation`` as in ``map_dataset.write_manifest``)."""
     return write_manifest(directory, voxel_size=voxel_size, shape=shape,
                           num_classes=num_classes, num_views=num_views, shards=shards,
-                          dataset_format=PUSHES_FORMAT)
+                          dataset_format=PUSHES_FORMAT, generation=generation)
 
 
 def read_push_manifest(directory: str | os.PathLike) -> MapManifest:
