@@ -14,7 +14,7 @@ def test_a_small_consistent_difference_is_told_from_the_spread_over_scenes():
     first = {f"s{i}": h + 0.004 + rng.normal(0, 0.002) for i, h in enumerate(hardness)}
     d = paired_difference(first, second)
     assert d.n == 40 and d.mean == pytest.approx(np.mean([first[k] - second[k] for k in first]))
-    assert 0.0 < d.low < d.mean < d.high < 0.01 and d.excludes_zero()
+    assert 0.0 < d.low < d.mean < d.high < 0.01
     assert d.better > 30 and d.better + d.worse + d.ties == 40
     # Unpaired, the same means are 0.004 apart against a spread of about 0.1.
     assert np.std(list(second.values())) > 20 * d.mean
@@ -25,7 +25,7 @@ def test_noise_alone_gives_an_interval_that_contains_zero():
     first = {i: rng.normal() for i in range(50)}
     second = {i: rng.normal() for i in range(50)}
     d = paired_difference(first, second, seed=3)
-    assert d.low < 0.0 < d.high and not d.excludes_zero()
+    assert d.low < 0.0 < d.high
     assert paired_difference(first, second, seed=3) == d  # Seeded.
 
 

@@ -55,10 +55,6 @@ class PairedDifference:
     def to_dict(self) -> dict:
         return asdict(self)
 
-    def excludes_zero(self) -> bool:
-        """True when the interval lies entirely on one side of 0."""
-        return self.low > 0.0 or self.high < 0.0
-
 
 def paired_difference(first: Mapping, second: Mapping, higher_is_better: bool = True,
                       seed: int = 0) -> PairedDifference:
