@@ -367,8 +367,8 @@ def _evaluate(args) -> None:
     batch = load_batch(args.config, results=args.out)
     summary = run_batch(batch, workers=args.workers, backend=args.backend,
                         address=args.address, resume=args.resume,
-                        retry_failed=args.retry_failed, progress=not args.no_progress,
-                        dry_run=args.dry_run)
+                        retry_failed=args.retry_failed, rerun_changed=args.rerun_changed,
+                        progress=not args.no_progress, dry_run=args.dry_run)
     if args.dry_run:
         info = batch.describe()
         print(json.dumps({**info, "runs_to_do": summary.planned_runs,
@@ -571,6 +571,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "skipping the episodes it holds")
     p.add_argument("--retry-failed", dest="retry_failed", action="store_true",
                    help="with --resume: run the failed episodes again")
+    p.add_argument("--rerun-changed", dest="rerun_changed", action="store_true",
+                   help="with --resume: run again the episodes of agents whose weights "
+                        "changed (the new records supersede the old, which stay in the file)")
     p.add_argument("--dry-run", dest="dry_run", action="store_true",
                    help="print what the batch would run (JSON) and exit")
     p.add_argument("--no-progress", dest="no_progress", action="store_true",

@@ -294,6 +294,34 @@ def test_resume_refuses_another_scenario(tmp_path, assets):
         run_batch(load_batch(path), resume=True, progress=False)
 
 
+def test_changed_weights_are_refused_or_rerun_and_the_new_records_win(tmp_path, assets):
+    import torch
+
+    from msdm_drake.eval.results import latest_records
+
+    agents = (f"  - name: rmc\n    completion_weights: {assets / 'completion.pt'}\n"
+              f"  - name: random\n")
+    scenes = f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n"
+    path = _config(tmp_path, assets, agents, budgets="[1]", repeats=1, scenes=scenes)
+    run_batch(load_batch(path), progress=False)
+    torch.manual_seed(1)
+    retrained = tmp_path / "retrained.pt"
+    CompletionModel.create(GRID, base_channels=4, levels=2).save(retrained, {"note": "new"})
+    path.write_text(path.read_text().replace(str(assets / "completion.pt"), str(retrained)))
+    with pytest.raises(MsdmError, match="rmc's completion weights changed.*--rerun-changed"):
+        run_batch(load_batch(path), resume=True, progress=False)
+    with pytest.raises(MsdmError, match="--rerun-changed needs --resume"):
+        run_batch(load_batch(path), rerun_changed=True, progress=False)
+    again = run_batch(load_batch(path), resume=True, rerun_changed=True, progress=False)
+    assert again.runs == 1 and again.skipped_records == 1  # rmc again, random kept.
+    records = read_results(tmp_path / "results.jsonl").records
+    assert len(records) == 3  # The old rmc record stays, as history.
+    latest = {r["agent"]: r for r in latest_records(records)}
+    assert latest["rmc"]["models"]["completion"]["weights"] == str(retrained)
+    # Done now: a plain resume (the meta names the new weights) runs nothing.
+    assert run_batch(load_batch(path), resume=True, progress=False).runs == 0
+
+
 def test_kill_9_mid_batch_then_resume_gives_exactly_the_expected_set(tmp_path, assets):
     path = _config(tmp_path, assets, budgets="[1, 2]", repeats=3,
                    scenes=f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n")

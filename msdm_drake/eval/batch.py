@@ -32,8 +32,13 @@ with ``agent`` = the batch's agent name, plus:
 runs whose keys all have a record are skipped, and a run missing some budgets runs only
 those. The batch's meta file ``RESULTS.meta.json`` (written atomically) keeps the scenario
 and the models' sha256 per agent; resuming with another scenario or other weights under the
-same agent name is refused. Its ``sessions`` list the command, backend, workers, cores and
-wall time of every session.
+same agent name is refused, unless ``rerun_changed`` (``--rerun-changed``) asks to run those
+agents again: then their records made with the earlier weights (each record names its
+models' sha256) no longer count as done, so their episodes run again and the new records,
+written after the old ones, are what ``latest_records`` and the report read; the old ones
+stay in the file as history. (A record counts as done only while it was made with the
+agent's current weights, so a rerun that is interrupted resumes where it stopped.) Its
+``sessions`` list the command, backend, workers, cores and wall time of every session.
 
 **Backends.** ``local``: ``workers`` = 1 runs the episodes in this process; more start that
 many ``spawn`` processes (each with ``torch`` threads = cores / workers unless
@@ -475,7 +480,21 @@ def _meta_agents(batch: Batch) -> dict:
             for a in batch.agents}
 
 
-def _check_resume(meta: dict, batch: Batch, episode_config: dict) -> None:
+def current_records(records: list[dict], batch: Batch) -> list[dict]:
+    """The records made with the weights each of the batch's agents has now (a record of
+    another agent, or one that names no model's sha256, is kept)."""
+    now = {name: agent["models"] for name, agent in _meta_agents(batch).items()}
+
+    def current(r: dict) -> bool:
+        models = now.get(r.get("agent"), {})
+        return all(not sha or (r.get("models") or {}).get(kind, {}).get("sha256") in (None, sha)
+                   for kind, sha in models.items())
+
+    return [r for r in records if current(r)]
+
+
+def _check_resume(meta: dict, batch: Batch, episode_config: dict,
+                  rerun_changed: bool = False) -> None:
     where = side_path(batch.results, ".meta.json")
     stored = meta.get("episode_config")
     if stored is not None and stored != episode_config:
@@ -493,10 +512,11 @@ def _check_resume(meta: dict, batch: Batch, episode_config: dict) -> None:
                             f"these results, now {now['policy']}; rename the agent")
         for kind, sha in now["models"].items():
             old = before.get("models", {}).get(kind)
-            if old and sha and old != sha:
+            if old and sha and old != sha and not rerun_changed:
                 raise MsdmError(f"{batch.results}: agent {name}'s {kind} weights changed "
                                 f"since these results were written (sha256 {old[:12]} -> "
-                                f"{sha[:12]}); rename the agent or use another results file")
+                                f"{sha[:12]}); pass --rerun-changed to run its episodes "
+                                f"again, rename the agent or use another results file")
 
 
 @dataclass
@@ -519,7 +539,7 @@ class BatchSummary:
 
 def run_batch(batch: Batch, *, workers: int | None = None, backend: str = "local",
               address: str | None = None, resume: bool = False, retry_failed: bool = False,
-              progress: bool = True, dry_run: bool = False,
+              rerun_changed: bool = False, progress: bool = True, dry_run: bool = False,
               command: str | None = None) -> BatchSummary:
     """Runs the batch's episodes not yet in its results file (module docstring).
 
@@ -531,6 +551,8 @@ def run_batch(batch: Batch, *, workers: int | None = None, backend: str = "local
         resume: continue an existing results file; without it an existing non-empty file
             is refused.
         retry_failed: with ``resume``, run the failed episodes again.
+        rerun_changed: with ``resume``, run the episodes of agents whose weights changed
+            again instead of refusing (module docstring, "Resume").
         progress: show a progress bar (stderr) with ETA.
         dry_run: plan only: the summary says how many runs and records would be made.
         command: recorded in the meta file (default: ``sys.argv``).
@@ -543,6 +565,8 @@ def run_batch(batch: Batch, *, workers: int | None = None, backend: str = "local
         raise MsdmError(f"--workers must be >= 1, got {workers}")
     if retry_failed and not resume:
         raise MsdmError("--retry-failed needs --resume")
+    if rerun_changed and not resume:
+        raise MsdmError("--rerun-changed needs --resume")
     path = batch.results
     meta_path = side_path(path, ".meta.json")
     episode_config = json.loads(json.dumps(dataclasses.asdict(batch.episode_config)))
@@ -556,8 +580,8 @@ def run_batch(batch: Batch, *, workers: int | None = None, backend: str = "local
             meta = json.loads(meta_path.read_text())
         except ValueError:
             meta = {}
-        _check_resume(meta, batch, episode_config)
-    done = finished_keys(existing.records, retry_failed)
+        _check_resume(meta, batch, episode_config, rerun_changed)
+    done = finished_keys(current_records(existing.records, batch), retry_failed)
     tasks = plan_tasks(batch, done)
     summary = BatchSummary(str(path), len(tasks),
                            skipped_records=len(expected_keys(batch) & done))
@@ -634,6 +658,7 @@ def expected_keys(batch: Batch) -> set[tuple]:
 __all__ = [
     "BatchSummary",
     "EpisodeTask",
+    "current_records",
     "derivable",
     "derive_record",
     "expected_keys",
