@@ -74,7 +74,7 @@ def push_out(alpha, beta, swept, start, end, max_shift=20):
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--data", default="data/pushes")
+    parser.add_argument("--data", default="data/pushes_v2")
     parser.add_argument("--completion", default="models/completion.pt")
     args = parser.parse_args()
     manifest = read_push_manifest(args.data)
