@@ -53,9 +53,9 @@ def test_a_rerun_with_other_parameters_is_refused_before_anything_is_written(tmp
     generate_maps(job, progress=False)
     assert read_manifest(tmp_path).generation == {"seed": 7, "kinds": ["handcrafted"]}
     before = {p.name: p.stat().st_mtime_ns for p in tmp_path.iterdir()}
-    for other, named in ((dict(seed=8), "seed 7 there, 8 asked"),
-                         (dict(kinds=("random",)), "kinds ['handcrafted'] there"),
-                         (dict(voxel_size=0.02), "voxel_size 0.01 there, 0.02 asked")):
+    for other, named in (({"seed": 8}, "seed 7 there, 8 asked"),
+                         ({"kinds": ("random",)}, "kinds ['handcrafted'] there"),
+                         ({"voxel_size": 0.02}, "voxel_size 0.01 there, 0.02 asked")):
         with pytest.raises(MsdmError, match=named.replace("[", r"\[").replace("]", r"\]")):
             generate_maps(MapGenerationJob(**{**job.__dict__, "scenes": 2, **other}),
                           progress=False)

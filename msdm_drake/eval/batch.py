@@ -88,10 +88,10 @@ from msdm_drake.eval.results import (
     record_key,
     write_json_atomic,
 )
-from msdm_drake.mapping.metrics import N_BINS
+from msdm_drake.mapping.metrics import MAP_METRICS, N_BINS
 from msdm_drake.systems.episode_diagram import EpisodeConfig
 
-METRICS = ("occ_iou", "sem_miou", "occ_ece", "sem_mece", "completion")
+METRICS = (*MAP_METRICS, "completion")
 #: Seconds between rewrites of the meta file while a batch runs.
 _META_PERIOD = 30.0
 #: Times a run lost with a dead worker process is started again before it counts as failed.

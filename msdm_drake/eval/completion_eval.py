@@ -19,12 +19,17 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from msdm_drake.eval.paired import LOWER_IS_BETTER, paired_difference
+from msdm_drake.eval.paired import paired_difference
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.map_dataset import load_npz, read_manifest
 from msdm_drake.mapping.belief import CONFIDENT_BELIEF, Belief
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.mapping.metrics import evaluate_belief, occupancy_iou
+from msdm_drake.mapping.metrics import (
+    LOWER_IS_BETTER,
+    MAP_METRICS,
+    evaluate_belief,
+    occupancy_iou,
+)
 from msdm_drake.mapping.naive_update import Evidence, NaiveUpdater, NaiveWeights
 
 
@@ -138,7 +143,7 @@ def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | Non
         f"{a} - {b}": {key: paired_difference(per_scene[a][key], per_scene[b][key],
                                               higher_is_better=key not in LOWER_IS_BETTER
                                               ).to_dict()
-                       for key in ("occ_iou", "sem_miou", "occ_ece", "sem_mece")}
+                       for key in MAP_METRICS}
         for a, b in itertools.combinations(updaters, 2)}
     result["_protocol"] = {"data": str(data_dir), "scenes": len(manifest.shards),
                            "views": views, "repeats": repeats, "seed": seed}

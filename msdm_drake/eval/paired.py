@@ -28,8 +28,6 @@ from msdm_drake.errors import MsdmError
 CONFIDENCE = 0.95
 #: Bootstrap resamples.
 RESAMPLES = 9999
-#: The map metrics (``mapping.metrics.evaluate_belief``) where lower is better.
-LOWER_IS_BETTER = ("occ_ece", "sem_mece")
 
 
 @dataclass

@@ -40,16 +40,17 @@ from pathlib import Path
 import numpy as np
 
 from msdm_drake.errors import MsdmError
-from msdm_drake.eval.paired import LOWER_IS_BETTER, paired_difference, scene_means
+from msdm_drake.eval.paired import paired_difference, scene_means
 from msdm_drake.eval.results import (
     failed,
     latest_records,
     read_results,
     write_json_atomic,
 )
+from msdm_drake.mapping.metrics import LOWER_IS_BETTER, MAP_METRICS
 from msdm_drake.planning.policy_config import AGENTS
 
-METRICS = ("occ_iou", "sem_miou", "occ_ece", "sem_mece")
+METRICS = MAP_METRICS
 LABELS = {"occ_iou": "Occ. IoU ↑", "sem_miou": "Sem. mIoU ↑", "occ_ece": "Occ. ECE ↓",
           "sem_mece": "Sem. mECE ↓"}
 #: Table I of the paper (Information Gain + map completion agent, i.e. msm):

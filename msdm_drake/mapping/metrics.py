@@ -28,6 +28,10 @@ from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 
 #: Number of equal-width probability bins of the calibration metrics.
 N_BINS = 10
+#: The map metrics of :func:`evaluate_belief` (``completion`` aside), in the reports' order.
+MAP_METRICS = ("occ_iou", "sem_miou", "occ_ece", "sem_mece")
+#: Those of :data:`MAP_METRICS` where lower is better.
+LOWER_IS_BETTER = ("occ_ece", "sem_mece")
 
 
 @dataclass(frozen=True)
