@@ -137,11 +137,14 @@ def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:
     todo = [(i, job.seed, job.voxel_size, str(out), job.kinds) for i in range(job.scenes)
             if not (out / shard_name(i)).exists()]
 
-    def record(name: str) -> None:
-        done.append(name)
+    def write() -> None:
         write_manifest(out, voxel_size=job.voxel_size, shape=grid.shape,
                        num_classes=NUM_CLASSES, num_views=num_views, shards=sorted(done),
                        generation=generation)
+
+    def record(name: str) -> None:
+        done.append(name)
+        write()
 
     bar = tqdm(total=job.scenes, initial=len(done), desc="scenes", disable=not progress)
     if job.workers <= 1:
@@ -155,8 +158,5 @@ def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:
                 bar.update()
     bar.close()
     if not todo:
-        record_all = sorted(done)
-        write_manifest(out, voxel_size=job.voxel_size, shape=grid.shape,
-                       num_classes=NUM_CLASSES, num_views=num_views, shards=record_all,
-                       generation=generation)
+        write()
     return out

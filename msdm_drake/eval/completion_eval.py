@@ -116,10 +116,8 @@ def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | Non
     manifest = read_manifest(data_dir)
     grid = VoxelGrid(manifest.voxel_size)
     updaters = _updaters(models, grid)
-    sums: dict[str, dict[str, float]] = {name: {} for name in updaters}
     per_scene: dict[str, dict[str, dict[int, float]]] = {name: {} for name in updaters}
     times = {name: 0.0 for name in updaters}
-    count = 0
     for s, shard in enumerate(tqdm(manifest.shards, desc="scenes", disable=not progress)):
         arrays = load_npz(manifest.directory / shard,
                           ("gt_occ", "gt_sem", "hits", "free", "sem"), "map shard")
@@ -133,12 +131,11 @@ def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | Non
                 times[name] += (time.perf_counter() - start) / views
                 for key, value in evaluate_belief(belief, arrays["gt_occ"] > 0,
                                                   arrays["gt_sem"]).items():
-                    sums[name][key] = sums[name].get(key, 0.0) + value
                     scenes = per_scene[name].setdefault(key, {})
                     scenes[s] = scenes.get(s, 0.0) + value / repeats
-            count += 1
-    result = {name: {**{k: v / count for k, v in sums[name].items()},
-                     "update_s": times[name] / count} for name in updaters}
+    runs = len(manifest.shards) * repeats
+    result = {name: {**{k: float(np.mean(list(v.values()))) for k, v in per_scene[name].items()},
+                     "update_s": times[name] / runs} for name in updaters}
     result["_paired"] = {
         f"{a} - {b}": {key: paired_difference(per_scene[a][key], per_scene[b][key],
                                               higher_is_better=key not in LOWER_IS_BETTER
