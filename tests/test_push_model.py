@@ -261,6 +261,14 @@ def test_resume_continues_at_the_right_epoch_and_is_deterministic(dataset, train
                           optimizer=torch.optim.Adam(net.parameters()), what="completion")
 
 
+def test_validation_every_few_epochs_and_always_the_last(dataset, tmp_path):
+    metrics = train_push(_config(dataset, tmp_path / "c.pt", epochs=3, validate_every=2))
+    validated = ["val_occ_iou" in h for h in metrics["history"]]
+    assert validated == [False, True, True] and "val_occ_iou" in metrics
+    with pytest.raises(MsdmError, match="validate_every must be in"):
+        train_push(_config(dataset, tmp_path / "d.pt", validate_every=0))
+
+
 def test_training_on_completion_beliefs(dataset, tmp_path):
     torch.manual_seed(0)
     v_o = tmp_path / "completion.pt"

@@ -95,11 +95,21 @@ class PushTrainConfig(TrainingConfig):
         completion_weights: the trained v_o that builds the pre-push beliefs; empty: the
             naive update (default ``NaiveWeights``) instead.
         changed_weight: change-loss weight of changed voxels relative to unchanged ones.
+        validate_every: validate after every this many epochs and after the last one (the
+            epochs between log the train loss only): a validation pass over 400 pushes costs
+            about as much as a third of a training epoch over 1600.
     """
 
     out_file: str = "models/push.pt"
     completion_weights: str = "models/completion.pt"
     changed_weight: float = 1.0
+    validate_every: int = 1
+
+    def validate(self) -> None:
+        super().validate()
+        if not 1 <= self.validate_every <= 100_000:
+            raise MsdmError(f"training config: validate_every must be in [1, 100000], got "
+                            f"{self.validate_every}")
 
 
 def train_push(config: PushTrainConfig) -> dict:
@@ -110,8 +120,8 @@ def train_push(config: PushTrainConfig) -> dict:
         "val_occ_iou", "val_occ_ece", "val_sem_miou", "val_change_iou",
         "val_baseline_occ_iou", "val_baseline_occ_ece", "val_baseline_sem_miou",
         "val_prior_occ_iou", "val_prior_occ_ece", "val_prior_sem_miou", "history"}``;
-        ``history`` holds one dict per epoch with the same thirteen metrics and ``epoch``
-        (1-based).
+        ``history`` holds one dict per epoch: ``epoch`` (1-based), ``train_loss`` and, on the
+        epochs validated (``validate_every``, and always the last), the validation metrics.
     """
     config.validate()
     manifest = read_push_manifest(config.data_dir)
@@ -162,8 +172,11 @@ def train_push(config: PushTrainConfig) -> dict:
             loss.mean().backward()
             optimizer.step()
             loss_sum += float(loss.detach().sum())
-        metrics = {"epoch": epoch + 1, "train_loss": loss_sum / len(train_set),
-                   **_validate(model.net, v_o, val_set, config, kl_weight)}
+        out_of_time = (config.max_minutes > 0
+                       and time.monotonic() - session_start > 60 * config.max_minutes)
+        metrics = {"epoch": epoch + 1, "train_loss": loss_sum / len(train_set)}
+        if out_of_time or epoch + 1 == config.epochs or (epoch + 1) % config.validate_every == 0:
+            metrics.update(_validate(model.net, v_o, val_set, config, kl_weight))
         history.append(metrics)
         train_time += time.monotonic() - epoch_start
         save_checkpoint(config.checkpoint(), epoch=epoch + 1, net=model.net,
@@ -172,7 +185,7 @@ def train_push(config: PushTrainConfig) -> dict:
         _LOG.info("epoch %d/%d: %s", epoch + 1, config.epochs,
                   ", ".join(f"{k} {v:.4f}" for k, v in metrics.items() if k != "epoch"))
         epochs_bar.set_postfix({k: round(v, 4) for k, v in metrics.items() if k != "epoch"})
-        if config.max_minutes > 0 and time.monotonic() - session_start > 60 * config.max_minutes:
+        if out_of_time:
             stopped_early = epoch + 1 < config.epochs
             break
     epochs_bar.close()
