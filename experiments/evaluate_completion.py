@@ -11,7 +11,9 @@ confidently free, the figures behind ``belief.CONFIDENT_BELIEF``:
         --scenes 10 --out experiments/completion_curve.json
 
 (generate the held-out set first: ``msdm generate maps --scenes 40 --seed 500000
---out data/maps_test``; training used seeds 0-399).
+--out data/maps_test``; training used seeds 0-399). A second, larger held-out set:
+``msdm generate maps --scenes 160 --seed 700000 --out data/maps_test2``, then ``--data
+data/maps_test2 --out experiments/completion_eval_test2.json``.
 """
 
 import argparse
