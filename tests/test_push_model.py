@@ -329,3 +329,30 @@ def test_untrained_push_model_predicts_the_geometric_prior():
     alpha, beta, sem = (residual_concentration(t, torch.zeros_like(t)) for t in (alpha, beta, sem))
     np.testing.assert_allclose(post.p_occupied(), (alpha / (alpha + beta))[0].numpy(), atol=1e-4)
     np.testing.assert_allclose(post.sem, sem[0].numpy(), rtol=1e-4)
+
+
+def test_semantic_head_keeps_the_order_of_the_object_classes():
+    """A push moves objects, it does not relabel them: whatever the head's weights, every
+    column ranks the object classes as the prior does; only background may change place."""
+    torch.manual_seed(0)
+    model = PushModel.create(GRID, base_channels=8, levels=2)
+    torch.nn.init.normal_(model.net.head.weight, std=0.5)
+    belief = _random_belief(GRID, 2)
+    belief.sem += 0.5  # above the residual's evidence floor
+    zeta = _params(GRID, 1)
+    post, _ = model.predict(belief, zeta)
+    xs, ys, zs = (torch.tensor(a, dtype=torch.float32) for a in GRID.axis_centres())
+    _, _, prior_sem = push_prior(
+        *(torch.from_numpy(a)[None] for a in (belief.alpha, belief.beta, belief.sem)),
+        torch.from_numpy(zeta.swept.astype(np.float32))[None],
+        torch.from_numpy(zeta.start_S.astype(np.float32))[None],
+        torch.from_numpy(zeta.end_S.astype(np.float32))[None], xs, ys, zs)
+    prior_objects = prior_sem[0, ..., 1:].numpy()
+    np.testing.assert_array_equal(post.sem[..., 1:].argsort(-1, kind="stable"),
+                                  prior_objects.argsort(-1, kind="stable"))
+    assert not np.allclose(post.sem, prior_sem[0].numpy(), rtol=1e-2)
+    # Background's place among the classes: the number of object classes above it.
+    def background_rank(sem):
+        return (sem[..., 1:] > sem[..., :1]).sum(-1)
+
+    assert (background_rank(post.sem) != background_rank(prior_sem[0].numpy())).any()

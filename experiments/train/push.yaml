@@ -1,16 +1,19 @@
 # v_a (models/push.pt). The push dataset, at the station's 4 ms plant step, in scenes apart
-# from every evaluation and map-training seed (18 min on 2 cores, 800 pushes, none skipped):
-#   msdm generate pushes --scenes 800 --seed 5000000 --out data/pushes_v2 --workers 2
-# then (34 min, 25 epochs; the pre-push beliefs are the shipped v_o's):
-#   OMP_NUM_THREADS=2 msdm train push --data data/pushes_v2 --out models/push_v2.pt --config experiments/train/push.yaml
-# and the weights renamed to models/push.pt (the card's weights_file with them). A second
-# stage of 10 min at lr 0.001 and the full KL weight gave 0.594 against 0.596 held-out and
-# was not kept.
+# from every evaluation and map-training seed: 800 pushes in 18 min on 2 cores, extended to
+# 2000 by a second run of the same command with --scenes 2000 (another 27 min, the same
+# seeds 5000000 + i), none skipped:
+#   msdm generate pushes --scenes 2000 --seed 5000000 --out data/pushes_v2 --workers 2
+# then (the pre-push beliefs are the shipped v_o's; 1600 training and 400 validation pushes):
+#   OMP_NUM_THREADS=2 msdm train push --data data/pushes_v2 --out models/push_v3.pt \
+#       --config experiments/train/push.yaml
+# and the weights renamed to models/push.pt (the card's weights_file with them).
 data_dir: data/pushes_v2
-out_file: models/push_v2.pt
+out_file: models/push_v3.pt
 completion_weights: models/completion.pt
 epochs: 80
-max_minutes: 34
+max_minutes: 60
+anneal_epochs: 6
+validate_every: 3
 base_channels: 16
 levels: 3
 batch_size: 8

@@ -29,7 +29,7 @@ from msdm_drake.mapping.grid import VoxelGrid
 #: ``kind`` of a push model's weights file.
 MODEL_KIND = "push"
 #: Architecture name recorded in the weights config.
-ARCHITECTURE = "unet2d-height-channels-push-prior"
+ARCHITECTURE = "unet2d-height-channels-push-prior-ordered-semantics"
 
 
 @dataclass(frozen=True, eq=False)

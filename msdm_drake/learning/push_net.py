@@ -17,16 +17,24 @@ Input, ``in_channels = 3 Z + K + 7`` channels over (X, Y):
           heights     the fingertip's start and end heights z / 0.4 m, constant planes (2).
           sigma = ``ZETA_SIGMA`` = 2 cm at every voxel size.
 
-Output, ``out_channels = 4 Z + K``, evidential (concentrations >= 1):
-  the post-push belief  alpha, beta per z bin and semantic Dirichlet (K) per column, residual
-                        (``networks.residual_concentration``) over the geometric push prior
-                        of ``push_prior``: the pre-push belief with the push corridor's
-                        content shoved along by the push length and the swept voxels made
-                        free. The head starts at zero, so an untrained v_a predicts that
-                        prior and training learns what it misses. (A residual over the
-                        pre-push belief itself, "nothing moved", learnt next to nothing from
-                        179 pushes: val IoU 0.519 against its base's 0.516, and left every
-                        push worth no more than the best view now.) And
+Output, ``out_channels = 4 Z + 2``, evidential (concentrations >= 1):
+  the post-push belief  alpha, beta per z bin, residual (``networks.residual_concentration``)
+                        over the geometric push prior of ``push_prior``: the pre-push belief
+                        with the push corridor's content shoved along by the push length and
+                        the swept voxels made free. The head starts at zero, so an untrained
+                        v_a predicts that prior and training learns what it misses. (A
+                        residual over the pre-push belief itself, "nothing moved", learnt next
+                        to nothing from 179 pushes: val IoU 0.519 against its base's 0.516, and
+                        left every push worth no more than the best view now.)
+  the semantic Dirichlet per column, from two channels over the prior's (``ordered_semantics``):
+                        one residual shared by all K classes and one more for background. A
+                        push moves objects, it does not change what they are: the object
+                        classes keep the prior's order in every column, and v_a decides only
+                        how sure the column is and whether it became (or stays) background. A
+                        free residual per class (K channels) learnt from 640 pushes changed
+                        the argmax of 350 of the 3200 columns, predicted 8.6 classes per push
+                        where the truth holds 5.8, and scored post-push semantic mIoU 0.33
+                        against the prior's 0.50. And
   the change Beta       change_alpha, change_beta = softplus(.) + 1 per z bin over "the
                         voxel's occupancy flips".
 
@@ -58,6 +66,8 @@ from msdm_drake.mapping.grid import VoxelGrid
 ZETA_SIGMA = 0.02
 #: Number of zeta channels besides the per-z-bin swept mask.
 _ZETA_PLANES = 6
+#: Output channels of the semantic head: the residual shared by all classes, background's own.
+_SEMANTIC_CHANNELS = 2
 
 
 class PushTensors(NamedTuple):
@@ -103,7 +113,7 @@ class PushNetConfig:
 
     @property
     def out_channels(self) -> int:
-        return 4 * self.shape[2] + self.num_classes
+        return 4 * self.shape[2] + _SEMANTIC_CHANNELS
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -151,6 +161,19 @@ def encode_push(zeta: PushTensors, xs: Tensor, ys: Tensor, height: float) -> Ten
     return torch.cat((zeta.swept.permute(0, 3, 1, 2), planes), dim=1)
 
 
+def ordered_semantics(prior_sem: Tensor, shared: Tensor, background: Tensor) -> Tensor:
+    """The post-push Dirichlet (B, X, Y, K) over the prior's ``prior_sem`` (class 0 background).
+
+    Every class gets the residual ``shared`` (B, X, Y) and background ``background`` (B, X, Y)
+    on top (``networks.residual_concentration``): the object classes keep their order in each
+    column, background may overtake them or fall behind. Both zero give ``prior_sem`` back
+    (where its evidence is above the residual's floor).
+    """
+    residual = shared[..., None].expand_as(prior_sem).clone()
+    residual[..., 0] += background
+    return residual_concentration(prior_sem, residual)
+
+
 class PushNet(UNet2d):
     """v_a(belief, zeta) -> (post-push belief, change Beta); see the module docstring."""
 
@@ -184,10 +207,10 @@ class PushNet(UNet2d):
         x_in = torch.cat((encode_belief(belief),
                           encode_push(zeta, self.xs, self.ys, self.height)), dim=1)
         out = self.trunk(x_in)
-        nz, k = self.config.shape[2], self.config.num_classes
+        nz = self.config.shape[2]
         base = self.prior(belief, zeta)
-        post = residual_concentration(torch.cat(base, dim=-1), out[..., :2 * nz + k])
-        change = F.softplus(out[..., 2 * nz + k:]) + 1.0
-        return PushNetOutput(BeliefTensors(alpha=post[..., :nz], beta=post[..., nz:2 * nz],
-                                           sem=post[..., 2 * nz:]),
+        occ = residual_concentration(torch.cat((base.alpha, base.beta), dim=-1), out[..., :2 * nz])
+        sem = ordered_semantics(base.sem, out[..., 2 * nz], out[..., 2 * nz + 1])
+        change = F.softplus(out[..., 2 * nz + _SEMANTIC_CHANNELS:]) + 1.0
+        return PushNetOutput(BeliefTensors(alpha=occ[..., :nz], beta=occ[..., nz:], sem=sem),
                              change[..., :nz], change[..., nz:])
