@@ -1,0 +1,128 @@
+"""Held-out post-push metrics of a v_a weights file, per push, paired against "nothing moved",
+the geometric prior and (optionally) another v_a's saved run (issue #4's target).
+
+The pushes: the validation split of ``msdm train push`` on ``--data`` (the same seeded split
+of all its pushes), less the pushes an earlier, smaller split of the same dataset trained on
+(``--also-held-out-from N``: the first N pushes split as ``msdm train push`` splits them), so
+that two generations of v_a are compared on pushes neither saw. Each push's belief is built
+by the shipped v_o from the validation's fixed view sequences, as in training, with the
+split, views and batch of the training config (``--train-config``).
+
+The earlier v_a (800 pushes) has an architecture only the commits before d56a1d5 load; score
+it with that code and this script, then pair the shipped one against it (about 2 min each):
+
+    git worktree add /tmp/va2 d56a1d5~1
+    (cd /tmp && PYTHONPATH=/tmp/va2 python /work/main/experiments/evaluate_push_model.py \\
+        --weights /tmp/va2/models/push.pt --completion /tmp/va2/models/completion.pt \\
+        --data /work/main/data/pushes_v2 --train-config /tmp/va2/experiments/train/push.yaml \\
+        --also-held-out-from 800 --out /tmp/va2.json)
+    python experiments/evaluate_push_model.py --also-held-out-from 800 --against /tmp/va2.json \\
+        --out experiments/push_model_eval.json
+"""
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import torch
+from pydrake.common.yaml import yaml_load_typed
+from torch.utils.data import DataLoader
+
+from msdm_drake.eval.paired import paired_difference
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.map_dataset import split_scenes
+from msdm_drake.learning.push_dataset import PushDataset, collate_pushes, read_push_manifest
+from msdm_drake.learning.push_model import PushModel
+from msdm_drake.learning.train_push import PushTrainConfig, pre_push_beliefs
+from msdm_drake.learning.push_net import PushTensors
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.metrics import LOWER_IS_BETTER, MAP_METRICS, evaluate_belief
+
+#: The post-push beliefs scored per push.
+SOURCES = ("v_a", "nothing", "prior")
+
+
+def held_out_pushes(num_pushes: int, earlier: int | None, config: PushTrainConfig) -> list[int]:
+    """The validation pushes of a ``num_pushes`` split that an ``earlier``-push split did not
+    train on either (all of them when ``earlier`` is None)."""
+    _, val = split_scenes(num_pushes, config.val_fraction, config.split_seed)
+    if earlier is None:
+        return val
+    earlier_train, _ = split_scenes(earlier, config.val_fraction, config.split_seed)
+    return sorted(set(val) - set(earlier_train))
+
+
+def per_push_metrics(weights: str, completion: str, data: str, pushes: list[int],
+                     config: PushTrainConfig) -> list[dict]:
+    """``{f"{source}_{metric}"}`` for every push, sources :data:`SOURCES`."""
+    manifest = read_push_manifest(data)
+    grid = VoxelGrid(manifest.voxel_size)
+    v_o = CompletionModel.load(completion, grid)
+    v_o.net.eval()
+    net = PushModel.load(weights, grid).net
+    net.eval()
+    rows = []
+    loader = DataLoader(PushDataset(data, pushes, max_views=config.max_views, seed=config.seed),
+                        batch_size=config.batch_size, collate_fn=collate_pushes)
+    with torch.no_grad():
+        for batch in loader:
+            pre = pre_push_beliefs(v_o, batch)
+            zeta = PushTensors(swept=batch.swept, start=batch.start, end=batch.end)
+            beliefs = {"v_a": net(pre, zeta).belief, "nothing": pre, "prior": net.prior(pre, zeta)}
+            for i in range(batch.valid.shape[0]):
+                gt_occ = batch.gt_occ_post[i].numpy() > 0.5
+                gt_sem = batch.gt_sem_post[i].numpy()
+                row = {}
+                for source, b in beliefs.items():
+                    m = evaluate_belief(Belief(alpha=b.alpha[i].numpy(), beta=b.beta[i].numpy(),
+                                               sem=b.sem[i].numpy(),
+                                               voxel_size=manifest.voxel_size), gt_occ, gt_sem)
+                    row.update({f"{source}_{k}": m[k] for k in MAP_METRICS})
+                rows.append(row)
+    return rows
+
+
+def paired(first: list[dict], first_key: str, second: list[dict], second_key: str) -> dict:
+    """Paired differences ``first - second`` per metric over the same pushes."""
+    return {k: paired_difference(dict(enumerate(r[f"{first_key}_{k}"] for r in first)),
+                                 dict(enumerate(r[f"{second_key}_{k}"] for r in second)),
+                                 higher_is_better=k not in LOWER_IS_BETTER).to_dict()
+            for k in MAP_METRICS}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--weights", default="models/push.pt")
+    parser.add_argument("--completion", default="models/completion.pt")
+    parser.add_argument("--data", default="data/pushes_v2")
+    parser.add_argument("--train-config", default="experiments/train/push.yaml")
+    parser.add_argument("--also-held-out-from", type=int,
+                        help="N: leave out the pushes the first N pushes' split trained on")
+    parser.add_argument("--against", help="an earlier run's --out of the same pushes")
+    parser.add_argument("--out")
+    args = parser.parse_args()
+    config = yaml_load_typed(schema=PushTrainConfig, filename=args.train_config)
+    pushes = held_out_pushes(len(read_push_manifest(args.data).shards),
+                             args.also_held_out_from, config)
+    rows = per_push_metrics(args.weights, args.completion, args.data, pushes, config)
+    result = {"weights": args.weights, "data": args.data, "pushes": pushes,
+              "means": {k: float(np.mean([r[k] for r in rows])) for k in rows[0]},
+              "paired": {"v_a - nothing": paired(rows, "v_a", rows, "nothing"),
+                         "v_a - prior": paired(rows, "v_a", rows, "prior")},
+              "rows": rows}
+    if args.against:
+        other = json.loads(Path(args.against).read_text())
+        if other["pushes"] != pushes:
+            raise SystemExit(f"{args.against} scored other pushes than these")
+        result["paired"]["v_a - against"] = paired(rows, "v_a", other["rows"], "v_a")
+        result["against"] = {"weights": other["weights"], "means": other["means"]}
+    text = json.dumps(result, indent=1)
+    if args.out:
+        Path(args.out).write_text(text + "\n")
+    print(json.dumps({k: v for k, v in result.items() if k not in ("rows", "pushes")}, indent=1))
+
+
+if __name__ == "__main__":
+    main()
