@@ -34,8 +34,8 @@ from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.map_dataset import split_scenes
 from msdm_drake.learning.push_dataset import PushDataset, collate_pushes, read_push_manifest
 from msdm_drake.learning.push_model import PushModel
-from msdm_drake.learning.train_push import PushTrainConfig, pre_push_beliefs
 from msdm_drake.learning.push_net import PushTensors
+from msdm_drake.learning.train_push import PushTrainConfig, pre_push_beliefs
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.metrics import LOWER_IS_BETTER, MAP_METRICS, evaluate_belief

@@ -96,20 +96,14 @@ class PushTrainConfig(TrainingConfig):
             naive update (default ``NaiveWeights``) instead.
         changed_weight: change-loss weight of changed voxels relative to unchanged ones.
         validate_every: validate after every this many epochs and after the last one (the
-            epochs between log the train loss only): a validation pass over 400 pushes costs
-            about as much as a third of a training epoch over 1600.
+            epochs between log the train loss only): each validation rebuilds every held-out
+            push's belief with v_o and scores three beliefs per push.
     """
 
     out_file: str = "models/push.pt"
     completion_weights: str = "models/completion.pt"
     changed_weight: float = 1.0
     validate_every: int = 1
-
-    def validate(self) -> None:
-        super().validate()
-        if not 1 <= self.validate_every <= 100_000:
-            raise MsdmError(f"training config: validate_every must be in [1, 100000], got "
-                            f"{self.validate_every}")
 
 
 def train_push(config: PushTrainConfig) -> dict:
