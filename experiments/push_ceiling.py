@@ -15,7 +15,7 @@ post-push occupancy IoU of:
 each from the belief of the shipped v_o (``belief``) and from the pre-push ground truth
 itself as a near-certain belief (``truth``).
 
-    python experiments/push_ceiling.py > experiments/push_ceiling.json     # about 30 s
+    python experiments/push_ceiling.py > experiments/push_ceiling.json     # about 1.5 min (400 pushes)
 """
 
 import argparse
