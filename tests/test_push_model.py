@@ -95,6 +95,16 @@ def _random_belief(grid, seed):
                   voxel_size=grid.voxel_size)
 
 
+def _geometric_prior(belief, zeta, grid=GRID):
+    """``push_prior`` of a numpy belief and ``PushParams``: (alpha, beta, sem), batch of 1."""
+    xs, ys, zs = (torch.tensor(a, dtype=torch.float32) for a in grid.axis_centres())
+    return push_prior(
+        *(torch.from_numpy(a)[None] for a in (belief.alpha, belief.beta, belief.sem)),
+        torch.from_numpy(zeta.swept.astype(np.float32))[None],
+        torch.from_numpy(zeta.start_S.astype(np.float32))[None],
+        torch.from_numpy(zeta.end_S.astype(np.float32))[None], xs, ys, zs)
+
+
 def _params(grid, seed):
     s = _push_sample(np.random.default_rng(seed), grid)
     return PushParams(swept=s["swept"], start_S=s["start"], end_S=s["end"])
@@ -319,12 +329,7 @@ def test_untrained_push_model_predicts_the_geometric_prior():
     belief.sem += 0.5
     zeta = _params(GRID, 0)
     post, _ = model.predict(belief, zeta)
-    xs, ys, zs = (torch.tensor(a, dtype=torch.float32) for a in GRID.axis_centres())
-    alpha, beta, sem = push_prior(
-        *(torch.from_numpy(a)[None] for a in (belief.alpha, belief.beta, belief.sem)),
-        torch.from_numpy(zeta.swept.astype(np.float32))[None],
-        torch.from_numpy(zeta.start_S.astype(np.float32))[None],
-        torch.from_numpy(zeta.end_S.astype(np.float32))[None], xs, ys, zs)
+    alpha, beta, sem = _geometric_prior(belief, zeta)
     # The residual's evidence floor applies to the prior too.
     alpha, beta, sem = (residual_concentration(t, torch.zeros_like(t)) for t in (alpha, beta, sem))
     np.testing.assert_allclose(post.p_occupied(), (alpha / (alpha + beta))[0].numpy(), atol=1e-4)
@@ -341,12 +346,7 @@ def test_semantic_head_keeps_the_order_of_the_object_classes():
     belief.sem += 0.5  # above the residual's evidence floor
     zeta = _params(GRID, 1)
     post, _ = model.predict(belief, zeta)
-    xs, ys, zs = (torch.tensor(a, dtype=torch.float32) for a in GRID.axis_centres())
-    _, _, prior_sem = push_prior(
-        *(torch.from_numpy(a)[None] for a in (belief.alpha, belief.beta, belief.sem)),
-        torch.from_numpy(zeta.swept.astype(np.float32))[None],
-        torch.from_numpy(zeta.start_S.astype(np.float32))[None],
-        torch.from_numpy(zeta.end_S.astype(np.float32))[None], xs, ys, zs)
+    _, _, prior_sem = _geometric_prior(belief, zeta)
     prior_objects = prior_sem[0, ..., 1:].numpy()
     np.testing.assert_array_equal(post.sem[..., 1:].argsort(-1, kind="stable"),
                                   prior_objects.argsort(-1, kind="stable"))
