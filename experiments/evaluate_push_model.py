@@ -18,6 +18,15 @@ it with that code and this script, then pair the shipped one against it (about 2
         --also-held-out-from 800 --out /tmp/va2.json)
     python experiments/evaluate_push_model.py --also-held-out-from 800 --against /tmp/va2.json \\
         --out experiments/push_model_eval.json
+
+With ``--all`` every push of ``--data`` is scored: for a dataset no v_a trained on, e.g. the
+shipped v_a on the beliefs of the v_o before the shipped one against the shipped v_o's
+(``msdm generate pushes --scenes 200 --seed 6000000 --out data/pushes_test --workers 2``):
+
+    python experiments/evaluate_push_model.py --all --data data/pushes_test \\
+        --completion PREVIOUS_V_O.pt --out /tmp/previous_v_o.json
+    python experiments/evaluate_push_model.py --all --data data/pushes_test \\
+        --against /tmp/previous_v_o.json --out experiments/push_model_eval_new_v_o.json
 """
 
 import argparse
@@ -100,12 +109,15 @@ def main() -> None:
     parser.add_argument("--train-config", default="experiments/train/push.yaml")
     parser.add_argument("--also-held-out-from", type=int,
                         help="N: leave out the pushes the first N pushes' split trained on")
+    parser.add_argument("--all", action="store_true",
+                        help="score every push of --data (a dataset no v_a trained on)")
     parser.add_argument("--against", help="an earlier run's --out of the same pushes")
     parser.add_argument("--out")
     args = parser.parse_args()
     config = yaml_load_typed(schema=PushTrainConfig, filename=args.train_config)
-    pushes = held_out_pushes(len(read_push_manifest(args.data).shards),
-                             args.also_held_out_from, config)
+    num_pushes = len(read_push_manifest(args.data).shards)
+    pushes = list(range(num_pushes)) if args.all else held_out_pushes(
+        num_pushes, args.also_held_out_from, config)
     rows = per_push_metrics(args.weights, args.completion, args.data, pushes, config)
     result = {"weights": args.weights, "data": args.data, "pushes": pushes,
               "means": {k: float(np.mean([r[k] for r in rows])) for k in rows[0]},

@@ -5,6 +5,7 @@ import json
 import numpy as np
 import pytest
 import torch
+import torch.nn.functional as F
 from pydrake.common.yaml import yaml_load_typed
 
 from msdm_drake.errors import MsdmError
@@ -17,7 +18,13 @@ from msdm_drake.learning.map_dataset import (
     write_manifest,
     write_map_shard,
 )
-from msdm_drake.learning.train_completion import CompletionTrainConfig, train_completion
+from msdm_drake.learning.evidential_loss import evidential_beta_loss, evidential_dirichlet_loss
+from msdm_drake.learning.networks import BeliefTensors, NetOutput
+from msdm_drake.learning.train_completion import (
+    CompletionTrainConfig,
+    _step_losses,
+    train_completion,
+)
 from msdm_drake.learning.weights import card_path, load_weights, save_weights
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
@@ -222,6 +229,29 @@ def test_plain_twin_trains(dataset, tmp_path):
     assert not CompletionModel.load(out, GRID).evidential
     with pytest.raises(MsdmError, match="plain completion model, not evidential"):
         CompletionModel.load(out, GRID, evidential=True)
+
+
+def test_semantic_kl_weight_scales_only_the_semantic_kl_term():
+    torch.manual_seed(0)
+    shape = (1, 4, 3, 2)
+    alpha, beta = 1.0 + 3.0 * torch.rand(shape), 1.0 + 3.0 * torch.rand(shape)
+    sem = 1.0 + 3.0 * torch.rand(shape[:3] + (NUM_CLASSES,))
+    out = NetOutput(BeliefTensors(alpha, beta, sem), None, None)
+    gt_occ = (torch.rand(shape) > 0.5).float()
+    onehot = F.one_hot(torch.randint(0, NUM_CLASSES, shape[:3]), NUM_CLASSES).float()
+
+    def loss(semantic_kl_weight, kl_weight=0.7):
+        config = CompletionTrainConfig(semantic_kl_weight=semantic_kl_weight)
+        return float(_step_losses(out, gt_occ, onehot, config, kl_weight))
+
+    occ = float(evidential_beta_loss(alpha, beta, gt_occ, kl_weight=0.7))
+    sem_no_kl = float(evidential_dirichlet_loss(sem, onehot, kl_weight=0.0))
+    sem_kl = float(evidential_dirichlet_loss(sem, onehot, kl_weight=1.0)) - sem_no_kl
+    assert loss(0.0) == pytest.approx(occ + sem_no_kl, rel=1e-5)
+    assert loss(0.5) == pytest.approx(occ + sem_no_kl + 0.5 * 0.7 * sem_kl, rel=1e-5)
+    assert loss(1.0) == pytest.approx(occ + sem_no_kl + 0.7 * sem_kl, rel=1e-5)
+    with pytest.raises(MsdmError, match="semantic_kl_weight must be in"):
+        CompletionTrainConfig(data_dir="d", out_file="o.pt", semantic_kl_weight=-1.0).validate()
 
 
 def test_config_loads_from_yaml(tmp_path):

@@ -77,7 +77,7 @@ _VAL_METRICS = ("occ_iou", "occ_ece", "sem_miou", "sem_mece")
 #: Config fields that must be equal for a checkpoint to be resumed.
 _RESUME_FIELDS = ("plain", "lr", "batch_size", "seed", "anneal_epochs", "base_channels",
                   "levels", "evidence_residual", "max_views", "min_views", "init_weights",
-                  "val_fraction", "split_seed", "occupied_weight")
+                  "val_fraction", "split_seed", "occupied_weight", "semantic_kl_weight")
 
 
 @dataclass
@@ -89,12 +89,15 @@ class CompletionTrainConfig(TrainingConfig):
         plain: train the plain twin (BCE + CE, probabilities) instead of the evidential model.
         evidence_residual: the evidential head's residual form, ``"log"`` or ``"softplus"``
             (``networks.CompletionNetConfig``).
+        semantic_kl_weight: the semantic loss's KL weight relative to the occupancy loss's
+            (``lambda_sem = semantic_kl_weight * lambda``); unused by the plain twin.
     """
 
     out_file: str = "models/completion.pt"
     base_channels: int = 32
     plain: bool = False
     evidence_residual: str = "log"
+    semantic_kl_weight: float = 1.0
 
     def validate(self) -> None:
         """``TrainingConfig.validate`` and a known ``evidence_residual``."""
@@ -196,7 +199,8 @@ def _step_losses(out: NetOutput, gt_occ: torch.Tensor, gt_sem_onehot: torch.Tens
         occ = evidential_beta_loss(out.belief.alpha, out.belief.beta, gt_occ,
                                    kl_weight=kl_weight, weight=weight, reduction="none")
         sem = evidential_dirichlet_loss(out.belief.sem, gt_sem_onehot, dim=-1,
-                                        kl_weight=kl_weight, reduction="none")
+                                        kl_weight=config.semantic_kl_weight * kl_weight,
+                                        reduction="none")
     else:
         occ = binary_cross_entropy_loss(out.occ_logits, gt_occ, weight=weight, reduction="none")
         sem = cross_entropy_loss(out.sem_logits, gt_sem_onehot, dim=-1, reduction="none")

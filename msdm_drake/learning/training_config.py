@@ -19,7 +19,7 @@ _FIELD_RANGES = {
     "split_seed": (0, MAX_SEED), "anneal_epochs": (0, 100_000), "max_minutes": (0.0, 1e6),
     "base_channels": (1, 512), "levels": (1, 5), "max_views": (1, 1000), "min_views": (1, 1000),
     "val_fraction": (0.0, 1.0), "occupied_weight": (0.0, 1e6), "changed_weight": (0.0, 1e6),
-    "validate_every": (1, 100_000),
+    "validate_every": (1, 100_000), "semantic_kl_weight": (0.0, 1e6),
 }
 
 
