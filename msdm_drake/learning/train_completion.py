@@ -6,7 +6,8 @@ mirrored in x with probability 1/2. Starting from the uniform prior (alpha = bet
 applied recursively, ``belief_t = v_o(belief_{t-1}, evidence_t)``, and the losses of all steps
 are summed: occupancy (Beta vs ``gt_occ``) plus semantics (Dirichlet vs one-hot ``gt_sem``),
 each the voxel / column mean of one scene, averaged over the batch. The evidential model uses
-``evidential_loss`` with KL weight ``min(1, epoch / anneal_epochs)``; the plain twin BCE + CE.
+``evidential_loss`` with KL weight ``min(1, epoch / anneal_epochs)`` (times
+``semantic_kl_weight`` in the semantic term); the plain twin BCE + CE.
 ``occupied_weight`` multiplies the occupancy loss of occupied voxels (class balancing).
 
 Recursion: the belief is **detached between steps** (truncated back-propagation of one step).
