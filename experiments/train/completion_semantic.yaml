@@ -6,7 +6,8 @@
 # on 20 of v_o's validation scenes after 5 views, its columns with p_c < 0.1 held class c 0.61 % of the time (the
 # plain twin's 0.33 %), and its columns with p_c in [0.1, 0.2) 50 % of the time (the plain
 # twin's 24 %). No evidence scale fixed that, not even separate ones for background and the
-# objects: semantic mECE 0.0102 at best, against the plain twin's 0.0104 on those scenes.
+# objects: semantic mECE 0.0102 at best, against the plain twin's 0.0104 on 40 validation
+# scenes (both from experiments/semantic_reliability.py).
 #   OMP_NUM_THREADS=2 msdm train completion --data data/maps --out models/completion_semkl.pt \
 #       --config experiments/train/completion_semantic.yaml
 # then the semantic evidence scale refitted (1.5) and the weights renamed to models/completion.pt:
