@@ -212,6 +212,9 @@ def test_fine_tuning_starts_from_the_weights_and_records_them(dataset, tmp_path)
     assert tuned["val_loss"] != pytest.approx(fresh["val_loss"], rel=1e-3)  # not a random start
     card = json.loads(card_path(child).read_text())["training"]
     assert card["initialised_from"]["sha256"] == parent_card["sha256"]
+    parent_time = parent_card["training"]["time_s"]
+    assert parent_card["training"]["total_time_s"] == parent_time
+    assert card["total_time_s"] == pytest.approx(card["time_s"] + parent_time, abs=0.11)
     assert card["min_views"] == 3
     with pytest.raises(MsdmError, match="init_weights .* differs"):
         train_completion(_config(dataset, tmp_path / "wide.pt", epochs=1, base_channels=4,

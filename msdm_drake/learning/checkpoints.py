@@ -4,7 +4,8 @@ A checkpoint (``save_checkpoint``, written atomically after every epoch) holds t
 optimiser states, the epochs done, the torch RNG state, the per-epoch history, the training
 seconds so far, the trainer (``"completion"``, ``"push"``) and the config fields a resume must
 match; ``resume_checkpoint`` refuses, with an ``MsdmError`` naming the file, any other.
-``start_from_weights`` copies a shipped weights file into a new network (``init_weights``).
+``start_from_weights`` copies a shipped weights file into a new network (``init_weights``);
+``training_time_fields`` gives the card the run's and the whole chain's training time.
 """
 
 import json
@@ -52,9 +53,20 @@ def start_from_weights(net: torch.nn.Module, config: TrainingConfig, load) -> di
                         f"differs from the configured one {net.config}")
     net.load_state_dict(source.state_dict())
     card = json.loads(card_path(config.init_weights).read_text())  # verified by ``load``
+    training = card.get("training", {})
     return {"file": str(config.init_weights), "sha256": card.get("sha256"),
-            "time_s": card.get("training", {}).get("time_s"),
-            "epochs_completed": card.get("training", {}).get("epochs_completed")}
+            "time_s": training.get("time_s"),
+            "total_time_s": training.get("total_time_s", training.get("time_s")),
+            "epochs_completed": training.get("epochs_completed")}
+
+
+def training_time_fields(train_time_s: float, initial: dict) -> dict:
+    """The model card's training-time fields: ``time_s`` (this run), ``total_time_s`` (this run
+    plus the whole chain of ``init_weights`` it started from; a parent card without
+    ``total_time_s`` counts with its own ``time_s``) and ``initialised_from`` (with one)."""
+    total = train_time_s + (initial.get("total_time_s") or 0.0)
+    return {"time_s": round(train_time_s, 1), "total_time_s": round(total, 1),
+            **({"initialised_from": initial} if initial else {})}
 
 
 def resume_checkpoint(path: Path, *, resume_fields: dict, net: torch.nn.Module,

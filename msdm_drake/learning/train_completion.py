@@ -43,6 +43,7 @@ from msdm_drake.learning.checkpoints import (
     resume_checkpoint,
     save_checkpoint,
     start_from_weights,
+    training_time_fields,
 )
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.evidential_loss import (
@@ -264,9 +265,8 @@ def _model_card(config: CompletionTrainConfig, manifest, train_ids: list[int],
                  "views_per_scene": manifest.num_views, "max_views": config.max_views},
         "training": {**asdict(config), "epochs_completed": result["epochs_completed"],
                      "stopped_early": result["stopped_early"],
-                     "time_s": round(result["train_time_s"], 1),
-                     "recursion": "belief detached between steps",
-                     **({"initialised_from": initial} if initial else {})},
+                     **training_time_fields(result["train_time_s"], initial),
+                     "recursion": "belief detached between steps"},
         "metrics": {k: v for k, v in result.items()
                     if k == "train_loss" or k.startswith("val_")},
     }

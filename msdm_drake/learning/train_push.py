@@ -51,6 +51,7 @@ from msdm_drake.learning.checkpoints import (
     resume_checkpoint,
     save_checkpoint,
     start_from_weights,
+    training_time_fields,
 )
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.evidential_loss import (
@@ -316,8 +317,7 @@ def _model_card(config: PushTrainConfig, manifest, train_ids: list[int], val_ids
                          "contact, swept voxels free (push_prior)",
         "training": {**asdict(config), "epochs_completed": result["epochs_completed"],
                      "stopped_early": result["stopped_early"],
-                     "time_s": round(result["train_time_s"], 1),
-                     **({"initialised_from": initial} if initial else {})},
+                     **training_time_fields(result["train_time_s"], initial)},
         "metrics": {k: v for k, v in result.items()
                     if k == "train_loss" or k.startswith("val_")},
     }
