@@ -61,6 +61,18 @@ def test_beta_is_the_two_class_dirichlet():
     dirichlet = evidential_dirichlet_loss(torch.stack((a, b), 1), torch.stack((occ, 1 - occ), 1),
                                           dim=1, kl_weight=0.7)
     torch.testing.assert_close(evidential_beta_loss(a, b, occ, kl_weight=0.7), dirichlet)
+    # The closed form, values and gradients, from tiny to very confident concentrations.
+    a, b = (torch.logspace(-2, 4, 40, dtype=torch.float64)[torch.randperm(40)].requires_grad_()
+            for _ in range(2))
+    occ = (torch.rand(40) > 0.5).double()
+    closed = evidential_beta_loss(a, b, occ, kl_weight=0.7, reduction="none")
+    stacked = evidential_dirichlet_loss(torch.stack((a, b), 1), torch.stack((occ, 1 - occ), 1),
+                                        dim=1, kl_weight=0.7, reduction="none")
+    torch.testing.assert_close(closed, stacked)
+    torch.testing.assert_close(torch.autograd.grad(closed.sum(), (a, b)),
+                               torch.autograd.grad(stacked.sum(), (a, b)))
+    with pytest.raises(ValueError, match="only 0 and 1"):
+        evidential_beta_loss(a, b, torch.full_like(a, 0.5))
 
 
 def test_weighted_mean_and_mask():
