@@ -1,6 +1,7 @@
 """Map dataset, training of v_o (loss, files, resume, determinism) and weight-file refusals."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -8,6 +9,7 @@ import torch
 import torch.nn.functional as F
 from pydrake.common.yaml import yaml_load_typed
 
+from msdm_drake.config_files import load_config
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.map_dataset import (
@@ -334,3 +336,17 @@ def test_refuses_wrong_classes_and_kind(tmp_path):
                  {**config, "kind": "push", "num_classes": 15}, {})
     with pytest.raises(MsdmError, match="holds a 'push' model, not 'completion'"):
         CompletionModel.load(tmp_path / "push.pt")
+
+
+def test_the_shipped_v_o_recipe_is_two_stages_within_an_hour():
+    train = Path(__file__).resolve().parents[1] / "experiments" / "train"
+    first, second = (load_config(train / name, CompletionTrainConfig,
+                                 defaults=CompletionTrainConfig())
+                     for name in ("completion.yaml", "completion_long.yaml"))
+    assert not first.init_weights and second.init_weights == first.out_file
+    assert (first.min_views, second.min_views, second.max_views) == (1, 5, 10)
+    assert first.semantic_kl_weight == second.semantic_kl_weight == 0.1
+    assert first.max_minutes + second.max_minutes <= 60
+    card = json.loads((train.parents[1] / "models" / "completion.json").read_text())
+    assert card["training"]["initialised_from"]["file"] == first.out_file
+    assert card["training"]["total_time_s"] <= 60 * 60

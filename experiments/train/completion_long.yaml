@@ -1,0 +1,24 @@
+# v_o (models/completion.pt), stage 2 of 2: the weights of experiments/train/completion.yaml,
+# then sequences of 5-10 views only (with l uniform in [1, 10], step t is trained in only
+# (11 - t) / 10 of the sequences), at a third of the learning rate, KL unannealed:
+#   OMP_NUM_THREADS=2 msdm train completion --data data/maps --out runs/vo12/stage2.pt \
+#       --config experiments/train/completion_long.yaml
+# (6 epochs, 12.9 min; 52.1 min with stage 1, the card's total_time_s), then the semantic
+# evidence scale fitted on the validation scenes (1.5), writing the shipped file:
+#   python experiments/fit_semantic_scale.py --weights runs/vo12/stage2.pt \
+#       --out models/completion.pt --scales 1,1.25,1.5,2,2.5,3
+init_weights: runs/vo12/stage1.pt
+data_dir: data/maps
+out_file: runs/vo12/stage2.pt
+epochs: 6
+max_minutes: 13
+base_channels: 16
+levels: 3
+batch_size: 8
+lr: 0.001
+anneal_epochs: 0
+min_views: 5
+max_views: 10
+progress: false
+evidence_residual: log
+semantic_kl_weight: 0.1
