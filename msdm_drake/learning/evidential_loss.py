@@ -93,7 +93,8 @@ def evidential_beta_loss(
     class's concentration and ``m`` the other's, ``L = psi(alpha + beta) - psi(r) +
     lambda * (log m - 1 + 1 / m)``, since ``alpha_tilde = (1, m)`` and
     ``KL(Beta(1, m) || U) = log m - (m - 1) / m``. Equal to the stacked two-class Dirichlet
-    loss, in a quarter of its time on a training batch (no stacked copies, no log-gamma).
+    loss, without its stacked copies and log-gammas: 22 against 76 ms forward, on one v_o
+    training batch (``experiments/bench/training_step.json``).
 
     Args:
         alpha: evidence + 1 for "occupied" (> 0), any shape.
