@@ -17,9 +17,8 @@ import json
 
 import numpy as np
 
-from msdm_drake.eval.completion_eval import _random_evidence
+from msdm_drake.eval.completion_eval import validation_evidence
 from msdm_drake.learning.completion_model import CompletionModel
-from msdm_drake.learning.map_dataset import load_npz, read_manifest, split_scenes
 from msdm_drake.learning.weights import card_path
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.metrics import semantic_mece
@@ -38,29 +37,23 @@ def main() -> None:
     model = CompletionModel.load(args.weights)
     card = json.loads(card_path(args.weights).read_text())
     training = card["training"]
-    manifest = read_manifest(training["data_dir"])
-    _, val_ids = split_scenes(len(manifest.shards), training["val_fraction"],
-                              training["split_seed"])
     scales = [float(s) for s in args.scales.split(",")]
     mece = {s: [] for s in scales}
-    for n, i in enumerate(val_ids):
-        arrays = load_npz(manifest.directory / manifest.shards[i],
-                          ("gt_sem", "hits", "free", "sem"), "map shard")
-        evidence = _random_evidence(arrays, np.random.default_rng([1, i]), args.views)
+    for n, (gt_sem, evidence) in enumerate(validation_evidence(args.weights, args.views)):
         for s in scales:
             model.semantic_evidence_scale = s
             belief = Belief.prior(model.grid)
             for e in evidence:
                 belief = model.update(belief, e)
-            mece[s].append(semantic_mece(belief.sem_probs(), arrays["gt_sem"]))
-        print(f"scene {n + 1}/{len(val_ids)}", flush=True)
+            mece[s].append(semantic_mece(belief.sem_probs(), gt_sem))
+        print(f"scene {n + 1}", flush=True)
     means = {s: float(np.mean(v)) for s, v in mece.items()}
     best = min(means, key=means.get)
     model.semantic_evidence_scale = best
     kept = {k: v for k, v in card.items() if k not in _WRITTEN}
     kept["calibration_fit"] = {
         "semantic_evidence_scale": best, "from_weights_sha256": card["sha256"],
-        "scenes": f"{training['data_dir']} validation split ({len(val_ids)} scenes)",
+        "scenes": f"{training['data_dir']} validation split ({len(mece[scales[0]])} scenes)",
         "views": args.views, "sem_mece_by_scale": {str(s): round(m, 5) for s, m in means.items()},
         "command": "python experiments/fit_semantic_scale.py"}
     model.save(args.out, kept)

@@ -18,10 +18,8 @@ import json
 
 import numpy as np
 
-from msdm_drake.eval.completion_eval import _random_evidence
+from msdm_drake.eval.completion_eval import validation_evidence
 from msdm_drake.learning.completion_model import CompletionModel
-from msdm_drake.learning.map_dataset import load_npz, read_manifest, split_scenes
-from msdm_drake.learning.weights import card_path
 from msdm_drake.mapping.belief import Belief, scaled_evidence
 from msdm_drake.mapping.metrics import N_BINS, expected_calibration_error, reliability_bins
 
@@ -44,10 +42,6 @@ def main() -> None:
     args = parser.parse_args()
     models = {"v_o": CompletionModel.load(args.completion),
               "plain": CompletionModel.load(args.plain)}
-    training = json.loads(card_path(args.completion).read_text())["training"]
-    manifest = read_manifest(training["data_dir"])
-    _, val_ids = split_scenes(len(manifest.shards), training["val_fraction"],
-                              training["split_seed"])
     grid = []
     if args.grid:
         bg, obj = (tuple(float(x) for x in part.split(",")) for part in args.grid.split(":"))
@@ -55,11 +49,7 @@ def main() -> None:
         models["v_o"].semantic_evidence_scale = 1.0
     sums = {}  # (model, group) -> per-bin count, sum of p, sum of positives
     per_class = {name: [] for name in [*models, *grid]}
-    for i in val_ids[:args.scenes]:
-        arrays = load_npz(manifest.directory / manifest.shards[i],
-                          ("gt_sem", "hits", "free", "sem"), "map shard")
-        gt = arrays["gt_sem"]
-        evidence = _random_evidence(arrays, np.random.default_rng([1, i]), args.views)
+    for gt, evidence in validation_evidence(args.completion, args.views, args.scenes):
         runs = [(name, model, None) for name, model in models.items()]
         runs += [(scales, models["v_o"], scales) for scales in grid]
         for name, model, scales in runs:

@@ -16,11 +16,11 @@ import json
 import os
 import statistics
 import time
-from pathlib import Path
 
 import torch
 import torch.nn.functional as F
 
+from msdm_drake.eval.results import write_json_atomic
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.evidential_loss import evidential_beta_loss, evidential_dirichlet_loss
 from msdm_drake.learning.map_dataset import MapDataset, collate_sequences, read_manifest
@@ -83,10 +83,9 @@ def main() -> None:
         result[name] = _time_step(net, belief, evidence, batch.gt_occ, onehot, loss,
                                   args.repeats)
     result["speed_up"] = result["stacked_dirichlet"]["step_s"] / result["closed_form"]["step_s"]
-    text = json.dumps(result, indent=2)
-    print(text)
+    print(json.dumps(result, indent=2))
     if args.out:
-        Path(args.out).write_text(text + "\n")
+        write_json_atomic(args.out, result)
 
 
 if __name__ == "__main__":

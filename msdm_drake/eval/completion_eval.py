@@ -13,7 +13,9 @@ view by view for several confidence thresholds (what the 95 % stopping rule read
 from __future__ import annotations
 
 import itertools
+import json
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -21,7 +23,8 @@ from tqdm import tqdm
 
 from msdm_drake.eval.paired import paired_difference
 from msdm_drake.learning.completion_model import CompletionModel
-from msdm_drake.learning.map_dataset import load_npz, read_manifest
+from msdm_drake.learning.map_dataset import load_npz, read_manifest, split_scenes
+from msdm_drake.learning.weights import card_path
 from msdm_drake.mapping.belief import CONFIDENT_BELIEF, Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.metrics import (
@@ -43,6 +46,21 @@ def _random_evidence(arrays: dict, rng: np.random.Generator, views: int) -> list
     chosen = rng.choice(arrays["hits"].shape[0], size=views, replace=False)
     return [Evidence(arrays["hits"][k].astype(np.float32), arrays["free"][k].astype(np.float32),
                      arrays["sem"][k].astype(np.float32)) for k in chosen]
+
+
+def validation_evidence(weights: str | Path, views: int, scenes: int | None = None
+                        ) -> Iterator[tuple[np.ndarray, list[Evidence]]]:
+    """For the first ``scenes`` (all without) validation scenes of ``weights``' own training
+    split (its card's ``data_dir``, ``val_fraction``, ``split_seed``; never held-out maps):
+    the scene's ``gt_sem`` and ``views`` random views' evidence, seeded by ``[1, scene]``."""
+    training = json.loads(card_path(weights).read_text())["training"]
+    manifest = read_manifest(training["data_dir"])
+    _, val_ids = split_scenes(len(manifest.shards), training["val_fraction"],
+                              training["split_seed"])
+    for i in val_ids[:scenes]:
+        arrays = load_npz(manifest.directory / manifest.shards[i],
+                          ("gt_sem", "hits", "free", "sem"), "map shard")
+        yield arrays["gt_sem"], _random_evidence(arrays, np.random.default_rng([1, i]), views)
 
 
 def completion_curve(data_dir: str | Path, models: dict[str, str | Path | None],
