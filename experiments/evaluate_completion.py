@@ -21,6 +21,7 @@ import json
 from pathlib import Path
 
 from msdm_drake.eval.completion_eval import completion_curve, evaluate_completion
+from msdm_drake.eval.results import write_json_atomic
 
 
 def main() -> None:
@@ -42,10 +43,9 @@ def main() -> None:
         result = completion_curve(args.data, models, views=args.views, scenes=args.scenes)
     else:
         result = evaluate_completion(args.data, models, views=args.views, repeats=args.repeats)
-    text = json.dumps(result, indent=2)
-    print(text)
+    print(json.dumps(result, indent=2))
     if args.out:
-        Path(args.out).write_text(text + "\n")
+        write_json_atomic(args.out, result)
 
 
 if __name__ == "__main__":

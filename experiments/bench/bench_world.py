@@ -12,8 +12,8 @@ import json
 import os
 import statistics
 import time
-from pathlib import Path
 
+from msdm_drake.eval.results import write_json_atomic
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -64,10 +64,9 @@ def main() -> None:
     result["sample_settle_15_objects_s"] = {
         "median": statistics.median(r[2] for r in rows), "max": max(r[2] for r in rows),
         "objects_kept": [r[1] for r in rows]}
-    text = json.dumps(result, indent=2)
-    print(text)
+    print(json.dumps(result, indent=2))
     if args.out:
-        Path(args.out).write_text(text + "\n")
+        write_json_atomic(args.out, result)
 
 
 if __name__ == "__main__":

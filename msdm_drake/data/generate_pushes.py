@@ -51,6 +51,7 @@ from tqdm import tqdm
 from msdm_drake.data.generate_maps import DEFAULT_KINDS, scene_kind
 from msdm_drake.data.push_execution import ExecutionConfig, execute_push
 from msdm_drake.errors import MsdmError
+from msdm_drake.eval.results import write_json_atomic
 from msdm_drake.learning.map_dataset import check_generation
 from msdm_drake.learning.push_dataset import (
     PUSHES_FORMAT,
@@ -123,12 +124,6 @@ def shard_name(i: int) -> str:
 
 def _point(p) -> list[float]:
     return [round(float(v), 4) for v in p]
-
-
-def _write_json_atomic(path: Path, data) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
-    os.replace(tmp, path)
 
 
 def belief_from_evidence(grid: VoxelGrid, evidence, weights: NaiveWeights | None = None) -> Belief:
@@ -249,7 +244,7 @@ def _generate_one(args: tuple[PushGenerationJob, int]) -> tuple[int, str | None,
     for attempt in range(job.max_attempts):
         arrays, result = _generator.attempt(job, i, attempt)
         if arrays is not None:
-            _write_json_atomic(out / shard_name(i).replace(".npz", ".json"),
+            write_json_atomic(out / shard_name(i).replace(".npz", ".json"),
                                {**result, "previous_attempts": attempts})
             write_push_shard(out / shard_name(i), **arrays)
             return i, shard_name(i), None
