@@ -7,7 +7,8 @@
 #       --out data/maps_mixed --workers 2
 #   OMP_NUM_THREADS=2 msdm train completion --data data/maps_mixed --out runs/vo13/stage2.pt \
 #       --config experiments/train/completion_long.yaml
-# then the semantic evidence scale fitted on the validation scenes, writing the shipped file:
+# (8 epochs, 19.0 min; 58.2 min with stage 1, the card's total_time_s), then the semantic
+# evidence scale fitted on the validation scenes (1.5), writing the shipped file:
 #   python experiments/fit_semantic_scale.py --weights runs/vo13/stage2.pt \
 #       --out models/completion.pt --scales 1,1.25,1.5,2,2.5,3
 init_weights: runs/vo12/stage1.pt

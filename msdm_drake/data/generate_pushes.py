@@ -245,7 +245,7 @@ def _generate_one(args: tuple[PushGenerationJob, int]) -> tuple[int, str | None,
         arrays, result = _generator.attempt(job, i, attempt)
         if arrays is not None:
             write_json_atomic(out / shard_name(i).replace(".npz", ".json"),
-                               {**result, "previous_attempts": attempts})
+                              {**result, "previous_attempts": attempts})
             write_push_shard(out / shard_name(i), **arrays)
             return i, shard_name(i), None
         attempts.append({"scene_seed": job.seed + i + attempt * RETRY_SEED_STRIDE,
