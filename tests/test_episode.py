@@ -304,6 +304,9 @@ class PushThenLook:
     def __init__(self, planner: PushPlanner, candidate: PushCandidate):
         self.planner, self.candidate = planner, candidate
         self.predicted = Belief.prior(GRID)
+        self.aborted = Belief.prior(GRID)
+        self.aborted.beta[:] = 1000.0  # complete, unlike the prediction: tells them apart
+        self.entry_from_start = False  # make the plan's entry begin at t = 0
 
     def reset(self, seed):
         pass
@@ -312,7 +315,10 @@ class PushThenLook:
         if step > 0:
             return ViewAction(9)
         (planned,) = self.planner.plan_candidates([dataclasses.replace(self.candidate)], q)
-        return PushAction(planned, self.predicted, fallback_view=9)
+        if self.entry_from_start:
+            segments = {**planned.plan.segments, "entry": (0.0, planned.plan.segments["entry"][1])}
+            planned.plan = dataclasses.replace(planned.plan, segments=segments)
+        return PushAction(planned, self.predicted, fallback_view=9, aborted=self.aborted)
 
 
 @pytest.fixture(scope="module")
@@ -348,12 +354,23 @@ def test_a_predicted_belief_never_ends_the_episode_on_completion(push_agent):
     assert record["final"]["stop"] == "completion"  # ... and counts once observed
 
 
-def test_blocked_push_is_aborted_and_the_fallback_view_taken(push_agent):
+def test_push_blocked_on_its_approach_is_aborted_and_the_fallback_view_taken(push_agent):
     config = _config(max_tracking_error=1e-4)  # any tracking lag counts as blocked
     record = run_episode(SCENE, push_agent, 1, 0, config)
     (step,) = record["steps"]
     assert step["action"] == "view" and step["view"] == 9
     assert step["failed_push"].startswith("push aborted")
+    assert (record["final"]["pushes"], record["final"]["failed_pushes"]) == (0, 1)
+
+
+def test_push_blocked_in_the_shelf_is_a_push_step_with_its_aborted_belief(push_agent):
+    agent = PushThenLook(push_agent.planner, push_agent.candidate)
+    agent.entry_from_start = True  # so the first tracking lag falls in the entry
+    record = run_episode(SCENE, agent, 2, 0, _config(max_tracking_error=1e-4))
+    push, view = record["steps"]
+    assert push["action"] == "push" and push["failed_push"].startswith("push aborted")
+    assert push["completion"] == 1.0  # the aborted belief, not the prediction (0.0)
+    assert view["action"] == "view" and view["view"] == 9
     assert (record["final"]["pushes"], record["final"]["failed_pushes"]) == (0, 1)
 
 

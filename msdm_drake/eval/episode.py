@@ -16,9 +16,12 @@ build_episode_diagram`), simulates it with a Drake ``Simulator`` until the plann
 A push step has ``"push": {"start": [x, y, z], "end": [x, y, z], "length": m,
 "objects_moved": [{"index": i, "class": name, "distance": m}]}`` (frame S, metres; the
 objects whose origin the push displaced by more than :data:`MOVED_DISTANCE`) instead of
-``"view"``; a step whose chosen push could not be executed is its fallback
-view and carries ``"failed_push": reason``. ``final`` has an ``"error"`` when the episode
-ended on an error (no motion to a view, or the simulated- or wall-time limit).
+``"view"``; a step whose chosen push could not be executed carries ``"failed_push":
+reason`` and is its fallback view, or, for a push aborted inside the shelf, a push step
+whose belief forgot the push's region (:mod:`~msdm_drake.systems.planner_system`).
+``final["pushes"]`` counts the pushes carried out, ``final["failed_pushes"]`` the others.
+``final`` has an ``"error"`` when the episode ended on an error (no motion to a view, or the
+simulated- or wall-time limit).
 
 **Ground truth is the current scene.** Each step's metrics compare the belief right after
 the step with the ground truth of the objects where the simulation has them then (poses from
@@ -302,7 +305,7 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     truth, _ = tracker.update(context)
     final = _metrics(belief, truth)
     final.update({
-        "pushes": sum(s["action"] == "push" for s in steps),
+        "pushes": sum(s["action"] == "push" and "failed_push" not in s for s in steps),
         "steps": len(steps),
         "failed_pushes": sum("failed_push" in s for s in steps),
         "stop": error or state.stop,

@@ -42,12 +42,18 @@ class PushAction:
             push_reset`; by default the region is the whole map).
         fallback_view: the view to take instead if the push cannot be executed.
         gain: IG(best view | predicted belief) that made the policy choose the push.
+        aborted: the belief the map becomes if the push is aborted once the gripper has
+            begun to enter the shelf, where the objects may have moved: the belief before
+            the push with the same region forgotten (``push_reset``); the aborted push is
+            then a step of its own. None: such an abort counts as moving nothing and the
+            fallback view is taken, as for a push that never started.
     """
 
     candidate: PushCandidate
     predicted: Belief
     fallback_view: int
     gain: float = float("nan")
+    aborted: Belief | None = None
 
 
 @dataclass

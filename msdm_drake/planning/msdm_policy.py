@@ -140,13 +140,17 @@ class PushBranch:
         info.timings["push_prediction"] += time.perf_counter() - started
         return [b for b, _ in out]
 
-    def action(self, candidate: PushCandidate, predicted: Belief, fallback_view: int,
-               gain: float) -> PushAction:
-        """The push action: the map takes ``predicted`` (v_a's) with the push's disturbed
-        region forgotten (``push_reset``; by default the whole map)."""
-        after = reset_disturbed(predicted, candidate.start_S, candidate.end_S,
-                                self.resources.config.push_reset)
-        return PushAction(candidate, after, fallback_view=fallback_view, gain=gain)
+    def action(self, belief: Belief, candidate: PushCandidate, predicted: Belief,
+               fallback_view: int, gain: float) -> PushAction:
+        """The push action from ``belief``: the map takes ``predicted`` (v_a's) with the
+        push's disturbed region forgotten (``push_reset``; by default the whole map), or,
+        should the push be aborted inside the shelf, ``belief`` with that region forgotten."""
+        reset = self.resources.config.push_reset
+        return PushAction(candidate,
+                          reset_disturbed(predicted, candidate.start_S, candidate.end_S, reset),
+                          fallback_view=fallback_view, gain=gain,
+                          aborted=reset_disturbed(belief, candidate.start_S, candidate.end_S,
+                                                  reset))
 
     def gains(self, beliefs: list[Belief], info: DecisionInfo) -> np.ndarray:
         """(B, V) OIG of every view on every belief, one batched call."""
@@ -194,7 +198,7 @@ class MsdmPolicy(PolicyBase):
         info.values.update(push_gain=push.gain, push_view=float(push.view))
         if view_value > push.gain:  # Eq. (4)
             return view
-        return self.branch.action(push.candidate, push.predicted, a, push.gain)
+        return self.branch.action(belief, push.candidate, push.predicted, a, push.gain)
 
     def _best_push(self, belief: Belief, q: np.ndarray, seed: int, view_value: float,
                    info: DecisionInfo) -> ScoredPush | None:

@@ -111,7 +111,7 @@ class VppPolicy(PolicyBase):
         info.timings["push_ig"] += time.perf_counter() - started
         v = int(np.argmax(post))
         info.values.update(push_gain=float(post[v]), push_view=float(v))
-        return self.branch.action(candidate, predicted, a, float(post[v]))
+        return self.branch.action(belief, candidate, predicted, a, float(post[v]))
 
     def _heuristic_push(self, belief, q, seed, info):
         branch = self.branch

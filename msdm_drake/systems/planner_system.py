@@ -21,8 +21,12 @@ unrestricted update (every ``period`` seconds) by a small state machine:
 ``execute``
     Follow the legs. While pushing, a joint tracking error above ``max_tracking_error``
     (the arm is blocked) aborts the push: a ``retreat`` leg retraces the executed part of
-    the plan back to its start, then a ``move`` leg goes to the fallback view, and the
-    action becomes that view (the failure is recorded).
+    the plan back to its start. Aborted during the approach, nothing in the shelf was
+    touched: a ``move`` leg goes on to the fallback view and the action becomes that view.
+    Aborted once the gripper had begun to enter the shelf, objects may have moved: the
+    step stays a push whose belief is the action's ``aborted`` one (the map before it with
+    the push's region forgotten; a policy that gives none gets the fallback view instead).
+    Either way the failure is recorded.
 ``settle``
     Hold the last configuration until the arm rests (joint errors below
     ``settle_position_tolerance``, speeds below ``settle_velocity_tolerance``) or
@@ -417,7 +421,13 @@ class PlannerSystem(LeafSystem):
                 back = Leg("retreat", retrace(trajectory, at, q))
                 reason = (f"push aborted {min(tau, leg.duration):.2f} s into its plan: "
                           f"joint tracking error {error:.3f} rad")
-                return self._fall_back(s, t, q, reason, (back,))
+                push = s.push
+                entered = at >= push.candidate.plan.segments["entry"][0]
+                if not entered or push.aborted is None:
+                    return self._fall_back(s, t, q, reason, (back,))
+                return dataclasses.replace(
+                    s, action=dataclasses.replace(push, predicted=push.aborted),
+                    failed_push=reason, legs=(back,), leg_index=0, leg_start=t)
         if tau < leg.duration:
             return s
         if s.leg_index + 1 < len(s.legs):
