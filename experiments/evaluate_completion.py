@@ -13,7 +13,10 @@ confidently free, the figures behind ``belief.CONFIDENT_BELIEF``:
 (generate the held-out set first: ``msdm generate maps --scenes 40 --seed 500000
 --out data/maps_test``; training used seeds 0-399). A second, larger held-out set:
 ``msdm generate maps --scenes 160 --seed 700000 --out data/maps_test2``, then ``--data
-data/maps_test2 --out experiments/completion_eval_test2.json``.
+data/maps_test2 --out experiments/completion_eval_test2.json``. The curve on scenes of the
+handcrafted templates: ``msdm generate maps --scenes 60 --seed 3500000 --kinds handcrafted
+--out data/maps_test_hc``, then ``--curve --data data/maps_test_hc --views 10 --out
+experiments/completion_curve_hc.json``.
 """
 
 import argparse
