@@ -145,12 +145,12 @@ class PushBranch:
         """The push action from ``belief``: the map takes ``predicted`` (v_a's) with the
         push's disturbed region forgotten (``push_reset``; by default the whole map), or,
         should the push be aborted inside the shelf, ``belief`` with that region forgotten."""
-        reset = self.resources.config.push_reset
-        return PushAction(candidate,
-                          reset_disturbed(predicted, candidate.start_S, candidate.end_S, reset),
-                          fallback_view=fallback_view, gain=gain,
-                          aborted=reset_disturbed(belief, candidate.start_S, candidate.end_S,
-                                                  reset))
+        def forgotten(b: Belief) -> Belief:
+            return reset_disturbed(b, candidate.start_S, candidate.end_S,
+                                   self.resources.config.push_reset)
+
+        return PushAction(candidate, forgotten(predicted), fallback_view=fallback_view,
+                          gain=gain, aborted=forgotten(belief))
 
     def gains(self, beliefs: list[Belief], info: DecisionInfo) -> np.ndarray:
         """(B, V) OIG of every view on every belief, one batched call."""
