@@ -54,6 +54,7 @@ frontier_radius: 0.05
     ({"push_height": 0.03}, "above the board"),
     ({"min_length": 0.2}, "min_length"),
     ({"confidence": 0.4}, "confidence"),
+    ({"min_push_angle_deg": 100.0}, "min_push_angle_deg"),
 ])
 def test_invalid_config_is_an_error(belief, change, message):
     with pytest.raises(MsdmError, match=message):
@@ -93,6 +94,15 @@ def test_candidates_on_a_box_belief(grid, belief):
         assert c.direction[1] >= -1e-9  # Within 90 degrees of +y_S.
         assert np.all(c.end_S[:2] >= lower - 1e-9) and np.all(c.end_S[:2] <= upper + 1e-9)
         assert c.plan_ok is None and c.swept is None
+
+
+def test_min_push_angle_keeps_only_oblique_pushes(grid):
+    thin = box_scene_belief(grid, BOX_MIN, [0.05, 0.14, 0.12])  # deep targets in reach
+    every = sample_pushes(thin, PushSamplerConfig(k=30), seed=3)
+    oblique = sample_pushes(thin, PushSamplerConfig(k=30, min_push_angle_deg=45.0), seed=3)
+    angle = lambda c: np.degrees(np.arccos(np.clip(c.direction[1], -1.0, 1.0)))  # noqa: E731
+    assert min(angle(c) for c in every) < 45.0  # the bound has something to remove
+    assert oblique and all(45.0 - 1e-6 <= angle(c) <= 90.0 + 1e-6 for c in oblique)
 
 
 def test_same_seed_same_candidates(belief):

@@ -28,8 +28,9 @@ voxelized exactly on voxel centres (:func:`gripper_footprint`), and extruded alo
 to the opening (the corridor the gripper enters through) covers no confident-occupied voxel.
 The arm behind the gripper is left to the motion planner and the swept volume. Its target is a
 likely-occupied column (band max p(occ) > ``likely_occupied``) within ``target_radius`` of
-the start in the xy plane and within ``max_push_angle_deg`` of +y_S, drawn uniformly; the
-push direction points at it. The length is uniform in [``min_length``, ``max_length``] and
+the start in the xy plane whose direction makes an angle with +y_S between
+``min_push_angle_deg`` and ``max_push_angle_deg``, drawn uniformly; the push direction points
+at it. The length is uniform in [``min_length``, ``max_length``] and
 clipped to :meth:`PushSamplerConfig.push_area`; a start whose clipped length falls below
 ``min_length`` is dropped.
 
@@ -88,6 +89,9 @@ class PushSamplerConfig:
             drawn, metres.
         max_push_angle_deg: largest angle between the push direction and +y_S, degrees
             (90: forward or sideways, never back towards the opening).
+        min_push_angle_deg: smallest such angle, degrees (0: straight into the shelf
+            allowed; e.g. 45: only oblique and sideways pushes, which shift an occluding row
+            across the line of sight rather than deeper along it).
         standoff: the pre-push fingertip position lies this far in front of the opening,
             at y_S = -standoff, metres.
         wall_clearance: smallest gap between the gripper and the board, walls and top at
@@ -104,6 +108,7 @@ class PushSamplerConfig:
     likely_occupied: float = 0.5
     target_radius: float = 0.15
     max_push_angle_deg: float = 90.0
+    min_push_angle_deg: float = 0.0
     standoff: float = 0.05
     wall_clearance: float = 0.01
 
@@ -112,6 +117,10 @@ class PushSamplerConfig:
         if not 0 < self.min_length <= self.max_length:
             raise MsdmError(f"push sampler: need 0 < min_length <= max_length, got "
                             f"{self.min_length} and {self.max_length}")
+        if not 0.0 <= self.min_push_angle_deg <= self.max_push_angle_deg <= 180.0:
+            raise MsdmError(f"push sampler: need 0 <= min_push_angle_deg <= max_push_angle_deg "
+                            f"<= 180, got {self.min_push_angle_deg} and "
+                            f"{self.max_push_angle_deg}")
         if not 0.5 < self.confidence < 1.0:
             raise MsdmError(f"push sampler: confidence {self.confidence} is not in (0.5, 1)")
         lower, upper = gripper_extent_S()
@@ -291,6 +300,7 @@ def sample_pushes(belief: Belief, config: PushSamplerConfig,
     targets = np.column_stack([xs[tx], ys[ty]])
     lower, upper = config.push_area()
     cos_max = np.cos(np.radians(config.max_push_angle_deg))
+    cos_min = np.cos(np.radians(config.min_push_angle_deg))
     fi, fj = np.nonzero(frontier_mask(belief, config))
     rejected = {"gripper hits confident-occupied voxels": 0, "no likely-occupied target": 0,
                 "too short after clipping to the shelf": 0}
@@ -305,7 +315,8 @@ def sample_pushes(belief: Belief, config: PushSamplerConfig,
         offset = targets - start[:2]
         distance = np.linalg.norm(offset, axis=1)
         ok = ((distance > 1e-9) & (distance <= config.target_radius)
-              & (offset[:, 1] >= cos_max * distance - 1e-9))
+              & (offset[:, 1] >= cos_max * distance - 1e-9)
+              & (offset[:, 1] <= cos_min * distance + 1e-9))
         if not np.any(ok):
             rejected["no likely-occupied target"] += 1
             continue
