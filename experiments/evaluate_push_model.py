@@ -19,6 +19,10 @@ it with that code and this script, then pair the shipped one against it (about 2
     python experiments/evaluate_push_model.py --also-held-out-from 800 --against /tmp/va2.json \\
         --out experiments/push_model_eval.json
 
+The shipped v_a on its own validation pushes, with the shipped v_o's beliefs:
+
+    python experiments/evaluate_push_model.py --out experiments/push_model_eval_val_shipped_v_o.json
+
 With ``--all`` every push of ``--data`` is scored: for a dataset no v_a trained on, e.g. the
 shipped v_a on the beliefs of the v_o before the shipped one against the shipped v_o's
 (``msdm generate pushes --scenes 200 --seed 6000000 --out data/pushes_test --workers 2``):
