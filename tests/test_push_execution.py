@@ -24,7 +24,7 @@ from msdm_drake.learning.push_dataset import (
 )
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.push_motion import PushPlanner
-from msdm_drake.planning.push_sampler import PushCandidate
+from msdm_drake.planning.push_sampler import PushCandidate, PushSamplerConfig
 from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene, save_scene
 from msdm_drake.scene.catalog import DEFAULT_CATALOG
 from msdm_drake.scene.scene_geometry import object_bounds_S
@@ -154,6 +154,20 @@ def test_a_rerun_with_another_seed_or_plant_step_is_refused(tmp_path, monkeypatc
     monkeypatch.setattr(gp, "StationConfig", lambda: StationConfig(time_step=0.002))
     with pytest.raises(MsdmError, match="time_step 0.004 there, 0.002 asked"):
         gp.generate_pushes(job, progress=False)
+
+
+def test_a_dataset_from_before_a_sampler_parameter_resumes_at_its_default(tmp_path):
+    job = gp.PushGenerationJob(out=str(tmp_path), scenes=1, seed=3)
+    old = gp.generation_record(job)
+    del old["sampler"]["min_push_angle_deg"]  # The record of a version without the field.
+    write_push_manifest(tmp_path, voxel_size=job.voxel_size, shape=(80, 40, 40),
+                        num_classes=15, num_views=36, shards=[gp.shard_name(0)], generation=old)
+    (tmp_path / gp.shard_name(0)).touch()  # Done: a resume has nothing left to run.
+    gp.generate_pushes(job, progress=False)
+    oblique = gp.PushGenerationJob(out=str(tmp_path), scenes=1, seed=3,
+                                   sampler=PushSamplerConfig(min_push_angle_deg=45.0))
+    with pytest.raises(MsdmError, match="sampler"):
+        gp.generate_pushes(oblique, progress=False)
 
 
 def test_a_sample_without_push_is_skipped_and_recorded(tmp_path, monkeypatch):

@@ -33,7 +33,9 @@ them). The same arguments give the same dataset with any number of workers (each
 process with its own station and planner), as long as no execution hits ``max_wall_s``. The
 manifest records those arguments (``generation``: seed, retry stride, kinds, plant step,
 sampling and execution settings; :func:`generation_record`), and a rerun into a directory
-generated with other ones is refused before anything is written.
+generated with other ones is refused before anything is written. A sampling or execution
+setting that a manifest does not record (it was written before the setting existed) counts
+as that setting's default.
 """
 
 from __future__ import annotations
@@ -42,7 +44,7 @@ import json
 import multiprocessing
 import os
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -292,7 +294,9 @@ def generate_pushes(job: PushGenerationJob, progress: bool = True) -> dict:
     job.validate()
     out = Path(job.out)
     generation = generation_record(job)
-    check_generation(out, PUSHES_FORMAT, job.voxel_size, generation)
+    defaults = generation_record(replace(job, sampler=PushSamplerConfig(),
+                                         execution=ExecutionConfig()))
+    check_generation(out, PUSHES_FORMAT, job.voxel_size, generation, defaults)
     out.mkdir(parents=True, exist_ok=True)
     grid = VoxelGrid(job.voxel_size)
     num_views = len(ShelfStation().views)

@@ -228,11 +228,14 @@ def read_manifest(directory: str | os.PathLike,
 
 
 def check_generation(directory: str | os.PathLike, dataset_format: str, voxel_size: float,
-                     generation: dict) -> None:
+                     generation: dict, defaults: dict | None = None) -> None:
     """Before a generator adds shards to ``directory``: raise :class:`MsdmError` when the
     manifest already there is of another format, another voxel size, or records (manifests
     written before ``generation`` existed do not) other generation parameters than
-    ``generation``, naming each difference. A directory without a manifest passes."""
+    ``generation``, naming each difference. A directory without a manifest passes.
+
+    ``defaults``: the parameters' default values, nested as ``generation``. A parameter the
+    recorded generation lacks (it predates the parameter) counts as its default there."""
     path = Path(directory) / MANIFEST_NAME
     if not path.is_file():
         return
@@ -244,7 +247,8 @@ def check_generation(directory: str | os.PathLike, dataset_format: str, voxel_si
         raise MsdmError(f"{directory} holds no {dataset_format} dataset; use another "
                         f"directory")
     wanted = {"voxel_size": float(voxel_size), **json.loads(json.dumps(generation))}
-    recorded = {"voxel_size": m.get("voxel_size"), **(m.get("generation") or {})}
+    recorded = _with_defaults(m.get("generation") or {}, json.loads(json.dumps(defaults or {})))
+    recorded = {"voxel_size": m.get("voxel_size"), **recorded}
     keys = ["voxel_size"] + (sorted(wanted.keys() - {"voxel_size"})
                              if "generation" in m else [])
     differ = [f"{k} {recorded.get(k)!r} there, {wanted[k]!r} asked" for k in keys
@@ -252,6 +256,17 @@ def check_generation(directory: str | os.PathLike, dataset_format: str, voxel_si
     if differ:
         raise MsdmError(f"{directory} was generated with other parameters ({'; '.join(differ)}):"
                         f" resume it with the same ones, or write to another directory")
+
+
+def _with_defaults(recorded: dict, defaults: dict) -> dict:
+    """``recorded`` with every key it lacks, at any depth, taken from ``defaults``."""
+    out = dict(recorded)
+    for key, value in defaults.items():
+        if key not in out:
+            out[key] = value
+        elif isinstance(out[key], dict) and isinstance(value, dict):
+            out[key] = _with_defaults(out[key], value)
+    return out
 
 
 def split_scenes(num_scenes: int, val_fraction: float, seed: int) -> tuple[list[int], list[int]]:
