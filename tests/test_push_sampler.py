@@ -100,7 +100,9 @@ def test_min_push_angle_keeps_only_oblique_pushes(grid):
     thin = box_scene_belief(grid, BOX_MIN, [0.05, 0.14, 0.12])  # deep targets in reach
     every = sample_pushes(thin, PushSamplerConfig(k=30), seed=3)
     oblique = sample_pushes(thin, PushSamplerConfig(k=30, min_push_angle_deg=45.0), seed=3)
-    angle = lambda c: np.degrees(np.arccos(np.clip(c.direction[1], -1.0, 1.0)))  # noqa: E731
+    def angle(c):  # between the push direction and +y_S, degrees
+        return np.degrees(np.arccos(np.clip(c.direction[1], -1.0, 1.0)))
+
     assert min(angle(c) for c in every) < 45.0  # the bound has something to remove
     assert oblique and all(45.0 - 1e-6 <= angle(c) <= 90.0 + 1e-6 for c in oblique)
 

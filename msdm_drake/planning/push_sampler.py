@@ -28,11 +28,11 @@ voxelized exactly on voxel centres (:func:`gripper_footprint`), and extruded alo
 to the opening (the corridor the gripper enters through) covers no confident-occupied voxel.
 The arm behind the gripper is left to the motion planner and the swept volume. Its target is a
 likely-occupied column (band max p(occ) > ``likely_occupied``) within ``target_radius`` of
-the start in the xy plane whose direction makes an angle with +y_S between
-``min_push_angle_deg`` and ``max_push_angle_deg``, drawn uniformly; the push direction points
-at it. The length is uniform in [``min_length``, ``max_length``] and
-clipped to :meth:`PushSamplerConfig.push_area`; a start whose clipped length falls below
-``min_length`` is dropped.
+the start in the xy plane, in a direction between ``min_push_angle_deg`` and
+``max_push_angle_deg`` from +y_S, drawn uniformly; the push direction points at it. The
+length is uniform in [``min_length``, ``max_length``] and clipped to
+:meth:`PushSamplerConfig.push_area`; a start whose clipped length falls below ``min_length``
+is dropped.
 
 **ζ** (:func:`encode_push`): the swept-volume mask plus one-hot start and end voxels.
 """
