@@ -17,7 +17,7 @@ import json
 
 import numpy as np
 
-from msdm_drake.eval.completion_eval import validation_evidence
+from msdm_drake.eval.completion_eval import validation_evidence, validation_scenes
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.weights import card_path
 from msdm_drake.mapping.belief import Belief
@@ -39,6 +39,7 @@ def main() -> None:
     training = card["training"]
     scales = [float(s) for s in args.scales.split(",")]
     mece = {s: [] for s in scales}
+    total = len(validation_scenes(args.weights)[1])
     for n, (gt_sem, evidence) in enumerate(validation_evidence(args.weights, args.views)):
         for s in scales:
             model.semantic_evidence_scale = s
@@ -46,7 +47,7 @@ def main() -> None:
             for e in evidence:
                 belief = model.update(belief, e)
             mece[s].append(semantic_mece(belief.sem_probs(), gt_sem))
-        print(f"scene {n + 1}", flush=True)
+        print(f"scene {n + 1} of {total}", flush=True)
     means = {s: float(np.mean(v)) for s, v in mece.items()}
     best = min(means, key=means.get)
     model.semantic_evidence_scale = best

@@ -66,3 +66,28 @@ def test_every_two_updaters_are_compared_scene_by_scene(dataset, monkeypatch):
     assert d["occ_ece"]["mean"] == pytest.approx(result["naive"]["occ_ece"]
                                                  - result["blind"]["occ_ece"])
     assert (d["occ_ece"]["better"] == 1) == (d["occ_ece"]["mean"] < 0)
+
+
+def test_validation_evidence_reads_the_weights_own_validation_split(dataset, tmp_path):
+    import json
+    import shutil
+
+    from msdm_drake.eval.completion_eval import validation_evidence, validation_scenes
+    from msdm_drake.learning.map_dataset import split_scenes
+
+    root = tmp_path / "maps"
+    root.mkdir()
+    shards = [f"scene_{i:05d}.npz" for i in range(4)]
+    for name in shards:
+        shutil.copy(dataset / "scene_00000.npz", root / name)
+    write_manifest(root, voxel_size=GRID.voxel_size, shape=GRID.shape, num_classes=NUM_CLASSES,
+                   num_views=VIEWS, shards=shards)
+    weights = tmp_path / "completion.pt"
+    weights.with_suffix(".json").write_text(json.dumps(
+        {"training": {"data_dir": str(root), "val_fraction": 0.5, "split_seed": 3}}))
+    manifest, val_ids = validation_scenes(weights)
+    assert list(manifest.shards) == shards and val_ids == split_scenes(4, 0.5, 3)[1]
+    assert len(val_ids) == 2
+    items = list(validation_evidence(weights, views=2))
+    assert len(items) == 2 and all(len(evidence) == 2 for _, evidence in items)
+    assert len(list(validation_evidence(weights, views=2, scenes=1))) == 1

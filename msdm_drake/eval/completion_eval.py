@@ -23,7 +23,7 @@ from tqdm import tqdm
 
 from msdm_drake.eval.paired import paired_difference
 from msdm_drake.learning.completion_model import CompletionModel
-from msdm_drake.learning.map_dataset import load_npz, read_manifest, split_scenes
+from msdm_drake.learning.map_dataset import MapManifest, load_npz, read_manifest, split_scenes
 from msdm_drake.learning.weights import card_path
 from msdm_drake.mapping.belief import CONFIDENT_BELIEF, Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -48,15 +48,22 @@ def _random_evidence(arrays: dict, rng: np.random.Generator, views: int) -> list
                      arrays["sem"][k].astype(np.float32)) for k in chosen]
 
 
-def validation_evidence(weights: str | Path, views: int, scenes: int | None = None
-                        ) -> Iterator[tuple[np.ndarray, list[Evidence]]]:
-    """For the first ``scenes`` (all without) validation scenes of ``weights``' own training
-    split (its card's ``data_dir``, ``val_fraction``, ``split_seed``; never held-out maps):
-    the scene's ``gt_sem`` and ``views`` random views' evidence, seeded by ``[1, scene]``."""
+def validation_scenes(weights: str | Path) -> tuple[MapManifest, list[int]]:
+    """The dataset ``weights`` trained on (its card's ``data_dir``) and the indices of its
+    validation scenes (the card's ``val_fraction`` and ``split_seed``)."""
     training = json.loads(card_path(weights).read_text())["training"]
     manifest = read_manifest(training["data_dir"])
     _, val_ids = split_scenes(len(manifest.shards), training["val_fraction"],
                               training["split_seed"])
+    return manifest, val_ids
+
+
+def validation_evidence(weights: str | Path, views: int, scenes: int | None = None
+                        ) -> Iterator[tuple[np.ndarray, list[Evidence]]]:
+    """For the first ``scenes`` (all without) :func:`validation_scenes` of ``weights`` (never
+    held-out maps): the scene's ``gt_sem`` and ``views`` random views' evidence, seeded by
+    ``[1, scene]``."""
+    manifest, val_ids = validation_scenes(weights)
     for i in val_ids[:scenes]:
         arrays = load_npz(manifest.directory / manifest.shards[i],
                           ("gt_sem", "hits", "free", "sem"), "map shard")
