@@ -17,12 +17,15 @@ import argparse
 import numpy as np
 
 from msdm_drake.eval.results import write_json_atomic
-from msdm_drake.learning.push_dataset import read_push_manifest, read_push_shard
+from msdm_drake.learning.map_dataset import load_npz
+from msdm_drake.learning.push_dataset import read_push_manifest
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE
 from msdm_drake.planning.policies import view_rays_for
 from msdm_drake.scene.views import load_views
 
+#: The arrays of a push shard this script reads (not the pre-push views' evidence).
+FIELDS = ("gt_occ_pre", "gt_occ_post", "start", "end")
 #: Edges of the summary's angle bins, degrees from +y_S (the last bin holds 90).
 ANGLE_EDGES = (0.0, 20.0, 45.0, 70.0, 90.0)
 
@@ -52,8 +55,8 @@ def main() -> None:
     rays = view_rays_for(grid, load_views(), DEFAULT_RAY_STRIDE)
     rows = []
     for i in range(len(manifest.shards)):
-        rows.append({"push": manifest.shards[i], **push_row(rays, grid.shape,
-                                                             read_push_shard(manifest, i))})
+        arrays = load_npz(manifest.directory / manifest.shards[i], FIELDS, "push shard")
+        rows.append({"push": manifest.shards[i], **push_row(rays, grid.shape, arrays)})
         print(f"push {i + 1} of {len(manifest.shards)}", flush=True)
     bins = np.minimum(np.searchsorted(ANGLE_EDGES, [r["angle_deg"] for r in rows], "right") - 1,
                       len(ANGLE_EDGES) - 2)
