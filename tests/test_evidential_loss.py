@@ -124,3 +124,6 @@ def test_annealing_coefficient():
     assert annealing_coefficient(5, 10) == 0.5
     assert annealing_coefficient(25, 10) == 1.0
     assert annealing_coefficient(0, 0) == 1.0
+    assert annealing_coefficient(1, 6, max_weight=1 / 3) == 1 / 6
+    assert annealing_coefficient(25, 10, max_weight=1 / 3) == 1 / 3
+    assert annealing_coefficient(0, 0, max_weight=0.5) == 0.5

@@ -22,6 +22,7 @@ from msdm_drake.learning.push_dataset import (
 from msdm_drake.learning.push_model import PushModel, PushParams
 from msdm_drake.learning.push_net import ZETA_SIGMA, PushTensors, encode_push
 from msdm_drake.learning.push_prior import push_prior
+from msdm_drake.learning import train_push as train_push_module
 from msdm_drake.learning.train_push import PushTrainConfig, train_push
 from msdm_drake.learning.weights import card_path
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
@@ -269,6 +270,22 @@ def test_resume_continues_at_the_right_epoch_and_is_deterministic(dataset, train
         net = CompletionModel.create(GRID, base_channels=4, levels=1).net
         resume_checkpoint(tmp_path / "b.ckpt", resume_fields={}, net=net,
                           optimizer=torch.optim.Adam(net.parameters()), what="completion")
+
+
+def test_the_kl_weight_anneals_up_to_its_cap(dataset, tmp_path, monkeypatch):
+    weights = []
+    losses = train_push_module._push_losses
+
+    def recording(out, batch, config, kl_weight):
+        weights.append(kl_weight)
+        return losses(out, batch, config, kl_weight)
+
+    monkeypatch.setattr(train_push_module, "_push_losses", recording)
+    train_push(_config(dataset, tmp_path / "k.pt", epochs=3, anneal_epochs=1, max_kl_weight=0.25))
+    assert sorted(set(weights)) == [0.0, 0.25]
+    assert weights[0] == 0.0 and weights[-1] == 0.25
+    with pytest.raises(MsdmError, match="max_kl_weight must be in"):
+        train_push(_config(dataset, tmp_path / "m.pt", max_kl_weight=0.0))
 
 
 def test_validation_every_few_epochs_and_always_the_last(dataset, tmp_path):

@@ -20,7 +20,8 @@ from msdm_drake.learning.weights import atomic_torch_save, card_path, safe_torch
 _CHECKPOINT_VERSION = 1
 
 #: Resume fields added later, with the value older checkpoints (which lack them) were made with.
-_LATER_RESUME_FIELDS = {"min_views": 1, "init_weights": "", "semantic_kl_weight": 1.0}
+_LATER_RESUME_FIELDS = {"min_views": 1, "init_weights": "", "semantic_kl_weight": 1.0,
+                        "max_kl_weight": 1.0}
 
 
 def save_checkpoint(path: Path, *, epoch: int, net: torch.nn.Module,

@@ -27,14 +27,15 @@ from torch import Tensor
 _REDUCTIONS = ("mean", "none")
 
 
-def annealing_coefficient(epoch: int, anneal_epochs: int) -> float:
-    """KL weight ``min(1, epoch / anneal_epochs)``; 1 when ``anneal_epochs <= 0``.
+def annealing_coefficient(epoch: int, anneal_epochs: int, max_weight: float = 1.0) -> float:
+    """KL weight ``min(max_weight, epoch / anneal_epochs)``; ``max_weight`` when
+    ``anneal_epochs <= 0``.
 
     ``epoch`` is the 0-based index of the current epoch, so the first epoch has no KL term.
     """
     if anneal_epochs <= 0:
-        return 1.0
-    return min(1.0, epoch / anneal_epochs)
+        return max_weight
+    return min(max_weight, epoch / anneal_epochs)
 
 
 def kl_dirichlet_to_uniform(alpha: Tensor, dim: int = -1) -> Tensor:

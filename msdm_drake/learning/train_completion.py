@@ -6,7 +6,7 @@ mirrored in x with probability 1/2. Starting from the uniform prior (alpha = bet
 applied recursively, ``belief_t = v_o(belief_{t-1}, evidence_t)``, and the losses of all steps
 are summed: occupancy (Beta vs ``gt_occ``) plus semantics (Dirichlet vs one-hot ``gt_sem``),
 each the voxel / column mean of one scene, averaged over the batch. The evidential model uses
-``evidential_loss`` with KL weight ``min(1, epoch / anneal_epochs)`` (times
+``evidential_loss`` with KL weight ``min(max_kl_weight, epoch / anneal_epochs)`` (times
 ``semantic_kl_weight`` in the semantic term); the plain twin BCE + CE.
 ``occupied_weight`` multiplies the occupancy loss of occupied voxels (class balancing).
 
@@ -77,9 +77,10 @@ _LOG = logging.getLogger(__name__)
 #: ``mapping.metrics.evaluate_belief`` keys reported (with prefix ``val_``) each epoch.
 _VAL_METRICS = ("occ_iou", "occ_ece", "sem_miou", "sem_mece")
 #: Config fields that must be equal for a checkpoint to be resumed.
-_RESUME_FIELDS = ("plain", "lr", "batch_size", "seed", "anneal_epochs", "base_channels",
-                  "levels", "evidence_residual", "max_views", "min_views", "init_weights",
-                  "val_fraction", "split_seed", "occupied_weight", "semantic_kl_weight")
+_RESUME_FIELDS = ("plain", "lr", "batch_size", "seed", "anneal_epochs", "max_kl_weight",
+                  "base_channels", "levels", "evidence_residual", "max_views", "min_views",
+                  "init_weights", "val_fraction", "split_seed", "occupied_weight",
+                  "semantic_kl_weight")
 
 
 @dataclass
@@ -150,7 +151,7 @@ def train_completion(config: CompletionTrainConfig) -> dict:
                       total=config.epochs, disable=not config.progress)
     for epoch in epochs_bar:
         epoch_start = time.monotonic()
-        kl_weight = annealing_coefficient(epoch, config.anneal_epochs)
+        kl_weight = annealing_coefficient(epoch, config.anneal_epochs, config.max_kl_weight)
         train_set.set_epoch(epoch)
         loader = DataLoader(train_set, batch_size=config.batch_size, shuffle=True,
                             collate_fn=collate_sequences,

@@ -7,7 +7,7 @@ recursively from the uniform prior, ``belief_t = v_o(belief_{t-1}, evidence_t)``
 trained completion model ``completion_weights`` (or, when that is empty, with the naive
 update and its default weights, a fallback for tests); then ``v_a(belief_l, zeta)`` is trained
 with the sum of three evidential losses (``evidential_loss``, KL weight
-``min(1, epoch / anneal_epochs)``), each the voxel / column mean of one push, averaged over the
+``min(max_kl_weight, epoch / anneal_epochs)``), each the voxel / column mean of one push, averaged over the
 batch:
 
 * occupancy: the post-push Beta against ``gt_occ_post`` (occupied voxels weighted
@@ -83,8 +83,9 @@ from msdm_drake.mapping.naive_update import NaiveWeights
 _LOG = logging.getLogger(__name__)
 #: Config fields that must be equal for a checkpoint to be resumed.
 _RESUME_FIELDS = ("completion_weights", "lr", "batch_size", "seed", "anneal_epochs",
-                  "base_channels", "levels", "max_views", "min_views", "init_weights",
-                  "val_fraction", "split_seed", "occupied_weight", "changed_weight")
+                  "max_kl_weight", "base_channels", "levels", "max_views", "min_views",
+                  "init_weights", "val_fraction", "split_seed", "occupied_weight",
+                  "changed_weight")
 
 
 @dataclass
@@ -152,7 +153,7 @@ def train_push(config: PushTrainConfig) -> dict:
                       total=config.epochs, disable=not config.progress)
     for epoch in epochs_bar:
         epoch_start = time.monotonic()
-        kl_weight = annealing_coefficient(epoch, config.anneal_epochs)
+        kl_weight = annealing_coefficient(epoch, config.anneal_epochs, config.max_kl_weight)
         train_set.set_epoch(epoch)
         loader = DataLoader(train_set, batch_size=config.batch_size, shuffle=True,
                             collate_fn=collate_pushes,

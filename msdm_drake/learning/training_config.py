@@ -16,7 +16,8 @@ from msdm_drake.errors import MsdmError
 #: Ranges of the training-config fields: (smallest, largest), inclusive.
 _FIELD_RANGES = {
     "epochs": (1, 100_000), "batch_size": (1, 4096), "seed": (0, MAX_SEED),
-    "split_seed": (0, MAX_SEED), "anneal_epochs": (0, 100_000), "max_minutes": (0.0, 1e6),
+    "split_seed": (0, MAX_SEED), "anneal_epochs": (0, 100_000), "max_kl_weight": (1e-6, 1.0),
+    "max_minutes": (0.0, 1e6),
     "base_channels": (1, 512), "levels": (1, 5), "max_views": (1, 1000), "min_views": (1, 1000),
     "val_fraction": (0.0, 1.0), "occupied_weight": (0.0, 1e6), "changed_weight": (0.0, 1e6),
     "validate_every": (1, 100_000), "semantic_kl_weight": (0.0, 1e6),
@@ -34,7 +35,10 @@ class TrainingConfig:
         lr: Adam learning rate.
         batch_size: samples (scenes or pushes) per optimiser step.
         seed: seeds initialisation, batch order, view sequences and mirroring.
-        anneal_epochs: KL weight ``min(1, epoch / anneal_epochs)``, epoch 0-based.
+        anneal_epochs: KL weight ``min(max_kl_weight, epoch / anneal_epochs)``, epoch 0-based.
+        max_kl_weight: the KL weight the annealing stops at, in (0, 1]. At full weight the KL
+            term holds occupancy evidence below what the 0.5 threshold of IoU rewards; the
+            shipped v_a's fine-tune ends at 1/3 (README, "Retraining v_a").
         max_minutes: stop after the epoch that passes this wall time (0: no limit).
         checkpoint_path: the checkpoint; empty means ``out_file`` with suffix ``.ckpt``.
         base_channels, levels: the U-Net's width and depth.
@@ -54,6 +58,7 @@ class TrainingConfig:
     batch_size: int = 8
     seed: int = 0
     anneal_epochs: int = 10
+    max_kl_weight: float = 1.0
     max_minutes: float = 0.0
     checkpoint_path: str = ""
     base_channels: int = 16
