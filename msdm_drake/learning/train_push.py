@@ -7,8 +7,8 @@ recursively from the uniform prior, ``belief_t = v_o(belief_{t-1}, evidence_t)``
 trained completion model ``completion_weights`` (or, when that is empty, with the naive
 update and its default weights, a fallback for tests); then ``v_a(belief_l, zeta)`` is trained
 with the sum of three evidential losses (``evidential_loss``, KL weight
-``min(max_kl_weight, epoch / anneal_epochs)``), each the voxel / column mean of one push, averaged over the
-batch:
+``min(max_kl_weight, epoch / anneal_epochs)``), each the voxel / column mean of one push,
+averaged over the batch:
 
 * occupancy: the post-push Beta against ``gt_occ_post`` (occupied voxels weighted
   ``occupied_weight``);
