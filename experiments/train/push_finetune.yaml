@@ -1,12 +1,14 @@
-# The shipped v_a (models/push.pt): a fine-tune, on the shipped v_o's pre-push beliefs, of the
-# v_a trained by experiments/train/push.yaml (the one shipped before it, commit cd5aeae):
+# The shipped v_a (models/push.pt), first fine-tune stage: the v_a trained by
+# experiments/train/push.yaml (the one shipped at commit cd5aeae), fine-tuned on the shipped
+# v_o's pre-push beliefs:
 #   git show cd5aeae:models/push.pt > runs/push_v3.pt
+#   git show cd5aeae:models/push.json > runs/push_v3.json
 #   OMP_NUM_THREADS=2 msdm train push --data data/pushes_v2 --out models/push_ft.pt \
 #       --config experiments/train/push_finetune.yaml
-# and the weights renamed to models/push.pt (the card's weights_file with them); 13.8 min on
-# 2 cores. Three epochs with the KL weight annealed over six, so it ends at 1/3 (0, 1/6, 1/3):
-# at full weight the KL term pulls occupancy evidence below what the 0.5 threshold of IoU
-# rewards (README, "Retraining v_a on the shipped v_o's beliefs").
+# 13.8 min on 2 cores; the second stage is experiments/train/push_finetune2.yaml. Three epochs
+# with the KL weight annealed over six, so it ends at 1/3 (0, 1/6, 1/3): at full weight the
+# KL term pulls occupancy evidence below what the 0.5 threshold of IoU rewards (README,
+# "Retraining v_a on the shipped v_o's beliefs").
 data_dir: data/pushes_v2
 out_file: models/push_ft.pt
 completion_weights: models/completion.pt
