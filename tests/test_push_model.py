@@ -8,6 +8,7 @@ import torch
 from pydrake.common.yaml import yaml_load_typed
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.learning import train_push as train_push_module
 from msdm_drake.learning.checkpoints import resume_checkpoint
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.map_dataset import read_manifest
@@ -22,7 +23,6 @@ from msdm_drake.learning.push_dataset import (
 from msdm_drake.learning.push_model import PushModel, PushParams
 from msdm_drake.learning.push_net import ZETA_SIGMA, PushTensors, encode_push
 from msdm_drake.learning.push_prior import push_prior
-from msdm_drake.learning import train_push as train_push_module
 from msdm_drake.learning.train_push import PushTrainConfig, train_push
 from msdm_drake.learning.weights import card_path
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
