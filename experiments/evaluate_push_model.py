@@ -19,9 +19,13 @@ it with that code and this script, then pair the shipped one against it (about 2
     python experiments/evaluate_push_model.py --also-held-out-from 800 --against /tmp/va2.json \\
         --out experiments/push_model_eval.json
 
-The shipped v_a on its own validation pushes, with the shipped v_o's beliefs:
+(``push_model_eval.json`` was made while the third v_a, ``git show cd5aeae:models/push.pt``, was
+the shipped one; pass it as ``--weights`` to repeat it.) The shipped v_a on its own validation
+pushes, with the shipped v_o's beliefs, paired against its first fine-tune stage's run:
 
-    python experiments/evaluate_push_model.py --out experiments/push_model_eval_val_shipped_v_o.json
+    python experiments/evaluate_push_model.py \
+        --against experiments/push_model_eval_val_finetuned.json \
+        --out experiments/push_model_eval_val_finetuned2.json
 
 With ``--all`` every push of ``--data`` is scored: for a dataset no v_a trained on, e.g. the
 shipped v_a on the beliefs of the v_o before the shipped one against the shipped v_o's
