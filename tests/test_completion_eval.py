@@ -1,11 +1,19 @@
 """Held-out completion figures (``eval.completion_eval``) on a constructed dataset whose
 answers are known: every view sees exactly the box's voxels as hits."""
 
+import json
+import shutil
+
 import numpy as np
 import pytest
 
-from msdm_drake.eval.completion_eval import completion_curve, evaluate_completion
-from msdm_drake.learning.map_dataset import write_manifest, write_map_shard
+from msdm_drake.eval.completion_eval import (
+    completion_curve,
+    evaluate_completion,
+    validation_evidence,
+    validation_scenes,
+)
+from msdm_drake.learning.map_dataset import split_scenes, write_manifest, write_map_shard
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -69,12 +77,6 @@ def test_every_two_updaters_are_compared_scene_by_scene(dataset, monkeypatch):
 
 
 def test_validation_evidence_reads_the_weights_own_validation_split(dataset, tmp_path):
-    import json
-    import shutil
-
-    from msdm_drake.eval.completion_eval import validation_evidence, validation_scenes
-    from msdm_drake.learning.map_dataset import split_scenes
-
     root = tmp_path / "maps"
     root.mkdir()
     shards = [f"scene_{i:05d}.npz" for i in range(4)]

@@ -247,6 +247,7 @@ def check_generation(directory: str | os.PathLike, dataset_format: str, voxel_si
         raise MsdmError(f"{directory} holds no {dataset_format} dataset; use another "
                         f"directory")
     wanted = {"voxel_size": float(voxel_size), **json.loads(json.dumps(generation))}
+    # The defaults go through JSON as the recorded generation did (tuples become lists).
     recorded = _with_defaults(m.get("generation") or {}, json.loads(json.dumps(defaults or {})))
     recorded = {"voxel_size": m.get("voxel_size"), **recorded}
     keys = ["voxel_size"] + (sorted(wanted.keys() - {"voxel_size"})
