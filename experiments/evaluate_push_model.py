@@ -8,6 +8,12 @@ that two generations of v_a are compared on pushes neither saw. Each push's beli
 by the shipped v_o from the validation's fixed view sequences, as in training, with the
 split, views and batch of the training config (``--train-config``).
 
+Besides the map metrics, each push's row holds two diagnostics per source: the voxel counts
+of ``p > 0.5`` against the post-push truth (true / false positives, false negatives), split
+by whether the voxel's true occupancy changed in the push, which says where a source's errors
+are; and the occupancy IoU read at other thresholds than 0.5, which says whether a
+differently calibrated model would score more.
+
 The earlier v_a (800 pushes) has an architecture only the commits before d56a1d5 load; score
 it with that code and this script, then pair the shipped one against it (about 2 min each):
 
@@ -55,10 +61,35 @@ from msdm_drake.learning.push_net import PushTensors
 from msdm_drake.learning.train_push import PushTrainConfig, pre_push_beliefs
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.mapping.metrics import LOWER_IS_BETTER, MAP_METRICS, evaluate_belief
+from msdm_drake.mapping.metrics import (
+    LOWER_IS_BETTER,
+    MAP_METRICS,
+    evaluate_belief,
+    occupancy_iou,
+)
 
 #: The post-push beliefs scored per push.
 SOURCES = ("v_a", "nothing", "prior")
+#: Read thresholds on p(occupied) at which the occupancy IoU is also reported (metrics read 0.5).
+THRESHOLDS = (0.3, 0.4, 0.45, 0.5, 0.55, 0.6)
+
+
+def error_counts(p_occ: np.ndarray, gt_pre: np.ndarray, gt_post: np.ndarray) -> dict[str, int]:
+    """Voxel counts of ``p_occ > 0.5`` against the post-push truth, split by whether the voxel's
+    true occupancy changed in the push: ``{changed,unchanged}_{tp,fp,fn}``."""
+    pred = p_occ > 0.5
+    changed = gt_pre != gt_post
+    counts = {}
+    for region, mask in (("changed", changed), ("unchanged", ~changed)):
+        counts[f"{region}_tp"] = int(np.count_nonzero(pred & gt_post & mask))
+        counts[f"{region}_fp"] = int(np.count_nonzero(pred & ~gt_post & mask))
+        counts[f"{region}_fn"] = int(np.count_nonzero(~pred & gt_post & mask))
+    return counts
+
+
+def threshold_ious(p_occ: np.ndarray, gt_post: np.ndarray) -> dict[str, float]:
+    """Occupancy IoU read at each of :data:`THRESHOLDS`: ``{f"iou_at_{t}"}``."""
+    return {f"iou_at_{t}": occupancy_iou((p_occ > t).astype(float), gt_post) for t in THRESHOLDS}
 
 
 def held_out_pushes(num_pushes: int, earlier: int | None, config: PushTrainConfig) -> list[int]:
@@ -73,7 +104,8 @@ def held_out_pushes(num_pushes: int, earlier: int | None, config: PushTrainConfi
 
 def per_push_metrics(weights: str, completion: str, data: str, pushes: list[int],
                      config: PushTrainConfig) -> list[dict]:
-    """``{f"{source}_{metric}"}`` for every push, sources :data:`SOURCES`."""
+    """``{f"{source}_{metric}"}`` for every push, sources :data:`SOURCES`: the map metrics,
+    :func:`error_counts` and :func:`threshold_ious`."""
     manifest = read_push_manifest(data)
     grid = VoxelGrid(manifest.voxel_size)
     v_o = CompletionModel.load(completion, grid)
@@ -90,13 +122,16 @@ def per_push_metrics(weights: str, completion: str, data: str, pushes: list[int]
             beliefs = {"v_a": net(pre, zeta).belief, "nothing": pre, "prior": net.prior(pre, zeta)}
             for i in range(batch.valid.shape[0]):
                 gt_occ = batch.gt_occ_post[i].numpy() > 0.5
+                gt_pre = batch.gt_occ_pre[i].numpy() > 0.5
                 gt_sem = batch.gt_sem_post[i].numpy()
                 row = {}
                 for source, b in beliefs.items():
-                    m = evaluate_belief(Belief(alpha=b.alpha[i].numpy(), beta=b.beta[i].numpy(),
-                                               sem=b.sem[i].numpy(),
-                                               voxel_size=manifest.voxel_size), gt_occ, gt_sem)
-                    row.update({f"{source}_{k}": m[k] for k in MAP_METRICS})
+                    belief = Belief(alpha=b.alpha[i].numpy(), beta=b.beta[i].numpy(),
+                                    sem=b.sem[i].numpy(), voxel_size=manifest.voxel_size)
+                    m = evaluate_belief(belief, gt_occ, gt_sem)
+                    m |= error_counts(belief.p_occupied(), gt_pre, gt_occ)
+                    m |= threshold_ious(belief.p_occupied(), gt_occ)
+                    row.update({f"{source}_{k}": v for k, v in m.items() if k != "completion"})
                 rows.append(row)
     return rows
 
