@@ -1,5 +1,5 @@
 """How much space no candidate view could see does each simulated push make visible, by the
-push's direction (README, "Oblique pushes reveal more, but not enough").
+push's direction (`experiments/pushes.md`, "Oblique pushes reveal more, but not enough").
 
 For every push of a push dataset (``msdm-pushes/1``): the candidate views' rays are cast
 through the true occupancy before and after the push (``ViewRays.view_visibility``, the

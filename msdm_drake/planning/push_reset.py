@@ -9,9 +9,10 @@ is unknown again, so the 95 % completion rule cannot end the episode before the 
 been looked at again, and v_o rebuilds it from the views that follow, as it builds any
 unobserved space.
 
-Why: v_a cannot yet say where a pushed object went (on held-out pushes its predicted
-occupancy IoU is below "nothing moved"; README, v_a), and v_o, trained on static scenes,
-trusts a confident prior: evidence left where an object has gone misleads it, and the views
+Why: v_a cannot yet say where a pushed object went (on held-out pushes it finds about a
+quarter of the voxels a push newly fills, and its occupancy IoU is only 0.02-0.03 above
+"nothing moved"; `experiments/pushes.md`), and v_o, trained on static scenes, trusts a
+confident prior: evidence left where an object has gone misleads it, and the views
 after the push do not correct it.
 
 The region (``region``):
