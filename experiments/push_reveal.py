@@ -5,7 +5,9 @@ For every push of a push dataset (``msdm-pushes/1``): the candidate views' rays 
 through the true occupancy before and after the push (``ViewRays.view_visibility``, the
 information gain's rays, default stride); a voxel is *seen* when some view's visibility of it
 exceeds 0.5. *Revealed*: voxels no view saw before the push and some view sees after it (free
-or occupied); ``revealed_occupied``: those occupied after the push. The push's angle is
+or occupied); ``revealed_occupied``: those occupied after the push. *Hidden*, the other way:
+voxels some view saw before the push and none sees after it; ``hidden_occupied``: those
+occupied after the push (space the map can no longer find). The push's angle is
 between its direction and +y_S (0: straight into the shelf, 90: sideways), degrees. Writes
 one row per push and the means per angle bin:
 
@@ -38,11 +40,13 @@ def push_row(rays, shape, arrays) -> dict:
         seen.append(visibility.reshape(shape).numpy() > 0.5)
     pre, post = arrays["gt_occ_pre"] > 0, arrays["gt_occ_post"] > 0
     revealed = ~seen[0] & seen[1]
+    hidden = seen[0] & ~seen[1]
     push = arrays["end"] - arrays["start"]
     return {"angle_deg": float(np.degrees(np.arctan2(abs(push[0]), push[1]))),
             "length": float(np.linalg.norm(push[:2])),
             "unseen_before": int((~seen[0]).sum()), "revealed": int(revealed.sum()),
-            "revealed_occupied": int((revealed & post).sum()), "changed": int((pre ^ post).sum())}
+            "revealed_occupied": int((revealed & post).sum()), "hidden": int(hidden.sum()),
+            "hidden_occupied": int((hidden & post).sum()), "changed": int((pre ^ post).sum())}
 
 
 def main() -> None:
@@ -65,7 +69,8 @@ def main() -> None:
         rows_in = [r for r, rb in zip(rows, bins) if rb == b]
         summary.append({"angle_deg": [low, high], "pushes": len(rows_in),
                         **{k: float(np.mean([r[k] for r in rows_in])) if rows_in else None
-                           for k in ("revealed", "revealed_occupied", "changed", "length")}})
+                           for k in ("revealed", "revealed_occupied", "hidden", "hidden_occupied",
+                                     "changed", "length")}})
     write_json_atomic(args.out, {"data": args.data, "stride": DEFAULT_RAY_STRIDE,
                                  "by_angle": summary, "pushes": rows})
     for s in summary:

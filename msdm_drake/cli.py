@@ -297,7 +297,8 @@ def _episode(args, scene_path, agent: str, budget: int | None, seed: int, print_
         print(f"Meshcat: {meshcat.web_url()}", flush=True)
     budget = config.budget if budget is None else budget
     return run_episode(scene, agent, budget, seed, config, meshcat,
-                       save_belief=getattr(args, "save_belief", None))
+                       save_belief=getattr(args, "save_belief", None),
+                       save_scene_to=getattr(args, "save_scene", None))
 
 
 def _print_record(record: dict) -> None:
@@ -532,6 +533,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the episode record as JSON")
     p.add_argument("--save-belief", dest="save_belief", metavar="FILE.npz",
                    help="write the final belief and ground truth")
+    p.add_argument("--save-scene", dest="save_scene", metavar="FILE.yaml",
+                   help="write the scene as the episode left it (objects where they rest)")
     p.add_argument("--kinematic-views", dest="kinematic_views", action="store_true",
                    help="batch setting: fast view-to-view moves (pushes stay simulated)")
     p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
@@ -608,6 +611,9 @@ def main(argv: list[str] | None = None) -> int:
         args.func(args)
     except MsdmError as e:
         print(f"msdm: error: {' '.join(str(e).splitlines())}", file=sys.stderr)  # One line.
+        return 2
+    except OSError as e:  # A file or folder the command could not read or write.
+        print(f"msdm: error: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("msdm: interrupted", file=sys.stderr)

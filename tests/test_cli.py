@@ -43,3 +43,12 @@ def test_usage_error_exit_2(capsys):
         main(["scene", "sample", "--kind", "nope", "--seed", "1", "--out", "x.yaml"])
     assert e.value.code == 2
     assert capsys.readouterr().err.count("\n") == 1
+
+
+def test_an_unwritable_output_is_one_line_exit_2(tmp_path, capsys):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    out = blocker / "scene.yaml"  # its folder would have to be a file
+    assert main(["scene", "sample", "--seed", "1", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "a_file" in err and "Traceback" not in err

@@ -24,7 +24,7 @@ from msdm_drake.planning.actions import PushAction, ViewAction
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_sampler import R_SF_PUSH, PushCandidate
 from msdm_drake.scene.robot import Q_HOME, ik_seeds, solve_frame_ik
-from msdm_drake.scene.scene_file import Scene, SceneObject, save_scene
+from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene, save_scene
 from msdm_drake.scene.views import load_views, make_kinematic_model
 from msdm_drake.systems.arm_motion import (
     ArmMotionError,
@@ -327,8 +327,9 @@ def push_agent():
     return PushThenLook(PushPlanner(make_kinematic_model(), grid=GRID), candidate)
 
 
-def test_push_moves_the_object_and_the_belief_becomes_the_prediction(push_agent):
-    record = run_episode(SCENE, push_agent, 2, 0, _config())
+def test_push_moves_the_object_and_the_belief_becomes_the_prediction(push_agent, tmp_path):
+    after = tmp_path / "after" / "scene.yaml"
+    record = run_episode(SCENE, push_agent, 2, 0, _config(), save_scene_to=after)
     push, view = record["steps"]
     assert push["action"] == "push" and view == {**view, "action": "view", "view": 9}
     assert push["push"]["start"] == [0.0, 0.05, 0.05] and push["push"]["length"] == 0.1
@@ -339,6 +340,23 @@ def test_push_moves_the_object_and_the_belief_becomes_the_prediction(push_agent)
     assert view["occ_iou"] > push["occ_iou"] == 0.0  # and the view updated it
     final = record["final"]
     assert (final["pushes"], final["failed_pushes"], final["objects_off_shelf"]) == (1, 0, [])
+    # The scene as the push left it: the can moved by the recorded distance, the box stayed.
+    saved = load_scene(after, check_geometry=False)
+    assert [o.class_name for o in saved.objects] == [o.class_name for o in SCENE.objects]
+    shift = [np.linalg.norm(np.subtract(a.xyz, b.xyz)) for a, b in zip(saved.objects,
+                                                                      SCENE.objects)]
+    assert shift[0] == pytest.approx(moved["distance"], abs=1e-3) and shift[1] < 0.002
+
+
+def test_a_bad_output_path_fails_before_the_episode_runs(tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    started = time.perf_counter()
+    with pytest.raises(MsdmError, match="save_belief .*cannot make its folder"):
+        run_episode(SCENE, "random", 1, 0, _config(), save_belief=blocker / "belief.npz")
+    with pytest.raises(MsdmError, match="save_scene_to .*is a folder"):
+        run_episode(SCENE, "random", 1, 0, _config(), save_scene_to=tmp_path)
+    assert time.perf_counter() - started < 5.0  # no episode was simulated
 
 
 def test_a_predicted_belief_never_ends_the_episode_on_completion(push_agent):
@@ -415,12 +433,16 @@ def test_msdm_run_prints_the_record_and_saves_the_belief(tmp_path, capsys):
     out = tmp_path / "belief.npz"
     assert main(["run", "--scene", str(scene), "--agent", "random", "--budget", "1", "--seed",
                  "0", "--json", "--kinematic-views", "--config", str(config),
-                 "--save-belief", str(out)]) == 0
+                 "--save-belief", str(out), "--save-scene", str(tmp_path / "left.yaml")]) == 0
     record = json.loads(capsys.readouterr().out)
     assert record["scene"] == "can_and_box" and record["final"]["steps"] == 1
     with np.load(out) as saved:
         assert set(saved.files) == {"occ_alpha", "occ_beta", "sem_alpha", "gt_occ", "gt_sem"}
         assert saved["occ_alpha"].shape == GRID.shape and saved["gt_sem"].shape == GRID.shape[:2]
+    left = load_scene(tmp_path / "left.yaml")  # a view moves nothing: the scene as it was
+    assert [o.class_name for o in left.objects] == [o.class_name for o in SCENE.objects]
+    np.testing.assert_allclose([o.xyz for o in left.objects], [o.xyz for o in SCENE.objects],
+                               atol=1e-3)
 
 
 def test_demo_takes_another_agent_and_scene_and_exits(tmp_path, capsys):

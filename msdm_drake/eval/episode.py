@@ -57,7 +57,7 @@ from msdm_drake.mapping.metrics import evaluate_belief
 from msdm_drake.planning.actions import Policy
 from msdm_drake.planning.policies import PolicyResources, make_policy
 from msdm_drake.planning.push_motion import PushPlanner
-from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene
+from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene, save_scene
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
 from msdm_drake.scene.sleeping_objects import SleepingObjects
 from msdm_drake.scene.views import load_views, make_kinematic_model
@@ -178,6 +178,7 @@ class _SceneTracker:
         self._episode = episode
         self._key: bytes | None = None
         self.truth: GroundTruth | None = None
+        self.scene: Scene = episode.station.scene
         self.off_shelf: list[int] = []
         scene = episode.station.scene
         self.positions = np.array([o.xyz for o in scene.objects], float).reshape(-1, 3)
@@ -195,6 +196,7 @@ class _SceneTracker:
                  for i in np.flatnonzero(distance > MOVED_DISTANCE)]
         self.positions = positions
         scene, off = scene_at(episode.station.scene, poses)
+        self.scene = scene
         key = (np.round([o.xyz + o.rpy_deg for o in scene.objects], 4).tobytes()
                + np.array(off, np.int64).tobytes())
         if key != self._key:
@@ -229,9 +231,23 @@ def _step_entry(record: StepRecord, metrics: dict, moved: list[dict]) -> dict:
     return entry
 
 
+def _output_file(path: str | Path, what: str) -> Path:
+    """``path`` with its folder made, checked before an episode so that a bad output path
+    fails at once instead of after the episode, losing it."""
+    path = Path(path)
+    if path.is_dir():
+        raise MsdmError(f"{what} {path}: is a folder, expected a file name")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise MsdmError(f"{what} {path}: cannot make its folder ({e.strerror})") from e
+    return path
+
+
 def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, seed: int,
                 config: EpisodeConfig | None = None, meshcat=None,
-                save_belief: str | Path | None = None) -> dict:
+                save_belief: str | Path | None = None,
+                save_scene_to: str | Path | None = None) -> dict:
     """Runs one episode and returns its record (module docstring).
 
     Args:
@@ -245,8 +261,16 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
         meshcat: show the episode there (real-time rate ``config.realtime_rate``).
         save_belief: write the final belief and ground truth to this ``.npz`` file
             (``occ_alpha``, ``occ_beta``, ``sem_alpha``, ``gt_occ``, ``gt_sem``).
+        save_scene_to: write the scene as the episode left it (``msdm-scene/1``: the objects
+            where the simulation has them at the end, those off the shelf left out) to this
+            file. After a push the objects may rest tilted, a few millimetres into the board
+            or a wall (contact is compliant): load such a file with ``check_geometry=False``.
     """
     started = time.perf_counter()
+    if save_belief is not None:
+        save_belief = _output_file(save_belief, "save_belief")
+    if save_scene_to is not None:
+        save_scene_to = _output_file(save_scene_to, "save_scene_to")
     config = dataclasses.replace(config or EpisodeConfig(), budget=int(budget))
     config.validate()
     if isinstance(scene, Scene):
@@ -319,6 +343,8 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     if save_belief is not None:
         np.savez_compressed(save_belief, occ_alpha=belief.alpha, occ_beta=belief.beta,
                             sem_alpha=belief.sem, gt_occ=truth.occupancy, gt_sem=truth.semantic)
+    if save_scene_to is not None:
+        save_scene(tracker.scene, save_scene_to)
     del simulator
     release_diagram(episode.diagram)  # Else it stays in memory for good (msdm_drake.lifetime).
     return {"scene": scene_name, "agent": policy.name, "budget": int(budget), "seed": int(seed),
