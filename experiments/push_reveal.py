@@ -7,7 +7,10 @@ information gain's rays, default stride); a voxel is *seen* when some view's vis
 exceeds 0.5. *Revealed*: voxels no view saw before the push and some view sees after it (free
 or occupied); ``revealed_occupied``: those occupied after the push. *Hidden*, the other way:
 voxels some view saw before the push and none sees after it; ``hidden_occupied``: those
-occupied after the push (space the map can no longer find). The push's angle is
+occupied after the push (mostly the inside of objects pushed into space a view saw, which no
+view sees on any object). ``seen_occupied_before`` / ``_after``: the occupied voxels some
+view sees (the objects' visible surface) before / after the push, and ``occupied_before`` /
+``_after`` all of them. The push's angle is
 between its direction and +y_S (0: straight into the shelf, 90: sideways), degrees. Writes
 one row per push and the means per angle bin:
 
@@ -46,7 +49,11 @@ def push_row(rays, shape, arrays) -> dict:
             "length": float(np.linalg.norm(push[:2])),
             "unseen_before": int((~seen[0]).sum()), "revealed": int(revealed.sum()),
             "revealed_occupied": int((revealed & post).sum()), "hidden": int(hidden.sum()),
-            "hidden_occupied": int((hidden & post).sum()), "changed": int((pre ^ post).sum())}
+            "hidden_occupied": int((hidden & post).sum()),
+            "seen_occupied_before": int((seen[0] & pre).sum()),
+            "seen_occupied_after": int((seen[1] & post).sum()),
+            "occupied_before": int(pre.sum()), "occupied_after": int(post.sum()),
+            "changed": int((pre ^ post).sum())}
 
 
 def main() -> None:
@@ -70,6 +77,7 @@ def main() -> None:
         summary.append({"angle_deg": [low, high], "pushes": len(rows_in),
                         **{k: float(np.mean([r[k] for r in rows_in])) if rows_in else None
                            for k in ("revealed", "revealed_occupied", "hidden", "hidden_occupied",
+                                     "seen_occupied_before", "seen_occupied_after",
                                      "changed", "length")}})
     write_json_atomic(args.out, {"data": args.data, "stride": DEFAULT_RAY_STRIDE,
                                  "by_angle": summary, "pushes": rows})
