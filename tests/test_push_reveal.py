@@ -36,4 +36,6 @@ def test_moving_a_wall_reveals_what_it_hid_and_putting_it_back_hides_it():
     closed = push_reveal.push_row(rays, grid.shape, _arrays(open_, walled))
     assert closed["hidden"] == opened["revealed"]
     assert closed["revealed"] == 0
+    assert closed["seen_occupied_before"] == opened["seen_occupied_after"] > 0
+    assert (opened["occupied_before"], opened["occupied_after"]) == (walled.sum(), open_.sum())
     assert opened["angle_deg"] == 0.0 and abs(opened["length"] - 0.1) < 1e-6
