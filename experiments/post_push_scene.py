@@ -6,7 +6,8 @@ For each scene: msdm runs one episode (``diagrams/episode.yaml`` with ``--gamma`
 left it (``run_episode(save_scene_to=...)``); where msdm pushed, msm runs from scratch on
 that scene and on the original one. ``moved_on_reload`` is how far (m) any object moved in
 msm's episode on the left scene: objects that rest against each other after a push may
-settle again when the scene is loaded, and then the comparison is not like for like. The
+settle again when the scene is loaded, and then the comparison is not like for like
+(None: one fell off the shelf). The
 tuning run of the README ("Pushes and the map"), about 2 min:
 
     python experiments/scenes/make_handcrafted.py --first-seed 100000 --count 20 \\
@@ -43,15 +44,16 @@ def compare(scene_path: Path, config, budget: int, folder: Path) -> dict | None:
     left = load_scene(left_path, check_geometry=False)
     again = folder / f"{scene_path.stem}_again.yaml"
     on_left = run_episode(left, "msm", budget, 0, config, save_scene_to=again)
-    moved = max(np.linalg.norm(np.subtract(a.xyz, b.xyz)) for a, b in
-                zip(load_scene(again, check_geometry=False).objects, left.objects))
+    settled = load_scene(again, check_geometry=False).objects
+    moved = (None if len(settled) != len(left.objects) else  # one fell off the shelf
+             max(np.linalg.norm(np.subtract(a.xyz, b.xyz)) for a, b in zip(settled, left.objects)))
     undisturbed = run_episode(scene_path, "msm", budget, 0, config)
     return {"scene": scene_path.stem, "pushes": len(pushes),
             "msdm_after_last_push": _ious(msdm, pushes[-1] + 1),
             "msm_on_left_scene": _ious(on_left), "msm_on_scene": _ious(undisturbed),
             "final": {"msdm": msdm["final"]["occ_iou"], "msm_on_left_scene":
                       on_left["final"]["occ_iou"], "msm_on_scene": undisturbed["final"]["occ_iou"]},
-            "moved_on_reload": round(float(moved), 4)}
+            "moved_on_reload": None if moved is None else round(float(moved), 4)}
 
 
 def main() -> None:

@@ -171,8 +171,8 @@ def scene_at(scene: Scene, poses: list) -> tuple[Scene, list[int]]:
 
 
 class _SceneTracker:
-    """The objects' poses at each step and the ground truth of the current ones (recomputed
-    only when the objects moved)."""
+    """The objects' poses at each step, the scene they make now (``scene``, off-shelf objects
+    left out) and its ground truth (recomputed only when the objects moved)."""
 
     def __init__(self, episode: EpisodeDiagram):
         self._episode = episode
