@@ -1,8 +1,5 @@
 """BeliefSystem and BeliefVisualizer in diagrams: fixed analytic images and a real RgbdSensor."""
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
 import pytest
 from pydrake.common.value import AbstractValue
@@ -10,6 +7,7 @@ from pydrake.geometry import Meshcat, MeshcatParams, RenderLabel
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.sensors import CameraInfo, ImageDepth32F, ImageLabel16I
+from repo_scripts import load_script
 from synthetic_depth import observation
 
 from msdm_drake.errors import MsdmError
@@ -186,11 +184,7 @@ def test_visualizer_draws_one_cloud_per_opacity_level(meshcat):
 
 
 def _load_example():
-    path = Path(__file__).resolve().parents[1] / "diagrams" / "own_camera_example.py"
-    spec = importlib.util.spec_from_file_location("own_camera_example", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script("diagrams/own_camera_example.py")
 
 
 def test_own_camera_example_wires_a_plain_rgbd_sensor(capsys):

@@ -1,16 +1,11 @@
 """The diagnostics of ``experiments/evaluate_push_model.py``: error counts split by whether the
 truth changed in the push, and the IoU at other read thresholds."""
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
 import pytest
+from repo_scripts import load_script
 
-_PATH = Path(__file__).resolve().parents[1] / "experiments" / "evaluate_push_model.py"
-_SPEC = importlib.util.spec_from_file_location("evaluate_push_model", _PATH)
-evaluate_push_model = importlib.util.module_from_spec(_SPEC)
-_SPEC.loader.exec_module(evaluate_push_model)
+evaluate_push_model = load_script("experiments/evaluate_push_model.py")
 
 
 def test_error_counts_split_the_voxels_by_whether_the_push_changed_them():

@@ -1,19 +1,14 @@
 """``experiments/push_reveal.py``: what a push makes visible to, and hides from, every view."""
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
+from repo_scripts import load_script
 
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE
 from msdm_drake.planning.policies import view_rays_for
 from msdm_drake.scene.views import load_views
 
-_PATH = Path(__file__).resolve().parents[1] / "experiments" / "push_reveal.py"
-_SPEC = importlib.util.spec_from_file_location("push_reveal", _PATH)
-push_reveal = importlib.util.module_from_spec(_SPEC)
-_SPEC.loader.exec_module(push_reveal)
+push_reveal = load_script("experiments/push_reveal.py")
 
 
 def _arrays(pre: np.ndarray, post: np.ndarray) -> dict:
