@@ -1,15 +1,16 @@
-# The shipped v_a (models/push.pt), third fine-tune stage: six more epochs from the second
-# stage's weights (experiments/train/push_finetune2.yaml, --out models/push_ft2.pt) at its
-# learning rate, with the KL weight held at 1/10 instead of 1/3 (max_kl_weight):
+# Tried and not shipped: a third fine-tune stage of v_a, six more epochs from the shipped
+# weights (the second stage, experiments/train/push_finetune2.yaml, --out models/push_ft2.pt,
+# shipped as models/push.pt) at the same learning rate, with the KL weight held at 1/10
+# instead of 1/3 (max_kl_weight):
 #   OMP_NUM_THREADS=2 msdm train push --data data/pushes_v2 --out models/push_ft3.pt \
 #       --config experiments/train/push_finetune3.yaml
-# and the weights renamed to models/push.pt (the card's weights_file with them); 32 min on 2
-# cores beside other jobs. Against the second stage: the same occupancy IoU, better
-# calibrated in occupancy and semantics (experiments/pushes.md, "Retraining v_a").
+# 32 min on 2 cores beside other jobs. On held-out pushes the same occupancy IoU and better calibrated
+# (experiments/push_model_eval_*finetuned3.json), but in episodes msdm pushed more and mapped
+# worse, so it was not shipped (experiments/pushes.md, "A third stage").
 data_dir: data/pushes_v2
 out_file: models/push_ft3.pt
 completion_weights: models/completion.pt
-init_weights: models/push_ft2.pt
+init_weights: models/push.pt
 epochs: 6
 max_minutes: 0
 anneal_epochs: 0
