@@ -178,9 +178,9 @@ class _SceneTracker:
         self._episode = episode
         self._key: bytes | None = None
         self.truth: GroundTruth | None = None
-        self.scene: Scene = episode.station.scene
         self.off_shelf: list[int] = []
         scene = episode.station.scene
+        self.scene: Scene = scene
         self.positions = np.array([o.xyz for o in scene.objects], float).reshape(-1, 3)
 
     def update(self, context) -> tuple[GroundTruth, list[dict]]:
