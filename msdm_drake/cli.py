@@ -283,10 +283,18 @@ def _episode(args, scene_path, agent: str, budget: int | None, seed: int, print_
 
     from msdm_drake.eval.episode import model_files, run_episode
     from msdm_drake.scene.scene_file import load_scene
+    from msdm_drake.scene.scene_geometry import check_scene_geometry
 
     config = _episode_config(args)
     config.print_status = config.print_status or print_status
-    scene = load_scene(scene_path)
+    scene = load_scene(scene_path, check_geometry=False)
+    if not getattr(args, "skip_geometry_check", False):
+        try:
+            check_scene_geometry(scene, source=str(scene_path))
+        except MsdmError as e:
+            raise MsdmError(f"{e} (a scene that --save-scene wrote after a push may rest a few "
+                            f"mm into the shelf or another object: add --skip-geometry-check)"
+                            ) from None
     scene = scene if scene.name else replace(scene, name=Path(scene_path).stem)
     model_files(agent, config)  # Missing weights: fail before anything starts.
     meshcat = None
@@ -535,6 +543,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="write the final belief and ground truth")
     p.add_argument("--save-scene", dest="save_scene", metavar="FILE.yaml",
                    help="write the scene as the episode left it (objects where they rest)")
+    p.add_argument("--skip-geometry-check", dest="skip_geometry_check", action="store_true",
+                   help="run the scene without checking that its objects lie inside the shelf "
+                        "and apart (for a --save-scene file written after a push)")
     p.add_argument("--kinematic-views", dest="kinematic_views", action="store_true",
                    help="batch setting: fast view-to-view moves (pushes stay simulated)")
     p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")

@@ -428,6 +428,22 @@ def _scene_file(tmp_path):
     return path, config
 
 
+def test_msdm_run_checks_the_scene_geometry_unless_told_not_to(tmp_path, capsys):
+    _, config = _scene_file(tmp_path)
+    # The can 5 mm into the back wall, as a push can leave it (contact is compliant).
+    radius = 0.051  # the master chef can is a cylinder 102 mm across
+    scene = tmp_path / "pushed.yaml"
+    save_scene(Scene((SceneObject("master_chef_can", (0.0, 0.4 - radius + 0.005, 0.0)),)),
+               scene)
+    args = ["run", "--scene", str(scene), "--agent", "random", "--budget", "1", "--seed", "0",
+            "--json", "--kinematic-views", "--config", str(config)]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "outside the shelf" in err and "--skip-geometry-check" in err
+    assert main([*args, "--skip-geometry-check"]) == 0
+    assert json.loads(capsys.readouterr().out)["final"]["steps"] == 1
+
+
 def test_msdm_run_prints_the_record_and_saves_the_belief(tmp_path, capsys):
     scene, config = _scene_file(tmp_path)
     out = tmp_path / "belief.npz"

@@ -264,7 +264,8 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
         save_scene_to: write the scene as the episode left it (``msdm-scene/1``: the objects
             where the simulation has them at the end, those off the shelf left out) to this
             file. After a push the objects may rest tilted, a few millimetres into the board
-            or a wall (contact is compliant): load such a file with ``check_geometry=False``.
+            or a wall (contact is compliant): load such a file with ``check_geometry=False``
+            (``msdm run --skip-geometry-check``).
     """
     started = time.perf_counter()
     if save_belief is not None:
