@@ -1,0 +1,88 @@
+"""How often msdm pushes, and what it costs the map, over γ (Eq. 4) and the pushes' direction,
+on a folder of scenes (issue #5's push-rate target against its IoU target).
+
+For every γ of ``--gammas`` and every ``min_push_angle_deg`` of ``--angles`` it runs one
+``msdm evaluate`` batch of the msdm agent (one episode per scene, budget 10, the stop on,
+kinematic view moves), with ``diagrams/episode.yaml`` and only those two settings changed,
+and one batch of msm as the reference; then writes per setting the mean final occupancy IoU,
+the episodes with a push step, and how many of those ended more than 0.005 above / below
+msm. The README's table ("Pushes and the map"), on the tuning scenes the evaluation never
+sees, about 15 min on 2 cores:
+
+    python experiments/scenes/make_handcrafted.py --first-seed 100000 --count 20 \\
+        --out data/handcrafted_tuning
+    python experiments/push_rate.py --scenes data/handcrafted_tuning --out experiments/push_rate.json
+"""
+
+import argparse
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from msdm_drake.eval.results import latest_records, read_results, write_json_atomic
+
+EPISODE_CONFIG = Path(__file__).resolve().parents[1] / "diagrams" / "episode.yaml"
+#: Final IoU difference to msm above which an episode counts as above (or below) it.
+MARGIN = 0.005
+
+
+def _batch(folder: Path, name: str, agent: str, scenes: Path, episode: dict, workers: int) -> list:
+    """Runs one batch of ``agent`` with the episode settings ``episode``; its records."""
+    episode_file = folder / f"{name}_episode.yaml"
+    episode_file.write_text(yaml.safe_dump(episode, sort_keys=False))
+    batch_file = folder / f"{name}.yaml"
+    results = folder / f"{name}.jsonl"
+    batch_file.write_text(yaml.safe_dump({
+        "results": str(results), "episode_config": str(episode_file), "kinematic_views": True,
+        "budgets": [10], "repeats": 1, "seed": 0,
+        "scene_sets": [{"name": "scenes", "folder": str(scenes)}],
+        "agents": [{"name": agent}]}, sort_keys=False))
+    subprocess.run([sys.executable, "-m", "msdm_drake.cli", "evaluate", "--config",
+                    str(batch_file), "--workers", str(workers)], check=True)
+    return latest_records(read_results(results).records)
+
+
+def summary(records: list, reference: dict[str, float]) -> dict:
+    """Mean final IoU, episodes with a push step, and those above / below ``reference``."""
+    final = {r["scene"]: r["final"]["occ_iou"] for r in records}
+    pushed = [r["scene"] for r in records if any(s["action"] == "push" for s in r["steps"])]
+    return {"mean_occ_iou": float(np.mean(list(final.values()))), "episodes": len(final),
+            "pushed": len(pushed),
+            "pushed_above": sum(final[s] > reference[s] + MARGIN for s in pushed),
+            "pushed_below": sum(final[s] < reference[s] - MARGIN for s in pushed)}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenes", type=Path, required=True, help="folder of scene files")
+    parser.add_argument("--gammas", default="1.1,0.9,0.8,0.7")
+    parser.add_argument("--angles", default="0,70", help="min_push_angle_deg values, degrees")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", required=True)
+    args = parser.parse_args()
+    base = yaml.safe_load(EPISODE_CONFIG.read_text())
+    out = {"scenes": str(args.scenes), "margin": MARGIN, "settings": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp)
+        msm = _batch(folder, "msm", "msm", args.scenes, base, args.workers)
+        reference = {r["scene"]: r["final"]["occ_iou"] for r in msm}
+        out["msm_mean_occ_iou"] = float(np.mean(list(reference.values())))
+        for gamma in (float(g) for g in args.gammas.split(",")):
+            for angle in (float(a) for a in args.angles.split(",")):
+                episode = yaml.safe_load(EPISODE_CONFIG.read_text())
+                episode["policy"]["gamma"] = gamma
+                episode["policy"].setdefault("push_sampler", {})["min_push_angle_deg"] = angle
+                records = _batch(folder, f"msdm_g{gamma}_a{angle}", "msdm", args.scenes,
+                                 episode, args.workers)
+                row = {"gamma": gamma, "min_push_angle_deg": angle, **summary(records, reference)}
+                print(row, flush=True)
+                out["settings"].append(row)
+    write_json_atomic(args.out, out)
+
+
+if __name__ == "__main__":
+    main()
