@@ -128,9 +128,9 @@ def per_push_metrics(weights: str, completion: str, data: str, pushes: list[int]
                 for source, b in beliefs.items():
                     belief = Belief(alpha=b.alpha[i].numpy(), beta=b.beta[i].numpy(),
                                     sem=b.sem[i].numpy(), voxel_size=manifest.voxel_size)
+                    p_occ = belief.p_occupied()
                     m = evaluate_belief(belief, gt_occ, gt_sem)
-                    m |= error_counts(belief.p_occupied(), gt_pre, gt_occ)
-                    m |= threshold_ious(belief.p_occupied(), gt_occ)
+                    m |= error_counts(p_occ, gt_pre, gt_occ) | threshold_ious(p_occ, gt_occ)
                     row.update({f"{source}_{k}": v for k, v in m.items() if k != "completion"})
                 rows.append(row)
     return rows

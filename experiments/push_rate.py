@@ -15,6 +15,7 @@ sees, about 15 min on 2 cores:
 """
 
 import argparse
+import copy
 import subprocess
 import sys
 import tempfile
@@ -73,7 +74,7 @@ def main() -> None:
         out["msm_mean_occ_iou"] = float(np.mean(list(reference.values())))
         for gamma in (float(g) for g in args.gammas.split(",")):
             for angle in (float(a) for a in args.angles.split(",")):
-                episode = yaml.safe_load(EPISODE_CONFIG.read_text())
+                episode = copy.deepcopy(base)
                 episode["policy"]["gamma"] = gamma
                 episode["policy"].setdefault("push_sampler", {})["min_push_angle_deg"] = angle
                 records = _batch(folder, f"msdm_g{gamma}_a{angle}", "msdm", args.scenes,
