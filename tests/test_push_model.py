@@ -1,6 +1,7 @@
 """Push dynamics v_a: zeta encoding, network and wrapper, push dataset, training, weight files."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -276,9 +277,9 @@ def test_the_kl_weight_anneals_up_to_its_cap(dataset, tmp_path, monkeypatch):
     weights = []
     losses = train_push_module._push_losses
 
-    def recording(out, batch, config, kl_weight):
+    def recording(out, batch, config, kl_weight, voxel_size):
         weights.append(kl_weight)
-        return losses(out, batch, config, kl_weight)
+        return losses(out, batch, config, kl_weight, voxel_size)
 
     monkeypatch.setattr(train_push_module, "_push_losses", recording)
     train_push(_config(dataset, tmp_path / "k.pt", epochs=3, anneal_epochs=1, max_kl_weight=0.25))
@@ -316,6 +317,13 @@ def test_config_loads_from_yaml():
                           data="data_dir: pushes\ncompletion_weights: ''\nepochs: 3\n")
     assert (cfg.data_dir, cfg.completion_weights, cfg.epochs) == ("pushes", "", 3)
     assert cfg.checkpoint().name == "push.ckpt"
+
+
+@pytest.mark.parametrize("path", sorted((Path(__file__).parents[1] / "experiments" / "train").glob("push*.yaml")),
+                         ids=lambda p: p.name)
+def test_the_committed_push_training_configs_load(path):
+    cfg = yaml_load_typed(schema=PushTrainConfig, filename=str(path))
+    assert cfg.data_dir and cfg.epochs > 0
 
 
 # --- weight files --------------------------------------------------------------------------

@@ -40,6 +40,7 @@ import numpy as np
 import torch
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.learning.object_motion import push_motion_field
 from msdm_drake.learning.map_dataset import (
     MapManifest,
     SequenceDataset,
@@ -49,6 +50,7 @@ from msdm_drake.learning.map_dataset import (
     to_float16,
     write_manifest,
 )
+from msdm_drake.mapping.grid import VoxelGrid
 
 PUSHES_FORMAT = "msdm-pushes/1"
 #: Arrays of a push shard, in the order of the module docstring.
@@ -68,6 +70,8 @@ class PushSequence:
         swept: (X, Y, Z) 0/1 voxels swept by the gripper / arm.
         start, end: (3,) fingertip at push start / end, metres.
         sample: index of the push in the manifest.
+        motion, motion_known: with ``PushDataset(motion=True)``, the true motion field of the
+            push (``object_motion``): (X, Y, 2) metres and (X, Y) 0/1; None otherwise.
     """
 
     gt_occ_pre: torch.Tensor
@@ -81,6 +85,8 @@ class PushSequence:
     start: torch.Tensor
     end: torch.Tensor
     sample: int
+    motion: torch.Tensor | None = None
+    motion_known: torch.Tensor | None = None
 
 
 @dataclass(frozen=True)
@@ -92,6 +98,7 @@ class PushBatch:
         hits, free: (B, L, X, Y, Z); sem: (B, L, X, Y, K); zero after a sequence ends.
         valid: (B, L) bool, True for the real views of each sequence.
         start, end: (B, 3) metres, S.
+        motion, motion_known: (B, X, Y, 2) metres and (B, X, Y), or None (``PushSequence``).
     """
 
     gt_occ_pre: torch.Tensor
@@ -105,6 +112,8 @@ class PushBatch:
     swept: torch.Tensor
     start: torch.Tensor
     end: torch.Tensor
+    motion: torch.Tensor | None = None
+    motion_known: torch.Tensor | None = None
 
 
 def write_push_manifest(directory: str | os.PathLike, *, voxel_size: float,
@@ -189,7 +198,7 @@ class PushDataset(SequenceDataset):
 
     def __init__(self, directory: str | os.PathLike, samples: list[int] | None = None, *,
                  max_views: int = 10, seed: int = 0, augment: bool = False,
-                 min_views: int = 1):
+                 min_views: int = 1, motion: bool = False):
         """
         Args:
             directory: the dataset directory (holding ``manifest.json``).
@@ -198,9 +207,13 @@ class PushDataset(SequenceDataset):
             min_views: the shortest sequence (where the sample has that many views).
             seed: seeds the view sequences and mirroring together with epoch and sample.
             augment: mirror x with probability 1/2.
+            motion: also serve each push's true motion field, from the ``push_<i>.json``
+                record beside its shard (``object_motion.push_motion_field``).
         """
         super().__init__(read_push_manifest(directory), samples, max_views=max_views,
                          seed=seed, augment=augment, what="push", min_views=min_views)
+        self.motion = motion
+        self.grid = VoxelGrid(self.manifest.voxel_size) if motion else None
 
     def __getitem__(self, i: int) -> PushSequence:
         sample = self.indices[i]
@@ -215,13 +228,21 @@ class PushDataset(SequenceDataset):
             p = p.astype(np.float32) * (np.array([-1.0, 1.0, 1.0], np.float32) if mirror else 1.0)
             return torch.from_numpy(p)
 
+        motion = known = None
+        if self.motion:
+            field = push_motion_field(
+                (self.manifest.directory / self.manifest.shards[sample]).with_suffix(".json"),
+                self.grid)
+            flip = np.array([-1.0, 1.0], np.float32) if mirror else 1.0
+            motion, known = tensor(field.displacement * flip, 0), tensor(field.known, 0)
         return PushSequence(
             gt_occ_pre=tensor(a["gt_occ_pre"], 0), gt_occ_post=tensor(a["gt_occ_post"], 0),
             gt_sem_pre=tensor(a["gt_sem_pre"], 0, torch.int64),
             gt_sem_post=tensor(a["gt_sem_post"], 0, torch.int64),
             hits=tensor(a["hits"][chosen], 1), free=tensor(a["free"][chosen], 1),
             sem=tensor(a["sem"][chosen], 1), swept=tensor(a["swept"], 0),
-            start=point(a["start"]), end=point(a["end"]), sample=sample,
+            start=point(a["start"]), end=point(a["end"]), sample=sample, motion=motion,
+            motion_known=known,
         )
 
 
@@ -247,4 +268,6 @@ def collate_pushes(items: list[PushSequence]) -> PushBatch:
         gt_sem_pre=stacked("gt_sem_pre"), gt_sem_post=stacked("gt_sem_post"),
         hits=padded("hits"), free=padded("free"), sem=padded("sem"), valid=valid,
         swept=stacked("swept"), start=stacked("start"), end=stacked("end"),
+        motion=stacked("motion") if items[0].motion is not None else None,
+        motion_known=stacked("motion_known") if items[0].motion is not None else None,
     )

@@ -63,9 +63,9 @@ def contact_gap(p_column: Tensor, start: Tensor, end: Tensor, xs: Tensor, ys: Te
     return torch.minimum(first, length)
 
 
-def corridor_sources(start: Tensor, end: Tensor, shift: Tensor, xs: Tensor,
-                     ys: Tensor) -> Tensor:
-    """Where every column's post-push content comes from.
+def corridor_motion(start: Tensor, end: Tensor, shift: Tensor, xs: Tensor,
+                    ys: Tensor) -> Tensor:
+    """The corridor's backward motion field: where every column's post-push content comes from.
 
     Args:
         start, end: (B, 3) fingertip points at the push start / end, m, in S.
@@ -73,10 +73,9 @@ def corridor_sources(start: Tensor, end: Tensor, shift: Tensor, xs: Tensor,
         xs, ys: (X,), (Y,) voxel-centre coordinates, m, in S (uniform spacing).
 
     Returns:
-        (B, X, Y) int64, the flat index ``i * Y + j`` of each column's source column (its own
-        index outside the corridor).
+        (B, X, Y, 2) displacement d, m, in S: the column at c takes the pre-push content at
+        c - d (``warp_belief``); ``shift`` along the push in the corridor, 0 outside it.
     """
-    nx, ny = xs.numel(), ys.numel()
     px, py = xs[None, :, None], ys[None, None, :]
     sx, sy = start[:, 0, None, None], start[:, 1, None, None]
     dx, dy = end[:, 0, None, None] - sx, end[:, 1, None, None] - sy
@@ -85,12 +84,17 @@ def corridor_sources(start: Tensor, end: Tensor, shift: Tensor, xs: Tensor,
     along = (px - sx) * ux + (py - sy) * uy
     lateral = torch.abs((px - sx) * uy - (py - sy) * ux)
     inside = (along >= 0.0) & (along <= length + REACH) & (lateral <= CORRIDOR_HALF_WIDTH)
-    step_x, step_y = xs[1] - xs[0], ys[1] - ys[0]
-    d = shift[:, None, None]
-    i = torch.round((px - d * ux - xs[0]) / step_x).clamp(0, nx - 1).long()
-    j = torch.round((py - d * uy - ys[0]) / step_y).clamp(0, ny - 1).long()
-    own = torch.arange(nx * ny, device=xs.device).view(1, nx, ny)
-    return torch.where(inside, i * ny + j, own)
+    d = torch.where(inside, shift[:, None, None], 0.0)
+    return torch.stack((d * ux, d * uy), dim=-1)
+
+
+def _source_columns(motion: Tensor, xs: Tensor, ys: Tensor) -> Tensor:
+    """(B, X, Y) flat index ``i * Y + j`` of the column nearest to c - d (clamped to the grid)."""
+    nx, ny = xs.numel(), ys.numel()
+    px, py = xs[None, :, None], ys[None, None, :]
+    i = torch.round((px - motion[..., 0] - xs[0]) / (xs[1] - xs[0])).clamp(0, nx - 1).long()
+    j = torch.round((py - motion[..., 1] - ys[0]) / (ys[1] - ys[0])).clamp(0, ny - 1).long()
+    return i * ny + j
 
 
 def _gather_columns(values: Tensor, source: Tensor) -> Tensor:
@@ -98,6 +102,38 @@ def _gather_columns(values: Tensor, source: Tensor) -> Tensor:
     b, nx, ny, c = values.shape
     index = source.reshape(b, nx * ny, 1).expand(b, nx * ny, c)
     return values.reshape(b, nx * ny, c).gather(1, index).view(b, nx, ny, c)
+
+
+def prior_motion(alpha: Tensor, beta: Tensor, start: Tensor, end: Tensor, xs: Tensor,
+                 ys: Tensor, zs: Tensor) -> Tensor:
+    """(B, X, Y, 2) the prior's motion field: the corridor shoved by ``L - gap`` (module
+    docstring); arguments as ``push_prior``'s."""
+    tip = start[:, 2, None]                                   # (B, 1)
+    half = 0.5 * float(zs[1] - zs[0])
+    band = (zs[None] >= tip - half) & (zs[None] <= tip + CONTACT_BAND)   # (B, Z) finger heights
+    p_column = torch.where(band[:, None, None], alpha / (alpha + beta), 0.0).amax(-1)
+    shift = (torch.linalg.norm(end[:, :2] - start[:, :2], dim=1)
+             - contact_gap(p_column, start, end, xs, ys))
+    return corridor_motion(start, end, shift, xs, ys)
+
+
+def warp_belief(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, motion: Tensor,
+                xs: Tensor, ys: Tensor) -> tuple[Tensor, Tensor, Tensor]:
+    """The belief with every column's content taken from c - d (nearest column centre), then
+    the swept voxels made free (module docstring).
+
+    Args:
+        alpha, beta: (B, X, Y, Z) pre-push Beta concentrations; sem: (B, X, Y, K).
+        swept: (B, X, Y, Z) 0/1 swept voxels.
+        motion: (B, X, Y, 2) the backward displacement d, m, in S.
+        xs, ys: (X,), (Y,) voxel-centre coordinates, m, in S.
+    """
+    source = _source_columns(motion, xs, ys)
+    alpha, beta, sem = (_gather_columns(t, source) for t in (alpha, beta, sem))
+    swept_mask = swept > 0.5
+    alpha = torch.where(swept_mask, 1.0 + KEEP * (alpha - 1.0), alpha)
+    beta = beta + SWEPT_FREE * swept_mask.to(beta.dtype)
+    return alpha, beta, sem
 
 
 def push_prior(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, start: Tensor,
@@ -112,15 +148,5 @@ def push_prior(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, start: T
         start, end: (B, 3) fingertip at the push start / end, m, in S.
         xs, ys, zs: (X,), (Y,), (Z,) voxel-centre coordinates, m, in S.
     """
-    tip = start[:, 2, None]                                   # (B, 1)
-    half = 0.5 * float(zs[1] - zs[0])
-    band = (zs[None] >= tip - half) & (zs[None] <= tip + CONTACT_BAND)   # (B, Z) finger heights
-    p_column = torch.where(band[:, None, None], alpha / (alpha + beta), 0.0).amax(-1)
-    shift = (torch.linalg.norm(end[:, :2] - start[:, :2], dim=1)
-             - contact_gap(p_column, start, end, xs, ys))
-    source = corridor_sources(start, end, shift, xs, ys)
-    alpha, beta, sem = (_gather_columns(t, source) for t in (alpha, beta, sem))
-    swept_mask = swept > 0.5
-    alpha = torch.where(swept_mask, 1.0 + KEEP * (alpha - 1.0), alpha)
-    beta = beta + SWEPT_FREE * swept_mask.to(beta.dtype)
-    return alpha, beta, sem
+    motion = prior_motion(alpha, beta, start, end, xs, ys, zs)
+    return warp_belief(alpha, beta, sem, swept, motion, xs, ys)
