@@ -31,6 +31,7 @@ from msdm_drake.mapping.grid import VoxelGrid
 
 GRID = VoxelGrid(0.02)  # 40 x 20 x 20
 NUM_VIEWS = 5
+TRAIN_CONFIGS = Path(__file__).parents[1] / "experiments" / "train"
 
 
 def _centre(grid, i, j, k):
@@ -319,8 +320,7 @@ def test_config_loads_from_yaml():
     assert cfg.checkpoint().name == "push.ckpt"
 
 
-@pytest.mark.parametrize("path", sorted((Path(__file__).parents[1] / "experiments" / "train").glob("push*.yaml")),
-                         ids=lambda p: p.name)
+@pytest.mark.parametrize("path", sorted(TRAIN_CONFIGS.glob("push*.yaml")), ids=lambda p: p.name)
 def test_the_committed_push_training_configs_load(path):
     cfg = yaml_load_typed(schema=PushTrainConfig, filename=str(path))
     assert cfg.data_dir and cfg.epochs > 0
