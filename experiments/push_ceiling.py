@@ -9,6 +9,13 @@ post-push occupancy IoU of:
   volume touches is shifted along the push, by whole voxels, until it clears the swept
   volume; the voxels it left swap alpha and beta, the swept voxels are freed as in
   ``push_prior``;
+* ``true_motion``: the belief warped by the true motion of the objects (``object_motion``:
+  every column takes the content of the column it truly came from, ``warp_belief``), the
+  swept voxels freed, and the columns the objects vacated given the swept voxels' free
+  evidence too: what a v_a that knew where every object went, and the shape v_o gave it,
+  would predict;
+* ``true_motion_no_clearing``: the same without freeing the vacated columns (they keep their
+  content): a perfect motion field, and no more;
 * ``oracle``: the pre-push belief with every voxel whose occupancy truly changed set to the
   post-push truth (no push model can do better without also improving the map elsewhere);
 
@@ -16,6 +23,10 @@ each from the belief of the shipped v_o (``belief``) and from the pre-push groun
 itself as a near-certain belief (``truth``).
 
     python experiments/push_ceiling.py > experiments/push_ceiling.json     # about 1.5 min (400 pushes)
+
+(``push_ceiling.json`` was made with the v_o the v_a before the shipped one was trained with,
+before the two ``true_motion`` rules existed; ``push_ceiling_shipped_v_o.json`` is this
+script with the shipped v_o.)
 """
 
 import argparse
@@ -33,7 +44,7 @@ from msdm_drake.learning.push_dataset import (
     collate_pushes,
     read_push_manifest,
 )
-from msdm_drake.learning.push_prior import KEEP, SWEPT_FREE, push_prior
+from msdm_drake.learning.push_prior import KEEP, SWEPT_FREE, push_prior, warp_belief
 from msdm_drake.learning.train_push import pre_push_beliefs
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.metrics import occupancy_iou
@@ -83,8 +94,8 @@ def main() -> None:
     xs, ys, zs = (torch.as_tensor(c, dtype=torch.float32) for c in grid.axis_centres())
     v_o = CompletionModel.load(args.completion, grid)
     rows = {"belief": [], "truth": []}
-    loader = DataLoader(PushDataset(args.data, val_ids, max_views=10, seed=0), batch_size=8,
-                        collate_fn=collate_pushes)
+    loader = DataLoader(PushDataset(args.data, val_ids, max_views=10, seed=0, motion=True),
+                        batch_size=8, collate_fn=collate_pushes)
     with torch.no_grad():
         for batch in loader:
             belief = pre_push_beliefs(v_o, batch)
@@ -94,6 +105,12 @@ def main() -> None:
                 ca, cb, _ = push_prior(alpha, beta, belief.sem, batch.swept, batch.start,
                                        batch.end, xs, ys, zs)
                 corridor = (ca / (ca + cb)).numpy()
+                ma, mb, _ = warp_belief(alpha, beta, belief.sem, batch.swept, batch.motion, xs, ys)
+                moved = (ma / (ma + mb)).numpy()
+                vacated = (1.0 - batch.motion_known)[..., None].bool().expand_as(ma)
+                ma = torch.where(vacated, 1.0 + KEEP * (ma - 1.0), ma)
+                mb = mb + SWEPT_FREE * vacated.to(mb.dtype)
+                moved_cleared = (ma / (ma + mb)).numpy()
                 for i in range(alpha.shape[0]):
                     a, b = alpha[i].numpy(), beta[i].numpy()
                     pre = batch.gt_occ_pre[i].numpy() > 0.5
@@ -106,6 +123,8 @@ def main() -> None:
                         "nothing": occupancy_iou(p, post),
                         "corridor": occupancy_iou(corridor[i], post),
                         "push_out": occupancy_iou(pa / (pa + pb), post),
+                        "true_motion": occupancy_iou(moved_cleared[i], post),
+                        "true_motion_no_clearing": occupancy_iou(moved[i], post),
                         "oracle": occupancy_iou(oracle, post)})
     out = {source: {k: round(float(np.mean([r[k] for r in per_push])), 4) for k in per_push[0]}
            for source, per_push in rows.items()}

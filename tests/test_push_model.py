@@ -278,9 +278,9 @@ def test_the_kl_weight_anneals_up_to_its_cap(dataset, tmp_path, monkeypatch):
     weights = []
     losses = train_push_module._push_losses
 
-    def recording(out, batch, config, kl_weight, voxel_size):
+    def recording(out, batch, config, kl_weight):
         weights.append(kl_weight)
-        return losses(out, batch, config, kl_weight, voxel_size)
+        return losses(out, batch, config, kl_weight)
 
     monkeypatch.setattr(train_push_module, "_push_losses", recording)
     train_push(_config(dataset, tmp_path / "k.pt", epochs=3, anneal_epochs=1, max_kl_weight=0.25))

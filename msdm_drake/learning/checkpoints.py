@@ -43,26 +43,16 @@ def start_from_weights(net: torch.nn.Module, config: TrainingConfig, load) -> di
     """Copy the weights of ``config.init_weights`` (``load(path)`` returns a model with a
     ``net``) into ``net`` and return what the model card records of them ({} without one).
 
-    A network with an ``initialise_from(source)`` method copies them itself (v_a's may grow
-    its head, ``PushNet.initialise_from``); it raises ``ValueError`` when it cannot.
-
     Raises:
         MsdmError: when the file's network differs from ``net`` (architecture, grid, head).
     """
     if not config.init_weights:
         return {}
     source = load(config.init_weights).net
-    mismatch = MsdmError(f"init_weights {config.init_weights}: its network {source.config} "
-                         f"differs from the configured one {net.config}")
-    if hasattr(net, "initialise_from"):
-        try:
-            net.initialise_from(source)
-        except ValueError as e:
-            raise mismatch from e
-    elif source.config != net.config:
-        raise mismatch
-    else:
-        net.load_state_dict(source.state_dict())
+    if source.config != net.config:
+        raise MsdmError(f"init_weights {config.init_weights}: its network {source.config} "
+                        f"differs from the configured one {net.config}")
+    net.load_state_dict(source.state_dict())
     card = json.loads(card_path(config.init_weights).read_text())  # verified by ``load``
     training = card.get("training", {})
     return {"file": str(config.init_weights), "sha256": card.get("sha256"),

@@ -1,10 +1,12 @@
-"""Where each column's content came from in a push: the training target of v_a's motion head.
+"""Where each column's content came from in a push: the true motion field of the objects.
 
-A push moves objects; v_a's learned motion (``push_net``, ``learned_motion``) predicts, for
-every (x, y) column of the grid after the push, the in-plane displacement ``d`` from the
-point its content stood at before the push: the post-push column at ``c`` takes the pre-push
-content at ``c - d`` (a backward warp, as ``push_prior`` shoves its corridor). This module
-computes the true ``d`` from the scene before and after a push.
+For every (x, y) column of the grid after a push, the in-plane displacement ``d`` from the
+point its content stood at before the push: the post-push column at ``c`` holds the pre-push
+content at ``c - d`` (a backward warp, as ``push_prior`` shoves its corridor, and
+``push_prior.warp_belief`` applies any such field). This module computes the true ``d`` from
+the scene before and after a push: ``experiments/push_ceiling.py`` warps the belief by it to
+measure what a v_a that knew where every object went would reach, and
+``push_dataset.PushDataset(motion=True)`` serves it beside each push.
 
 * A column that an object occupies after the push (the object of its highest occupied voxel,
   as the top-down semantic map reads it) came from that object's motion: every occupied
@@ -13,7 +15,7 @@ computes the true ``d`` from the scene before and after a push.
   minus the mean (x, y) of those points.
 * A column empty both before and after the push has ``d = 0`` (free space stays free).
 * A column empty after the push but occupied before (vacated, or left by an object that
-  left the workspace) has no source: it is marked unknown, and the loss skips it.
+  left the workspace) has no source: it is marked unknown (``known`` False).
 
 Metres in the shelf frame S; arrays in the grid's ``[x, y]`` order.
 """
@@ -90,8 +92,8 @@ def push_motion_field(record_path: str | Path, grid: VoxelGrid) -> MotionField:
         after = scene_from_dict(record["scene_after"], f"{record_path} scene_after")
         kept = [int(k) for k in record["outcome"]["kept"]]
     except FileNotFoundError as e:
-        raise MsdmError(f"push record {record_path} is missing: the learned motion needs the "
-                        f"scenes before and after each push") from e
+        raise MsdmError(f"push record {record_path} is missing: the motion field needs the "
+                        f"scenes before and after the push") from e
     except (OSError, ValueError, KeyError, TypeError) as e:
         raise MsdmError(f"push record {record_path} cannot be read: {e}") from e
     return motion_field(before, after, kept, grid)

@@ -17,8 +17,7 @@ Input, ``in_channels = 3 Z + K + 7`` channels over (X, Y):
           heights     the fingertip's start and end heights z / 0.4 m, constant planes (2).
           sigma = ``ZETA_SIGMA`` = 2 cm at every voxel size.
 
-Output, ``out_channels = 4 Z + 2`` (``+ 2`` with ``learned_motion``), evidential
-(concentrations >= 1):
+Output, ``out_channels = 4 Z + 2``, evidential (concentrations >= 1):
   the post-push belief  alpha, beta per z bin, residual (``networks.residual_concentration``)
                         over the geometric push prior of ``push_prior``: the pre-push belief
                         with the push corridor's content shoved along by the push length and
@@ -38,14 +37,6 @@ Output, ``out_channels = 4 Z + 2`` (``+ 2`` with ``learned_motion``), evidential
                         against the prior's 0.50. And
   the change Beta       change_alpha, change_beta = softplus(.) + 1 per z bin over "the
                         voxel's occupancy flips".
-  the motion            with ``learned_motion`` only: two channels, the in-plane
-                        displacement, in voxels, that v_a adds to the prior's motion field
-                        (``push_prior.prior_motion``): the residual's base is then the
-                        pre-push belief warped by the sum (``push_prior.warp_belief``), each
-                        column's content taken from where the push brought it from. The
-                        channels start at zero (the prior's own motion) and are trained on
-                        the true motion of the objects (``object_motion``), not through the
-                        warp, which reads the nearest column.
 
 Size: the planner scores K = 10 candidate pushes per decision in one batch. With the default
 ``base_channels = 16``, ``levels = 3`` (0.53 M parameters at 1 cm) that batch took 0.15 s at
@@ -54,7 +45,7 @@ Size: the planner scores K = 10 candidate pushes per decision in one batch. With
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass
 from typing import NamedTuple
 
 import torch
@@ -67,7 +58,7 @@ from msdm_drake.learning.networks import (
     encode_belief,
     residual_concentration,
 )
-from msdm_drake.learning.push_prior import prior_motion, warp_belief
+from msdm_drake.learning.push_prior import push_prior
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -77,8 +68,6 @@ ZETA_SIGMA = 0.02
 _ZETA_PLANES = 6
 #: Output channels of the semantic head: the residual shared by all classes, background's own.
 _SEMANTIC_CHANNELS = 2
-#: Output channels of the learned motion: the displacement's x and y, in voxels.
-_MOTION_CHANNELS = 2
 
 
 class PushTensors(NamedTuple):
@@ -93,14 +82,11 @@ class PushTensors(NamedTuple):
 
 
 class PushNetOutput(NamedTuple):
-    """The post-push belief, the change Beta ``change_alpha``, ``change_beta`` (B, X, Y, Z)
-    and, with ``learned_motion``, the motion field the belief was warped by, ``motion``
-    (B, X, Y, 2), m, in S (the column at c took the pre-push content at c - motion)."""
+    """The post-push belief and the change Beta ``change_alpha``, ``change_beta`` (B, X, Y, Z)."""
 
     belief: BeliefTensors
     change_alpha: Tensor
     change_beta: Tensor
-    motion: Tensor | None = None
 
 
 @dataclass(frozen=True)
@@ -113,8 +99,6 @@ class PushNetConfig:
         num_classes: semantic labels K, background included.
         base_channels: feature channels at full resolution; doubled at each level.
         levels: number of 2x downsamplings.
-        learned_motion: v_a predicts a correction of the prior's motion field (module
-            docstring); False: the prior's motion as it is.
     """
 
     voxel_size: float
@@ -122,7 +106,6 @@ class PushNetConfig:
     num_classes: int = NUM_CLASSES
     base_channels: int = 16
     levels: int = 3
-    learned_motion: bool = False
 
     @property
     def in_channels(self) -> int:
@@ -130,8 +113,7 @@ class PushNetConfig:
 
     @property
     def out_channels(self) -> int:
-        return (4 * self.shape[2] + _SEMANTIC_CHANNELS
-                + (_MOTION_CHANNELS if self.learned_motion else 0))
+        return 4 * self.shape[2] + _SEMANTIC_CHANNELS
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -146,7 +128,6 @@ class PushNetConfig:
             num_classes=int(d["num_classes"]),
             base_channels=int(d["base_channels"]),
             levels=int(d["levels"]),
-            learned_motion=bool(d.get("learned_motion", False)),
         )
 
 
@@ -212,37 +193,10 @@ class PushNet(UNet2d):
         torch.nn.init.zeros_(self.head.weight)
         torch.nn.init.zeros_(self.head.bias)
 
-    def initialise_from(self, source: PushNet) -> None:
-        """Copy ``source``'s weights. A v_a without ``learned_motion`` may initialise one with
-        it: the motion channels of the head start at zero, so the copy predicts what
-        ``source`` predicts.
-
-        Raises:
-            ValueError: when the architectures differ otherwise.
-        """
-        if source.config == self.config:
-            self.load_state_dict(source.state_dict())
-            return
-        if not (self.config.learned_motion and not source.config.learned_motion
-                and replace(self.config, learned_motion=False) == source.config):
-            raise ValueError(f"network {source.config} cannot initialise {self.config}")
-        state = source.state_dict()
-        for name in ("head.weight", "head.bias"):
-            grown = torch.zeros_like(self.state_dict()[name])
-            grown[: state[name].shape[0]] = state[name]
-            state[name] = grown
-        self.load_state_dict(state)
-
     def prior(self, belief: BeliefTensors, zeta: PushTensors) -> BeliefTensors:
-        """The geometric prior post-push belief (``push_prior``), the residual's base without
-        ``learned_motion``."""
-        motion = prior_motion(belief.alpha, belief.beta, zeta.start, zeta.end, self.xs,
-                              self.ys, self.zs)
-        return self._warped(belief, zeta, motion)
-
-    def _warped(self, belief: BeliefTensors, zeta: PushTensors, motion: Tensor) -> BeliefTensors:
-        return BeliefTensors(*warp_belief(belief.alpha, belief.beta, belief.sem, zeta.swept,
-                                          motion, self.xs, self.ys))
+        """The geometric prior post-push belief (``push_prior``), the residual's base."""
+        return BeliefTensors(*push_prior(belief.alpha, belief.beta, belief.sem, zeta.swept,
+                                         zeta.start, zeta.end, self.xs, self.ys, self.zs))
 
     def forward(self, belief: BeliefTensors, zeta: PushTensors) -> PushNetOutput:
         """Belief tensors (B, X, Y, Z) / (B, X, Y, K) and B pushes -> the outputs, batch B."""
@@ -254,15 +208,9 @@ class PushNet(UNet2d):
                           encode_push(zeta, self.xs, self.ys, self.height)), dim=1)
         out = self.trunk(x_in)
         nz = self.config.shape[2]
-        semantic_end = 2 * nz + _SEMANTIC_CHANNELS
-        motion = prior_motion(belief.alpha, belief.beta, zeta.start, zeta.end, self.xs,
-                              self.ys, self.zs)
-        if self.config.learned_motion:
-            motion = motion + self.config.voxel_size * out[..., semantic_end + 2 * nz:]
-        base = self._warped(belief, zeta, motion.detach())
+        base = self.prior(belief, zeta)
         occ = residual_concentration(torch.cat((base.alpha, base.beta), dim=-1), out[..., :2 * nz])
         sem = ordered_semantics(base.sem, out[..., 2 * nz], out[..., 2 * nz + 1])
-        change = F.softplus(out[..., semantic_end:semantic_end + 2 * nz]) + 1.0
+        change = F.softplus(out[..., 2 * nz + _SEMANTIC_CHANNELS:]) + 1.0
         return PushNetOutput(BeliefTensors(alpha=occ[..., :nz], beta=occ[..., nz:], sem=sem),
-                             change[..., :nz], change[..., nz:],
-                             motion if self.config.learned_motion else None)
+                             change[..., :nz], change[..., nz:])

@@ -14,11 +14,7 @@ averaged over the batch:
   ``occupied_weight``);
 * semantics: the post-push Dirichlet against one-hot ``gt_sem_post``;
 * change: the change Beta against ``|gt_occ_post - gt_occ_pre|`` (changed voxels weighted
-  ``changed_weight``);
-* with ``learned_motion``, plus ``motion_weight`` times the motion loss: the Huber loss
-  (threshold 1 voxel) of the predicted motion field against the true one
-  (``object_motion``), in voxels, summed over x and y, the mean over the columns whose source
-  is known, the columns that truly moved by half a voxel or more weighted ``changed_weight``.
+  ``changed_weight``).
 
 Each epoch logs (``logging``, and on the progress bar) the train and validation losses (per
 push) and, on the validation pushes (fixed sequences, no mirroring), the means over pushes of:
@@ -27,9 +23,7 @@ the post-push ground truth; ``val_change_iou`` of ``change_p > 0.5`` against the
 and the "nothing moved" baseline ``val_baseline_occ_iou``, ``val_baseline_occ_ece``,
 ``val_baseline_sem_miou``: the pre-push belief itself against the post-push ground truth;
 and ``val_prior_occ_iou``, ``val_prior_occ_ece``, ``val_prior_sem_miou``: the geometric push
-prior alone (``push_prior``, what an untrained v_a predicts). With ``learned_motion`` also
-``val_motion_error`` and ``val_prior_motion_error``: the mean distance, m, between the
-predicted (the prior's) and the true motion over the columns that truly moved.
+prior alone (``push_prior``, what an untrained v_a predicts).
 A checkpoint is written atomically after every epoch (``train_completion.save_checkpoint``)
 and a run resumes after its last epoch; the weights and model card are written when all
 epochs are done or ``max_minutes`` ran out (checked after each epoch). The same config and
@@ -79,7 +73,6 @@ from msdm_drake.learning.push_dataset import (
 )
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.learning.push_net import PushNet, PushNetOutput, PushTensors
-from msdm_drake.learning.push_prior import prior_motion
 from msdm_drake.learning.training_config import TrainingConfig
 from msdm_drake.learning.weights import sha256_of
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
@@ -92,7 +85,7 @@ _LOG = logging.getLogger(__name__)
 _RESUME_FIELDS = ("completion_weights", "lr", "batch_size", "seed", "anneal_epochs",
                   "max_kl_weight", "base_channels", "levels", "max_views", "min_views",
                   "init_weights", "val_fraction", "split_seed", "occupied_weight",
-                  "changed_weight", "learned_motion", "motion_weight")
+                  "changed_weight")
 
 
 @dataclass
@@ -103,12 +96,7 @@ class PushTrainConfig(TrainingConfig):
     Attributes:
         completion_weights: the trained v_o that builds the pre-push beliefs; empty: the
             naive update (default ``NaiveWeights``) instead.
-        changed_weight: change-loss weight of changed voxels relative to unchanged ones (and
-            motion-loss weight of moved columns relative to still ones).
-        learned_motion: v_a corrects the prior's motion field (``push_net``); it needs the
-            ``push_<i>.json`` records beside the shards. ``init_weights`` may be a v_a
-            without it (its motion starts as the prior's).
-        motion_weight: weight of the motion loss in the per-push loss.
+        changed_weight: change-loss weight of changed voxels relative to unchanged ones.
         validate_every: validate after every this many epochs and after the last one (the
             epochs between log the train loss only): each validation rebuilds every held-out
             push's belief with v_o and scores three beliefs per push.
@@ -117,8 +105,6 @@ class PushTrainConfig(TrainingConfig):
     out_file: str = "models/push.pt"
     completion_weights: str = "models/completion.pt"
     changed_weight: float = 1.0
-    learned_motion: bool = False
-    motion_weight: float = 0.2
     validate_every: int = 1
 
 
@@ -146,18 +132,15 @@ def train_push(config: PushTrainConfig) -> dict:
                         f"be split into training and validation (val_fraction "
                         f"{config.val_fraction})")
     train_set = PushDataset(config.data_dir, train_ids, max_views=config.max_views,
-                            seed=config.seed, augment=True, min_views=config.min_views,
-                            motion=config.learned_motion)
-    val_set = PushDataset(config.data_dir, val_ids, max_views=config.max_views, seed=config.seed,
-                          motion=config.learned_motion)
+                            seed=config.seed, augment=True, min_views=config.min_views)
+    val_set = PushDataset(config.data_dir, val_ids, max_views=config.max_views, seed=config.seed)
     v_o = None
     if config.completion_weights:
         v_o = CompletionModel.load(config.completion_weights, grid)
         v_o.net.eval()
 
     torch.manual_seed(config.seed)
-    model = PushModel.create(grid, base_channels=config.base_channels, levels=config.levels,
-                             learned_motion=config.learned_motion)
+    model = PushModel.create(grid, base_channels=config.base_channels, levels=config.levels)
     initial = start_from_weights(model.net, config, lambda path: PushModel.load(path, grid))
     optimizer = torch.optim.Adam(model.net.parameters(), lr=config.lr)
     start_epoch, history, train_time = resume_checkpoint(
@@ -181,8 +164,7 @@ def train_push(config: PushTrainConfig) -> dict:
                           disable=not config.progress):
             optimizer.zero_grad(set_to_none=True)
             belief = pre_push_beliefs(v_o, batch)
-            loss = _push_losses(model.net(belief, _zeta(batch)), batch, config, kl_weight,
-                                grid.voxel_size)
+            loss = _push_losses(model.net(belief, _zeta(batch)), batch, config, kl_weight)
             loss.mean().backward()
             optimizer.step()
             loss_sum += float(loss.detach().sum())
@@ -248,9 +230,8 @@ def _zeta(batch: PushBatch) -> PushTensors:
 
 
 def _push_losses(out: PushNetOutput, batch: PushBatch, config: PushTrainConfig,
-                 kl_weight: float, voxel_size: float) -> torch.Tensor:
-    """Per-push loss (B,): occupancy and change voxel means + semantic column mean (+ the
-    motion loss with ``learned_motion``); ``voxel_size`` in metres."""
+                 kl_weight: float) -> torch.Tensor:
+    """Per-push loss (B,): occupancy and change voxel means + semantic column mean."""
     dims = (1, 2, 3)
     occ_weight = 1.0 + (config.occupied_weight - 1.0) * batch.gt_occ_post
     occ = evidential_beta_loss(out.belief.alpha, out.belief.beta, batch.gt_occ_post,
@@ -261,15 +242,8 @@ def _push_losses(out: PushNetOutput, batch: PushBatch, config: PushTrainConfig,
     change_weight = 1.0 + (config.changed_weight - 1.0) * change
     chg = evidential_beta_loss(out.change_alpha, out.change_beta, change, kl_weight=kl_weight,
                                weight=change_weight, reduction="none")
-    loss = (occ.sum(dims) / occ_weight.sum(dims) + sem.mean(dim=(1, 2))
+    return (occ.sum(dims) / occ_weight.sum(dims) + sem.mean(dim=(1, 2))
             + chg.sum(dims) / change_weight.sum(dims))
-    if out.motion is None:
-        return loss
-    error = F.huber_loss(out.motion / voxel_size, batch.motion / voxel_size, reduction="none",
-                         delta=1.0).sum(-1)
-    moved = batch.motion.norm(dim=-1) >= 0.5 * voxel_size
-    weight = batch.motion_known * (1.0 + (config.changed_weight - 1.0) * moved)
-    return loss + config.motion_weight * (weight * error).sum((1, 2)) / weight.sum((1, 2))
 
 
 def _validate(net: PushNet, v_o: CompletionModel | None, val_set: PushDataset,
@@ -290,12 +264,8 @@ def _validate(net: PushNet, v_o: CompletionModel | None, val_set: PushDataset,
             pre = pre_push_beliefs(v_o, batch)
             out = net(pre, _zeta(batch))
             prior = net.prior(pre, _zeta(batch))
-            loss_sum += float(_push_losses(out, batch, config, kl_weight, voxel_size).sum())
+            loss_sum += float(_push_losses(out, batch, config, kl_weight).sum())
             change_p = out.change_alpha / (out.change_alpha + out.change_beta)
-            if out.motion is not None:
-                prior_motion_field = prior_motion(pre.alpha, pre.beta, batch.start, batch.end,
-                                                  net.xs, net.ys, net.zs)
-                moved = batch.motion.norm(dim=-1) >= 0.5 * voxel_size
             for i in range(batch.valid.shape[0]):
                 gt_occ = batch.gt_occ_post[i].numpy() > 0.5
                 gt_sem = batch.gt_sem_post[i].numpy()
@@ -314,15 +284,8 @@ def _validate(net: PushNet, v_o: CompletionModel | None, val_set: PushDataset,
                     "val_prior_occ_ece": geometric["occ_ece"],
                     "val_prior_sem_miou": geometric["sem_miou"],
                 })
-                if out.motion is not None and moved[i].any():
-                    true = batch.motion[i][moved[i]]
-                    per_push[-1]["val_motion_error"] = float(
-                        (out.motion[i][moved[i]] - true).norm(dim=-1).mean())
-                    per_push[-1]["val_prior_motion_error"] = float(
-                        (prior_motion_field[i][moved[i]] - true).norm(dim=-1).mean())
-    keys = dict.fromkeys(k for m in per_push for k in m)
     return {"val_loss": loss_sum / len(val_set),
-            **{k: float(np.mean([m[k] for m in per_push if k in m])) for k in keys}}
+            **{k: float(np.mean([m[k] for m in per_push])) for k in per_push[0]}}
 
 
 def _resume_fields(config: PushTrainConfig) -> dict:
@@ -352,9 +315,7 @@ def _model_card(config: PushTrainConfig, manifest, train_ids: list[int], val_ids
         "zeta_encoding": "swept mask per z bin; start / end blobs, path direction field, "
                          "start / end heights (push_net)",
         "residual_base": "geometric push prior: corridor shoved by the push length past "
-                         "contact, swept voxels free (push_prior)"
-                         + ("; its motion field corrected by v_a's learned motion"
-                            if config.learned_motion else ""),
+                         "contact, swept voxels free (push_prior)",
         "training": {**asdict(config), "epochs_completed": result["epochs_completed"],
                      "stopped_early": result["stopped_early"],
                      **training_time_fields(result["train_time_s"], initial)},

@@ -1,5 +1,5 @@
-"""v_a's learned motion: the true motion field of a push, the warp it drives, the network's
-motion head and its training."""
+"""The true motion field of a push (``object_motion``), the warp it drives (``push_prior``)
+and the push dataset serving it."""
 
 import json
 
@@ -8,7 +8,6 @@ import pytest
 import torch
 
 from msdm_drake.errors import MsdmError
-from msdm_drake.learning.checkpoints import start_from_weights
 from msdm_drake.learning.object_motion import motion_field, push_motion_field
 from msdm_drake.learning.push_dataset import (
     PushDataset,
@@ -16,11 +15,7 @@ from msdm_drake.learning.push_dataset import (
     write_push_manifest,
     write_push_shard,
 )
-from msdm_drake.learning.push_model import PushModel
-from msdm_drake.learning.push_net import PushNet, PushNetConfig, PushTensors
-from msdm_drake.learning.networks import BeliefTensors
-from msdm_drake.learning.push_prior import prior_motion, warp_belief
-from msdm_drake.learning.train_push import PushTrainConfig, pre_push_beliefs, train_push
+from msdm_drake.learning.push_prior import warp_belief
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
@@ -95,7 +90,7 @@ def test_warping_the_truth_by_the_true_motion_gives_the_truth_after_the_push():
     assert occupancy_iou(p, post) > 0.85 > occupancy_iou(pre.astype(float), post)
 
 
-# --- a push dataset with records, the motion head and its training ------------------------
+# --- a push dataset with records ---------------------------------------------------------
 
 def _sample(rng):
     """One box pushed along +y (with a little turn) by a fingertip at z bin 1."""
@@ -167,68 +162,3 @@ def test_the_dataset_serves_the_motion_field_mirrored_with_the_push(dataset):
     batch = collate_pushes([data[0], data[1]])
     assert batch.motion.shape == (2,) + GRID.shape[:2] + (2,)
     assert collate_pushes([PushDataset(dataset)[0]]).motion is None
-
-
-def _net(learned_motion, seed=0):
-    torch.manual_seed(seed)
-    return PushNet(PushNetConfig(voxel_size=GRID.voxel_size, shape=GRID.shape, base_channels=8,
-                                 levels=2, learned_motion=learned_motion))
-
-
-def test_a_motion_head_grown_from_a_v_a_without_one_predicts_what_it_did(dataset):
-    source, grown = _net(False), _net(True, seed=1)
-    with torch.no_grad():   # a trained head is not zero
-        source.head.weight.normal_(0.0, 0.01)
-        source.head.bias.normal_(0.0, 0.01)
-    grown.initialise_from(source)
-    batch = collate_pushes([PushDataset(dataset)[i] for i in range(3)])
-    belief = BeliefTensors(1 + 3 * batch.gt_occ_pre, 4 - 3 * batch.gt_occ_pre,
-                           torch.ones(batch.gt_sem_pre.shape + (NUM_CLASSES,)))
-    zeta = PushTensors(batch.swept, batch.start, batch.end)
-    with torch.no_grad():
-        want, got = source(belief, zeta), grown(belief, zeta)
-    for a, b in zip(want.belief, got.belief):
-        assert torch.equal(a, b)
-    assert want.motion is None and got.motion.shape == (3,) + GRID.shape[:2] + (2,)
-    with pytest.raises(ValueError, match="cannot initialise"):
-        source.initialise_from(grown)
-
-
-def test_start_from_weights_refuses_another_architecture(tmp_path):
-    small = PushModel(_net(True))
-    small.save(tmp_path / "a.pt", {})
-    other = PushModel(PushNet(PushNetConfig(voxel_size=GRID.voxel_size, shape=GRID.shape,
-                                            base_channels=4, levels=2, learned_motion=True)))
-    config = PushTrainConfig(data_dir=str(tmp_path), init_weights=str(tmp_path / "a.pt"))
-    with pytest.raises(MsdmError, match="differs from the configured one"):
-        start_from_weights(other.net, config, lambda p: PushModel.load(p, GRID))
-    assert PushModel.load(tmp_path / "a.pt", GRID).net.config.learned_motion
-
-
-def test_training_the_motion_head_brings_its_motion_closer_to_the_truth(dataset, tmp_path):
-    source, out = tmp_path / "plain.pt", tmp_path / "motion.pt"
-    PushModel(_net(False)).save(source, {})
-    result = train_push(PushTrainConfig(
-        data_dir=str(dataset), out_file=str(out), completion_weights="",
-        init_weights=str(source), epochs=30, lr=3e-3, batch_size=2, seed=0, anneal_epochs=0,
-        base_channels=8, levels=2, val_fraction=0.25, max_views=4, progress=False,
-        learned_motion=True, motion_weight=2.0, changed_weight=50.0, validate_every=30))
-    assert result["history"][-1]["train_loss"] < result["history"][0]["train_loss"]
-    assert "val_motion_error" in result and "val_prior_motion_error" in result
-    card = json.loads((tmp_path / "motion.json").read_text())
-    assert "learned motion" in card["residual_base"]
-    # On the pushes it was trained on, the motion head corrects the prior's motion.
-    trained = PushModel.load(out, GRID).net.eval()
-    batch = collate_pushes([PushDataset(dataset, motion=True)[i] for i in range(8)])
-    belief = pre_push_beliefs(None, batch)
-    zeta = PushTensors(batch.swept, batch.start, batch.end)
-    with torch.no_grad():
-        motion = trained(belief, zeta).motion
-    prior = prior_motion(belief.alpha, belief.beta, batch.start, batch.end, trained.xs,
-                         trained.ys, trained.zs)
-    moved = batch.motion.norm(dim=-1) >= 0.5 * GRID.voxel_size
-
-    def error(field):
-        return float((field - batch.motion)[moved].norm(dim=-1).mean())
-
-    assert error(motion) < 0.9 * error(prior)
