@@ -40,7 +40,6 @@ import numpy as np
 import torch
 
 from msdm_drake.errors import MsdmError
-from msdm_drake.learning.object_motion import push_motion_field
 from msdm_drake.learning.map_dataset import (
     MapManifest,
     SequenceDataset,
@@ -50,6 +49,7 @@ from msdm_drake.learning.map_dataset import (
     to_float16,
     write_manifest,
 )
+from msdm_drake.learning.object_motion import push_motion_field
 from msdm_drake.mapping.grid import VoxelGrid
 
 PUSHES_FORMAT = "msdm-pushes/1"
