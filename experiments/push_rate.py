@@ -1,9 +1,10 @@
-"""How often msdm pushes, and what it costs the map, over γ (Eq. 4) and the pushes' direction,
-on a folder of scenes (issue #5's push-rate target against its IoU target).
+"""How often msdm pushes, and what it costs the map, over γ (Eq. 4) and the pushes' direction
+and length, on a folder of scenes (issue #5's push-rate target against its IoU target).
 
-For every γ of ``--gammas`` and every ``min_push_angle_deg`` of ``--angles`` it runs one
-``msdm evaluate`` batch of the msdm agent (one episode per scene, budget 10, the stop on,
-kinematic view moves), with ``diagrams/episode.yaml`` and only those two settings changed,
+For every γ of ``--gammas``, every ``min_push_angle_deg`` of ``--angles`` and every
+``max_length`` of ``--max-lengths`` it runs one ``msdm evaluate`` batch of the msdm agent
+(one episode per scene, budget 10, the stop on, kinematic view moves), with
+``diagrams/episode.yaml`` and only those settings changed,
 and one batch of msm as the reference; then writes per setting the mean final occupancy IoU,
 the episodes with a push step, and how many of those ended more than 0.005 above / below
 msm. The README's table ("Pushes and the map"), on the tuning scenes the evaluation never
@@ -12,10 +13,16 @@ sees, about 15 min on 2 cores:
     python experiments/scenes/make_handcrafted.py --first-seed 100000 --count 20 \\
         --out data/handcrafted_tuning
     python experiments/push_rate.py --scenes data/handcrafted_tuning --out experiments/push_rate.json
+
+and the shorter pushes (``experiments/push_rate_length.json``, about 12 min):
+
+    python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 0.9,0.8 \
+        --angles 0 --max-lengths 0.08,0.05 --out experiments/push_rate_length.json
 """
 
 import argparse
 import copy
+import itertools
 import subprocess
 import sys
 import tempfile
@@ -62,6 +69,8 @@ def main() -> None:
     parser.add_argument("--scenes", type=Path, required=True, help="folder of scene files")
     parser.add_argument("--gammas", default="1.1,0.9,0.8,0.7")
     parser.add_argument("--angles", default="0,70", help="min_push_angle_deg values, degrees")
+    parser.add_argument("--max-lengths", default="0.15",
+                        help="push_sampler.max_length values, metres (min_length stays 0.05)")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
@@ -72,16 +81,19 @@ def main() -> None:
         msm = _batch(folder, "msm", "msm", args.scenes, base, args.workers)
         reference = {r["scene"]: r["final"]["occ_iou"] for r in msm}
         out["msm_mean_occ_iou"] = float(np.mean(list(reference.values())))
-        for gamma in (float(g) for g in args.gammas.split(",")):
-            for angle in (float(a) for a in args.angles.split(",")):
-                episode = copy.deepcopy(base)
-                episode["policy"]["gamma"] = gamma
-                episode["policy"].setdefault("push_sampler", {})["min_push_angle_deg"] = angle
-                records = _batch(folder, f"msdm_g{gamma}_a{angle}", "msdm", args.scenes,
-                                 episode, args.workers)
-                row = {"gamma": gamma, "min_push_angle_deg": angle, **summary(records, reference)}
-                print(row, flush=True)
-                out["settings"].append(row)
+        for gamma, angle, length in itertools.product(
+                *(map(float, values.split(",")) for values in
+                  (args.gammas, args.angles, args.max_lengths))):
+            episode = copy.deepcopy(base)
+            episode["policy"]["gamma"] = gamma
+            sampler = episode["policy"].setdefault("push_sampler", {})
+            sampler["min_push_angle_deg"], sampler["max_length"] = angle, length
+            records = _batch(folder, f"msdm_g{gamma}_a{angle}_l{length}", "msdm", args.scenes,
+                             episode, args.workers)
+            row = {"gamma": gamma, "min_push_angle_deg": angle, "max_length": length,
+                   **summary(records, reference)}
+            print(row, flush=True)
+            out["settings"].append(row)
     write_json_atomic(args.out, out)
 
 
