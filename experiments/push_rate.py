@@ -15,7 +15,7 @@ sees, about 15 min on 2 cores:
     python experiments/push_rate.py --scenes data/handcrafted_tuning --out experiments/push_rate.json
 
 and the shorter pushes (``experiments/push_rate_length.json`` holds the settings of these two
-runs, whose msm references are equal; about 12 and 8 min):
+runs, whose msm references agree to 1e-16; about 12 and 8 min):
 
     python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 0.9,0.8 \
         --angles 0 --max-lengths 0.08,0.05 --out experiments/push_rate_length.json
