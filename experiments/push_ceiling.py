@@ -11,9 +11,9 @@ post-push occupancy IoU of:
   ``push_prior``;
 * ``true_motion``: the belief warped by the true motion of the objects (``object_motion``:
   every column takes the content of the column it truly came from, ``warp_belief``), the
-  swept voxels freed, and the columns the objects vacated given the swept voxels' free
-  evidence too: what a v_a that knew where every object went, and the shape v_o gave it,
-  would predict;
+  swept voxels freed as in ``push_prior``, and every voxel of the columns the objects vacated
+  made free with all its evidence (alpha 1, beta alpha + beta - 1): what a v_a that knew
+  where every object went and what it left, and the shapes v_o gave them, would predict;
 * ``true_motion_no_clearing``: the same without freeing the vacated columns (they keep their
   content): a perfect motion field, and no more;
 * ``oracle``: the pre-push belief with every voxel whose occupancy truly changed set to the
@@ -22,7 +22,7 @@ post-push occupancy IoU of:
 each from the belief of the shipped v_o (``belief``) and from the pre-push ground truth
 itself as a near-certain belief (``truth``).
 
-    python experiments/push_ceiling.py > experiments/push_ceiling.json     # about 1.5 min (400 pushes)
+    python experiments/push_ceiling.py > experiments/push_ceiling.json     # about 4 min (400 pushes)
 
 (``push_ceiling.json`` was made with the v_o the v_a before the shipped one was trained with,
 before the two ``true_motion`` rules existed; ``push_ceiling_shipped_v_o.json`` is this
@@ -107,10 +107,8 @@ def main() -> None:
                 corridor = (ca / (ca + cb)).numpy()
                 ma, mb, _ = warp_belief(alpha, beta, belief.sem, batch.swept, batch.motion, xs, ys)
                 moved = (ma / (ma + mb)).numpy()
-                vacated = (1.0 - batch.motion_known)[..., None].bool().expand_as(ma)
-                ma = torch.where(vacated, 1.0 + KEEP * (ma - 1.0), ma)
-                mb = mb + SWEPT_FREE * vacated.to(mb.dtype)
-                moved_cleared = (ma / (ma + mb)).numpy()
+                vacated = (batch.motion_known < 0.5)[..., None].expand_as(ma)
+                moved_cleared = torch.where(vacated, 1.0 / (ma + mb), ma / (ma + mb)).numpy()
                 for i in range(alpha.shape[0]):
                     a, b = alpha[i].numpy(), beta[i].numpy()
                     pre = batch.gt_occ_pre[i].numpy() > 0.5
