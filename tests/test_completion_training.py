@@ -3,6 +3,7 @@
 import json
 from pathlib import Path
 
+from column_views import column_views
 import numpy as np
 import pytest
 import torch
@@ -45,16 +46,7 @@ def _scene(rng):
         w, d, h = rng.integers(3, 8), rng.integers(3, 6), rng.integers(3, nz - 4)
         occ[x0:x0 + w, y0:y0 + d, :h] = 1
         sem[x0:x0 + w, y0:y0 + d] = rng.integers(1, NUM_CLASSES)
-    top = np.where(occ.any(2), nz - 1 - np.argmax(occ[:, :, ::-1], axis=2), -1)
-    z = np.arange(nz)
-    hits = np.zeros((NUM_VIEWS,) + GRID.shape, np.float32)
-    free = np.zeros_like(hits)
-    votes = np.zeros((NUM_VIEWS, nx, ny, NUM_CLASSES), np.float32)
-    for v in range(NUM_VIEWS):
-        seen = rng.random((nx, ny)) < 0.4
-        hits[v] = seen[..., None] & (z[None, None] == top[..., None])
-        free[v] = seen[..., None] & (z[None, None] > top[..., None])
-        votes[v][seen, sem[seen]] = 1.0
+    hits, free, votes = column_views(rng, occ, sem, NUM_VIEWS, 0.4)
     return dict(gt_occ=occ, gt_sem=sem, hits=hits, free=free, sem=votes,
                 views=np.arange(NUM_VIEWS))
 

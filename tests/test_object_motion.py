@@ -3,6 +3,7 @@ and the push dataset serving it."""
 
 import json
 
+from column_views import column_views
 import numpy as np
 import pytest
 import torch
@@ -98,18 +99,8 @@ def _sample(rng):
     shift, yaw = rng.uniform(0.04, 0.08), rng.uniform(0.0, 20.0)
     before, after = _box(x, y), _box(x, y + shift, yaw)
     gt = {s: ground_truth(scene, GRID) for s, scene in (("pre", before), ("post", after))}
-    nx, ny, nz = GRID.shape
-    top = np.where(gt["pre"].occupancy.any(2), nz - 1 - np.argmax(
-        gt["pre"].occupancy[:, :, ::-1], axis=2), -1)
-    z = np.arange(nz)
-    hits = np.zeros((NUM_VIEWS,) + GRID.shape, np.float32)
-    free = np.zeros_like(hits)
-    votes = np.zeros((NUM_VIEWS, nx, ny, NUM_CLASSES), np.float32)
-    for v in range(NUM_VIEWS):
-        seen = rng.random((nx, ny)) < 0.6
-        hits[v] = seen[..., None] & (z[None, None] == top[..., None])
-        free[v] = seen[..., None] & (z[None, None] > top[..., None])
-        votes[v][seen, gt["pre"].semantic[seen]] = 1.0
+    hits, free, votes = column_views(rng, gt["pre"].occupancy, gt["pre"].semantic, NUM_VIEWS,
+                                     0.6)
     xs, ys, zs = GRID.axis_centres()
     i = int(np.argmin(np.abs(xs - x)))
     j0 = int(np.argmin(np.abs(ys - (y - 0.05))))

@@ -3,6 +3,7 @@
 import json
 from pathlib import Path
 
+from column_views import column_views
 import numpy as np
 import pytest
 import torch
@@ -54,16 +55,7 @@ def _push_sample(rng, grid=GRID):
     xc = x0 + w // 2
     swept = np.zeros(grid.shape, bool)
     swept[xc, y0 - 1:y0 + shift, 0:3] = True
-    top = np.where(occ["pre"].any(2), h - 1, -1)
-    z = np.arange(nz)
-    hits = np.zeros((NUM_VIEWS,) + grid.shape, np.float32)
-    free = np.zeros_like(hits)
-    votes = np.zeros((NUM_VIEWS, nx, ny, NUM_CLASSES), np.float32)
-    for v in range(NUM_VIEWS):
-        seen = rng.random((nx, ny)) < 0.5
-        hits[v] = seen[..., None] & (z[None, None] == top[..., None])
-        free[v] = seen[..., None] & (z[None, None] > top[..., None])
-        votes[v][seen, sem["pre"][seen]] = 1.0
+    hits, free, votes = column_views(rng, occ["pre"], sem["pre"], NUM_VIEWS, 0.5)
     return dict(gt_occ_pre=occ["pre"], gt_occ_post=occ["post"], gt_sem_pre=sem["pre"],
                 gt_sem_post=sem["post"], hits=hits, free=free, sem=votes,
                 views=np.arange(NUM_VIEWS), swept=swept, start=_centre(grid, xc, y0 - 1, 1),

@@ -30,7 +30,7 @@ import numpy as np
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.mapping.ground_truth import ground_truth
+from msdm_drake.mapping.ground_truth import ground_truth, top_label, top_occupied
 from msdm_drake.scene.scene_file import Scene, scene_from_dict
 
 
@@ -63,8 +63,7 @@ def motion_field(before: Scene, after: Scene, kept: list[int] | tuple[int, ...],
     displacement = np.zeros(grid.shape[:2] + (2,), dtype=np.float32)
     occupied_after = gt_after.occupancy.any(axis=2)
     known = ~(gt_before.occupancy.any(axis=2) & ~occupied_after)
-    top = grid.shape[2] - 1 - np.argmax(gt_after.occupancy[:, :, ::-1], axis=2)
-    top_object = np.take_along_axis(gt_after.objects, top[..., None], axis=2)[..., 0]
+    top_object = top_label(gt_after.objects, top_occupied(gt_after.occupancy), -1)
     for k, index in enumerate(kept):
         X_before_after = before.objects[index].X_SO.multiply(after.objects[k].X_SO.inverse())
         T = X_before_after.GetAsMatrix4()

@@ -33,12 +33,22 @@ class GroundTruth:
     semantic: np.ndarray
 
 
+def top_occupied(occupancy: np.ndarray) -> np.ndarray:
+    """(X, Y) int, the z index of each column's highest occupied voxel of an [x, y, z]
+    occupancy; -1 in an empty column."""
+    top = occupancy.shape[2] - 1 - np.argmax(occupancy[:, :, ::-1], axis=2)
+    return np.where(occupancy.any(axis=2), top, -1)
+
+
+def top_label(labels: np.ndarray, top: np.ndarray, empty: int) -> np.ndarray:
+    """(X, Y) the label of each column's voxel ``top`` (``top_occupied``), ``empty`` where it
+    is -1."""
+    label = np.take_along_axis(labels, np.maximum(top, 0)[..., None], axis=2)[..., 0]
+    return np.where(top >= 0, label, empty)
+
+
 def _top_down(classes: np.ndarray) -> np.ndarray:
-    occupied = classes > 0
-    nz = classes.shape[2]
-    top = nz - 1 - np.argmax(occupied[:, :, ::-1], axis=2)
-    sem = np.take_along_axis(classes, top[..., None], axis=2)[..., 0]
-    return np.where(occupied.any(axis=2), sem, 0).astype(np.uint8)
+    return top_label(classes, top_occupied(classes > 0), 0).astype(np.uint8)
 
 
 def ground_truth(scene: Scene, grid: VoxelGrid, catalog: Catalog = DEFAULT_CATALOG) -> GroundTruth:
