@@ -58,19 +58,20 @@ def compare(scene_path: Path, config, budget: int, folder: Path,
             station: ShelfStation) -> dict | None:
     """One scene's row, or None when msdm did not push there."""
     left_path = folder / f"{scene_path.stem}_left.yaml"
-    msdm = run_episode(scene_path, "msdm", budget, 0, config, save_scene_to=left_path)
+    scene = load_scene(scene_path)
+    msdm = run_episode(scene, "msdm", budget, 0, config, save_scene_to=left_path)
     pushes = [i for i, s in enumerate(msdm["steps"]) if s["action"] == "push"]
     if not pushes:
         return None
     left = load_scene(left_path, check_geometry=False)
     off_shelf = [o["index"] for o in msdm["final"]["objects_off_shelf"]]
-    hidden = hidden_after(load_scene(scene_path), left, off_shelf, station)
+    hidden = hidden_after(scene, left, off_shelf, station)
     again = folder / f"{scene_path.stem}_again.yaml"
     on_left = run_episode(left, "msm", budget, 0, config, save_scene_to=again)
     settled = load_scene(again, check_geometry=False).objects
     moved = (None if len(settled) != len(left.objects) else  # one fell off the shelf
              max(np.linalg.norm(np.subtract(a.xyz, b.xyz)) for a, b in zip(settled, left.objects)))
-    undisturbed = run_episode(scene_path, "msm", budget, 0, config)
+    undisturbed = run_episode(scene, "msm", budget, 0, config)
     return {"scene": scene_path.stem, "pushes": len(pushes),
             "msdm_after_last_push": _ious(msdm, pushes[-1] + 1),
             "msm_on_left_scene": _ious(on_left), "msm_on_scene": _ious(undisturbed),
