@@ -9,6 +9,9 @@ post-push occupancy IoU of:
   volume touches is shifted along the push, by whole voxels, until it clears the swept
   volume; the voxels it left swap alpha and beta, the swept voxels are freed as in
   ``push_prior``;
+* ``planar``: the prior of a v_a trained with ``prior: planar``: the belief warped by a planar
+  rigid-body rollout of the push over the belief's objects (``planar_rollout``), the swept
+  voxels and the columns the objects left freed (``push_prior.planar_push_prior``);
 * ``true_motion``: the belief warped by the true motion of the objects (``object_motion``:
   every column takes the content of the column it truly came from, ``warp_belief``), the
   swept voxels freed as in ``push_prior``, and every voxel of the columns the objects vacated
@@ -34,6 +37,7 @@ import json
 
 import numpy as np
 import torch
+import torch.nn.functional as F
 from scipy import ndimage
 from torch.utils.data import DataLoader
 
@@ -44,7 +48,13 @@ from msdm_drake.learning.push_dataset import (
     collate_pushes,
     read_push_manifest,
 )
-from msdm_drake.learning.push_prior import KEEP, SWEPT_FREE, push_prior, warp_belief
+from msdm_drake.learning.push_prior import (
+    KEEP,
+    SWEPT_FREE,
+    planar_push_prior,
+    push_prior,
+    warp_belief,
+)
 from msdm_drake.learning.train_push import pre_push_beliefs
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.metrics import occupancy_iou
@@ -99,13 +109,17 @@ def main() -> None:
     with torch.no_grad():
         for batch in loader:
             belief = pre_push_beliefs(v_o, batch)
-            truth = (1 + 100 * batch.gt_occ_pre, 1 + 100 * (1 - batch.gt_occ_pre))
-            for source, (alpha, beta) in (("belief", (belief.alpha, belief.beta)),
-                                          ("truth", truth)):
-                ca, cb, _ = push_prior(alpha, beta, belief.sem, batch.swept, batch.start,
+            truth = (1 + 100 * batch.gt_occ_pre, 1 + 100 * (1 - batch.gt_occ_pre),
+                     1 + 100 * F.one_hot(batch.gt_sem_pre, belief.sem.shape[-1]).float())
+            for source, (alpha, beta, sem) in (
+                    ("belief", (belief.alpha, belief.beta, belief.sem)), ("truth", truth)):
+                ca, cb, _ = push_prior(alpha, beta, sem, batch.swept, batch.start,
                                        batch.end, xs, ys, zs)
+                pa, pb, _ = planar_push_prior(alpha, beta, sem, batch.swept, batch.start,
+                                              batch.end, grid)
+                planar = (pa / (pa + pb)).numpy()
                 corridor = (ca / (ca + cb)).numpy()
-                ma, mb, _ = warp_belief(alpha, beta, belief.sem, batch.swept, batch.motion, xs, ys)
+                ma, mb, _ = warp_belief(alpha, beta, sem, batch.swept, batch.motion, xs, ys)
                 moved = (ma / (ma + mb)).numpy()
                 vacated = (batch.motion_known < 0.5)[..., None].expand_as(ma)
                 moved_cleared = torch.where(vacated, 1.0 / (ma + mb), ma / (ma + mb)).numpy()
@@ -115,12 +129,13 @@ def main() -> None:
                     post = batch.gt_occ_post[i].numpy() > 0.5
                     p = a / (a + b)
                     oracle = np.where(pre != post, post, p)
-                    pa, pb = push_out(a, b, batch.swept[i].numpy(), batch.start[i].numpy(),
+                    oa, ob = push_out(a, b, batch.swept[i].numpy(), batch.start[i].numpy(),
                                       batch.end[i].numpy())
                     rows[source].append({
                         "nothing": occupancy_iou(p, post),
                         "corridor": occupancy_iou(corridor[i], post),
-                        "push_out": occupancy_iou(pa / (pa + pb), post),
+                        "push_out": occupancy_iou(oa / (oa + ob), post),
+                        "planar": occupancy_iou(planar[i], post),
                         "true_motion": occupancy_iou(moved_cleared[i], post),
                         "true_motion_no_clearing": occupancy_iou(moved[i], post),
                         "oracle": occupancy_iou(oracle, post)})

@@ -24,7 +24,8 @@ from msdm_drake.learning.push_dataset import (
 )
 from msdm_drake.learning.push_model import PushModel, PushParams
 from msdm_drake.learning.push_net import ZETA_SIGMA, PushTensors, encode_push
-from msdm_drake.learning.push_prior import push_prior
+from msdm_drake.learning.push_net import PushNetConfig
+from msdm_drake.learning.push_prior import planar_push_prior, push_prior
 from msdm_drake.learning.train_push import PushTrainConfig, train_push
 from msdm_drake.learning.weights import card_path
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
@@ -351,6 +352,38 @@ def test_untrained_push_model_predicts_the_geometric_prior():
     alpha, beta, sem = (residual_concentration(t, torch.zeros_like(t)) for t in (alpha, beta, sem))
     np.testing.assert_allclose(post.p_occupied(), (alpha / (alpha + beta))[0].numpy(), atol=1e-4)
     np.testing.assert_allclose(post.sem, sem[0].numpy(), rtol=1e-4)
+
+
+def test_untrained_planar_push_model_predicts_the_planar_prior():
+    model = PushModel.create(GRID, base_channels=8, levels=2, prior="planar")
+    belief = _random_belief(GRID, 2)
+    belief.alpha += 0.5
+    belief.beta += 0.5
+    belief.sem += 0.5
+    zeta = _params(GRID, 1)
+    post, _ = model.predict(belief, zeta)
+    alpha, beta, _ = planar_push_prior(
+        *(torch.from_numpy(a)[None] for a in (belief.alpha, belief.beta, belief.sem)),
+        *(torch.from_numpy(a.astype(np.float32))[None]
+          for a in (zeta.swept, zeta.start_S, zeta.end_S)), GRID)
+    alpha, beta = (residual_concentration(t, torch.zeros_like(t)) for t in (alpha, beta))
+    np.testing.assert_allclose(post.p_occupied(), (alpha / (alpha + beta))[0].numpy(), atol=1e-4)
+
+
+def test_the_prior_is_named_in_the_weights_and_a_fine_tune_may_change_it(dataset, trained,
+                                                                         tmp_path):
+    corridor_file, _ = trained
+    config = PushModel.load(corridor_file).net.config.to_dict()
+    assert config["prior"] == "corridor"
+    del config["prior"]  # weights written before the planar prior
+    assert PushNetConfig.from_dict(config).prior == "corridor"
+    with pytest.raises(ValueError, match="prior must be one of corridor, planar, got 'ahead'"):
+        PushNetConfig.from_dict({**config, "prior": "ahead"})
+    out = tmp_path / "planar.pt"
+    train_push(_config(dataset, out, epochs=1, prior="planar", init_weights=str(corridor_file)))
+    assert PushModel.load(out).net.config.prior == "planar"
+    with pytest.raises(MsdmError, match="training config: prior must be one of"):
+        train_push(_config(dataset, tmp_path / "x.pt", prior="ahead"))
 
 
 def test_semantic_head_keeps_the_order_of_the_object_classes():

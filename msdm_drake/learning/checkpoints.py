@@ -9,6 +9,7 @@ match; ``resume_checkpoint`` refuses, with an ``MsdmError`` naming the file, any
 """
 
 import json
+import operator
 from pathlib import Path
 
 import torch
@@ -39,9 +40,12 @@ def save_checkpoint(path: Path, *, epoch: int, net: torch.nn.Module,
     )
 
 
-def start_from_weights(net: torch.nn.Module, config: TrainingConfig, load) -> dict:
+def start_from_weights(net: torch.nn.Module, config: TrainingConfig, load,
+                       same_weights=operator.eq) -> dict:
     """Copy the weights of ``config.init_weights`` (``load(path)`` returns a model with a
     ``net``) into ``net`` and return what the model card records of them ({} without one).
+    ``same_weights(source_config, net_config)`` says whether the file's weights fit ``net``
+    (default: equal network configs).
 
     Raises:
         MsdmError: when the file's network differs from ``net`` (architecture, grid, head).
@@ -49,7 +53,7 @@ def start_from_weights(net: torch.nn.Module, config: TrainingConfig, load) -> di
     if not config.init_weights:
         return {}
     source = load(config.init_weights).net
-    if source.config != net.config:
+    if not same_weights(source.config, net.config):
         raise MsdmError(f"init_weights {config.init_weights}: its network {source.config} "
                         f"differs from the configured one {net.config}")
     net.load_state_dict(source.state_dict())

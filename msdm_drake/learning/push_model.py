@@ -58,11 +58,12 @@ class PushModel:
         self.net = net
 
     @classmethod
-    def create(cls, grid: VoxelGrid, *, base_channels: int = 16, levels: int = 3) -> PushModel:
+    def create(cls, grid: VoxelGrid, *, base_channels: int = 16, levels: int = 3,
+               prior: str = "corridor") -> PushModel:
         """A freshly initialised model (seed torch first for reproducible weights)."""
         return cls(PushNet(PushNetConfig(voxel_size=grid.voxel_size, shape=grid.shape,
                                          num_classes=NUM_CLASSES, base_channels=base_channels,
-                                         levels=levels)))
+                                         levels=levels, prior=prior)))
 
     @property
     def voxel_size(self) -> float:
@@ -79,7 +80,7 @@ class PushModel:
         return {"kind": MODEL_KIND, "voxel_size": cfg.voxel_size, "shape": list(cfg.shape),
                 "num_classes": cfg.num_classes, "evidential": True,
                 "architecture": {"name": ARCHITECTURE, "base_channels": cfg.base_channels,
-                                 "levels": cfg.levels}}
+                                 "levels": cfg.levels, "prior": cfg.prior}}
 
     def save(self, path: str | os.PathLike, card: dict) -> dict:
         """Write the weights file and its model card (``card`` adds the trainer's fields)."""

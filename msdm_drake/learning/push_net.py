@@ -19,10 +19,14 @@ Input, ``in_channels = 3 Z + K + 7`` channels over (X, Y):
 
 Output, ``out_channels = 4 Z + 2``, evidential (concentrations >= 1):
   the post-push belief  alpha, beta per z bin, residual (``networks.residual_concentration``)
-                        over the geometric push prior of ``push_prior``: the pre-push belief
-                        with the push corridor's content shoved along by the push length and
-                        the swept voxels made free. The head starts at zero, so an untrained
-                        v_a predicts that prior and training learns what it misses. (A
+                        over a push prior (``PushNetConfig.prior``): ``corridor``, the pre-push
+                        belief with the push corridor's content shoved along by the push
+                        length and the swept voxels made free (``push_prior.push_prior``), or
+                        ``planar``, the belief's objects moved as a planar rigid-body rollout
+                        of the push moves them, the swept voxels and the columns they left
+                        made free (``push_prior.planar_push_prior``). The head starts at zero,
+                        so an untrained v_a predicts its prior and training learns what it
+                        misses. (A
                         residual over the pre-push belief itself, "nothing moved", learnt next
                         to nothing from 179 pushes: val IoU 0.519 against its base's 0.516, and
                         left every push worth no more than the best view now.)
@@ -58,7 +62,7 @@ from msdm_drake.learning.networks import (
     encode_belief,
     residual_concentration,
 )
-from msdm_drake.learning.push_prior import push_prior
+from msdm_drake.learning.push_prior import planar_push_prior, push_prior
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -66,6 +70,8 @@ from msdm_drake.mapping.grid import VoxelGrid
 ZETA_SIGMA = 0.02
 #: Number of zeta channels besides the per-z-bin swept mask.
 _ZETA_PLANES = 6
+#: The priors a push net can start from (``PushNetConfig.prior``).
+PRIORS = ("corridor", "planar")
 #: Output channels of the semantic head: the residual shared by all classes, background's own.
 _SEMANTIC_CHANNELS = 2
 
@@ -99,6 +105,8 @@ class PushNetConfig:
         num_classes: semantic labels K, background included.
         base_channels: feature channels at full resolution; doubled at each level.
         levels: number of 2x downsamplings.
+        prior: the residual's base: ``"corridor"`` (``push_prior.push_prior``) or
+            ``"planar"`` (``push_prior.planar_push_prior``, a planar rollout of the push).
     """
 
     voxel_size: float
@@ -106,6 +114,12 @@ class PushNetConfig:
     num_classes: int = NUM_CLASSES
     base_channels: int = 16
     levels: int = 3
+    prior: str = "corridor"
+
+    def __post_init__(self):
+        if self.prior not in PRIORS:
+            raise ValueError(f"push net: prior must be one of {', '.join(PRIORS)}, got "
+                             f"{self.prior!r}")
 
     @property
     def in_channels(self) -> int:
@@ -128,6 +142,7 @@ class PushNetConfig:
             num_classes=int(d["num_classes"]),
             base_channels=int(d["base_channels"]),
             levels=int(d["levels"]),
+            prior=str(d.get("prior", "corridor")),  # weights from before the planar prior
         )
 
 
@@ -185,6 +200,7 @@ class PushNet(UNet2d):
             raise ValueError(f"push net shape {config.shape} is not the grid of voxel size "
                              f"{config.voxel_size} m ({grid.shape})")
         self.config = config
+        self.grid = grid
         xs, ys, zs = grid.axis_centres()
         self.register_buffer("xs", torch.as_tensor(xs, dtype=torch.float32), persistent=False)
         self.register_buffer("ys", torch.as_tensor(ys, dtype=torch.float32), persistent=False)
@@ -194,7 +210,10 @@ class PushNet(UNet2d):
         torch.nn.init.zeros_(self.head.bias)
 
     def prior(self, belief: BeliefTensors, zeta: PushTensors) -> BeliefTensors:
-        """The geometric prior post-push belief (``push_prior``), the residual's base."""
+        """The prior post-push belief of ``config.prior``, the residual's base."""
+        if self.config.prior == "planar":
+            return BeliefTensors(*planar_push_prior(belief.alpha, belief.beta, belief.sem,
+                                                    zeta.swept, zeta.start, zeta.end, self.grid))
         return BeliefTensors(*push_prior(belief.alpha, belief.beta, belief.sem, zeta.swept,
                                          zeta.start, zeta.end, self.xs, self.ys, self.zs))
 

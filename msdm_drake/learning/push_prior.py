@@ -19,14 +19,25 @@ now. This prior encodes what a push does to a packed shelf, and v_a learns the r
   push: each swept voxel gets the free evidence of one clean observation (``SWEPT_FREE``,
   the naive update's free weight) and keeps ``KEEP`` of its occupied evidence.
 
-Outside the corridor and the swept volume the prior is the pre-push belief. Points and lengths
+Outside the corridor and the swept volume the prior is the pre-push belief.
+
+The **planar prior** (``planar_push_prior``) moves the belief's objects as a planar rigid-body
+rollout of the push moves them (``planar_rollout``), frees the swept voxels as above and the
+columns the objects left with all their evidence (``free_vacated``). On the 400 validation
+pushes of ``data/pushes_v2`` with the shipped v_o's beliefs its post-push occupancy IoU is
+0.674 against the corridor's 0.654 and nothing moved's 0.634 (``experiments/push_ceiling.py``).
+Points and lengths
 are metres in the shelf frame S; tensors are batch first in the grid's ``[x, y, z]`` order.
 """
 
 from __future__ import annotations
 
+import numpy as np
 import torch
 from torch import Tensor
+
+from msdm_drake.learning.planar_rollout import rollout_push
+from msdm_drake.mapping.grid import VoxelGrid
 
 #: Free evidence added to a swept voxel (one clean free observation, ``NaiveWeights.free``).
 SWEPT_FREE = 4.0
@@ -150,3 +161,35 @@ def push_prior(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, start: T
     """
     motion = prior_motion(alpha, beta, start, end, xs, ys, zs)
     return warp_belief(alpha, beta, sem, swept, motion, xs, ys)
+
+
+def free_vacated(alpha: Tensor, beta: Tensor, sem: Tensor,
+                 known: Tensor) -> tuple[Tensor, Tensor, Tensor]:
+    """The columns an object left (``known`` False, (B, X, Y) bool) made free with all their
+    evidence (alpha 1, beta alpha + beta - 1) and background with all their semantic
+    concentration; the rest unchanged."""
+    vacated = ~known
+    cells = vacated[..., None].expand_as(alpha)
+    total = alpha + beta
+    background = torch.ones_like(sem)
+    background[..., 0] = sem.sum(-1) - (sem.shape[-1] - 1)
+    return (torch.where(cells, torch.ones_like(alpha), alpha),
+            torch.where(cells, total - 1.0, beta),
+            torch.where(vacated[..., None], background, sem))
+
+
+def planar_push_prior(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, start: Tensor,
+                      end: Tensor, grid: VoxelGrid) -> tuple[Tensor, Tensor, Tensor]:
+    """The prior post-push belief from a planar rollout of each push over the belief's
+    objects (``planar_rollout``): the belief warped by the rollout's motion field, the swept
+    voxels made free (``warp_belief``) and the vacated columns freed (``free_vacated``).
+    Arguments as ``push_prior``'s, the grid instead of its axes."""
+    p_occ = (alpha / (alpha + beta)).detach().cpu().numpy()
+    sem_probs = (sem / sem.sum(-1, keepdim=True)).detach().cpu().numpy()
+    fields = [rollout_push(p_occ[b], sem_probs[b], start[b].detach().cpu().numpy(),
+                           end[b].detach().cpu().numpy(), grid) for b in range(alpha.shape[0])]
+    motion = torch.as_tensor(np.stack([f.displacement for f in fields]), device=alpha.device)
+    known = torch.as_tensor(np.stack([f.known for f in fields]), device=alpha.device)
+    xs, ys, _ = (torch.as_tensor(c, dtype=alpha.dtype, device=alpha.device)
+                 for c in grid.axis_centres())
+    return free_vacated(*warp_belief(alpha, beta, sem, swept, motion, xs, ys), known)

@@ -37,7 +37,7 @@ Class balance: occupied and changed voxels are rare. On a synthetic set (one box
 
 import logging
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -72,7 +72,7 @@ from msdm_drake.learning.push_dataset import (
     read_push_manifest,
 )
 from msdm_drake.learning.push_model import PushModel
-from msdm_drake.learning.push_net import PushNet, PushNetOutput, PushTensors
+from msdm_drake.learning.push_net import PRIORS, PushNet, PushNetOutput, PushTensors
 from msdm_drake.learning.training_config import TrainingConfig
 from msdm_drake.learning.weights import sha256_of
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
@@ -85,7 +85,7 @@ _LOG = logging.getLogger(__name__)
 _RESUME_FIELDS = ("completion_weights", "lr", "batch_size", "seed", "anneal_epochs",
                   "max_kl_weight", "base_channels", "levels", "max_views", "min_views",
                   "init_weights", "val_fraction", "split_seed", "occupied_weight",
-                  "changed_weight")
+                  "changed_weight", "prior")
 
 
 @dataclass
@@ -97,6 +97,8 @@ class PushTrainConfig(TrainingConfig):
         completion_weights: the trained v_o that builds the pre-push beliefs; empty: the
             naive update (default ``NaiveWeights``) instead.
         changed_weight: change-loss weight of changed voxels relative to unchanged ones.
+        prior: the network's residual base, ``"corridor"`` or ``"planar"``
+            (``push_net.PushNetConfig.prior``); a fine-tune (``init_weights``) may change it.
         validate_every: validate after every this many epochs and after the last one (the
             epochs between log the train loss only): each validation rebuilds every held-out
             push's belief with v_o and scores three beliefs per push.
@@ -105,7 +107,15 @@ class PushTrainConfig(TrainingConfig):
     out_file: str = "models/push.pt"
     completion_weights: str = "models/completion.pt"
     changed_weight: float = 1.0
+    prior: str = "corridor"
     validate_every: int = 1
+
+    def validate(self) -> None:
+        """``TrainingConfig.validate`` and ``prior`` one of ``push_net.PRIORS``."""
+        super().validate()
+        if self.prior not in PRIORS:
+            raise MsdmError(f"training config: prior must be one of {', '.join(PRIORS)}, "
+                            f"got {self.prior!r}")
 
 
 def train_push(config: PushTrainConfig) -> dict:
@@ -140,8 +150,11 @@ def train_push(config: PushTrainConfig) -> dict:
         v_o.net.eval()
 
     torch.manual_seed(config.seed)
-    model = PushModel.create(grid, base_channels=config.base_channels, levels=config.levels)
-    initial = start_from_weights(model.net, config, lambda path: PushModel.load(path, grid))
+    model = PushModel.create(grid, base_channels=config.base_channels, levels=config.levels,
+                             prior=config.prior)
+    initial = start_from_weights(
+        model.net, config, lambda path: PushModel.load(path, grid),
+        same_weights=lambda source, net: replace(source, prior=net.prior) == net)
     optimizer = torch.optim.Adam(model.net.parameters(), lr=config.lr)
     start_epoch, history, train_time = resume_checkpoint(
         config.checkpoint(), resume_fields=_resume_fields(config), net=model.net,

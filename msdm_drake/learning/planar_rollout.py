@@ -1,0 +1,221 @@
+"""A planar rigid-body rollout of a push over the objects of a belief: v_a's motion prior.
+
+The corridor prior (``push_prior``) shoves only what stands within 5 cm of the push line,
+by one length; on the shelf a push also turns what it touches and shoves its neighbours
+(77 % of the columns that truly move lie outside that corridor). This module plays the push
+out in the top-down plane instead, with pymunk (Chipmunk2D), on the objects the belief shows:
+
+* **Objects.** A column is occupied where some voxel's p(occupied) reaches ``OBJECT_P``;
+  the occupied columns are cut into objects by the top-down map's most likely object class
+  (4-connected components per class). Each object is one rigid body of unit-density columns
+  (a column weighs its number of occupied voxels), its outline the square cells on its
+  border (shrunk by ``CELL_GAP`` so that neighbours do not start in contact).
+* **Gripper.** The footprints of the gripper's collision geometries in push pose (fingers
+  and gripper body, ``push_sampler.gripper_primitives_F``; the camera housing rides above
+  every object) form a kinematic body that enters the shelf from the opening along +y_S to
+  the push start, then moves to the push end at ``PUSHER_SPEED``. A geometry touches an
+  object only if the object rises above the geometry's lowest point.
+* **Board and walls.** Each object slides on the board with Coulomb friction (``BOARD_MU``
+  times its weight; the turning friction ``TURN_FRICTION`` times that force times its radius
+  of gyration), and the shelf's side and back walls bound the plane. The front is open.
+
+The result is the push's motion field (``object_motion.MotionField``, the same as the true
+one): every column an object covers after the rollout takes the content of the column it
+came from; a column an object left and no object covers is vacated (``known`` False).
+
+Constants were chosen on the first 160 validation pushes of ``data/pushes_v2`` with the
+shipped v_o's beliefs (``experiments/push_ceiling.py``); metres in S, arrays in the grid's
+``[x, y]`` order, pymunk in centimetres and seconds.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+import pymunk
+from scipy import ndimage
+
+from msdm_drake.learning.object_motion import MotionField
+from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.planning.push_sampler import R_SF_PUSH, gripper_primitives_F
+
+#: p(occupied) from which a voxel makes its column part of an object.
+OBJECT_P = 0.5
+#: Share of a cell's edge its collision square keeps (neighbouring objects start apart).
+CELL_GAP = 0.92
+#: Board friction coefficient of every object; g in cm/s^2.
+BOARD_MU = 0.5
+_GRAVITY_CM = 981.0
+#: Turning friction torque: this times the sliding friction force times the radius of gyration.
+TURN_FRICTION = 0.3
+#: Friction coefficient of object-object, object-gripper and object-wall contacts.
+CONTACT_MU = 0.3
+#: Gripper speed, cm/s; simulation step, s; solver iterations; settling steps after the push.
+PUSHER_SPEED = 20.0
+TIME_STEP = 1.0 / 60.0
+ITERATIONS = 10
+SETTLE_STEPS = 30
+#: An object moves if its centre moved by this much (cm) or it turned by ``MIN_TURN`` (rad).
+MIN_SHIFT = 0.3
+MIN_TURN = np.radians(2.0)
+
+_CM = 100.0
+#: Collision category of the objects; gripper geometry g has category 1 << (g + 2).
+_OBJECT = 0b10
+
+
+@functools.lru_cache(maxsize=1)
+def gripper_footprint() -> tuple[tuple[np.ndarray, np.ndarray, float], ...]:
+    """Per gripper geometry below the camera housing: its (x, y) lower and upper corners
+    relative to the fingertip in push pose and its lowest point's height above the
+    fingertip, metres, S axes."""
+    R = R_SF_PUSH.matrix()
+    boxes = []
+    for p in gripper_primitives_F():
+        points = (p.vertices_G @ p.X_BG[:3, :3].T + p.X_BG[:3, 3]) @ R.T
+        lo, hi = points.min(0), points.max(0)
+        if "camera" not in p.name:
+            boxes.append((lo[:2], hi[:2], float(lo[2])))
+    return tuple(boxes)
+
+
+def object_blobs(p_occ: np.ndarray, sem_probs: np.ndarray) -> tuple[np.ndarray, int]:
+    """The objects of the module docstring: labels (X, Y) int, 0 off any object, 1..n."""
+    occupied = (p_occ >= OBJECT_P).any(axis=2)
+    cls = sem_probs[..., 1:].argmax(-1)
+    labels = np.zeros(occupied.shape, dtype=int)
+    n = 0
+    for c in np.unique(cls[occupied]):
+        blob, k = ndimage.label(occupied & (cls == c))
+        labels[blob > 0] = blob[blob > 0] + n
+        n += k
+    return labels, n
+
+
+def rollout_push(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, end: np.ndarray,
+                 grid: VoxelGrid) -> MotionField:
+    """The push's motion field from a planar rollout (module docstring).
+
+    Args:
+        p_occ: (X, Y, Z) p(occupied) of the belief before the push.
+        sem_probs: (X, Y, K) top-down class probabilities (class 0 background).
+        start, end: (3,) fingertip at the push start and end, m, in S (z: its height).
+    """
+    xs, ys, zs = grid.axis_centres()
+    labels, n = object_blobs(p_occ, sem_probs)
+    occupied = p_occ >= OBJECT_P
+    weight = occupied.sum(axis=2)
+    top = np.where(occupied.any(axis=2),
+                   zs[occupied.shape[2] - 1 - np.argmax(occupied[..., ::-1], axis=2)], 0.0)
+    step = grid.voxel_size * _CM
+    space = pymunk.Space()
+    space.iterations = ITERATIONS
+    _add_walls(space, xs, ys, grid.voxel_size)
+    footprint = gripper_footprint()
+    bodies = {}
+    for k in range(1, n + 1):
+        inside = labels == k
+        cells = np.argwhere(inside)
+        m = weight[inside].astype(float)
+        cx, cy = xs[cells[:, 0]] * _CM, ys[cells[:, 1]] * _CM
+        centre = np.array([np.average(cx, weights=m), np.average(cy, weights=m)])
+        mass = float(m.sum())
+        moment = float(np.sum(m * ((cx - centre[0]) ** 2 + (cy - centre[1]) ** 2))
+                       + mass * step**2 / 6.0)
+        body = pymunk.Body(mass, moment)
+        body.position = tuple(centre)
+        touched_by = sum(1 << (g + 2) for g, (_, _, low) in enumerate(footprint)
+                         if top[inside].max() >= start[2] + low)
+        shape_filter = pymunk.ShapeFilter(categories=_OBJECT | touched_by,
+                                          mask=_OBJECT | touched_by)
+        space.add(body, *_cell_squares(body, inside, xs, ys, centre, step, shape_filter))
+        _add_board_friction(space, body, mass, moment)
+        bodies[k] = (body, centre)
+    pusher = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+    space.add(pusher)
+    for g, (lo, hi, _) in enumerate(footprint):
+        lo, hi = lo * _CM, hi * _CM
+        box = pymunk.Poly(pusher, [(lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]),
+                                   (lo[0], hi[1])])
+        box.friction = CONTACT_MU
+        box.filter = pymunk.ShapeFilter(categories=1 << (g + 2), mask=1 << (g + 2))
+        space.add(box)
+    waypoints = (np.array([start[0], ys[0] - 0.5 * grid.voxel_size]), start[:2], end[:2])
+    pusher.position = tuple(waypoints[0] * _CM)
+    for a, b in zip(waypoints[:-1], waypoints[1:]):
+        length = np.linalg.norm(b - a) * _CM
+        if length > 1e-6:
+            pusher.velocity = tuple((b - a) * _CM / length * PUSHER_SPEED)
+            for _ in range(int(np.ceil(length / PUSHER_SPEED / TIME_STEP))):
+                space.step(TIME_STEP)
+        pusher.position = tuple(b * _CM)
+    pusher.velocity = (0.0, 0.0)
+    for _ in range(SETTLE_STEPS):
+        space.step(TIME_STEP)
+    return _motion_field(labels, bodies, xs, ys, grid.voxel_size)
+
+
+def _add_walls(space: pymunk.Space, xs: np.ndarray, ys: np.ndarray, voxel: float) -> None:
+    x0, x1 = (xs[0] - 0.5 * voxel) * _CM, (xs[-1] + 0.5 * voxel) * _CM
+    y0, y1 = (ys[0] - 0.5 * voxel) * _CM, (ys[-1] + 0.5 * voxel) * _CM
+    for a, b in (((x0, y0 - 50.0), (x0, y1)), ((x1, y0 - 50.0), (x1, y1)), ((x0, y1), (x1, y1))):
+        wall = pymunk.Segment(space.static_body, a, b, 0.5)
+        wall.friction = CONTACT_MU
+        space.add(wall)
+
+
+def _cell_squares(body: pymunk.Body, inside: np.ndarray, xs: np.ndarray, ys: np.ndarray,
+                  centre: np.ndarray, step: float, shape_filter) -> list[pymunk.Poly]:
+    """The collision squares of the object's border cells, in the body frame."""
+    padded = np.pad(inside, 1)
+    interior = padded[2:, 1:-1] & padded[:-2, 1:-1] & padded[1:-1, 2:] & padded[1:-1, :-2]
+    half = 0.5 * step * CELL_GAP
+    squares = []
+    for i, j in np.argwhere(inside & ~interior):
+        ox, oy = xs[i] * _CM - centre[0], ys[j] * _CM - centre[1]
+        square = pymunk.Poly(body, [(ox - half, oy - half), (ox + half, oy - half),
+                                    (ox + half, oy + half), (ox - half, oy + half)])
+        square.friction = CONTACT_MU
+        square.filter = shape_filter
+        squares.append(square)
+    return squares
+
+
+def _add_board_friction(space: pymunk.Space, body: pymunk.Body, mass: float,
+                        moment: float) -> None:
+    """Coulomb friction with the board: velocity constraints to the static body whose force
+    and torque are capped (no position correction)."""
+    force = BOARD_MU * mass * _GRAVITY_CM
+    slide = pymunk.PivotJoint(space.static_body, body, (0.0, 0.0), (0.0, 0.0))
+    turn = pymunk.GearJoint(space.static_body, body, 0.0, 1.0)
+    slide.max_bias = turn.max_bias = 0.0
+    slide.max_force = force
+    turn.max_force = TURN_FRICTION * force * np.sqrt(moment / mass)
+    space.add(slide, turn)
+
+
+def _motion_field(labels: np.ndarray, bodies: dict, xs: np.ndarray, ys: np.ndarray,
+                  voxel: float) -> MotionField:
+    """Every column a moved object covers takes the content of its preimage's column."""
+    px, py = np.meshgrid(xs, ys, indexing="ij")
+    displacement = np.zeros(labels.shape + (2,), dtype=np.float32)
+    covered = np.zeros(labels.shape, dtype=bool)
+    left = np.zeros(labels.shape, dtype=bool)
+    for k, (body, centre) in bodies.items():
+        shift = np.asarray(body.position) - centre
+        if np.linalg.norm(shift) < MIN_SHIFT and abs(body.angle) < MIN_TURN:
+            continue
+        c, s = np.cos(body.angle), np.sin(body.angle)
+        before = centre / _CM
+        qx, qy = px - before[0] - shift[0] / _CM, py - before[1] - shift[1] / _CM
+        bx, by = c * qx + s * qy + before[0], -s * qx + c * qy + before[1]
+        i, j = np.round((bx - xs[0]) / voxel).astype(int), np.round((by - ys[0]) / voxel).astype(int)
+        on_grid = (i >= 0) & (i < len(xs)) & (j >= 0) & (j < len(ys))
+        hit = np.zeros(labels.shape, dtype=bool)
+        hit[on_grid] = labels[i[on_grid], j[on_grid]] == k
+        displacement[hit, 0] = (px - bx)[hit]
+        displacement[hit, 1] = (py - by)[hit]
+        covered |= hit
+        left |= labels == k
+    return MotionField(displacement, ~(left & ~covered))
