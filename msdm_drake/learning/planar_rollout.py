@@ -8,8 +8,9 @@ out in the top-down plane instead, with pymunk (Chipmunk2D), on the objects the 
 * **Objects.** A column is occupied where some voxel's p(occupied) reaches ``OBJECT_P``;
   the occupied columns are cut into objects by the top-down map's most likely object class
   (4-connected components per class). Each object is one rigid body of unit-density columns
-  (a column weighs its number of occupied voxels), its outline the square cells on its
-  border (shrunk by ``CELL_GAP`` so that neighbours do not start in contact).
+  (a column weighs its number of occupied voxels), its outline the cells on its border
+  (shrunk by ``CELL_GAP`` so that neighbours do not start in contact). Only objects that
+  come within ``SIMULATED_RADIUS`` of the fingertip's path are simulated.
 * **Gripper.** The footprints of the gripper's collision geometries in push pose (fingers
   and gripper body, ``push_sampler.gripper_primitives_F``; the camera housing rides above
   every object) form a kinematic body that enters the shelf from the opening along +y_S to
@@ -59,6 +60,8 @@ SETTLE_STEPS = 30
 #: An object moves if its centre moved by this much (cm) or it turned by ``MIN_TURN`` (rad).
 MIN_SHIFT = 0.3
 MIN_TURN = np.radians(2.0)
+#: Only objects with a column within this distance (m) of the fingertip's path are simulated.
+SIMULATED_RADIUS = 0.15
 
 _CM = 100.0
 #: Collision category of the objects; gripper geometry g has category 1 << (g + 2).
@@ -113,9 +116,13 @@ def rollout_push(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, en
     space.iterations = ITERATIONS
     _add_walls(space, xs, ys, grid.voxel_size)
     footprint = gripper_footprint()
+    waypoints = (np.array([start[0], ys[0] - 0.5 * grid.voxel_size]), start[:2], end[:2])
+    near = _path_distance(xs, ys, waypoints) <= SIMULATED_RADIUS
     bodies = {}
     for k in range(1, n + 1):
         inside = labels == k
+        if not (inside & near).any():
+            continue
         cells = np.argwhere(inside)
         m = weight[inside].astype(float)
         cx, cy = xs[cells[:, 0]] * _CM, ys[cells[:, 1]] * _CM
@@ -141,7 +148,6 @@ def rollout_push(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, en
         box.friction = CONTACT_MU
         box.filter = pymunk.ShapeFilter(categories=1 << (g + 2), mask=1 << (g + 2))
         space.add(box)
-    waypoints = (np.array([start[0], ys[0] - 0.5 * grid.voxel_size]), start[:2], end[:2])
     pusher.position = tuple(waypoints[0] * _CM)
     for a, b in zip(waypoints[:-1], waypoints[1:]):
         length = np.linalg.norm(b - a) * _CM
@@ -156,6 +162,17 @@ def rollout_push(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, en
     return _motion_field(labels, bodies, xs, ys, grid.voxel_size)
 
 
+def _path_distance(xs: np.ndarray, ys: np.ndarray, waypoints) -> np.ndarray:
+    """(X, Y) distance, m, from each column centre to the fingertip's path."""
+    p = np.stack(np.meshgrid(xs, ys, indexing="ij"), axis=-1)
+    distance = np.full(p.shape[:2], np.inf)
+    for a, b in zip(waypoints[:-1], waypoints[1:]):
+        ab = b - a
+        t = np.clip(((p - a) @ ab) / max(float(ab @ ab), 1e-12), 0.0, 1.0)
+        distance = np.minimum(distance, np.linalg.norm(p - a - t[..., None] * ab, axis=-1))
+    return distance
+
+
 def _add_walls(space: pymunk.Space, xs: np.ndarray, ys: np.ndarray, voxel: float) -> None:
     x0, x1 = (xs[0] - 0.5 * voxel) * _CM, (xs[-1] + 0.5 * voxel) * _CM
     y0, y1 = (ys[0] - 0.5 * voxel) * _CM, (ys[-1] + 0.5 * voxel) * _CM
@@ -167,19 +184,24 @@ def _add_walls(space: pymunk.Space, xs: np.ndarray, ys: np.ndarray, voxel: float
 
 def _cell_squares(body: pymunk.Body, inside: np.ndarray, xs: np.ndarray, ys: np.ndarray,
                   centre: np.ndarray, step: float, shape_filter) -> list[pymunk.Poly]:
-    """The collision squares of the object's border cells, in the body frame."""
+    """The collision boxes of the object's border cells, in the body frame: each run of
+    border cells along x in one row is one box (fewer shapes, the same outline)."""
     padded = np.pad(inside, 1)
     interior = padded[2:, 1:-1] & padded[:-2, 1:-1] & padded[1:-1, 2:] & padded[1:-1, :-2]
+    border = np.pad(inside & ~interior, ((1, 1), (0, 0)))
     half = 0.5 * step * CELL_GAP
-    squares = []
-    for i, j in np.argwhere(inside & ~interior):
-        ox, oy = xs[i] * _CM - centre[0], ys[j] * _CM - centre[1]
-        square = pymunk.Poly(body, [(ox - half, oy - half), (ox + half, oy - half),
-                                    (ox + half, oy + half), (ox - half, oy + half)])
-        square.friction = CONTACT_MU
-        square.filter = shape_filter
-        squares.append(square)
-    return squares
+    boxes = []
+    for j in np.flatnonzero(border.any(axis=0)):
+        edges = np.flatnonzero(np.diff(border[:, j].astype(np.int8)))
+        y = ys[j] * _CM - centre[1]
+        for first, last in zip(edges[::2], edges[1::2] - 1):   # run of cells first..last
+            x0, x1 = xs[first] * _CM - centre[0] - half, xs[last] * _CM - centre[0] + half
+            box = pymunk.Poly(body, [(x0, y - half), (x1, y - half), (x1, y + half),
+                                     (x0, y + half)])
+            box.friction = CONTACT_MU
+            box.filter = shape_filter
+            boxes.append(box)
+    return boxes
 
 
 def _add_board_friction(space: pymunk.Space, body: pymunk.Body, mass: float,
