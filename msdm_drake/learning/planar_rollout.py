@@ -13,9 +13,11 @@ out in the top-down plane instead, with pymunk (Chipmunk2D), on the objects the 
   come within ``SIMULATED_RADIUS`` of the fingertip's path are simulated.
 * **Gripper.** The footprints of the gripper's collision geometries in push pose (fingers
   and gripper body, ``push_sampler.gripper_primitives_F``; the camera housing rides above
-  every object) form a kinematic body that enters the shelf from the opening along +y_S to
-  the push start, then moves to the push end at ``PUSHER_SPEED``. A geometry touches an
-  object only if the object rises above the geometry's lowest point.
+  every object) form one body that follows the commanded fingertip, which enters the shelf
+  from the opening along +y_S to the push start, then moves to the push end at
+  ``PUSHER_SPEED``. It follows with a bounded force (``PUSHER_FORCE``), so that an object
+  pinned against a wall stops the gripper instead of passing through the wall. A geometry
+  touches an object only if the object rises above the geometry's lowest point.
 * **Board and walls.** Each object slides on the board with Coulomb friction (``BOARD_MU``
   times its weight; the turning friction ``TURN_FRICTION`` times that force times its radius
   of gyration), and the shelf's side and back walls bound the plane. The front is open.
@@ -26,7 +28,8 @@ came from; a column an object left and no object covers is vacated (``known`` Fa
 
 Constants were chosen on the first 160 validation pushes of ``data/pushes_v2`` with the
 shipped v_o's beliefs (``experiments/push_ceiling.py``); metres in S, arrays in the grid's
-``[x, y]`` order, pymunk in centimetres and seconds.
+``[x, y]`` order, pymunk in centimetres and seconds. A rollout takes about 15 ms on one core
+of the 2-core CPU.
 """
 
 from __future__ import annotations
@@ -52,6 +55,9 @@ _GRAVITY_CM = 981.0
 TURN_FRICTION = 0.3
 #: Friction coefficient of object-object, object-gripper and object-wall contacts.
 CONTACT_MU = 0.3
+#: The gripper follows the commanded fingertip with at most this many times the force that
+#: slides every simulated object at once (an object pinned to a wall stops it).
+PUSHER_FORCE = 1.0
 #: Gripper speed, cm/s; simulation step, s; solver iterations; settling steps after the push.
 PUSHER_SPEED = 20.0
 TIME_STEP = 1.0 / 60.0
@@ -64,6 +70,8 @@ MIN_TURN = np.radians(2.0)
 SIMULATED_RADIUS = 0.15
 
 _CM = 100.0
+#: Wall thickness, cm.
+_WALL = 5.0
 #: Collision category of the objects; gripper geometry g has category 1 << (g + 2).
 _OBJECT = 0b10
 
@@ -139,8 +147,13 @@ def rollout_push(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, en
         space.add(body, *_cell_squares(body, inside, xs, ys, centre, step, shape_filter))
         _add_board_friction(space, body, mass, moment)
         bodies[k] = (body, centre)
-    pusher = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-    space.add(pusher)
+    target = pymunk.Body(body_type=pymunk.Body.KINEMATIC)       # the commanded fingertip
+    total = sum(body.mass for body, _ in bodies.values()) or 1.0
+    pusher = pymunk.Body(total, float("inf"))                  # the gripper, never turning
+    grip = pymunk.PivotJoint(target, pusher, (0.0, 0.0), (0.0, 0.0))
+    grip.max_force = PUSHER_FORCE * BOARD_MU * total * _GRAVITY_CM
+    grip.max_bias = 2.0 * PUSHER_SPEED
+    space.add(target, pusher, grip)
     for g, (lo, hi, _) in enumerate(footprint):
         lo, hi = lo * _CM, hi * _CM
         box = pymunk.Poly(pusher, [(lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]),
@@ -148,15 +161,15 @@ def rollout_push(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, en
         box.friction = CONTACT_MU
         box.filter = pymunk.ShapeFilter(categories=1 << (g + 2), mask=1 << (g + 2))
         space.add(box)
-    pusher.position = tuple(waypoints[0] * _CM)
+    target.position = pusher.position = tuple(waypoints[0] * _CM)
     for a, b in zip(waypoints[:-1], waypoints[1:]):
         length = np.linalg.norm(b - a) * _CM
         if length > 1e-6:
-            pusher.velocity = tuple((b - a) * _CM / length * PUSHER_SPEED)
+            target.velocity = tuple((b - a) * _CM / length * PUSHER_SPEED)
             for _ in range(int(np.ceil(length / PUSHER_SPEED / TIME_STEP))):
                 space.step(TIME_STEP)
-        pusher.position = tuple(b * _CM)
-    pusher.velocity = (0.0, 0.0)
+        target.position = tuple(b * _CM)
+    target.velocity = (0.0, 0.0)
     for _ in range(SETTLE_STEPS):
         space.step(TIME_STEP)
     return _motion_field(labels, bodies, xs, ys, grid.voxel_size)
@@ -174,10 +187,13 @@ def _path_distance(xs: np.ndarray, ys: np.ndarray, waypoints) -> np.ndarray:
 
 
 def _add_walls(space: pymunk.Space, xs: np.ndarray, ys: np.ndarray, voxel: float) -> None:
+    """The shelf's side and back walls, ``_WALL`` thick outside the workspace."""
     x0, x1 = (xs[0] - 0.5 * voxel) * _CM, (xs[-1] + 0.5 * voxel) * _CM
     y0, y1 = (ys[0] - 0.5 * voxel) * _CM, (ys[-1] + 0.5 * voxel) * _CM
-    for a, b in (((x0, y0 - 50.0), (x0, y1)), ((x1, y0 - 50.0), (x1, y1)), ((x0, y1), (x1, y1))):
-        wall = pymunk.Segment(space.static_body, a, b, 0.5)
+    t = _WALL
+    for lx, ly, hx, hy in ((x0 - t, y0 - 50.0, x0, y1 + t), (x1, y0 - 50.0, x1 + t, y1 + t),
+                           (x0 - t, y1, x1 + t, y1 + t)):
+        wall = pymunk.Poly(space.static_body, [(lx, ly), (hx, ly), (hx, hy), (lx, hy)])
         wall.friction = CONTACT_MU
         space.add(wall)
 

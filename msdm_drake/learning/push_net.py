@@ -49,6 +49,7 @@ Size: the planner scores K = 10 candidate pushes per decision in one batch. With
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass
 from typing import NamedTuple
 
@@ -225,9 +226,13 @@ class PushNet(UNet2d):
                              f"{self.config.shape}")
         x_in = torch.cat((encode_belief(belief),
                           encode_push(zeta, self.xs, self.ys, self.height)), dim=1)
-        out = self.trunk(x_in)
+        # The planar prior is mostly Python (pymunk): it runs in a second thread while the
+        # trunk's kernels, which release the GIL, run in this one.
+        with ThreadPoolExecutor(max_workers=1) as pool:
+            base_job = pool.submit(self.prior, belief, zeta)
+            out = self.trunk(x_in)
+            base = base_job.result()
         nz = self.config.shape[2]
-        base = self.prior(belief, zeta)
         occ = residual_concentration(torch.cat((base.alpha, base.beta), dim=-1), out[..., :2 * nz])
         sem = ordered_semantics(base.sem, out[..., 2 * nz], out[..., 2 * nz + 1])
         change = F.softplus(out[..., 2 * nz + _SEMANTIC_CHANNELS:]) + 1.0

@@ -22,8 +22,8 @@ push) and, on the validation pushes (fixed sequences, no mirroring), the means o
 the post-push ground truth; ``val_change_iou`` of ``change_p > 0.5`` against the true change;
 and the "nothing moved" baseline ``val_baseline_occ_iou``, ``val_baseline_occ_ece``,
 ``val_baseline_sem_miou``: the pre-push belief itself against the post-push ground truth;
-and ``val_prior_occ_iou``, ``val_prior_occ_ece``, ``val_prior_sem_miou``: the geometric push
-prior alone (``push_prior``, what an untrained v_a predicts).
+and ``val_prior_occ_iou``, ``val_prior_occ_ece``, ``val_prior_sem_miou``: the network's push
+prior alone (``prior``: the corridor or the planar rollout; what an untrained v_a predicts).
 A checkpoint is written atomically after every epoch (``train_completion.save_checkpoint``)
 and a run resumes after its last epoch; the weights and model card are written when all
 epochs are done or ``max_minutes`` ran out (checked after each epoch). The same config and
