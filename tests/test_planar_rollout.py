@@ -98,3 +98,10 @@ def test_free_vacated_touches_only_the_unknown_columns():
     assert torch.equal(a[known], alpha[known]) and torch.equal(s[known], sem[known])
     assert torch.all(a[0, 1, 2] == 1) and torch.allclose(b[0, 1, 2], alpha[0, 1, 2] + beta[0, 1, 2] - 1)
     assert torch.allclose(s[0, 1, 2, 1:], torch.ones(K - 1))
+
+
+def test_a_box_against_the_back_wall_stops_the_gripper():
+    p, sem = _scene((18, 22, 17, 20, 6, 3))          # back face at the wall, y = 0.40 m
+    field = rollout_push(p, sem, *_push(0.2, 0.38), GRID)   # 4 cm into the box
+    assert np.abs(field.displacement[..., 1]).max() <= 0.01
+    assert field.known.sum() >= 40 * 20 - 3           # nothing vanishes into the wall
