@@ -34,7 +34,9 @@ of the 2-core CPU.
 
 from __future__ import annotations
 
+import contextlib
 import functools
+import gc
 
 import numpy as np
 import pymunk
@@ -104,6 +106,19 @@ def object_blobs(p_occ: np.ndarray, sem_probs: np.ndarray) -> tuple[np.ndarray, 
     return labels, n
 
 
+@contextlib.contextmanager
+def _without_cyclic_gc():
+    """Python's cyclic garbage collector paused: pymunk's bodies and shapes refer to each other,
+    and the collections their creation triggers cost a quarter of a rollout."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
 def rollout_push(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, end: np.ndarray,
                  grid: VoxelGrid) -> MotionField:
     """The push's motion field from a planar rollout (module docstring).
@@ -113,6 +128,12 @@ def rollout_push(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, en
         sem_probs: (X, Y, K) top-down class probabilities (class 0 background).
         start, end: (3,) fingertip at the push start and end, m, in S (z: its height).
     """
+    with _without_cyclic_gc():
+        return _rollout(p_occ, sem_probs, start, end, grid)
+
+
+def _rollout(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, end: np.ndarray,
+             grid: VoxelGrid) -> MotionField:
     xs, ys, zs = grid.axis_centres()
     labels, n = object_blobs(p_occ, sem_probs)
     occupied = p_occ >= OBJECT_P
