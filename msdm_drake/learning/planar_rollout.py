@@ -27,9 +27,10 @@ one): every column an object covers after the rollout takes the content of the c
 came from; a column an object left and no object covers is vacated (``known`` False).
 
 Constants were chosen on the first 160 validation pushes of ``data/pushes_v2`` with the
-shipped v_o's beliefs (``experiments/push_ceiling.py``); metres in S, arrays in the grid's
-``[x, y]`` order, pymunk in centimetres and seconds. A rollout takes about 15 ms on one core
-of the 2-core CPU.
+shipped v_o's beliefs (``experiments/push_ceiling.py``; ``PUSHER_FORCE`` was also compared on
+the 200 new-seed pushes of ``data/pushes_test``, see ``experiments/pushes.md``); metres in S,
+arrays in the grid's ``[x, y]`` order, pymunk in centimetres and seconds. A rollout takes
+about 13 ms on one core of the 2-core CPU.
 """
 
 from __future__ import annotations
