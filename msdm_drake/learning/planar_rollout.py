@@ -135,24 +135,30 @@ def rollout_push(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, en
 
 def _rollout(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, end: np.ndarray,
              grid: VoxelGrid) -> MotionField:
+    xs, ys, _ = grid.axis_centres()
+    labels, _ = object_blobs(p_occ, sem_probs)
+    space = pymunk.Space()
+    space.iterations = ITERATIONS
+    _add_walls(space, xs, ys, grid.voxel_size)
+    waypoints = (np.array([start[0], ys[0] - 0.5 * grid.voxel_size]), start[:2], end[:2])
+    near = _path_distance(xs, ys, waypoints) <= SIMULATED_RADIUS
+    bodies = _add_objects(space, p_occ >= OBJECT_P, labels, near, float(start[2]), grid)
+    _push(space, sum(body.mass for body, _ in bodies.values()) or 1.0, waypoints)
+    return _motion_field(labels, bodies, xs, ys, grid.voxel_size)
+
+
+def _add_objects(space: pymunk.Space, occupied: np.ndarray, labels: np.ndarray,
+                 near: np.ndarray, tip_height: float, grid: VoxelGrid) -> dict:
+    """The objects with a column in ``near`` as bodies with board friction:
+    ``{label: (body, centre before the push, cm)}``."""
     xs, ys, zs = grid.axis_centres()
-    labels, n = object_blobs(p_occ, sem_probs)
-    occupied = p_occ >= OBJECT_P
     weight = occupied.sum(axis=2)
     top = np.where(occupied.any(axis=2),
                    zs[occupied.shape[2] - 1 - np.argmax(occupied[..., ::-1], axis=2)], 0.0)
     step = grid.voxel_size * _CM
-    space = pymunk.Space()
-    space.iterations = ITERATIONS
-    _add_walls(space, xs, ys, grid.voxel_size)
-    footprint = gripper_footprint()
-    waypoints = (np.array([start[0], ys[0] - 0.5 * grid.voxel_size]), start[:2], end[:2])
-    near = _path_distance(xs, ys, waypoints) <= SIMULATED_RADIUS
     bodies = {}
-    for k in range(1, n + 1):
+    for k in np.unique(labels[near & (labels > 0)]):
         inside = labels == k
-        if not (inside & near).any():
-            continue
         cells = np.argwhere(inside)
         m = weight[inside].astype(float)
         cx, cy = xs[cells[:, 0]] * _CM, ys[cells[:, 1]] * _CM
@@ -162,21 +168,25 @@ def _rollout(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, end: n
                        + mass * step**2 / 6.0)
         body = pymunk.Body(mass, moment)
         body.position = tuple(centre)
-        touched_by = sum(1 << (g + 2) for g, (_, _, low) in enumerate(footprint)
-                         if top[inside].max() >= start[2] + low)
+        touched_by = sum(1 << (g + 2) for g, (_, _, low) in enumerate(gripper_footprint())
+                         if top[inside].max() >= tip_height + low)
         shape_filter = pymunk.ShapeFilter(categories=_OBJECT | touched_by,
                                           mask=_OBJECT | touched_by)
         space.add(body, *_cell_squares(body, inside, xs, ys, centre, step, shape_filter))
         _add_board_friction(space, body, mass, moment)
-        bodies[k] = (body, centre)
+        bodies[int(k)] = (body, centre)
+    return bodies
+
+
+def _push(space: pymunk.Space, total_mass: float, waypoints) -> None:
+    """Drive the gripper through ``waypoints`` (m, in S) and let the objects settle."""
     target = pymunk.Body(body_type=pymunk.Body.KINEMATIC)       # the commanded fingertip
-    total = sum(body.mass for body, _ in bodies.values()) or 1.0
-    pusher = pymunk.Body(total, float("inf"))                  # the gripper, never turning
+    pusher = pymunk.Body(total_mass, float("inf"))             # the gripper, never turning
     grip = pymunk.PivotJoint(target, pusher, (0.0, 0.0), (0.0, 0.0))
-    grip.max_force = PUSHER_FORCE * BOARD_MU * total * _GRAVITY_CM
+    grip.max_force = PUSHER_FORCE * BOARD_MU * total_mass * _GRAVITY_CM
     grip.max_bias = 2.0 * PUSHER_SPEED
     space.add(target, pusher, grip)
-    for g, (lo, hi, _) in enumerate(footprint):
+    for g, (lo, hi, _) in enumerate(gripper_footprint()):
         lo, hi = lo * _CM, hi * _CM
         box = pymunk.Poly(pusher, [(lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]),
                                    (lo[0], hi[1])])
@@ -194,7 +204,6 @@ def _rollout(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, end: n
     target.velocity = (0.0, 0.0)
     for _ in range(SETTLE_STEPS):
         space.step(TIME_STEP)
-    return _motion_field(labels, bodies, xs, ys, grid.voxel_size)
 
 
 def _path_distance(xs: np.ndarray, ys: np.ndarray, waypoints) -> np.ndarray:
