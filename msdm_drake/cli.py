@@ -325,7 +325,8 @@ def _print_record(record: dict) -> None:
         print(f"  step {s['t']:2d}: {what:<12s} {metrics(s)}  decision {s['decision_s']:.2f} s"
               f"{failed}")
     f = record["final"]
-    print(f"  final:         {metrics(f)}  {f['steps']} steps, {f['pushes']} pushes, "
+    pushes = "1 push" if f["pushes"] == 1 else f"{f['pushes']} pushes"
+    print(f"  final:         {metrics(f)}  {f['steps']} steps, {pushes}, "
           f"stop: {f['stop']}, {f['sim_time']:.1f} s simulated in {f['wall_s']:.1f} s")
 
 
