@@ -51,6 +51,7 @@ from msdm_drake.learning.push_dataset import (
 from msdm_drake.learning.push_prior import (
     KEEP,
     SWEPT_FREE,
+    free_vacated,
     planar_push_prior,
     push_prior,
     warp_belief,
@@ -121,8 +122,8 @@ def main() -> None:
                 corridor = (ca / (ca + cb)).numpy()
                 ma, mb, _ = warp_belief(alpha, beta, sem, batch.swept, batch.motion, xs, ys)
                 moved = (ma / (ma + mb)).numpy()
-                vacated = (batch.motion_known < 0.5)[..., None].expand_as(ma)
-                moved_cleared = torch.where(vacated, 1.0 / (ma + mb), ma / (ma + mb)).numpy()
+                fa, fb, _ = free_vacated(ma, mb, sem, batch.motion_known > 0.5)
+                moved_cleared = (fa / (fa + fb)).numpy()
                 for i in range(alpha.shape[0]):
                     a, b = alpha[i].numpy(), beta[i].numpy()
                     pre = batch.gt_occ_pre[i].numpy() > 0.5

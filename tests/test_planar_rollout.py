@@ -25,6 +25,10 @@ def _scene(*boxes):
     return p, sem
 
 
+def _rollout(p, sem, start, end, grid):
+    return rollout_push(p, object_blobs(p, sem)[0], start, end, grid)
+
+
 def _push(y0, y1, x=0.01, z=0.05):
     return np.array([x, y0, z]), np.array([x, y1, z])
 
@@ -40,7 +44,7 @@ def test_objects_are_cut_by_class():
 def test_a_box_in_front_of_the_fingers_moves_along_the_push_and_vacates_behind():
     p, sem = _scene((18, 22, 8, 11, 6, 3))          # near face at y = 0.16 m
     start, end = _push(0.09, 0.21)                   # 5 cm past contact
-    field = rollout_push(p, sem, start, end, GRID)
+    field = _rollout(p, sem, start, end, GRID)
     new = np.abs(field.displacement).sum(-1) > 0
     assert new.sum() >= 8
     dx, dy = field.displacement[new].mean(0)
@@ -51,13 +55,13 @@ def test_a_box_in_front_of_the_fingers_moves_along_the_push_and_vacates_behind()
 
 def test_a_push_that_meets_nothing_moves_nothing():
     p, sem = _scene((18, 22, 8, 11, 6, 3))
-    field = rollout_push(p, sem, *_push(0.02, 0.1), GRID)
+    field = _rollout(p, sem, *_push(0.02, 0.1), GRID)
     assert not field.displacement.any() and field.known.all()
 
 
 def test_the_box_ahead_is_shoved_by_the_box_the_fingers_push():
     p, sem = _scene((18, 22, 8, 11, 6, 3), (18, 22, 11, 14, 6, 5))
-    field = rollout_push(p, sem, *_push(0.09, 0.21), GRID)
+    field = _rollout(p, sem, *_push(0.09, 0.21), GRID)
     labels, _ = object_blobs(p, sem)
     moved = np.abs(field.displacement[..., 1]) > 0.02
     assert moved[18:22, 15:17].any()                  # the second box's new front rows
@@ -67,7 +71,7 @@ def test_the_box_ahead_is_shoved_by_the_box_the_fingers_push():
 
 def test_an_object_below_the_gripper_is_passed_over():
     p, sem = _scene((18, 22, 8, 11, 1, 3))           # 2 cm tall; the gripper's underside
-    field = rollout_push(p, sem, *_push(0.09, 0.21, z=0.07), GRID)  # is 3.25 cm up
+    field = _rollout(p, sem, *_push(0.09, 0.21, z=0.07), GRID)  # is 3.25 cm up
     assert not field.displacement.any() and field.known.all()
 
 
@@ -102,6 +106,6 @@ def test_free_vacated_touches_only_the_unknown_columns():
 
 def test_a_box_against_the_back_wall_stops_the_gripper():
     p, sem = _scene((18, 22, 17, 20, 6, 3))          # back face at the wall, y = 0.40 m
-    field = rollout_push(p, sem, *_push(0.2, 0.38), GRID)   # 4 cm into the box
+    field = _rollout(p, sem, *_push(0.2, 0.38), GRID)   # 4 cm into the box
     assert np.abs(field.displacement[..., 1]).max() <= 0.01
     assert field.known.sum() >= 40 * 20 - 3           # nothing vanishes into the wall

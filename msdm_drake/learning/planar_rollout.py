@@ -45,6 +45,7 @@ from scipy import ndimage
 
 from msdm_drake.learning.object_motion import MotionField
 from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.ground_truth import top_occupied
 from msdm_drake.planning.push_sampler import R_SF_PUSH, gripper_primitives_F
 
 #: p(occupied) from which a voxel makes its column part of an object.
@@ -120,23 +121,23 @@ def _without_cyclic_gc():
             gc.enable()
 
 
-def rollout_push(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, end: np.ndarray,
+def rollout_push(p_occ: np.ndarray, labels: np.ndarray, start: np.ndarray, end: np.ndarray,
                  grid: VoxelGrid) -> MotionField:
     """The push's motion field from a planar rollout (module docstring).
 
     Args:
         p_occ: (X, Y, Z) p(occupied) of the belief before the push.
-        sem_probs: (X, Y, K) top-down class probabilities (class 0 background).
+        labels: (X, Y) its objects, ``object_blobs(p_occ, sem_probs)[0]`` (one belief's
+            objects serve all its candidate pushes).
         start, end: (3,) fingertip at the push start and end, m, in S (z: its height).
     """
     with _without_cyclic_gc():
-        return _rollout(p_occ, sem_probs, start, end, grid)
+        return _rollout(p_occ, labels, start, end, grid)
 
 
-def _rollout(p_occ: np.ndarray, sem_probs: np.ndarray, start: np.ndarray, end: np.ndarray,
+def _rollout(p_occ: np.ndarray, labels: np.ndarray, start: np.ndarray, end: np.ndarray,
              grid: VoxelGrid) -> MotionField:
     xs, ys, _ = grid.axis_centres()
-    labels, _ = object_blobs(p_occ, sem_probs)
     space = pymunk.Space()
     space.iterations = ITERATIONS
     _add_walls(space, xs, ys, grid.voxel_size)
@@ -153,8 +154,8 @@ def _add_objects(space: pymunk.Space, occupied: np.ndarray, labels: np.ndarray,
     ``{label: (body, centre before the push, cm)}``."""
     xs, ys, zs = grid.axis_centres()
     weight = occupied.sum(axis=2)
-    top = np.where(occupied.any(axis=2),
-                   zs[occupied.shape[2] - 1 - np.argmax(occupied[..., ::-1], axis=2)], 0.0)
+    top_index = top_occupied(occupied)
+    top = np.where(top_index >= 0, zs[np.maximum(top_index, 0)], 0.0)
     step = grid.voxel_size * _CM
     bodies = {}
     for k in np.unique(labels[near & (labels > 0)]):
