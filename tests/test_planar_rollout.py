@@ -4,7 +4,7 @@ stands ahead of it, the columns an object leaves are vacated, low objects pass u
 import numpy as np
 import torch
 
-from msdm_drake.learning.planar_rollout import object_blobs, rollout_push
+from msdm_drake.learning.planar_rollout import belief_objects, object_blobs, rollout_push
 from msdm_drake.learning.push_prior import free_vacated, planar_push_prior
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -26,7 +26,7 @@ def _scene(*boxes):
 
 
 def _rollout(p, sem, start, end, grid):
-    return rollout_push(p, object_blobs(p, sem)[0], start, end, grid)
+    return rollout_push(belief_objects(p, sem, grid), start, end, grid)
 
 
 def _push(y0, y1, x=0.01, z=0.05):
@@ -39,6 +39,22 @@ def test_objects_are_cut_by_class():
     assert n == 3
     assert len(np.unique(labels[18:22, 8:14])) == 2  # touching, but of two classes
     assert (labels == 0).sum() == 40 * 20 - 4 * 6 - 9
+
+
+def test_an_object_is_one_body_outlined_by_its_border_runs():
+    # Two touching objects of two classes in the same rows: each keeps its own runs.
+    p, sem = _scene((18, 22, 8, 11, 6, 3), (22, 24, 8, 11, 3, 5))
+    objects = belief_objects(p, sem, GRID)
+    big = objects.objects[int(objects.labels[18, 8])]
+    small = objects.objects[int(objects.labels[22, 8])]
+    assert big.mass == 4 * 3 * 6 and small.mass == 2 * 3 * 3
+    assert np.allclose(big.centre, [0.0, 19.0])        # cm: x 0.00, y 0.19 m
+    assert abs(big.top - 0.11) < 1e-9 and abs(small.top - 0.05) < 1e-9
+    # 4 x 3 cells: full first and last rows, the two end cells of the middle row.
+    assert len(big.boxes) == 4 and len(small.boxes) == 3
+    xs = sorted({round(x, 6) for corners in big.boxes for x, _ in corners})
+    half = 0.5 * 2.0 * 0.92                              # cm: a cell's half width, shrunk
+    assert np.isclose(xs[0], -3.0 - half) and np.isclose(xs[-1], 3.0 + half)
 
 
 def test_a_box_in_front_of_the_fingers_moves_along_the_push_and_vacates_behind():

@@ -29,8 +29,9 @@ came from; a column an object left and no object covers is vacated (``known`` Fa
 Constants were chosen on the first 160 validation pushes of ``data/pushes_v2`` with the
 shipped v_o's beliefs (``experiments/push_ceiling.py``; ``PUSHER_FORCE`` was also compared on
 the 200 new-seed pushes of ``data/pushes_test``, see ``experiments/pushes.md``); metres in S,
-arrays in the grid's ``[x, y]`` order, pymunk in centimetres and seconds. A rollout takes
-about 13 ms on one core of the 2-core CPU.
+arrays in the grid's ``[x, y]`` order, pymunk in centimetres and seconds. A belief's objects
+are cut once (``belief_objects``, about 3 ms) for all its candidate pushes; a rollout then
+takes about 6 ms on one core of the 2-core CPU.
 """
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ from __future__ import annotations
 import contextlib
 import functools
 import gc
+from dataclasses import dataclass
 
 import numpy as np
 import pymunk
@@ -108,6 +110,98 @@ def object_blobs(p_occ: np.ndarray, sem_probs: np.ndarray) -> tuple[np.ndarray, 
     return labels, n
 
 
+@dataclass(frozen=True)
+class BeliefObject:
+    """One object of a belief as a rigid body, pymunk units (cm, S axes).
+
+    Attributes:
+        mass: its weight, the number of occupied voxels of its columns.
+        moment: its moment of inertia about ``centre`` (each column a square of that weight).
+        centre: (2,) its centre of mass, cm.
+        top: the height of its highest occupied voxel's centre, m.
+        boxes: the collision boxes of its border cells (module docstring), each the four
+            corners (x, y) in the body frame, cm.
+    """
+
+    mass: float
+    moment: float
+    centre: np.ndarray
+    top: float
+    boxes: tuple
+
+
+@dataclass(frozen=True)
+class BeliefObjects:
+    """A belief's objects, cut once and shared by all its candidate pushes.
+
+    Attributes:
+        labels: (X, Y) int, ``object_blobs``'s labels.
+        objects: ``{label: BeliefObject}`` for every label 1..n.
+    """
+
+    labels: np.ndarray
+    objects: dict
+
+
+def belief_objects(p_occ: np.ndarray, sem_probs: np.ndarray, grid: VoxelGrid) -> BeliefObjects:
+    """The objects (``object_blobs``) of a belief's (X, Y, Z) p(occupied) and (X, Y, K)
+    class probabilities as rigid bodies."""
+    labels, n = object_blobs(p_occ, sem_probs)
+    xs, ys, zs = grid.axis_centres()
+    occupied = p_occ >= OBJECT_P
+    weight = occupied.sum(axis=2)
+    top_index = top_occupied(occupied)
+    top = np.where(top_index >= 0, zs[np.maximum(top_index, 0)], 0.0)
+    step = grid.voxel_size * _CM
+    runs = _border_runs(labels)
+    objects = {}
+    for k in range(1, n + 1):
+        inside = labels == k
+        cells = np.argwhere(inside)
+        m = weight[inside].astype(float)
+        cx, cy = xs[cells[:, 0]] * _CM, ys[cells[:, 1]] * _CM
+        centre = np.array([np.average(cx, weights=m), np.average(cy, weights=m)])
+        mass = float(m.sum())
+        moment = float(np.sum(m * ((cx - centre[0]) ** 2 + (cy - centre[1]) ** 2))
+                       + mass * step**2 / 6.0)
+        objects[k] = BeliefObject(mass, moment, centre, float(top[inside].max()),
+                                  _run_boxes(runs.get(k, ()), xs, ys, centre, step))
+    return BeliefObjects(labels, objects)
+
+
+def _border_runs(labels: np.ndarray) -> dict:
+    """``{label: [(j, first, last), ...]}``: the runs ``first..last`` along x of each object's
+    border cells (a cell with a 4-neighbour off the object) in row j, by row, then by x."""
+    padded = np.pad(labels, 1)
+    interior = np.ones(labels.shape, dtype=bool)
+    for neighbour in (padded[2:, 1:-1], padded[:-2, 1:-1], padded[1:-1, 2:], padded[1:-1, :-2]):
+        interior &= neighbour == labels
+    border = np.where((labels > 0) & ~interior, labels, 0)
+    column = np.pad(border, ((1, 1), (0, 0)))                # (X + 2, Y), 0 around
+    changes = column[1:] != column[:-1]                       # (X + 1, Y): a run starts or ends
+    runs: dict = {}
+    for j in np.flatnonzero(border.any(axis=0)):
+        edges = np.flatnonzero(changes[:, j])
+        for first, last in zip(edges[:-1], edges[1:] - 1):
+            k = int(column[first + 1, j])
+            if k:
+                runs.setdefault(k, []).append((int(j), int(first), int(last)))
+    return runs
+
+
+def _run_boxes(runs, xs: np.ndarray, ys: np.ndarray, centre: np.ndarray,
+               step: float) -> tuple:
+    """The body-frame corners (cm) of one box per border run (``_border_runs``), each cell
+    shrunk by ``CELL_GAP`` across the run."""
+    half = 0.5 * step * CELL_GAP
+    boxes = []
+    for j, first, last in runs:
+        y = ys[j] * _CM - centre[1]
+        x0, x1 = xs[first] * _CM - centre[0] - half, xs[last] * _CM - centre[0] + half
+        boxes.append(((x0, y - half), (x1, y - half), (x1, y + half), (x0, y + half)))
+    return tuple(boxes)
+
+
 @contextlib.contextmanager
 def _without_cyclic_gc():
     """Python's cyclic garbage collector paused: pymunk's bodies and shapes refer to each other,
@@ -121,21 +215,20 @@ def _without_cyclic_gc():
             gc.enable()
 
 
-def rollout_push(p_occ: np.ndarray, labels: np.ndarray, start: np.ndarray, end: np.ndarray,
+def rollout_push(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
                  grid: VoxelGrid) -> MotionField:
     """The push's motion field from a planar rollout (module docstring).
 
     Args:
-        p_occ: (X, Y, Z) p(occupied) of the belief before the push.
-        labels: (X, Y) its objects, ``object_blobs(p_occ, sem_probs)[0]`` (one belief's
+        objects: the belief's objects before the push, ``belief_objects(...)`` (one belief's
             objects serve all its candidate pushes).
         start, end: (3,) fingertip at the push start and end, m, in S (z: its height).
     """
     with _without_cyclic_gc():
-        return _rollout(p_occ, labels, start, end, grid)
+        return _rollout(objects, start, end, grid)
 
 
-def _rollout(p_occ: np.ndarray, labels: np.ndarray, start: np.ndarray, end: np.ndarray,
+def _rollout(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
              grid: VoxelGrid) -> MotionField:
     xs, ys, _ = grid.axis_centres()
     space = pymunk.Space()
@@ -143,39 +236,32 @@ def _rollout(p_occ: np.ndarray, labels: np.ndarray, start: np.ndarray, end: np.n
     _add_walls(space, xs, ys, grid.voxel_size)
     waypoints = (np.array([start[0], ys[0] - 0.5 * grid.voxel_size]), start[:2], end[:2])
     near = _path_distance(xs, ys, waypoints) <= SIMULATED_RADIUS
-    bodies = _add_objects(space, p_occ >= OBJECT_P, labels, near, float(start[2]), grid)
+    bodies = _add_objects(space, objects, near, float(start[2]))
     _push(space, sum(body.mass for body, _ in bodies.values()) or 1.0, waypoints)
-    return _motion_field(labels, bodies, xs, ys, grid.voxel_size)
+    return _motion_field(objects.labels, bodies, xs, ys, grid.voxel_size)
 
 
-def _add_objects(space: pymunk.Space, occupied: np.ndarray, labels: np.ndarray,
-                 near: np.ndarray, tip_height: float, grid: VoxelGrid) -> dict:
+def _add_objects(space: pymunk.Space, objects: BeliefObjects, near: np.ndarray,
+                 tip_height: float) -> dict:
     """The objects with a column in ``near`` as bodies with board friction:
     ``{label: (body, centre before the push, cm)}``."""
-    xs, ys, zs = grid.axis_centres()
-    weight = occupied.sum(axis=2)
-    top_index = top_occupied(occupied)
-    top = np.where(top_index >= 0, zs[np.maximum(top_index, 0)], 0.0)
-    step = grid.voxel_size * _CM
+    labels = objects.labels
     bodies = {}
     for k in np.unique(labels[near & (labels > 0)]):
-        inside = labels == k
-        cells = np.argwhere(inside)
-        m = weight[inside].astype(float)
-        cx, cy = xs[cells[:, 0]] * _CM, ys[cells[:, 1]] * _CM
-        centre = np.array([np.average(cx, weights=m), np.average(cy, weights=m)])
-        mass = float(m.sum())
-        moment = float(np.sum(m * ((cx - centre[0]) ** 2 + (cy - centre[1]) ** 2))
-                       + mass * step**2 / 6.0)
-        body = pymunk.Body(mass, moment)
-        body.position = tuple(centre)
+        o = objects.objects[int(k)]
+        body = pymunk.Body(o.mass, o.moment)
+        body.position = tuple(o.centre)
         touched_by = sum(1 << (g + 2) for g, (_, _, low) in enumerate(gripper_footprint())
-                         if top[inside].max() >= tip_height + low)
+                         if o.top >= tip_height + low)
         shape_filter = pymunk.ShapeFilter(categories=_OBJECT | touched_by,
                                           mask=_OBJECT | touched_by)
-        space.add(body, *_cell_squares(body, inside, xs, ys, centre, step, shape_filter))
-        _add_board_friction(space, body, mass, moment)
-        bodies[int(k)] = (body, centre)
+        boxes = [pymunk.Poly(body, corners) for corners in o.boxes]
+        for box in boxes:
+            box.friction = CONTACT_MU
+            box.filter = shape_filter
+        space.add(body, *boxes)
+        _add_board_friction(space, body, o.mass, o.moment)
+        bodies[int(k)] = (body, o.centre)
     return bodies
 
 
@@ -230,28 +316,6 @@ def _add_walls(space: pymunk.Space, xs: np.ndarray, ys: np.ndarray, voxel: float
         space.add(wall)
 
 
-def _cell_squares(body: pymunk.Body, inside: np.ndarray, xs: np.ndarray, ys: np.ndarray,
-                  centre: np.ndarray, step: float, shape_filter) -> list[pymunk.Poly]:
-    """The collision boxes of the object's border cells, in the body frame: each run of
-    border cells along x in one row is one box (fewer shapes, the same outline)."""
-    padded = np.pad(inside, 1)
-    interior = padded[2:, 1:-1] & padded[:-2, 1:-1] & padded[1:-1, 2:] & padded[1:-1, :-2]
-    border = np.pad(inside & ~interior, ((1, 1), (0, 0)))
-    half = 0.5 * step * CELL_GAP
-    boxes = []
-    for j in np.flatnonzero(border.any(axis=0)):
-        edges = np.flatnonzero(np.diff(border[:, j].astype(np.int8)))
-        y = ys[j] * _CM - centre[1]
-        for first, last in zip(edges[::2], edges[1::2] - 1):   # run of cells first..last
-            x0, x1 = xs[first] * _CM - centre[0] - half, xs[last] * _CM - centre[0] + half
-            box = pymunk.Poly(body, [(x0, y - half), (x1, y - half), (x1, y + half),
-                                     (x0, y + half)])
-            box.friction = CONTACT_MU
-            box.filter = shape_filter
-            boxes.append(box)
-    return boxes
-
-
 def _add_board_friction(space: pymunk.Space, body: pymunk.Body, mass: float,
                         moment: float) -> None:
     """Coulomb friction with the board: velocity constraints to the static body whose force
@@ -268,7 +332,6 @@ def _add_board_friction(space: pymunk.Space, body: pymunk.Body, mass: float,
 def _motion_field(labels: np.ndarray, bodies: dict, xs: np.ndarray, ys: np.ndarray,
                   voxel: float) -> MotionField:
     """Every column a moved object covers takes the content of its preimage's column."""
-    px, py = np.meshgrid(xs, ys, indexing="ij")
     displacement = np.zeros(labels.shape + (2,), dtype=np.float32)
     covered = np.zeros(labels.shape, dtype=bool)
     left = np.zeros(labels.shape, dtype=bool)
@@ -276,16 +339,35 @@ def _motion_field(labels: np.ndarray, bodies: dict, xs: np.ndarray, ys: np.ndarr
         shift = np.asarray(body.position) - centre
         if np.linalg.norm(shift) < MIN_SHIFT and abs(body.angle) < MIN_TURN:
             continue
+        inside = labels == k
         c, s = np.cos(body.angle), np.sin(body.angle)
         before = centre / _CM
+        window = _destination_window(inside, c, s, before, shift / _CM, xs, ys, voxel)
+        px, py = np.meshgrid(xs[window[0]], ys[window[1]], indexing="ij")
         qx, qy = px - before[0] - shift[0] / _CM, py - before[1] - shift[1] / _CM
         bx, by = c * qx + s * qy + before[0], -s * qx + c * qy + before[1]
         i, j = np.round((bx - xs[0]) / voxel).astype(int), np.round((by - ys[0]) / voxel).astype(int)
         on_grid = (i >= 0) & (i < len(xs)) & (j >= 0) & (j < len(ys))
-        hit = np.zeros(labels.shape, dtype=bool)
+        hit = np.zeros(px.shape, dtype=bool)
         hit[on_grid] = labels[i[on_grid], j[on_grid]] == k
-        displacement[hit, 0] = (px - bx)[hit]
-        displacement[hit, 1] = (py - by)[hit]
-        covered |= hit
-        left |= labels == k
+        displacement[window][hit] = np.stack(((px - bx)[hit], (py - by)[hit]), axis=-1)
+        covered[window] |= hit
+        left |= inside
     return MotionField(displacement, ~(left & ~covered))
+
+
+def _destination_window(inside: np.ndarray, c: float, s: float, before: np.ndarray,
+                        shift: np.ndarray, xs: np.ndarray, ys: np.ndarray,
+                        voxel: float) -> tuple[slice, slice]:
+    """The (X, Y) index window that holds every column an object (``inside``) covers once
+    turned by the angle of cosine ``c`` and sine ``s`` about ``before`` and moved by ``shift``
+    (m): its cells' new centres' bounds, two cells wider on each side."""
+    cells = np.argwhere(inside)
+    dx, dy = xs[cells[:, 0]] - before[0], ys[cells[:, 1]] - before[1]
+    nx, ny = c * dx - s * dy + before[0] + shift[0], s * dx + c * dy + before[1] + shift[1]
+    window = []
+    for new, axis in ((nx, xs), (ny, ys)):
+        lo = int(np.floor((new.min() - axis[0]) / voxel)) - 2
+        hi = int(np.ceil((new.max() - axis[0]) / voxel)) + 3
+        window.append(slice(max(lo, 0), max(min(hi, len(axis)), 0)))
+    return tuple(window)

@@ -71,8 +71,14 @@ from msdm_drake.mapping.grid import VoxelGrid
 ZETA_SIGMA = 0.02
 #: Number of zeta channels besides the per-z-bin swept mask.
 _ZETA_PLANES = 6
-#: The priors a push net can start from (``PushNetConfig.prior``).
-PRIORS = ("corridor", "planar")
+#: The priors a push net can start from (``PushNetConfig.prior``), each with what a model
+#: card says of it.
+PRIORS = {
+    "corridor": "geometric push prior: corridor shoved by the push length past contact, swept "
+                "voxels free (push_prior.push_prior)",
+    "planar": "planar prior: the belief's objects moved by a planar rigid-body rollout of the "
+              "push, swept voxels and vacated columns free (push_prior.planar_push_prior)",
+}
 #: Output channels of the semantic head: the residual shared by all classes, background's own.
 _SEMANTIC_CHANNELS = 2
 
@@ -226,12 +232,15 @@ class PushNet(UNet2d):
                              f"{self.config.shape}")
         x_in = torch.cat((encode_belief(belief),
                           encode_push(zeta, self.xs, self.ys, self.height)), dim=1)
-        # The planar prior is mostly Python (pymunk): it runs in a second thread while the
-        # trunk's kernels, which release the GIL, run in this one.
-        with ThreadPoolExecutor(max_workers=1) as pool:
-            base_job = pool.submit(self.prior, belief, zeta)
-            out = self.trunk(x_in)
-            base = base_job.result()
+        if self.config.prior == "planar":
+            # The planar prior is mostly Python (pymunk): it runs in a second thread while
+            # the trunk's kernels, which release the GIL, run in this one.
+            with ThreadPoolExecutor(max_workers=1) as pool:
+                base_job = pool.submit(self.prior, belief, zeta)
+                out = self.trunk(x_in)
+                base = base_job.result()
+        else:
+            out, base = self.trunk(x_in), self.prior(belief, zeta)
         nz = self.config.shape[2]
         occ = residual_concentration(torch.cat((base.alpha, base.beta), dim=-1), out[..., :2 * nz])
         sem = ordered_semantics(base.sem, out[..., 2 * nz], out[..., 2 * nz + 1])

@@ -36,7 +36,7 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from msdm_drake.learning.planar_rollout import object_blobs, rollout_push
+from msdm_drake.learning.planar_rollout import belief_objects, rollout_push
 from msdm_drake.mapping.grid import VoxelGrid
 
 #: Free evidence added to a swept voxel (one clean free observation, ``NaiveWeights.free``).
@@ -189,9 +189,9 @@ def planar_push_prior(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, s
     one = slice(0, 1) if shared else slice(None)
     p_occ = (alpha[one] / (alpha[one] + beta[one])).detach().cpu().numpy()
     sem_probs = (sem[one] / sem[one].sum(-1, keepdim=True)).detach().cpu().numpy()
-    labels = [object_blobs(p, q) for p, q in zip(p_occ, sem_probs)]
+    objects = [belief_objects(p, q, grid) for p, q in zip(p_occ, sem_probs)]
     item = (lambda b: 0) if shared else (lambda b: b)
-    fields = [rollout_push(p_occ[item(b)], labels[item(b)][0], start[b].detach().cpu().numpy(),
+    fields = [rollout_push(objects[item(b)], start[b].detach().cpu().numpy(),
                            end[b].detach().cpu().numpy(), grid) for b in range(alpha.shape[0])]
     motion = torch.as_tensor(np.stack([f.displacement for f in fields]), device=alpha.device)
     known = torch.as_tensor(np.stack([f.known for f in fields]), device=alpha.device)

@@ -81,13 +81,6 @@ from msdm_drake.mapping.metrics import evaluate_belief, occupancy_iou
 from msdm_drake.mapping.naive_update import NaiveWeights
 
 _LOG = logging.getLogger(__name__)
-#: What the model card says of each prior.
-_RESIDUAL_BASES = {
-    "corridor": "geometric push prior: corridor shoved by the push length past contact, swept "
-                "voxels free (push_prior.push_prior)",
-    "planar": "planar prior: the belief's objects moved by a planar rigid-body rollout of the "
-              "push, swept voxels and vacated columns free (push_prior.planar_push_prior)",
-}
 #: Config fields that must be equal for a checkpoint to be resumed.
 _RESUME_FIELDS = ("completion_weights", "lr", "batch_size", "seed", "anneal_epochs",
                   "max_kl_weight", "base_channels", "levels", "max_views", "min_views",
@@ -334,7 +327,7 @@ def _model_card(config: PushTrainConfig, manifest, train_ids: list[int], val_ids
         "pre_push_beliefs": beliefs,
         "zeta_encoding": "swept mask per z bin; start / end blobs, path direction field, "
                          "start / end heights (push_net)",
-        "residual_base": _RESIDUAL_BASES[config.prior],
+        "residual_base": PRIORS[config.prior],
         "training": {**asdict(config), "epochs_completed": result["epochs_completed"],
                      "stopped_early": result["stopped_early"],
                      **training_time_fields(result["train_time_s"], initial)},
