@@ -70,8 +70,9 @@ from msdm_drake.mapping.metrics import (
 
 #: The post-push beliefs scored per push.
 SOURCES = ("v_a", "nothing", "prior")
-#: Read thresholds on p(occupied) at which the occupancy IoU is also reported (metrics read 0.5).
-THRESHOLDS = (0.3, 0.4, 0.45, 0.5, 0.55, 0.6)
+#: Read thresholds on p(occupied) at which the occupancy IoU is also reported, besides the map
+#: metrics' ``occ_iou`` at 0.5 (runs made before this list lost 0.5 also hold ``iou_at_0.5``).
+THRESHOLDS = (0.3, 0.4, 0.45, 0.55, 0.6)
 
 
 def error_counts(p_occ: np.ndarray, gt_pre: np.ndarray, gt_post: np.ndarray) -> dict[str, int]:

@@ -39,15 +39,16 @@ def main() -> None:
     training = card["training"]
     scales = [float(s) for s in args.scales.split(",")]
     mece = {s: [] for s in scales}
-    total = len(validation_scenes(args.weights)[1])
-    for n, (gt_sem, evidence) in enumerate(validation_evidence(args.weights, args.views)):
+    split = validation_scenes(args.weights)
+    for n, (gt_sem, evidence) in enumerate(validation_evidence(args.weights, args.views,
+                                                               split=split)):
         for s in scales:
             model.semantic_evidence_scale = s
             belief = Belief.prior(model.grid)
             for e in evidence:
                 belief = model.update(belief, e)
             mece[s].append(semantic_mece(belief.sem_probs(), gt_sem))
-        print(f"scene {n + 1} of {total}", flush=True)
+        print(f"scene {n + 1} of {len(split[1])}", flush=True)
     means = {s: float(np.mean(v)) for s, v in mece.items()}
     best = min(means, key=means.get)
     model.semantic_evidence_scale = best

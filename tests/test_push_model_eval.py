@@ -23,7 +23,7 @@ def test_threshold_ious_read_the_map_at_each_threshold():
     gt_post = np.array([True, True, False, False])
     p_occ = np.array([0.9, 0.42, 0.35, 0.1])
     ious = evaluate_push_model.threshold_ious(p_occ, gt_post)
-    assert ious["iou_at_0.5"] == pytest.approx(0.5)
+    assert ious["iou_at_0.55"] == pytest.approx(0.5)
     assert ious["iou_at_0.4"] == pytest.approx(1.0)
     assert ious["iou_at_0.3"] == pytest.approx(2 / 3)
     assert set(ious) == {f"iou_at_{t}" for t in evaluate_push_model.THRESHOLDS}

@@ -58,12 +58,13 @@ def validation_scenes(weights: str | Path) -> tuple[MapManifest, list[int]]:
     return manifest, val_ids
 
 
-def validation_evidence(weights: str | Path, views: int, scenes: int | None = None
+def validation_evidence(weights: str | Path, views: int, scenes: int | None = None,
+                        split: tuple[MapManifest, list[int]] | None = None
                         ) -> Iterator[tuple[np.ndarray, list[Evidence]]]:
     """For the first ``scenes`` (all without) :func:`validation_scenes` of ``weights`` (never
-    held-out maps): the scene's ``gt_sem`` and ``views`` random views' evidence, seeded by
-    ``[1, scene]``."""
-    manifest, val_ids = validation_scenes(weights)
+    held-out maps; ``split``: those already read): the scene's ``gt_sem`` and ``views`` random
+    views' evidence, seeded by ``[1, scene]``."""
+    manifest, val_ids = split or validation_scenes(weights)
     for i in val_ids[:scenes]:
         arrays = load_npz(manifest.directory / manifest.shards[i],
                           ("gt_sem", "hits", "free", "sem"), "map shard")

@@ -49,6 +49,7 @@ from msdm_drake.learning.object_motion import MotionField
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import top_occupied
 from msdm_drake.planning.push_sampler import R_SF_PUSH, gripper_primitives_F
+from msdm_drake.scene.robot import CAMERA_HOUSING
 
 #: p(occupied) from which a voxel makes its column part of an object.
 OBJECT_P = 0.5
@@ -92,7 +93,7 @@ def gripper_footprint() -> tuple[tuple[np.ndarray, np.ndarray, float], ...]:
     for p in gripper_primitives_F():
         points = (p.vertices_G @ p.X_BG[:3, :3].T + p.X_BG[:3, 3]) @ R.T
         lo, hi = points.min(0), points.max(0)
-        if "camera" not in p.name:
+        if p.name.split("::")[-1] != CAMERA_HOUSING:
             boxes.append((lo[:2], hi[:2], float(lo[2])))
     return tuple(boxes)
 

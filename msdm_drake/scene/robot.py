@@ -109,6 +109,8 @@ _CAMERA_HOUSING_SIZE = (0.09, 0.03, 0.025)
 #: Friction of the gripper's finger pads and body.
 GRIPPER_FRICTION = 0.6
 
+#: Name of the camera housing's collision geometry on the gripper body.
+CAMERA_HOUSING = "camera_housing"
 #: Version of the converted model and the gripper / camera mount; bump on any change.
 MODEL_VERSION = 2
 _PACKAGE = "example-robot-data"
@@ -281,7 +283,7 @@ def _add_gripper(plant: MultibodyPlant, instance, tool0: Frame) -> RigidBody:
                   f"finger_{side}", _ALUMINIUM, friction)
     p_housing = X_TOOL0_CAMERA.translation() - [0, 0, _CAMERA_HOUSING_SIZE[2] / 2]
     _register(plant, body, RigidTransform(p_housing), Box(*_CAMERA_HOUSING_SIZE),
-              "camera_housing", _BLACK, friction)
+              CAMERA_HOUSING, _BLACK, friction)
     return body
 
 
