@@ -42,6 +42,26 @@ def _updaters(models: dict[str, str | Path | None], grid: VoxelGrid) -> dict:
             for name, path in models.items()}
 
 
+def _scenes(data_dir: str | Path, models: dict[str, str | Path | None], fields: tuple[str, ...],
+            scenes: int | None, progress: bool
+            ) -> tuple[VoxelGrid, dict, int, Iterator[tuple[int, dict]]]:
+    """The dataset's grid, the updaters of ``models`` on it, the number of scenes read (the
+    first ``scenes``, all: None) and an iterator of ``(scene index, its arrays fields)``."""
+    manifest = read_manifest(data_dir)
+    grid = VoxelGrid(manifest.voxel_size)
+    shards = manifest.shards[:scenes]
+    runs = ((s, load_npz(manifest.directory / shard, fields, "map shard"))
+            for s, shard in enumerate(tqdm(shards, desc="scenes", disable=not progress)))
+    return grid, _updaters(models, grid), len(shards), runs
+
+
+def _beliefs(updater, belief: Belief, evidence: list[Evidence]) -> Iterator[Belief]:
+    """The belief after each view's ``evidence``, integrated from ``belief`` by ``updater``."""
+    for e in evidence:
+        belief = updater.update(belief, e)
+        yield belief
+
+
 def _random_evidence(arrays: dict, rng: np.random.Generator, views: int) -> list[Evidence]:
     chosen = rng.choice(arrays["hits"].shape[0], size=views, replace=False)
     return [Evidence(arrays["hits"][k].astype(np.float32), arrays["free"][k].astype(np.float32),
@@ -89,23 +109,17 @@ def completion_curve(data_dir: str | Path, models: dict[str, str | Path | None],
         ``{name: {str(c): [share after view 1, ..., after view N], "objects_confident_free":
         [...], "occ_iou": [...], "false_occupied": [...]}}`` plus ``"_protocol"``.
     """
-    manifest = read_manifest(data_dir)
-    grid = VoxelGrid(manifest.voxel_size)
-    updaters = _updaters(models, grid)
-    shards = manifest.shards[:scenes]
+    grid, updaters, count, runs = _scenes(data_dir, models, ("gt_occ", "hits", "free", "sem"),
+                                          scenes, progress)
     sums = {name: np.zeros((len(thresholds), views)) for name in updaters}
     missed = {name: np.zeros(views) for name in updaters}
     iou = {name: np.zeros(views) for name in updaters}
     false = {name: np.zeros(views) for name in updaters}
-    for s, shard in enumerate(tqdm(shards, desc="scenes", disable=not progress)):
-        arrays = load_npz(manifest.directory / shard, ("gt_occ", "hits", "free", "sem"),
-                          "map shard")
+    for s, arrays in runs:
         gt_occ = arrays["gt_occ"] > 0
         evidence = _random_evidence(arrays, np.random.default_rng([seed, s]), views)
         for name, updater in updaters.items():
-            belief = Belief.prior(grid)
-            for t, e in enumerate(evidence):
-                belief = updater.update(belief, e)
+            for t, belief in enumerate(_beliefs(updater, Belief.prior(grid), evidence)):
                 b_occ, b_free = belief.occupancy_opinion()
                 mass = np.maximum(b_occ, b_free)
                 for i, c in enumerate(thresholds):
@@ -115,13 +129,13 @@ def completion_curve(data_dir: str | Path, models: dict[str, str | Path | None],
                 iou[name][t] += occupancy_iou(p, gt_occ)
                 occupied = p > 0.5
                 false[name][t] += float((occupied & ~gt_occ).sum() / max(gt_occ.sum(), 1))
-    result = {name: {**{str(c): (sums[name][i] / len(shards)).round(4).tolist()
+    result = {name: {**{str(c): (sums[name][i] / count).round(4).tolist()
                         for i, c in enumerate(thresholds)},
-                     "objects_confident_free": (missed[name] / len(shards)).round(4).tolist(),
-                     "occ_iou": (iou[name] / len(shards)).round(4).tolist(),
-                     "false_occupied": (false[name] / len(shards)).round(4).tolist()}
+                     "objects_confident_free": (missed[name] / count).round(4).tolist(),
+                     "occ_iou": (iou[name] / count).round(4).tolist(),
+                     "false_occupied": (false[name] / count).round(4).tolist()}
               for name in updaters}
-    result["_protocol"] = {"data": str(data_dir), "scenes": len(shards), "views": views,
+    result["_protocol"] = {"data": str(data_dir), "scenes": count, "views": views,
                            "seed": seed, "criterion": "max(b_occ, b_free) >= c"}
     return result
 
@@ -139,27 +153,23 @@ def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | Non
         for every two updaters ``a`` before ``b`` in ``models`` (per scene the mean over its
         repeats); and ``"_protocol"`` describing the run.
     """
-    manifest = read_manifest(data_dir)
-    grid = VoxelGrid(manifest.voxel_size)
-    updaters = _updaters(models, grid)
+    grid, updaters, count, scenes = _scenes(
+        data_dir, models, ("gt_occ", "gt_sem", "hits", "free", "sem"), None, progress)
     per_scene: dict[str, dict[str, dict[int, float]]] = {name: {} for name in updaters}
     times = {name: 0.0 for name in updaters}
-    for s, shard in enumerate(tqdm(manifest.shards, desc="scenes", disable=not progress)):
-        arrays = load_npz(manifest.directory / shard,
-                          ("gt_occ", "gt_sem", "hits", "free", "sem"), "map shard")
+    for s, arrays in scenes:
         for r in range(repeats):
             evidence = _random_evidence(arrays, np.random.default_rng([seed, s, r]), views)
             for name, updater in updaters.items():
-                belief = Belief.prior(grid)
+                prior = Belief.prior(grid)
                 start = time.perf_counter()
-                for e in evidence:
-                    belief = updater.update(belief, e)
+                *_, belief = _beliefs(updater, prior, evidence)
                 times[name] += (time.perf_counter() - start) / views
                 for key, value in evaluate_belief(belief, arrays["gt_occ"] > 0,
                                                   arrays["gt_sem"]).items():
-                    scenes = per_scene[name].setdefault(key, {})
-                    scenes[s] = scenes.get(s, 0.0) + value / repeats
-    runs = len(manifest.shards) * repeats
+                    per_scene[name].setdefault(key, {})
+                    per_scene[name][key][s] = per_scene[name][key].get(s, 0.0) + value / repeats
+    runs = count * repeats
     result = {name: {**{k: float(np.mean(list(v.values()))) for k, v in per_scene[name].items()},
                      "update_s": times[name] / runs} for name in updaters}
     result["_paired"] = {
@@ -168,6 +178,6 @@ def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | Non
                                               ).to_dict()
                        for key in MAP_METRICS}
         for a, b in itertools.combinations(updaters, 2)}
-    result["_protocol"] = {"data": str(data_dir), "scenes": len(manifest.shards),
+    result["_protocol"] = {"data": str(data_dir), "scenes": count,
                            "views": views, "repeats": repeats, "seed": seed}
     return result
