@@ -481,7 +481,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=_SEED, default=0, help="seed of scene 0 (scene i: seed + i)")
     p.add_argument("--voxel", type=_number(), default=0.01, help="voxel size, m")
     p.add_argument("--kinds", help="scene kinds cycled over the scenes, comma-separated: "
-                                   "random, structured, handcrafted (default: random,structured)")
+                                   "random, structured, handcrafted, pushed (a scene after one "
+                                   "simulated push) (default: random,structured)")
     p.set_defaults(func=_generate_maps)
 
     p = generate_sub.add_parser("pushes", help="push-dynamics dataset (msdm-pushes/1)")

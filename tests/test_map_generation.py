@@ -1,15 +1,19 @@
-"""``msdm generate maps``: scene kinds, the handcrafted training scenes, one shard."""
+"""``msdm generate maps``: scene kinds, the handcrafted and pushed training scenes, one shard."""
 
 import json
 
 import numpy as np
 import pytest
 
-from msdm_drake.data.generate_maps import MapGenerationJob, generate_maps, scene_kind
+from msdm_drake.data.generate_maps import MapGenerationJob, generate_maps
+from msdm_drake.data.pushed_scenes import PushedScenes
+from msdm_drake.data.scene_kinds import scene_kind
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.map_dataset import load_npz, read_manifest
 from msdm_drake.scene.handcrafted import TRAINING_SEEDS, sample_handcrafted
+from msdm_drake.scene.sampler import SCENE_KINDS
 from msdm_drake.scene.scene_geometry import find_geometry_problems
+from msdm_drake.scene.settle import sample_settled_scene
 
 
 def test_kinds_cycle_over_the_scene_index():
@@ -29,9 +33,22 @@ def test_handcrafted_training_scenes_are_valid_deterministic_and_apart_from_the_
     assert len({s.name.split("_")[1] for s in scenes}) > 1  # more than one template
 
 
+def test_a_pushed_scene_is_the_settled_scene_moved_by_one_push_and_is_deterministic():
+    seed = 9000001
+    before = sample_settled_scene(SCENE_KINDS[seed % 2], seed).scene
+    maker = PushedScenes()
+    after = maker.scene(seed)
+    assert maker.scene(seed) == after
+    assert {o.class_name for o in after.objects} <= {o.class_name for o in before.objects}
+    assert after.objects and after.name == before.name
+    moved = [np.linalg.norm(np.subtract(a.xyz, b.xyz)) for a, b in zip(after.objects,
+                                                                     before.objects)]
+    assert len(after.objects) < len(before.objects) or max(moved) > 0.005
+
+
 def test_unknown_kind_is_a_clear_error(tmp_path):
     with pytest.raises(MsdmError, match="scene kinds must be some of random, structured, "
-                                        "handcrafted, got bogus"):
+                                        "handcrafted, pushed, got bogus"):
         generate_maps(MapGenerationJob(out=str(tmp_path), scenes=1, kinds=("bogus",)),
                       progress=False)
     with pytest.raises(MsdmError, match="got none"):

@@ -1,7 +1,8 @@
 """``msdm generate maps``: the map-completion dataset (format ``msdm-maps/1``).
 
 Per scene ``i`` (kind ``kinds[i % len(kinds)]``, by default alternating random / structured;
-seed ``seed + i``): sample and settle the scene (:func:`scene_of_kind`), compute its ground
+seed ``seed + i``; the kinds: ``scene_kinds.KINDS``): sample and settle the scene
+(:func:`scene_of_kind`; a ``pushed`` scene then takes one simulated push), compute its ground
 truth on the grid, observe it from every candidate view with the station (camera moved
 kinematically) and store each view's naive evidence from a prior of zero
 (:func:`~msdm_drake.mapping.naive_update.observation_evidence`), one shard per scene
@@ -23,6 +24,8 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from msdm_drake.data.pushed_scenes import PushedScenes
+from msdm_drake.data.scene_kinds import DEFAULT_KINDS, KINDS, scene_kind
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.map_dataset import (
     MAPS_FORMAT,
@@ -39,11 +42,6 @@ from msdm_drake.scene.scene_file import Scene
 from msdm_drake.scene.settle import sample_settled_scene, settle_scene
 from msdm_drake.scene.station import ShelfStation
 
-#: Scene kinds a dataset can mix: the sampler's two, and the handcrafted templates (an
-#: occluder row hiding an object, :func:`~msdm_drake.scene.handcrafted.sample_handcrafted`).
-KINDS = ("random", "structured", "handcrafted")
-#: The kinds of a dataset that names none (and of every push dataset).
-DEFAULT_KINDS = ("random", "structured")
 
 
 @dataclass(frozen=True)
@@ -78,16 +76,19 @@ def shard_name(i: int) -> str:
     return f"scene_{i:05d}.npz"
 
 
-def scene_kind(i: int, kinds: tuple[str, ...] = DEFAULT_KINDS) -> str:
-    """Scene ``i``'s kind: ``kinds`` cycled (by default even indices random, odd
-    structured)."""
-    return kinds[i % len(kinds)]
+_pushed_scenes: PushedScenes | None = None
 
 
-def scene_of_kind(kind: str, seed: int) -> Scene:
-    """The settled scene of ``kind`` (one of :data:`KINDS`) for ``seed``."""
+def scene_of_kind(kind: str, seed: int, voxel_size: float = 0.01) -> Scene:
+    """The settled scene of ``kind`` (one of :data:`KINDS`) for ``seed`` (``pushed``: pushes
+    sampled on a ``voxel_size`` grid)."""
+    global _pushed_scenes
     if kind == "handcrafted":
         return settle_scene(sample_handcrafted(seed)).scene
+    if kind == "pushed":
+        if _pushed_scenes is None or _pushed_scenes.grid.voxel_size != voxel_size:
+            _pushed_scenes = PushedScenes(voxel_size)
+        return _pushed_scenes.scene(seed)
     return sample_settled_scene(kind, seed).scene
 
 
@@ -98,7 +99,7 @@ def _generate_one(args: tuple[int, int, float, str, tuple[str, ...]]) -> str:
     i, seed, voxel_size, out, kinds = args
     global _station
     grid = VoxelGrid(voxel_size)
-    scene = scene_of_kind(scene_kind(i, kinds), seed + i)
+    scene = scene_of_kind(scene_kind(i, kinds), seed + i, voxel_size)
     if _station is None:
         _station = ShelfStation(scene)
     else:

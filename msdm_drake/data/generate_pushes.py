@@ -50,8 +50,8 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from msdm_drake.data.generate_maps import DEFAULT_KINDS, scene_kind
-from msdm_drake.data.push_execution import ExecutionConfig, execute_push
+from msdm_drake.data.scene_kinds import DEFAULT_KINDS, scene_kind
+from msdm_drake.data.push_execution import ExecutionConfig, PushOutcome, execute_push
 from msdm_drake.errors import MsdmError
 from msdm_drake.eval.results import write_json_atomic
 from msdm_drake.learning.map_dataset import check_generation
@@ -165,6 +165,33 @@ def candidate_record(c: PushCandidate) -> dict:
             "swept_voxels": int(c.swept.sum()) if c.swept is not None else 0}
 
 
+def execute_first(station: ShelfStation, planner: PushPlanner,
+                  candidates: list[PushCandidate], execution: ExecutionConfig
+                  ) -> tuple[PushCandidate | None, PushOutcome | None, list[dict]]:
+    """Plans the candidates in order from the arm's configuration and executes each plan that
+    succeeds until one execution completes (one cut short is undone).
+
+    Returns ``(the executed candidate, its outcome, the failed candidates' records)``; the
+    first two are None when none completed. The station is left after the executed push.
+    """
+    q_current = station.arm_positions()
+    state = station.plant.GetPositionsAndVelocities(station.plant_context)
+    failures = []
+    for c in candidates:
+        planner.plan_candidates([c], q_current)
+        if not c.plan_ok:
+            failures.append(candidate_record(c))
+            continue
+        outcome = execute_push(station, c.plan, execution)
+        if outcome.completed:
+            return c, outcome, failures
+        c.reason = (f"execution cut short after {outcome.wall_time:.1f} s wall "
+                    f"({outcome.sim_time:.2f} s simulated)")
+        failures.append(candidate_record(c))
+        station.plant.SetPositionsAndVelocities(station.plant_context, state)
+    return None, None, failures
+
+
 class _Generator:
     """One worker's station and planner."""
 
@@ -192,22 +219,8 @@ class _Generator:
                                                      job.sampler, evidence)
         if not candidates:
             return None, "no push candidates in the belief"
-        q_current = station.arm_positions()
-        state = station.plant.GetPositionsAndVelocities(station.plant_context)
-        failures, chosen, outcome = [], None, None
-        for c in candidates:
-            self.planner.plan_candidates([c], q_current)
-            if not c.plan_ok:
-                failures.append(candidate_record(c))
-                continue
-            outcome = execute_push(station, c.plan, job.execution)
-            if outcome.completed:
-                chosen = c
-                break
-            c.reason = (f"execution cut short after {outcome.wall_time:.1f} s wall "
-                        f"({outcome.sim_time:.2f} s simulated)")
-            failures.append(candidate_record(c))
-            station.plant.SetPositionsAndVelocities(station.plant_context, state)
+        chosen, outcome, failures = execute_first(station, self.planner, candidates,
+                                                  job.execution)
         if chosen is None:
             reasons = sorted({f["reason"] for f in failures})
             return None, f"none of {len(candidates)} candidates was executed ({'; '.join(reasons)})"
