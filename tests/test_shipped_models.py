@@ -19,7 +19,8 @@ from msdm_drake.scene.station import ShelfStation
 MODELS = Path(__file__).parents[1] / "models"
 
 
-@pytest.mark.parametrize("name, evidential", [("completion", True), ("completion_plain", False)])
+@pytest.mark.parametrize("name, evidential", [("completion", True), ("completion_plain", False),
+                                             ("completion_pushed", True)])
 def test_completion_weights(name, evidential):
     model = CompletionModel.load(MODELS / f"{name}.pt", VoxelGrid(0.01))
     assert model.evidential is evidential
