@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from msdm_drake.data.generate_maps import MapGenerationJob, generate_maps
+from msdm_drake.data.generate_maps import MapGenerationJob, generate_maps, generation_record
 from msdm_drake.data.pushed_scenes import PushedScenes
 from msdm_drake.data.scene_kinds import scene_kind
 from msdm_drake.errors import MsdmError
@@ -44,6 +44,15 @@ def test_a_pushed_scene_is_the_settled_scene_moved_by_one_push_and_is_determinis
     moved = [np.linalg.norm(np.subtract(a.xyz, b.xyz)) for a, b in zip(after.objects,
                                                                      before.objects)]
     assert len(after.objects) < len(before.objects) or max(moved) > 0.005
+
+
+def test_a_manifest_with_pushed_scenes_records_their_push_settings():
+    pushed = generation_record(MapGenerationJob(out="x", scenes=1, kinds=("random", "pushed")))
+    assert pushed["pushed"]["sampler"]["max_length"] == 0.15
+    assert pushed["pushed"]["time_step"] > 0 and "realtime_rate" not in pushed["pushed"]["execution"]
+    assert generation_record(MapGenerationJob(out="x", scenes=1)) == {
+        "seed": 0, "kinds": ["random", "structured"]}
+    assert json.loads(json.dumps(pushed)) == pushed   # compares equal once read back
 
 
 def test_unknown_kind_is_a_clear_error(tmp_path):

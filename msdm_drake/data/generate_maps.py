@@ -11,7 +11,8 @@ kinematically) and store each view's naive evidence from a prior of zero
 Interrupting loses nothing: shards are written atomically under their final name only when
 complete, the manifest is rewritten (atomically) after every shard, and a rerun skips the
 shards that exist. The same arguments give the same dataset, with any number of workers.
-The manifest records the seed and the kinds (``generation``), and a rerun into a directory
+The manifest records the seed and the kinds (``generation``; with ``pushed`` scenes also their
+push settings), and a rerun into a directory
 generated with other ones (or another voxel size) is refused before anything is written.
 """
 
@@ -24,7 +25,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from msdm_drake.data.pushed_scenes import PushedScenes
+from msdm_drake.data.pushed_scenes import PushedScenes, pushed_generation
 from msdm_drake.data.scene_kinds import DEFAULT_KINDS, KINDS, scene_kind
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.map_dataset import (
@@ -116,8 +117,12 @@ def _generate_one(args: tuple[int, int, float, str, tuple[str, ...]]) -> str:
 
 def generation_record(job: MapGenerationJob) -> dict:
     """The parameters every shard of the job's dataset shares (the manifest's
-    ``generation``; the number of scenes is not one: a rerun may grow the dataset)."""
-    return {"seed": job.seed, "kinds": list(job.kinds)}
+    ``generation``; the number of scenes is not one: a rerun may grow the dataset); with
+    ``pushed`` scenes also their push settings (``pushed_scenes.pushed_generation``)."""
+    record = {"seed": job.seed, "kinds": list(job.kinds)}
+    if "pushed" in job.kinds:
+        record["pushed"] = pushed_generation()
+    return record
 
 
 def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:

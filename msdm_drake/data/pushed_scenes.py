@@ -14,6 +14,8 @@ moves on to the seed ``s + generate_pushes.RETRY_SEED_STRIDE`` (at most ``ATTEMP
 
 from __future__ import annotations
 
+from dataclasses import asdict
+
 import numpy as np
 
 from msdm_drake.data.generate_pushes import (
@@ -29,13 +31,24 @@ from msdm_drake.planning.push_sampler import PushSamplerConfig
 from msdm_drake.scene.sampler import SCENE_KINDS
 from msdm_drake.scene.scene_file import Scene
 from msdm_drake.scene.settle import sample_settled_scene
-from msdm_drake.scene.station import ShelfStation
+from msdm_drake.scene.station import ShelfStation, StationConfig
 from msdm_drake.scene.views import make_kinematic_model
 
 #: Views of the naive belief the push is sampled from.
 VIEWS_BEFORE = 3
 #: Seeds tried per pushed scene.
 ATTEMPTS = 3
+
+
+def pushed_generation() -> dict:
+    """The settings every pushed scene shares, for a dataset manifest's ``generation``: the
+    retry stride, attempts, belief views, the station's plant step and the sampling and
+    execution settings (as ``generate_pushes.generation_record`` records them)."""
+    return {"retry_seed_stride": RETRY_SEED_STRIDE, "attempts": ATTEMPTS,
+            "views_before": VIEWS_BEFORE, "time_step": StationConfig().time_step,
+            "sampler": asdict(PushSamplerConfig()),
+            "execution": {k: v for k, v in asdict(ExecutionConfig()).items()
+                          if k != "realtime_rate"}}
 
 
 class PushedScenes:
@@ -72,8 +85,8 @@ class PushedScenes:
                                           PushSamplerConfig())
         if not candidates:
             return None, "no push candidates in the belief"
-        chosen, outcome, failures = execute_first(self.station, self.planner, candidates,
-                                                  ExecutionConfig())
+        chosen, outcome, _ = execute_first(self.station, self.planner, candidates,
+                                           ExecutionConfig())
         if chosen is None:
             return None, f"none of {len(candidates)} candidates was executed"
         return outcome.scene, ""
