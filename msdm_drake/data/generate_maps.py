@@ -12,8 +12,8 @@ Interrupting loses nothing: shards are written atomically under their final name
 complete, the manifest is rewritten (atomically) after every shard, and a rerun skips the
 shards that exist. The same arguments give the same dataset, with any number of workers.
 The manifest records the seed and the kinds (``generation``; with ``pushed`` scenes also their
-push settings), and a rerun into a directory
-generated with other ones (or another voxel size) is refused before anything is written.
+push settings), and a rerun into a directory generated with other ones (or another voxel
+size) is refused before anything is written.
 """
 
 from __future__ import annotations
