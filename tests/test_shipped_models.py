@@ -39,16 +39,18 @@ def test_weights_are_small(path):
     assert path.stat().st_size <= 25 * 2**20
 
 
-def test_shipped_v_o_keeps_an_occluder_rows_shadow_open_over_ten_views():
+@pytest.mark.parametrize("name", ["completion", "completion_pushed"])
+def test_shipped_v_o_keeps_an_occluder_rows_shadow_open_over_ten_views(name):
     """hc_00_wall seen from the views msm once chose there, low ones among them. The v_o before
     the shipped one called 2565 voxels behind the back row occupied after these 10 views (56 %
-    of the objects' volume; IoU 0.89 after 3 views, 0.61 after 10); the shipped one about 250."""
+    of the objects' volume; IoU 0.89 after 3 views, 0.61 after 10); the shipped one about 250
+    (the candidate trained on pushed scenes too, ``completion_pushed``, is held to the same)."""
     grid = VoxelGrid(0.01)
     scene = load_scene(Path(__file__).parents[1] / "experiments" / "scenes" / "handcrafted"
                        / "hc_00_wall.yaml")
     station = ShelfStation(scene)
     truth = ground_truth(scene, grid).occupancy > 0
-    model = CompletionModel.load(MODELS / "completion.pt", grid)
+    model = CompletionModel.load(MODELS / f"{name}.pt", grid)
     belief, ious = Belief.prior(grid), []
     for view in (16, 12, 14, 3, 17, 15, 30, 32, 4, 1):
         belief = model.update(belief, observation_evidence(grid, station.observe(view)))
