@@ -44,7 +44,6 @@ from msdm_drake.scene.settle import sample_settled_scene, settle_scene
 from msdm_drake.scene.station import ShelfStation
 
 
-
 @dataclass(frozen=True)
 class MapGenerationJob:
     """What to generate.

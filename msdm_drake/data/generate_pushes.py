@@ -50,8 +50,8 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from msdm_drake.data.scene_kinds import DEFAULT_KINDS, scene_kind
 from msdm_drake.data.push_execution import ExecutionConfig, PushOutcome, execute_push
+from msdm_drake.data.scene_kinds import DEFAULT_KINDS, scene_kind
 from msdm_drake.errors import MsdmError
 from msdm_drake.eval.results import write_json_atomic
 from msdm_drake.learning.map_dataset import check_generation
