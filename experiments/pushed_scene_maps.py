@@ -16,11 +16,9 @@ data/pushes_tune --workers 2``.)
 
 import argparse
 import json
-import tempfile
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from msdm_drake.eval.paired import paired_difference
 from msdm_drake.eval.results import write_json_atomic
@@ -30,7 +28,7 @@ from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
 from msdm_drake.mapping.metrics import occupancy_iou
 from msdm_drake.mapping.naive_update import NaiveUpdater, NaiveWeights, observation_evidence
-from msdm_drake.scene.scene_file import load_scene
+from msdm_drake.scene.scene_file import scene_from_dict
 from msdm_drake.scene.station import ShelfStation
 
 #: The two scenes of a push record that are mapped.
@@ -58,31 +56,28 @@ def main() -> None:
     updaters = {"naive": NaiveUpdater(NaiveWeights()),
                 "v_o": CompletionModel.load(args.completion, grid)}
     station, rows = None, []
-    with tempfile.TemporaryDirectory() as folder:
-        for i in range(args.pushes):
-            record_path = Path(args.data) / f"push_{i:05d}.json"
-            if not record_path.exists():
-                continue
-            record = json.loads(record_path.read_text())
-            if record["outcome"]["lost"]:
-                continue
-            row = {"push": i}
-            for key in SCENES:
-                path = Path(folder) / f"{key}.yaml"
-                path.write_text(yaml.safe_dump(record[key]))
-                scene = load_scene(path, check_geometry=False)
-                if station is None:
-                    station = ShelfStation(scene)
-                else:
-                    station.set_scene(scene)
-                if key == SCENES[0]:
-                    views = np.random.default_rng(i).choice(len(station.views), args.views,
-                                                            replace=False)
-                gt_occ = ground_truth(scene, grid).occupancy
-                for name, updater in updaters.items():
-                    row[f"{key}_{name}"] = iou_by_view(station, updater, grid, views, gt_occ)
-            rows.append(row)
-            print(i, {k: v[-1] for k, v in row.items() if k != "push"}, flush=True)
+    for i in range(args.pushes):
+        record_path = Path(args.data) / f"push_{i:05d}.json"
+        if not record_path.exists():
+            continue
+        record = json.loads(record_path.read_text())
+        if record["outcome"]["lost"]:
+            continue
+        row = {"push": i}
+        for key in SCENES:
+            scene = scene_from_dict(record[key], f"{record_path} {key}")
+            if station is None:
+                station = ShelfStation(scene)
+            else:
+                station.set_scene(scene)
+            if key == SCENES[0]:
+                views = np.random.default_rng(i).choice(len(station.views), args.views,
+                                                        replace=False)
+            gt_occ = ground_truth(scene, grid).occupancy
+            for name, updater in updaters.items():
+                row[f"{key}_{name}"] = iou_by_view(station, updater, grid, views, gt_occ)
+        rows.append(row)
+        print(i, {k: v[-1] for k, v in row.items() if k != "push"}, flush=True)
     keys = [k for k in rows[0] if k != "push"]
     result = {"data": args.data, "views": args.views, "pushes": len(rows),
               "mean_iou_by_view": {k: np.mean([r[k] for r in rows], axis=0).round(4).tolist()

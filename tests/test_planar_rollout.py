@@ -48,6 +48,7 @@ def test_an_object_is_one_body_outlined_by_its_border_runs():
     big = objects.objects[int(objects.labels[18, 8])]
     small = objects.objects[int(objects.labels[22, 8])]
     assert big.mass == 4 * 3 * 6 and small.mass == 2 * 3 * 3
+    assert sorted(map(tuple, big.cells)) == [(i, j) for i in range(18, 22) for j in range(8, 11)]
     assert np.allclose(big.centre, [0.0, 19.0])        # cm: x 0.00, y 0.19 m
     assert abs(big.top - 0.11) < 1e-9 and abs(small.top - 0.05) < 1e-9
     # 4 x 3 cells: full first and last rows, the two end cells of the middle row.

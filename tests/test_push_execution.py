@@ -178,7 +178,7 @@ def test_a_sample_without_push_is_skipped_and_recorded(tmp_path, monkeypatch):
         def attempt(self, job, i, attempt):
             return None, f"no push candidates in the belief (attempt {attempt})"
 
-    monkeypatch.setattr(gp, "_Generator", NoPush)
+    monkeypatch.setattr(gp, "PushWorker", NoPush)
     monkeypatch.setattr(gp, "_generator", None)
     out = tmp_path / "pushes"
     job = gp.PushGenerationJob(out=str(out), scenes=2, seed=5, max_attempts=2)

@@ -86,7 +86,7 @@ def scene_of_kind(kind: str, seed: int, voxel_size: float = 0.01) -> Scene:
     if kind == "handcrafted":
         return settle_scene(sample_handcrafted(seed)).scene
     if kind == "pushed":
-        if _pushed_scenes is None or _pushed_scenes.grid.voxel_size != voxel_size:
+        if _pushed_scenes is None or _pushed_scenes.worker.grid.voxel_size != voxel_size:
             _pushed_scenes = PushedScenes(voxel_size)
         return _pushed_scenes.scene(seed)
     return sample_settled_scene(kind, seed).scene

@@ -192,8 +192,9 @@ def execute_first(station: ShelfStation, planner: PushPlanner,
     return None, None, failures
 
 
-class _Generator:
-    """One worker's station and planner."""
+class PushWorker:
+    """One worker's grid, station and push planner (a push dataset's samples, or the
+    ``pushed`` scenes of a map dataset, ``pushed_scenes``)."""
 
     def __init__(self, voxel_size: float):
         self.grid = VoxelGrid(voxel_size)
@@ -245,7 +246,7 @@ class _Generator:
         return arrays, record
 
 
-_generator: _Generator | None = None
+_generator: PushWorker | None = None
 
 
 def _generate_one(args: tuple[PushGenerationJob, int]) -> tuple[int, str | None, dict | None]:
@@ -253,7 +254,7 @@ def _generate_one(args: tuple[PushGenerationJob, int]) -> tuple[int, str | None,
     job, i = args
     global _generator
     if _generator is None or _generator.grid.voxel_size != job.voxel_size:
-        _generator = _Generator(job.voxel_size)
+        _generator = PushWorker(job.voxel_size)
     out = Path(job.out)
     attempts = []
     for attempt in range(job.max_attempts):

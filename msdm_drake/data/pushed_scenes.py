@@ -20,19 +20,17 @@ import numpy as np
 
 from msdm_drake.data.generate_pushes import (
     RETRY_SEED_STRIDE,
+    PushWorker,
     execute_first,
     prepare_pushes,
 )
 from msdm_drake.data.push_execution import ExecutionConfig
 from msdm_drake.errors import MsdmError
-from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_sampler import PushSamplerConfig
 from msdm_drake.scene.sampler import SCENE_KINDS
 from msdm_drake.scene.scene_file import Scene
 from msdm_drake.scene.settle import sample_settled_scene
-from msdm_drake.scene.station import ShelfStation, StationConfig
-from msdm_drake.scene.views import make_kinematic_model
+from msdm_drake.scene.station import StationConfig
 
 #: Views of the naive belief the push is sampled from.
 VIEWS_BEFORE = 3
@@ -52,13 +50,11 @@ def pushed_generation() -> dict:
 
 
 class PushedScenes:
-    """Makes pushed scenes with one station and one push planner (one per worker)."""
+    """Makes pushed scenes with one push dataset worker's station and planner (one per
+    process)."""
 
     def __init__(self, voxel_size: float = 0.01):
-        self.grid = VoxelGrid(voxel_size)
-        self.station = ShelfStation()
-        self.planner = PushPlanner(make_kinematic_model(self.station.config.placement),
-                                   grid=self.grid)
+        self.worker = PushWorker(voxel_size)
 
     def scene(self, seed: int) -> Scene:
         """The pushed scene of ``seed`` (module docstring).
@@ -79,13 +75,14 @@ class PushedScenes:
         scene = sample_settled_scene(SCENE_KINDS[seed % 2], seed).scene
         if not scene.objects:
             return None, "the settled scene is empty"
-        self.station.set_scene(scene)
+        worker = self.worker
+        worker.station.set_scene(scene)
         rng = np.random.default_rng([seed, 1])
-        _, _, candidates = prepare_pushes(self.station, self.grid, rng, VIEWS_BEFORE,
+        _, _, candidates = prepare_pushes(worker.station, worker.grid, rng, VIEWS_BEFORE,
                                           PushSamplerConfig())
         if not candidates:
             return None, "no push candidates in the belief"
-        chosen, outcome, _ = execute_first(self.station, self.planner, candidates,
+        chosen, outcome, _ = execute_first(worker.station, worker.planner, candidates,
                                            ExecutionConfig())
         if chosen is None:
             return None, f"none of {len(candidates)} candidates was executed"

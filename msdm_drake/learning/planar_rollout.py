@@ -122,6 +122,7 @@ class BeliefObject:
         top: the height of its highest occupied voxel's centre, m.
         boxes: the collision boxes of its border cells (module docstring), each the four
             corners (x, y) in the body frame, cm.
+        cells: (N, 2) int, the grid's [x, y] indices of its columns.
     """
 
     mass: float
@@ -129,6 +130,7 @@ class BeliefObject:
     centre: np.ndarray
     top: float
     boxes: tuple
+    cells: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -166,7 +168,7 @@ def belief_objects(p_occ: np.ndarray, sem_probs: np.ndarray, grid: VoxelGrid) ->
         moment = float(np.sum(m * ((cx - centre[0]) ** 2 + (cy - centre[1]) ** 2))
                        + mass * step**2 / 6.0)
         objects[k] = BeliefObject(mass, moment, centre, float(top[inside].max()),
-                                  _run_boxes(runs.get(k, ()), xs, ys, centre, step))
+                                  _run_boxes(runs.get(k, ()), xs, ys, centre, step), cells)
     return BeliefObjects(labels, objects)
 
 
@@ -239,7 +241,7 @@ def _rollout(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
     near = _path_distance(xs, ys, waypoints) <= SIMULATED_RADIUS
     bodies = _add_objects(space, objects, near, float(start[2]))
     _push(space, sum(body.mass for body, _ in bodies.values()) or 1.0, waypoints)
-    return _motion_field(objects.labels, bodies, xs, ys, grid.voxel_size)
+    return _motion_field(objects, bodies, xs, ys, grid.voxel_size)
 
 
 def _add_objects(space: pymunk.Space, objects: BeliefObjects, near: np.ndarray,
@@ -330,9 +332,10 @@ def _add_board_friction(space: pymunk.Space, body: pymunk.Body, mass: float,
     space.add(slide, turn)
 
 
-def _motion_field(labels: np.ndarray, bodies: dict, xs: np.ndarray, ys: np.ndarray,
+def _motion_field(objects: BeliefObjects, bodies: dict, xs: np.ndarray, ys: np.ndarray,
                   voxel: float) -> MotionField:
     """Every column a moved object covers takes the content of its preimage's column."""
+    labels = objects.labels
     displacement = np.zeros(labels.shape + (2,), dtype=np.float32)
     covered = np.zeros(labels.shape, dtype=bool)
     left = np.zeros(labels.shape, dtype=bool)
@@ -340,10 +343,10 @@ def _motion_field(labels: np.ndarray, bodies: dict, xs: np.ndarray, ys: np.ndarr
         shift = np.asarray(body.position) - centre
         if np.linalg.norm(shift) < MIN_SHIFT and abs(body.angle) < MIN_TURN:
             continue
-        inside = labels == k
+        cells = objects.objects[k].cells
         c, s = np.cos(body.angle), np.sin(body.angle)
         before = centre / _CM
-        window = _destination_window(inside, c, s, before, shift / _CM, xs, ys, voxel)
+        window = _destination_window(cells, c, s, before, shift / _CM, xs, ys, voxel)
         px, py = np.meshgrid(xs[window[0]], ys[window[1]], indexing="ij")
         qx, qy = px - before[0] - shift[0] / _CM, py - before[1] - shift[1] / _CM
         bx, by = c * qx + s * qy + before[0], -s * qx + c * qy + before[1]
@@ -353,17 +356,16 @@ def _motion_field(labels: np.ndarray, bodies: dict, xs: np.ndarray, ys: np.ndarr
         hit[on_grid] = labels[i[on_grid], j[on_grid]] == k
         displacement[window][hit] = np.stack(((px - bx)[hit], (py - by)[hit]), axis=-1)
         covered[window] |= hit
-        left |= inside
+        left[cells[:, 0], cells[:, 1]] = True
     return MotionField(displacement, ~(left & ~covered))
 
 
-def _destination_window(inside: np.ndarray, c: float, s: float, before: np.ndarray,
+def _destination_window(cells: np.ndarray, c: float, s: float, before: np.ndarray,
                         shift: np.ndarray, xs: np.ndarray, ys: np.ndarray,
                         voxel: float) -> tuple[slice, slice]:
-    """The (X, Y) index window that holds every column an object (``inside``) covers once
+    """The (X, Y) index window that holds every column an object (its ``cells``) covers once
     turned by the angle of cosine ``c`` and sine ``s`` about ``before`` and moved by ``shift``
     (m): its cells' new centres' bounds, two cells wider on each side."""
-    cells = np.argwhere(inside)
     dx, dy = xs[cells[:, 0]] - before[0], ys[cells[:, 1]] - before[1]
     nx, ny = c * dx - s * dy + before[0] + shift[0], s * dx + c * dy + before[1] + shift[1]
     window = []
