@@ -158,16 +158,16 @@ def belief_objects(p_occ: np.ndarray, sem_probs: np.ndarray, grid: VoxelGrid) ->
     step = grid.voxel_size * _CM
     runs = _border_runs(labels)
     objects = {}
-    for k in range(1, n + 1):
-        inside = labels == k
-        cells = np.argwhere(inside)
-        m = weight[inside].astype(float)
+    for k, window in enumerate(ndimage.find_objects(labels, n), start=1):
+        inside = labels[window] == k
+        cells = np.argwhere(inside) + [window[0].start, window[1].start]
+        m = weight[window][inside].astype(float)
         cx, cy = xs[cells[:, 0]] * _CM, ys[cells[:, 1]] * _CM
         centre = np.array([np.average(cx, weights=m), np.average(cy, weights=m)])
         mass = float(m.sum())
         moment = float(np.sum(m * ((cx - centre[0]) ** 2 + (cy - centre[1]) ** 2))
                        + mass * step**2 / 6.0)
-        objects[k] = BeliefObject(mass, moment, centre, float(top[inside].max()),
+        objects[k] = BeliefObject(mass, moment, centre, float(top[window][inside].max()),
                                   _run_boxes(runs.get(k, ()), xs, ys, centre, step), cells)
     return BeliefObjects(labels, objects)
 
