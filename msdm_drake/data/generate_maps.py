@@ -77,36 +77,47 @@ def shard_name(i: int) -> str:
 
 
 _pushed_scenes: PushedScenes | None = None
+_station: ShelfStation | None = None
+
+
+def _pushed(voxel_size: float) -> PushedScenes:
+    """The process's pushed-scene maker on a ``voxel_size`` grid."""
+    global _pushed_scenes
+    if _pushed_scenes is None or _pushed_scenes.worker.grid.voxel_size != voxel_size:
+        _pushed_scenes = PushedScenes(voxel_size)
+    return _pushed_scenes
 
 
 def scene_of_kind(kind: str, seed: int, voxel_size: float = 0.01) -> Scene:
     """The settled scene of ``kind`` (one of :data:`KINDS`) for ``seed`` (``pushed``: pushes
     sampled on a ``voxel_size`` grid)."""
-    global _pushed_scenes
     if kind == "handcrafted":
         return settle_scene(sample_handcrafted(seed)).scene
     if kind == "pushed":
-        if _pushed_scenes is None or _pushed_scenes.worker.grid.voxel_size != voxel_size:
-            _pushed_scenes = PushedScenes(voxel_size)
-        return _pushed_scenes.scene(seed)
+        return _pushed(voxel_size).scene(seed)
     return sample_settled_scene(kind, seed).scene
 
 
-_station: ShelfStation | None = None
+def _rendering_station(kinds: tuple[str, ...], voxel_size: float) -> ShelfStation:
+    """The process's one station for rendering: with ``pushed`` scenes the pushed-scene
+    worker's (where the pushes are simulated), otherwise its own."""
+    global _station
+    if "pushed" in kinds:
+        return _pushed(voxel_size).worker.station
+    if _station is None:
+        _station = ShelfStation()
+    return _station
 
 
 def _generate_one(args: tuple[int, int, float, str, tuple[str, ...]]) -> str:
     i, seed, voxel_size, out, kinds = args
-    global _station
     grid = VoxelGrid(voxel_size)
     scene = scene_of_kind(scene_kind(i, kinds), seed + i, voxel_size)
-    if _station is None:
-        _station = ShelfStation(scene)
-    else:
-        _station.set_scene(scene)
+    station = _rendering_station(kinds, voxel_size)
+    station.set_scene(scene)
     gt = ground_truth(scene, grid)
-    views = np.arange(len(_station.views))
-    evidence = [observation_evidence(grid, _station.observe(int(k))) for k in views]
+    views = np.arange(len(station.views))
+    evidence = [observation_evidence(grid, station.observe(int(k))) for k in views]
     write_map_shard(Path(out) / shard_name(i), gt_occ=gt.occupancy, gt_sem=gt.semantic,
                     hits=np.stack([e.hits for e in evidence]),
                     free=np.stack([e.free for e in evidence]),
