@@ -14,6 +14,12 @@ sees, about 15 min on 2 cores:
         --out data/handcrafted_tuning
     python experiments/push_rate.py --scenes data/handcrafted_tuning --out experiments/push_rate.json
 
+only the candidates whose planar rollout moves at most one object (``policy.max_moved_objects``;
+about 6 min):
+
+    python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 1.1,0.9,0.8 \
+        --angles 0 --max-moved-objects 1 --out experiments/push_rate_moved1.json
+
 and the shorter pushes (``experiments/push_rate_length.json`` holds the settings of these two
 runs, whose msm references agree to 1e-16; about 12 and 8 min):
 
@@ -74,6 +80,8 @@ def main() -> None:
     parser.add_argument("--angles", default="0,70", help="min_push_angle_deg values, degrees")
     parser.add_argument("--max-lengths", default="0.15",
                         help="push_sampler.max_length values, metres (min_length stays 0.05)")
+    parser.add_argument("--max-moved-objects", type=int, default=0,
+                        help="policy.max_moved_objects of every msdm batch (0: no limit)")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
@@ -89,12 +97,13 @@ def main() -> None:
                   (args.gammas, args.angles, args.max_lengths))):
             episode = copy.deepcopy(base)
             episode["policy"]["gamma"] = gamma
+            episode["policy"]["max_moved_objects"] = args.max_moved_objects
             sampler = episode["policy"].setdefault("push_sampler", {})
             sampler["min_push_angle_deg"], sampler["max_length"] = angle, length
             records = _batch(folder, f"msdm_g{gamma}_a{angle}_l{length}", "msdm", args.scenes,
                              episode, args.workers)
             row = {"gamma": gamma, "min_push_angle_deg": angle, "max_length": length,
-                   **summary(records, reference)}
+                   "max_moved_objects": args.max_moved_objects, **summary(records, reference)}
             print(row, flush=True)
             out["settings"].append(row)
     write_json_atomic(args.out, out)

@@ -22,6 +22,7 @@ from msdm_drake.eval.batch import (
     plan_tasks,
     reliability_summary,
     run_batch,
+    scenario_differences,
 )
 from msdm_drake.eval.batch_config import load_batch
 from msdm_drake.eval.episode import run_episode
@@ -292,6 +293,23 @@ def test_resume_refuses_another_scenario(tmp_path, assets):
     path.write_text(path.read_text().replace("kinematic_views: true", "kinematic_views: false"))
     with pytest.raises(MsdmError, match="another episode scenario"):
         run_batch(load_batch(path), resume=True, progress=False)
+
+
+def test_resume_takes_a_setting_added_since_at_its_default(tmp_path, assets):
+    path = _config(tmp_path, assets, budgets="[1]", repeats=1,
+                   scenes=f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n")
+    run_batch(load_batch(path), progress=False)
+    meta_path = tmp_path / "results.meta.json"
+    meta = json.loads(meta_path.read_text())
+    del meta["episode_config"]["policy"]["max_moved_objects"]   # results older than the setting
+    meta_path.write_text(json.dumps(meta))
+    assert run_batch(load_batch(path), resume=True, progress=False).skipped_records == 1
+    default = {"budget": 10, "policy": {"gamma": 1.1, "added": 0}}
+    stored = {"budget": 10, "policy": {"gamma": 1.1}}
+    assert scenario_differences(stored, {"budget": 10, "policy": {"gamma": 1.1, "added": 3}},
+                                 default) == ["policy.added"]
+    assert scenario_differences(stored, {"budget": 5, "policy": {"gamma": 1.1, "added": 0}},
+                                 default) == ["budget"]
 
 
 def test_changed_weights_are_refused_or_rerun_and_the_new_records_win(tmp_path, assets):

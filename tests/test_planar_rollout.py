@@ -4,7 +4,12 @@ stands ahead of it, the columns an object leaves are vacated, low objects pass u
 import numpy as np
 import torch
 
-from msdm_drake.learning.planar_rollout import belief_objects, object_blobs, rollout_push
+from msdm_drake.learning.planar_rollout import (
+    belief_objects,
+    moved_objects,
+    object_blobs,
+    rollout_push,
+)
 from msdm_drake.learning.push_prior import free_vacated, planar_push_prior
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -84,6 +89,14 @@ def test_the_box_ahead_is_shoved_by_the_box_the_fingers_push():
     assert moved[18:22, 15:17].any()                  # the second box's new front rows
     # Only the first box's back rows are left empty: the first box fills the second's.
     assert set(np.unique(labels[~field.known])) == {labels[20, 9]}
+
+
+def test_moved_objects_names_the_pushed_row_and_not_the_box_aside():
+    p, sem = _scene((18, 22, 8, 11, 6, 3), (18, 22, 11, 14, 6, 5), (30, 33, 8, 11, 6, 5))
+    objects = belief_objects(p, sem, GRID)
+    labels = objects.labels
+    assert moved_objects(objects, *_push(0.09, 0.21), GRID) == {labels[20, 9], labels[20, 12]}
+    assert moved_objects(objects, *_push(0.02, 0.1), GRID) == frozenset()
 
 
 def test_an_object_below_the_gripper_is_passed_over():

@@ -11,7 +11,7 @@ from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.actions import DecisionInfo, PushAction, ViewAction
-from msdm_drake.planning.msdm_policy import straight_line_sweep
+from msdm_drake.planning.msdm_policy import few_moved, straight_line_sweep
 from msdm_drake.planning.policies import (
     PolicyConfig,
     PolicyResources,
@@ -22,6 +22,7 @@ from msdm_drake.planning.policies import (
 )
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_reset import PushResetConfig, disturbed_columns
+from msdm_drake.planning.push_sampler import PushCandidate
 from msdm_drake.scene.robot import Q_HOME
 from msdm_drake.scene.shelf import ShelfPlacement
 from msdm_drake.scene.views import CandidateViews, ViewSetConfig, make_kinematic_model, view_specs
@@ -263,6 +264,22 @@ def test_no_push_without_views_after_it(agent, views_after_push):
 def test_views_after_push_must_be_positive():
     with pytest.raises(MsdmError, match="views_after_push"):
         PolicyConfig(views_after_push=0).validate()
+
+
+def test_max_moved_objects_drops_the_pushes_that_shove_a_row():
+    belief = Belief.prior(GRID)
+    belief.beta[:] = 20.0                                  # free around the boxes
+    for i0, i1, j0, j1, cls in ((18, 22, 8, 11, 3), (18, 22, 11, 14, 5), (30, 33, 8, 11, 5)):
+        belief.alpha[i0:i1, j0:j1, :6], belief.beta[i0:i1, j0:j1, :6] = 50.0, 1.0
+        belief.sem[i0:i1, j0:j1, cls] = 50.0
+    row = PushCandidate.between([0.01, 0.09, 0.05], [0.01, 0.21, 0.05])     # box 1 into box 2
+    single = PushCandidate.between([0.23, 0.09, 0.05], [0.23, 0.21, 0.05])  # box 3 alone
+    empty = PushCandidate.between([-0.2, 0.05, 0.05], [-0.2, 0.15, 0.05])   # meets nothing
+    kept = few_moved(belief, [row, single, empty], 1, GRID)
+    assert [id(c) for c in kept] == [id(single), id(empty)]
+    assert len(few_moved(belief, [row, single, empty], 2, GRID)) == 3
+    with pytest.raises(MsdmError, match="max_moved_objects"):
+        PolicyConfig(max_moved_objects=-1).validate()
 
 
 def test_msdm_views_when_a_view_pays_more():

@@ -493,13 +493,34 @@ def current_records(records: list[dict], batch: Batch) -> list[dict]:
     return [r for r in records if current(r)]
 
 
+def scenario_differences(stored: dict, now: dict, default: dict, prefix: str = "") -> list[str]:
+    """The settings (dotted names) in which the episode scenario ``now`` differs from the
+    ``stored`` one. A setting ``stored`` lacks, added to the code since, counts as the same
+    when ``now`` holds its default (``default``: the scenario of ``EpisodeConfig()``)."""
+    out = []
+    for key in sorted(set(stored) | set(now)):
+        name = f"{prefix}{key}"
+        if key not in stored:
+            if not (isinstance(default, dict) and key in default and now[key] == default[key]):
+                out.append(name)
+        elif key not in now:
+            out.append(name)
+        elif isinstance(stored[key], dict) and isinstance(now[key], dict):
+            out += scenario_differences(stored[key], now[key],
+                                         default.get(key, {}) if isinstance(default, dict) else {},
+                                         f"{name}.")
+        elif stored[key] != now[key]:
+            out.append(name)
+    return out
+
+
 def _check_resume(meta: dict, batch: Batch, episode_config: dict,
                   rerun_changed: bool = False) -> None:
     where = side_path(batch.results, ".meta.json")
     stored = meta.get("episode_config")
-    if stored is not None and stored != episode_config:
-        changed = sorted(k for k in set(stored) | set(episode_config)
-                         if stored.get(k) != episode_config.get(k))
+    default = json.loads(json.dumps(dataclasses.asdict(EpisodeConfig())))
+    changed = [] if stored is None else scenario_differences(stored, episode_config, default)
+    if changed:
         raise MsdmError(f"{batch.results}: these results were made with another episode "
                         f"scenario (differs in {', '.join(changed)}; see {where.name}); "
                         f"write to another results file")

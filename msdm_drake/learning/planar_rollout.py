@@ -227,12 +227,23 @@ def rollout_push(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
             objects serve all its candidate pushes).
         start, end: (3,) fingertip at the push start and end, m, in S (z: its height).
     """
+    xs, ys, _ = grid.axis_centres()
     with _without_cyclic_gc():
-        return _rollout(objects, start, end, grid)
+        moved = _moved(_simulate(objects, start, end, grid))
+        return _motion_field(objects, moved, xs, ys, grid.voxel_size)
 
 
-def _rollout(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
-             grid: VoxelGrid) -> MotionField:
+def moved_objects(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
+                  grid: VoxelGrid) -> frozenset[int]:
+    """The labels of the objects the rollout of the push moves (by ``MIN_SHIFT`` or
+    ``MIN_TURN``); arguments as :func:`rollout_push`'s."""
+    with _without_cyclic_gc():
+        return frozenset(_moved(_simulate(objects, start, end, grid)))
+
+
+def _simulate(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
+              grid: VoxelGrid) -> dict:
+    """The simulated objects after the push: ``{label: (body, centre before, cm)}``."""
     xs, ys, _ = grid.axis_centres()
     space = pymunk.Space()
     space.iterations = ITERATIONS
@@ -241,7 +252,14 @@ def _rollout(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
     near = _path_distance(xs, ys, waypoints) <= SIMULATED_RADIUS
     bodies = _add_objects(space, objects, near, float(start[2]))
     _push(space, sum(body.mass for body, _ in bodies.values()) or 1.0, waypoints)
-    return _motion_field(objects, bodies, xs, ys, grid.voxel_size)
+    return bodies
+
+
+def _moved(bodies: dict) -> dict:
+    """The bodies (``_simulate``'s) that moved by ``MIN_SHIFT`` or turned by ``MIN_TURN``."""
+    return {k: (body, centre) for k, (body, centre) in bodies.items()
+            if np.linalg.norm(np.asarray(body.position) - centre) >= MIN_SHIFT
+            or abs(body.angle) >= MIN_TURN}
 
 
 def _add_objects(space: pymunk.Space, objects: BeliefObjects, near: np.ndarray,
@@ -332,17 +350,16 @@ def _add_board_friction(space: pymunk.Space, body: pymunk.Body, mass: float,
     space.add(slide, turn)
 
 
-def _motion_field(objects: BeliefObjects, bodies: dict, xs: np.ndarray, ys: np.ndarray,
+def _motion_field(objects: BeliefObjects, moved: dict, xs: np.ndarray, ys: np.ndarray,
                   voxel: float) -> MotionField:
-    """Every column a moved object covers takes the content of its preimage's column."""
+    """Every column a moved object (``_moved``'s) covers takes the content of its preimage's
+    column."""
     labels = objects.labels
     displacement = np.zeros(labels.shape + (2,), dtype=np.float32)
     covered = np.zeros(labels.shape, dtype=bool)
     left = np.zeros(labels.shape, dtype=bool)
-    for k, (body, centre) in bodies.items():
+    for k, (body, centre) in moved.items():
         shift = np.asarray(body.position) - centre
-        if np.linalg.norm(shift) < MIN_SHIFT and abs(body.angle) < MIN_TURN:
-            continue
         cells = objects.objects[k].cells
         c, s = np.cos(body.angle), np.sin(body.angle)
         before = centre / _CM

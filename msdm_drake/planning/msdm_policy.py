@@ -6,7 +6,8 @@ Each decision, on the current belief Φ_t:
    see :mod:`~msdm_drake.planning.policies`), ``(v_t*, v_t+1*)`` and ``IG(v_t*, v_t+1*)``.
 2. **Push sampling** (``push_sampling``): K = ``k_pushes`` candidates from the belief
    (:func:`~msdm_drake.planning.push_sampler.sample_pushes`, Sec. II-F), seeded from the
-   episode's seed.
+   episode's seed; with ``max_moved_objects`` only those whose planar rollout moves at most
+   that many of the belief's objects (:func:`few_moved`).
 3. **Push planning** (``push_planning``): every candidate is motion-planned from the current
    arm configuration (:meth:`PushPlanner.plan_candidates`); each failure goes to
    ``info.failed_pushes`` as ``"push i: reason"``. The planned swept volume, start and end
@@ -32,7 +33,8 @@ again with its planned swept volume, and step 6 uses those.
 
 ``info.values``: ``best_view`` (v_t*), ``view_gain``, ``view_pair_gain``, ``next_view``
 (v_t+1*), ``gamma``, ``view_value`` (γ times the pair gain), ``push_candidates``,
-``push_planned``, with lazy planning ``push_gain_estimate`` (the best push gain with the
+``push_planned``, with ``max_moved_objects`` ``push_candidates_moving_too_many`` (those
+dropped), with lazy planning ``push_gain_estimate`` (the best push gain with the
 straight-line sweeps) and, when a push was scored, ``push_gain`` and ``push_view`` (v_θ*).
 """
 
@@ -43,6 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from msdm_drake.learning.planar_rollout import belief_objects, moved_objects
 from msdm_drake.learning.push_model import PushParams
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -81,6 +84,17 @@ def push_params(candidate: PushCandidate) -> PushParams:
                       np.asarray(candidate.end_S, float))
 
 
+def few_moved(belief: Belief, candidates: list[PushCandidate], limit: int,
+              grid: VoxelGrid) -> list[PushCandidate]:
+    """The candidates whose planar rollout over the belief's objects moves at most ``limit``
+    of them (``PolicyConfig.max_moved_objects``), in their order."""
+    objects = belief_objects(belief.p_occupied(), belief.sem / belief.sem.sum(-1, keepdims=True),
+                             grid)
+    return [c for c in candidates
+            if len(moved_objects(objects, np.asarray(c.start_S, float),
+                                 np.asarray(c.end_S, float), grid)) <= limit]
+
+
 @dataclass(eq=False)
 class ScoredPush:
     """A push θ with its predicted belief and its best view on it (Eq. 3)."""
@@ -103,6 +117,11 @@ class PushBranch:
     def sample(self, belief: Belief, seed: int, info: DecisionInfo) -> list[PushCandidate]:
         started = time.perf_counter()
         candidates = sample_pushes(belief, self.sampler, seed) if self.sampler.k > 0 else []
+        limit = self.config.max_moved_objects
+        if limit and candidates:
+            sampled = len(candidates)
+            candidates = few_moved(belief, candidates, limit, self.resources.grid)
+            info.values["push_candidates_moving_too_many"] = float(sampled - len(candidates))
         info.timings["push_sampling"] += time.perf_counter() - started
         info.values["push_candidates"] = float(len(candidates))
         return candidates

@@ -60,6 +60,11 @@ class PolicyConfig:
             the budget remain after the push (>= 1: a push is scored with the view after
             it, Eq. 3). After a push the map starts over, and v_o needs about 3 views to
             rebuild it (README, "Pushes and the map").
+        max_moved_objects: the pushing agents keep only the sampled candidates whose planar
+            rollout over the belief's objects (v_a's prior, :func:`~msdm_drake.learning.
+            planar_rollout.moved_objects`) moves at most this many objects; 0 (default, the
+            paper): every candidate. A push that shoves a row leaves a scene v_o maps worse
+            (``experiments/pushes.md``, "Pushes that move one object").
     """
 
     gamma: float = 1.1
@@ -75,6 +80,7 @@ class PolicyConfig:
     push_sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
     push_reset: PushResetConfig = field(default_factory=PushResetConfig)
     views_after_push: int = 3
+    max_moved_objects: int = 0
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
@@ -94,6 +100,9 @@ class PolicyConfig:
         if self.views_after_push < 1:
             raise MsdmError(f"policy: views_after_push must be >= 1, got "
                             f"{self.views_after_push}")
+        if self.max_moved_objects < 0:
+            raise MsdmError(f"policy: max_moved_objects must be >= 0 (0: no limit), got "
+                            f"{self.max_moved_objects}")
         if self.vpp_max_consecutive_pushes < 0:
             raise MsdmError(f"policy: vpp_max_consecutive_pushes must be >= 0, got "
                             f"{self.vpp_max_consecutive_pushes}")
