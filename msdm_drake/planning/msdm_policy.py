@@ -88,8 +88,7 @@ def few_moved(belief: Belief, candidates: list[PushCandidate], limit: int,
               grid: VoxelGrid) -> list[PushCandidate]:
     """The candidates whose planar rollout over the belief's objects moves at most ``limit``
     of them (``PolicyConfig.max_moved_objects``), in their order."""
-    objects = belief_objects(belief.p_occupied(), belief.sem / belief.sem.sum(-1, keepdims=True),
-                             grid)
+    objects = belief_objects(belief.p_occupied(), belief.sem_probs(), grid)
     return [c for c in candidates
             if len(moved_objects(objects, np.asarray(c.start_S, float),
                                  np.asarray(c.end_S, float), grid)) <= limit]
