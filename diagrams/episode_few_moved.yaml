@@ -1,0 +1,34 @@
+# The episode scenario of diagrams/episode.yaml with only the push candidates whose planar
+# rollout moves at most one object (policy.max_moved_objects; experiments/pushes.md, "Pushes
+# that move one object"):
+#   msdm run --agent msdm --scene FILE --budget 10 --seed 0 --config diagrams/episode_few_moved.yaml
+voxel_size: 0.01                        # m (1 cm: 80 x 40 x 40 voxels)
+budget: 10                              # actions per episode (`--budget` overrides)
+completion_weights: models/completion.pt  # v_o (rmc, msm, msdm, vpp)
+push_weights: models/push.pt            # v_a (msdm, vpp)
+meshcat: false                          # `--meshcat` turns it on
+realtime_rate: 1.0                      # with Meshcat; 0 = as fast as possible
+print_status: false
+max_sim_time: 600.0                     # s; an episode still running is stopped with an error
+max_wall_time: 3600.0                   # s; likewise
+planner:
+  period: 0.05                          # s between planner updates
+  kinematic_views: false                # batch setting: fast view moves (`--kinematic-views`)
+  kinematic_view_duration: 0.2          # s, shortest view move with kinematic_views (full joint speed)
+  motion:
+    speed_factor: 0.5                   # share of the joint velocity limits
+    acceleration_limit: 8.0             # rad/s², every joint (trapezoidal velocity profile)
+    min_clearance: 0.005                # m, robot vs shelf and robot vs itself
+policy:
+  gamma: 1.1                            # Eq. (4)
+  k_pushes: 10                          # K push candidates per decision
+  lazy_planning: true                   # plan pushes best first, only while one could win
+  stop_completion: 0.95                 # stop once 95 % of the voxels are confident (p <= 0.1 or >= 0.9)
+  views_after_push: 3                   # push only while 3 more steps of the budget remain
+  max_moved_objects: 1                  # drop pushes whose planar rollout moves more than one object
+  push_reset:                           # what the map forgets after an executed push
+    region: map                         # map: all of it; corridor: the columns along the push
+    keep: 0.0                           # share of the evidence kept there (1: v_a's prediction as is)
+sleep:                                  # resting objects asleep until the arm or a moving object comes near
+  enabled: true
+  wake_distance: 0.02                   # m
