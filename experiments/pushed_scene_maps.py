@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from msdm_drake.eval.completion_eval import beliefs_after
 from msdm_drake.eval.paired import paired_difference
 from msdm_drake.eval.results import write_json_atomic
 from msdm_drake.learning.completion_model import CompletionModel
@@ -35,13 +36,10 @@ from msdm_drake.scene.station import ShelfStation
 SCENES = ("scene_before", "scene_after")
 
 
-def iou_by_view(station: ShelfStation, updater, grid: VoxelGrid, views, gt_occ) -> list[float]:
-    """Occupancy IoU after each of ``views`` integrated from the prior by ``updater``."""
-    belief, ious = Belief.prior(grid), []
-    for view in views:
-        belief = updater.update(belief, observation_evidence(grid, station.observe(int(view))))
-        ious.append(round(occupancy_iou(belief.p_occupied(), gt_occ), 4))
-    return ious
+def iou_by_view(updater, grid: VoxelGrid, evidence: list, gt_occ) -> list[float]:
+    """Occupancy IoU after each view's ``evidence`` integrated from the prior by ``updater``."""
+    return [round(occupancy_iou(belief.p_occupied(), gt_occ), 4)
+            for belief in beliefs_after(updater, Belief.prior(grid), evidence)]
 
 
 def main() -> None:
@@ -74,8 +72,9 @@ def main() -> None:
                 views = np.random.default_rng(i).choice(len(station.views), args.views,
                                                         replace=False)
             gt_occ = ground_truth(scene, grid).occupancy
+            evidence = [observation_evidence(grid, station.observe(int(v))) for v in views]
             for name, updater in updaters.items():
-                row[f"{key}_{name}"] = iou_by_view(station, updater, grid, views, gt_occ)
+                row[f"{key}_{name}"] = iou_by_view(updater, grid, evidence, gt_occ)
         rows.append(row)
         print(i, {k: v[-1] for k, v in row.items() if k != "push"}, flush=True)
     keys = [k for k in rows[0] if k != "push"]

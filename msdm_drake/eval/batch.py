@@ -501,14 +501,14 @@ def scenario_differences(stored: dict, now: dict, default: dict, prefix: str = "
     for key in sorted(set(stored) | set(now)):
         name = f"{prefix}{key}"
         if key not in stored:
-            if not (isinstance(default, dict) and key in default and now[key] == default[key]):
+            if not (key in default and now[key] == default[key]):
                 out.append(name)
         elif key not in now:
             out.append(name)
         elif isinstance(stored[key], dict) and isinstance(now[key], dict):
+            nested = default.get(key)
             out += scenario_differences(stored[key], now[key],
-                                         default.get(key, {}) if isinstance(default, dict) else {},
-                                         f"{name}.")
+                                        nested if isinstance(nested, dict) else {}, f"{name}.")
         elif stored[key] != now[key]:
             out.append(name)
     return out

@@ -55,7 +55,7 @@ def _scenes(data_dir: str | Path, models: dict[str, str | Path | None], fields: 
     return grid, _updaters(models, grid), len(shards), runs
 
 
-def _beliefs(updater, belief: Belief, evidence: list[Evidence]) -> Iterator[Belief]:
+def beliefs_after(updater, belief: Belief, evidence: list[Evidence]) -> Iterator[Belief]:
     """The belief after each view's ``evidence``, integrated from ``belief`` by ``updater``."""
     for e in evidence:
         belief = updater.update(belief, e)
@@ -119,7 +119,7 @@ def completion_curve(data_dir: str | Path, models: dict[str, str | Path | None],
         gt_occ = arrays["gt_occ"] > 0
         evidence = _random_evidence(arrays, np.random.default_rng([seed, s]), views)
         for name, updater in updaters.items():
-            for t, belief in enumerate(_beliefs(updater, Belief.prior(grid), evidence)):
+            for t, belief in enumerate(beliefs_after(updater, Belief.prior(grid), evidence)):
                 b_occ, b_free = belief.occupancy_opinion()
                 mass = np.maximum(b_occ, b_free)
                 for i, c in enumerate(thresholds):
@@ -163,7 +163,7 @@ def evaluate_completion(data_dir: str | Path, models: dict[str, str | Path | Non
             for name, updater in updaters.items():
                 prior = Belief.prior(grid)
                 start = time.perf_counter()
-                *_, belief = _beliefs(updater, prior, evidence)
+                *_, belief = beliefs_after(updater, prior, evidence)
                 times[name] += (time.perf_counter() - start) / views
                 for key, value in evaluate_belief(belief, arrays["gt_occ"] > 0,
                                                   arrays["gt_sem"]).items():
