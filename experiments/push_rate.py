@@ -80,8 +80,13 @@ def main() -> None:
     parser.add_argument("--angles", default="0,70", help="min_push_angle_deg values, degrees")
     parser.add_argument("--max-lengths", default="0.15",
                         help="push_sampler.max_length values, metres (min_length stays 0.05)")
-    parser.add_argument("--max-moved-objects", type=int, default=0,
-                        help="policy.max_moved_objects of every msdm batch (0: no limit)")
+    parser.add_argument("--max-moved-objects", type=int, default=None,
+                        help="policy.max_moved_objects of every msdm batch (0: no limit; "
+                             "default: diagrams/episode.yaml's)")
+    parser.add_argument("--push-reset-region", default="map",
+                        help="policy.push_reset.region of every msdm batch (map, corridor)")
+    parser.add_argument("--push-reset-keep", type=float, default=0.0,
+                        help="policy.push_reset.keep of every msdm batch")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
@@ -97,13 +102,17 @@ def main() -> None:
                   (args.gammas, args.angles, args.max_lengths))):
             episode = copy.deepcopy(base)
             episode["policy"]["gamma"] = gamma
-            episode["policy"]["max_moved_objects"] = args.max_moved_objects
+            if args.max_moved_objects is not None:
+                episode["policy"]["max_moved_objects"] = args.max_moved_objects
+            episode["policy"]["push_reset"] = {"region": args.push_reset_region,
+                                               "keep": args.push_reset_keep}
             sampler = episode["policy"].setdefault("push_sampler", {})
             sampler["min_push_angle_deg"], sampler["max_length"] = angle, length
             records = _batch(folder, f"msdm_g{gamma}_a{angle}_l{length}", "msdm", args.scenes,
                              episode, args.workers)
             row = {"gamma": gamma, "min_push_angle_deg": angle, "max_length": length,
-                   "max_moved_objects": args.max_moved_objects, **summary(records, reference)}
+                   "max_moved_objects": episode["policy"]["max_moved_objects"],
+                   "push_reset": episode["policy"]["push_reset"], **summary(records, reference)}
             print(row, flush=True)
             out["settings"].append(row)
     write_json_atomic(args.out, out)

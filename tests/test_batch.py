@@ -63,6 +63,7 @@ def _config(tmp_path, assets, agents="  - name: random\n", budgets="[1, 2]", rep
     text = (f"results: {tmp_path / 'results.jsonl'}\nvoxel_size: 0.02\nkinematic_views: true\n"
             f"budgets: {budgets}\nrepeats: {repeats}\n{extra}scene_sets:\n{scenes}"
             f"agents:\n{agents}")
+    tmp_path.mkdir(parents=True, exist_ok=True)
     path = tmp_path / "batch.yaml"
     path.write_text(text)
     return path
@@ -295,14 +296,28 @@ def test_resume_refuses_another_scenario(tmp_path, assets):
         run_batch(load_batch(path), resume=True, progress=False)
 
 
-def test_resume_takes_a_setting_added_since_at_its_default(tmp_path, assets):
-    path = _config(tmp_path, assets, budgets="[1]", repeats=1,
-                   scenes=f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n")
-    run_batch(load_batch(path), progress=False)
+def _without_max_moved_objects(tmp_path) -> None:
+    """Makes the results of ``tmp_path`` look older than ``policy.max_moved_objects``."""
     meta_path = tmp_path / "results.meta.json"
     meta = json.loads(meta_path.read_text())
-    del meta["episode_config"]["policy"]["max_moved_objects"]   # results older than the setting
+    del meta["episode_config"]["policy"]["max_moved_objects"]
     meta_path.write_text(json.dumps(meta))
+
+
+def test_resume_takes_a_setting_added_since_at_the_value_it_ran_with_before(tmp_path, assets):
+    scenes = f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n"
+    # Before the setting existed every candidate was kept (0); its default is 1 now.
+    path = _config(tmp_path / "default", assets, budgets="[1]", repeats=1, scenes=scenes)
+    run_batch(load_batch(path), progress=False)
+    _without_max_moved_objects(tmp_path / "default")
+    with pytest.raises(MsdmError, match="policy.max_moved_objects"):
+        run_batch(load_batch(path), resume=True, progress=False)
+    episode = tmp_path / "all_pushes.yaml"
+    episode.write_text("policy: {max_moved_objects: 0}\n")
+    path = _config(tmp_path / "all", assets, budgets="[1]", repeats=1, scenes=scenes,
+                   extra=f"episode_config: {episode}\n")
+    run_batch(load_batch(path), progress=False)
+    _without_max_moved_objects(tmp_path / "all")
     assert run_batch(load_batch(path), resume=True, progress=False).skipped_records == 1
     default = {"budget": 10, "policy": {"gamma": 1.1, "added": 0}}
     stored = {"budget": 10, "policy": {"gamma": 1.1}}

@@ -493,10 +493,28 @@ def current_records(records: list[dict], batch: Batch) -> list[dict]:
     return [r for r in records if current(r)]
 
 
+#: Settings whose default changed after they were added, with the value the code ran with
+#: before they were added: what a results file that lacks the setting was made with.
+DEFAULTS_BEFORE_CHANGE = {("policy", "max_moved_objects"): 0}
+
+
+def scenario_before_settings() -> dict:
+    """The scenario a results file made before a setting was added ran that setting with:
+    ``EpisodeConfig()``'s, with :data:`DEFAULTS_BEFORE_CHANGE` in place."""
+    scenario = json.loads(json.dumps(dataclasses.asdict(EpisodeConfig())))
+    for (*path, key), value in DEFAULTS_BEFORE_CHANGE.items():
+        section = scenario
+        for name in path:
+            section = section[name]
+        section[key] = value
+    return scenario
+
+
 def scenario_differences(stored: dict, now: dict, default: dict, prefix: str = "") -> list[str]:
     """The settings (dotted names) in which the episode scenario ``now`` differs from the
     ``stored`` one. A setting ``stored`` lacks, added to the code since, counts as the same
-    when ``now`` holds its default (``default``: the scenario of ``EpisodeConfig()``)."""
+    when ``now`` holds the value the code ran with before (``default``:
+    :func:`scenario_before_settings`)."""
     out = []
     for key in sorted(set(stored) | set(now)):
         name = f"{prefix}{key}"
@@ -518,8 +536,8 @@ def _check_resume(meta: dict, batch: Batch, episode_config: dict,
                   rerun_changed: bool = False) -> None:
     where = side_path(batch.results, ".meta.json")
     stored = meta.get("episode_config")
-    default = json.loads(json.dumps(dataclasses.asdict(EpisodeConfig())))
-    changed = [] if stored is None else scenario_differences(stored, episode_config, default)
+    changed = ([] if stored is None
+               else scenario_differences(stored, episode_config, scenario_before_settings()))
     if changed:
         raise MsdmError(f"{batch.results}: these results were made with another episode "
                         f"scenario (differs in {', '.join(changed)}; see {where.name}); "

@@ -62,8 +62,9 @@ class PolicyConfig:
             rebuild it (README, "Pushes and the map").
         max_moved_objects: the pushing agents keep only the sampled candidates whose planar
             rollout over the belief's objects (v_a's prior, :func:`~msdm_drake.learning.
-            planar_rollout.moved_objects`) moves at most this many objects; 0 (default, the
-            paper): every candidate. A push that shoves a row leaves a scene v_o maps worse
+            planar_rollout.moved_objects`) moves at most this many objects; 0: every
+            candidate (the paper). Default 1: a push that shoves a row leaves a scene v_o
+            maps worse, one that moves a single object costs the map little
             (``experiments/pushes.md``, "Pushes that move one object").
     """
 
@@ -80,7 +81,7 @@ class PolicyConfig:
     push_sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
     push_reset: PushResetConfig = field(default_factory=PushResetConfig)
     views_after_push: int = 3
-    max_moved_objects: int = 0
+    max_moved_objects: int = 1
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""

@@ -1,7 +1,7 @@
-# The episode scenario of diagrams/episode.yaml with only the push candidates whose planar
-# rollout moves at most one object (policy.max_moved_objects; experiments/pushes.md, "Pushes
-# that move one object"):
-#   msdm run --agent msdm --scene FILE --budget 10 --seed 0 --config diagrams/episode_few_moved.yaml
+# The episode scenario of diagrams/episode.yaml with every sampled push candidate kept, as in
+# the paper (policy.max_moved_objects 0; the default 1 drops the pushes whose planar rollout
+# moves more than one object, experiments/pushes.md, "Pushes that move one object"):
+#   msdm run --agent msdm --scene FILE --budget 10 --seed 0 --config diagrams/episode_paper_pushes.yaml
 voxel_size: 0.01                        # m (1 cm: 80 x 40 x 40 voxels)
 budget: 10                              # actions per episode (`--budget` overrides)
 completion_weights: models/completion.pt  # v_o (rmc, msm, msdm, vpp)
@@ -25,7 +25,7 @@ policy:
   lazy_planning: true                   # plan pushes best first, only while one could win
   stop_completion: 0.95                 # stop once 95 % of the voxels are confident (p <= 0.1 or >= 0.9)
   views_after_push: 3                   # push only while 3 more steps of the budget remain
-  max_moved_objects: 1                  # drop pushes whose planar rollout moves more than one object
+  max_moved_objects: 0                  # every sampled candidate (the paper)
   push_reset:                           # what the map forgets after an executed push
     region: map                         # map: all of it; corridor: the columns along the push
     keep: 0.0                           # share of the evidence kept there (1: v_a's prediction as is)
