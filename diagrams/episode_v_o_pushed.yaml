@@ -24,6 +24,7 @@ policy:
   lazy_planning: true                   # plan pushes best first, only while one could win
   stop_completion: 0.95                 # stop once 95 % of the voxels are confident (p <= 0.1 or >= 0.9)
   views_after_push: 3                   # push only while 3 more steps of the budget remain
+  max_moved_objects: 0                  # every sampled candidate, as when these results were made
   push_reset:                           # what the map forgets after an executed push
     region: map                         # map: all of it; corridor: the columns along the push
     keep: 0.0                           # share of the evidence kept there (1: v_a's prediction as is)

@@ -6,7 +6,6 @@ import torch
 
 from msdm_drake.learning.planar_rollout import (
     belief_objects,
-    moved_objects,
     object_blobs,
     rollout_push,
 )
@@ -31,7 +30,7 @@ def _scene(*boxes):
 
 
 def _rollout(p, sem, start, end, grid):
-    return rollout_push(belief_objects(p, sem, grid), start, end, grid)
+    return rollout_push(belief_objects(p, sem, grid), start, end, grid).field
 
 
 def _push(y0, y1, x=0.01, z=0.05):
@@ -91,12 +90,12 @@ def test_the_box_ahead_is_shoved_by_the_box_the_fingers_push():
     assert set(np.unique(labels[~field.known])) == {labels[20, 9]}
 
 
-def test_moved_objects_names_the_pushed_row_and_not_the_box_aside():
+def test_the_rollout_names_the_pushed_row_as_moved_and_not_the_box_aside():
     p, sem = _scene((18, 22, 8, 11, 6, 3), (18, 22, 11, 14, 6, 5), (30, 33, 8, 11, 6, 5))
     objects = belief_objects(p, sem, GRID)
     labels = objects.labels
-    assert moved_objects(objects, *_push(0.09, 0.21), GRID) == {labels[20, 9], labels[20, 12]}
-    assert moved_objects(objects, *_push(0.02, 0.1), GRID) == frozenset()
+    assert rollout_push(objects, *_push(0.09, 0.21), GRID).moved == {labels[20, 9], labels[20, 12]}
+    assert rollout_push(objects, *_push(0.02, 0.1), GRID).moved == frozenset()
 
 
 def test_an_object_below_the_gripper_is_passed_over():
@@ -121,6 +120,24 @@ def test_the_planar_prior_moves_the_box_and_frees_what_it_left():
     assert int(s[0, 20, left].argmax()) == 0 and int(s[0, 20, rows[0]].argmax()) == 3
     assert torch.allclose(s.sum(-1), sem_alpha.sum(-1))
     assert torch.equal(a[0, :16], alpha[0, :16]) and torch.equal(b[0, 24:], beta[0, 24:])
+
+
+def test_the_planar_prior_uses_a_rollout_made_already_and_rolls_out_the_others():
+    p, sem = _scene((18, 22, 8, 11, 6, 3))
+    alpha = torch.as_tensor(1 + 20 * p, dtype=torch.float32)[None].expand(2, *p.shape)
+    beta = torch.as_tensor(1 + 20 * (1 - p), dtype=torch.float32)[None].expand(2, *p.shape)
+    sem_alpha = torch.as_tensor(1 + 20 * sem, dtype=torch.float32)[None].expand(2, *sem.shape)
+    pushes = [_push(0.09, 0.21), _push(0.09, 0.15)]
+    start, end = (torch.as_tensor(np.stack(v), dtype=torch.float32) for v in zip(*pushes))
+    swept = torch.zeros_like(alpha)
+    rolled = planar_push_prior(alpha, beta, sem_alpha, swept, start, end, GRID)
+    first = _rollout(p, sem, *pushes[0], GRID)
+    reused = planar_push_prior(alpha, beta, sem_alpha, swept, start, end, GRID, (first, None))
+    assert all(torch.equal(x, y) for x, y in zip(rolled, reused))
+    # A given field is used as it is: the box left where it stood, vacated.
+    still = planar_push_prior(alpha, beta, sem_alpha, swept, start, end, GRID,
+                              (_rollout(p, sem, *_push(0.02, 0.1), GRID), None))
+    assert torch.equal(still[0][0], alpha[0]) and not torch.equal(rolled[0][0], alpha[0])
 
 
 def test_free_vacated_touches_only_the_unknown_columns():

@@ -277,6 +277,9 @@ def test_max_moved_objects_drops_the_pushes_that_shove_a_row():
     empty = PushCandidate.between([-0.2, 0.05, 0.05], [-0.2, 0.15, 0.05])   # meets nothing
     kept = few_moved(belief, [row, single, empty], 1, GRID)
     assert [id(c) for c in kept] == [id(single), id(empty)]
+    # v_a's planar prior reuses the filter's rollouts.
+    assert single.prior_motion.displacement[30:33, 8:16].any()
+    assert not empty.prior_motion.displacement.any() and empty.prior_motion.known.all()
     assert len(few_moved(belief, [row, single, empty], 2, GRID)) == 3
     with pytest.raises(MsdmError, match="max_moved_objects"):
         PolicyConfig(max_moved_objects=-1).validate()

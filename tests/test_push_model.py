@@ -23,6 +23,7 @@ from msdm_drake.learning.push_dataset import (
     write_push_shard,
 )
 from msdm_drake.learning.push_model import PushModel, PushParams
+from msdm_drake.learning.object_motion import MotionField
 from msdm_drake.learning.push_net import ZETA_SIGMA, PushTensors, encode_push
 from msdm_drake.learning.push_net import PushNetConfig
 from msdm_drake.learning.push_prior import planar_push_prior, push_prior
@@ -171,6 +172,9 @@ def test_predict_refuses_another_grid_or_bad_params():
         model.predict(Belief.prior(GRID), PushParams(p.swept[:-1], p.start_S, p.end_S))
     with pytest.raises(MsdmError, match="push 0: end_S must be 3 finite metres"):
         model.predict(Belief.prior(GRID), PushParams(p.swept, p.start_S, np.full(3, np.nan)))
+    other = MotionField(np.zeros((4, 4, 2), np.float32), np.ones((4, 4), bool))
+    with pytest.raises(MsdmError, match="push 0: prior motion field of shape"):
+        model.predict(Belief.prior(GRID), PushParams(p.swept, p.start_S, p.end_S, other))
 
 
 # --- push dataset --------------------------------------------------------------------------

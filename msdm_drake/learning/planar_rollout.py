@@ -218,9 +218,22 @@ def _without_cyclic_gc():
             gc.enable()
 
 
+@dataclass(frozen=True)
+class PlanarRollout:
+    """One push played out over a belief's objects.
+
+    Attributes:
+        field: the push's motion field (module docstring).
+        moved: the labels of the objects it moves (by ``MIN_SHIFT`` or ``MIN_TURN``).
+    """
+
+    field: MotionField
+    moved: frozenset[int]
+
+
 def rollout_push(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
-                 grid: VoxelGrid) -> MotionField:
-    """The push's motion field from a planar rollout (module docstring).
+                 grid: VoxelGrid) -> PlanarRollout:
+    """The planar rollout of the push (module docstring).
 
     Args:
         objects: the belief's objects before the push, ``belief_objects(...)`` (one belief's
@@ -230,15 +243,8 @@ def rollout_push(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
     xs, ys, _ = grid.axis_centres()
     with _without_cyclic_gc():
         moved = _moved(_simulate(objects, start, end, grid))
-        return _motion_field(objects, moved, xs, ys, grid.voxel_size)
-
-
-def moved_objects(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
-                  grid: VoxelGrid) -> frozenset[int]:
-    """The labels of the objects the rollout of the push moves (by ``MIN_SHIFT`` or
-    ``MIN_TURN``); arguments as :func:`rollout_push`'s."""
-    with _without_cyclic_gc():
-        return frozenset(_moved(_simulate(objects, start, end, grid)))
+        return PlanarRollout(_motion_field(objects, moved, xs, ys, grid.voxel_size),
+                             frozenset(moved))
 
 
 def _simulate(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,

@@ -21,6 +21,7 @@ import torch
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.networks import BeliefTensors
+from msdm_drake.learning.object_motion import MotionField
 from msdm_drake.learning.push_net import PushNet, PushNetConfig, PushTensors
 from msdm_drake.learning.weights import load_network, save_network
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
@@ -40,11 +41,15 @@ class PushParams:
         swept: (X, Y, Z) bool, True where the gripper / arm sweeps the voxel during the push.
         start_S: (3,) fingertip position at the start of the push, metres.
         end_S: (3,) fingertip position at the end of the push, metres.
+        prior_motion: the planar prior's motion field of the push over the belief it is
+            predicted on, when it was rolled out already (``planar_rollout.rollout_push``);
+            ``None``: v_a rolls it out (only a planar-prior v_a uses it).
     """
 
     swept: np.ndarray
     start_S: np.ndarray
     end_S: np.ndarray
+    prior_motion: MotionField | None = None
 
 
 class PushModel:
@@ -126,6 +131,10 @@ class PushModel:
             if np.shape(z.swept) != shape:
                 raise MsdmError(f"push {k}: swept shape {np.shape(z.swept)} does not fit the "
                                 f"push model's grid {shape}")
+            if z.prior_motion is not None and z.prior_motion.known.shape != shape[:2]:
+                raise MsdmError(f"push {k}: prior motion field of shape "
+                                f"{z.prior_motion.known.shape} does not fit the push model's "
+                                f"grid {shape}")
             for name, p in (("start_S", z.start_S), ("end_S", z.end_S)):
                 if np.shape(p) != (3,) or not np.all(np.isfinite(p)):
                     raise MsdmError(f"push {k}: {name} must be 3 finite metres, got {p}")
@@ -141,6 +150,7 @@ class PushModel:
             swept=torch.from_numpy(np.stack([np.asarray(z.swept, bool) for z in zetas])).float(),
             start=torch.from_numpy(np.stack([np.asarray(z.start_S, np.float32) for z in zetas])),
             end=torch.from_numpy(np.stack([np.asarray(z.end_S, np.float32) for z in zetas])),
+            prior_motion=tuple(z.prior_motion for z in zetas),
         )
         with torch.no_grad():
             out = self.net(belief_t, zeta_t)

@@ -86,12 +86,15 @@ _SEMANTIC_CHANNELS = 2
 class PushTensors(NamedTuple):
     """A batch of push parametrizations zeta.
 
-    ``swept`` (B, X, Y, Z) 0/1 float; ``start``, ``end`` (B, 3) fingertip points, m, in S.
+    ``swept`` (B, X, Y, Z) 0/1 float; ``start``, ``end`` (B, 3) fingertip points, m, in S;
+    ``prior_motion`` (B,) the planar prior's motion field of each push where it was rolled out
+    already (``push_prior.planar_push_prior``'s ``fields``; ``None``: the prior rolls it out).
     """
 
     swept: Tensor
     start: Tensor
     end: Tensor
+    prior_motion: tuple | None = None
 
 
 class PushNetOutput(NamedTuple):
@@ -220,7 +223,8 @@ class PushNet(UNet2d):
         """The prior post-push belief of ``config.prior``, the residual's base."""
         if self.config.prior == "planar":
             return BeliefTensors(*planar_push_prior(belief.alpha, belief.beta, belief.sem,
-                                                    zeta.swept, zeta.start, zeta.end, self.grid))
+                                                    zeta.swept, zeta.start, zeta.end, self.grid,
+                                                    zeta.prior_motion))
         return BeliefTensors(*push_prior(belief.alpha, belief.beta, belief.sem, zeta.swept,
                                          zeta.start, zeta.end, self.xs, self.ys, self.zs))
 

@@ -32,10 +32,13 @@ are metres in the shelf frame S; tensors are batch first in the grid's ``[x, y, 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import torch
 from torch import Tensor
 
+from msdm_drake.learning.object_motion import MotionField
 from msdm_drake.learning.planar_rollout import belief_objects, rollout_push
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -179,20 +182,28 @@ def free_vacated(alpha: Tensor, beta: Tensor, sem: Tensor,
 
 
 def planar_push_prior(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, start: Tensor,
-                      end: Tensor, grid: VoxelGrid) -> tuple[Tensor, Tensor, Tensor]:
+                      end: Tensor, grid: VoxelGrid,
+                      fields: Sequence[MotionField | None] | None = None
+                      ) -> tuple[Tensor, Tensor, Tensor]:
     """The prior post-push belief from a planar rollout of each push over the belief's
     objects (``planar_rollout``): the belief warped by the rollout's motion field, the swept
     voxels made free (``warp_belief``) and the vacated columns freed (``free_vacated``).
-    Arguments as ``push_prior``'s, the grid instead of its axes."""
-    # K candidate pushes of one belief arrive as expanded views of it: read it once.
-    shared = all(t.shape[0] > 1 and t.stride(0) == 0 for t in (alpha, beta, sem))
-    one = slice(0, 1) if shared else slice(None)
-    p_occ = (alpha[one] / (alpha[one] + beta[one])).detach().cpu().numpy()
-    sem_probs = (sem[one] / sem[one].sum(-1, keepdim=True)).detach().cpu().numpy()
-    objects = [belief_objects(p, q, grid) for p, q in zip(p_occ, sem_probs)]
-    item = (lambda b: 0) if shared else (lambda b: b)
-    fields = [rollout_push(objects[item(b)], start[b].detach().cpu().numpy(),
-                           end[b].detach().cpu().numpy(), grid) for b in range(alpha.shape[0])]
+    Arguments as ``push_prior``'s, the grid instead of its axes; ``fields`` (B,) holds the
+    rollouts' motion fields already made over this belief (``None`` where not: those are
+    rolled out here)."""
+    fields = list(fields) if fields is not None else [None] * alpha.shape[0]
+    missing = [b for b, f in enumerate(fields) if f is None]
+    if missing:
+        # K candidate pushes of one belief arrive as expanded views of it: read it once.
+        shared = all(t.shape[0] > 1 and t.stride(0) == 0 for t in (alpha, beta, sem))
+        one = slice(0, 1) if shared else slice(None)
+        p_occ = (alpha[one] / (alpha[one] + beta[one])).detach().cpu().numpy()
+        sem_probs = (sem[one] / sem[one].sum(-1, keepdim=True)).detach().cpu().numpy()
+        objects = [belief_objects(p, q, grid) for p, q in zip(p_occ, sem_probs)]
+        for b in missing:
+            fields[b] = rollout_push(objects[0 if shared else b],
+                                     start[b].detach().cpu().numpy(),
+                                     end[b].detach().cpu().numpy(), grid).field
     motion = torch.as_tensor(np.stack([f.displacement for f in fields]), device=alpha.device)
     known = torch.as_tensor(np.stack([f.known for f in fields]), device=alpha.device)
     xs, ys, _ = (torch.as_tensor(c, dtype=alpha.dtype, device=alpha.device)

@@ -45,7 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from msdm_drake.learning.planar_rollout import belief_objects, moved_objects
+from msdm_drake.learning.planar_rollout import belief_objects, rollout_push
 from msdm_drake.learning.push_model import PushParams
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -81,17 +81,23 @@ def straight_line_sweep(grid: VoxelGrid, candidate: PushCandidate) -> np.ndarray
 def push_params(candidate: PushCandidate) -> PushParams:
     """ζ of a candidate whose ``swept`` is set."""
     return PushParams(candidate.swept, np.asarray(candidate.start_S, float),
-                      np.asarray(candidate.end_S, float))
+                      np.asarray(candidate.end_S, float), candidate.prior_motion)
 
 
 def few_moved(belief: Belief, candidates: list[PushCandidate], limit: int,
               grid: VoxelGrid) -> list[PushCandidate]:
     """The candidates whose planar rollout over the belief's objects moves at most ``limit``
-    of them (``PolicyConfig.max_moved_objects``), in their order."""
+    of them (``PolicyConfig.max_moved_objects``), in their order, each with its rollout's
+    motion field as ``prior_motion`` (v_a's planar prior reuses it)."""
     objects = belief_objects(belief.p_occupied(), belief.sem_probs(), grid)
-    return [c for c in candidates
-            if len(moved_objects(objects, np.asarray(c.start_S, float),
-                                 np.asarray(c.end_S, float), grid)) <= limit]
+    kept = []
+    for c in candidates:
+        rollout = rollout_push(objects, np.asarray(c.start_S, float),
+                               np.asarray(c.end_S, float), grid)
+        if len(rollout.moved) <= limit:
+            c.prior_motion = rollout.field
+            kept.append(c)
+    return kept
 
 
 @dataclass(eq=False)

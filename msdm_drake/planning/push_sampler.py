@@ -56,6 +56,7 @@ from msdm_drake.scene.robot import X_TOOL0_FINGERTIP, add_ur5_with_gripper
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
 
 if TYPE_CHECKING:
+    from msdm_drake.learning.object_motion import MotionField
     from msdm_drake.planning.push_motion import PushPlan
 
 _log = logging.getLogger(__name__)
@@ -162,6 +163,9 @@ class PushCandidate:
         plan: the motion plan (:class:`~msdm_drake.planning.push_motion.PushPlan`) when
             ``plan_ok``.
         swept: bool grid [x, y, z] of the voxels the robot sweeps, when ``plan_ok``.
+        prior_motion: the motion field of v_a's planar prior for this push over the belief
+            it was sampled on, when the ``max_moved_objects`` filter rolled it out
+            (:class:`~msdm_drake.learning.object_motion.MotionField`); v_a reuses it.
     """
 
     start_S: np.ndarray
@@ -176,6 +180,7 @@ class PushCandidate:
     planning_time: float = 0.0
     plan: "PushPlan | None" = None
     swept: np.ndarray | None = None
+    prior_motion: "MotionField | None" = None
 
     @classmethod
     def between(cls, start_S, end_S, standoff: float = PushSamplerConfig.standoff,
