@@ -62,7 +62,7 @@ class PolicyConfig:
             rebuild it (README, "Pushes and the map").
         max_moved_objects: the pushing agents keep only the sampled candidates whose planar
             rollout over the belief's objects (v_a's prior, :func:`~msdm_drake.learning.
-            planar_rollout.moved_objects`) moves at most this many objects; 0: every
+            planar_rollout.rollout_push`) moves at most this many objects; 0: every
             candidate (the paper). Default 1: a push that shoves a row leaves a scene v_o
             maps worse, one that moves a single object costs the map little
             (``experiments/pushes.md``, "Pushes that move one object").
