@@ -3,7 +3,7 @@
     python experiments/screenshot_demo.py --out diagrams/demo_meshcat.png
 
 It builds the episode Diagram (as ``msdm run --scene experiments/scenes/handcrafted/
-hc_00_wall.yaml --agent random --budget 4 --seed 0 --meshcat --kinematic-views`` does) with
+hc_16_corner.yaml --agent msdm --budget 10 --seed 0 --meshcat --kinematic-views`` does) with
 Meshcat on localhost, simulates it until ``--steps`` actions have been taken and drawn (shelf,
 objects, the arm at its last view, the belief's voxels, the status line in the controls
 panel), waits until the Meshcat page is served and then, with the episode paused mid-way and
@@ -19,7 +19,8 @@ target, and an opacity set before the meshes arrive would miss them).
 
 Needs Chromium (Debian: ``apt-get install chromium``; ``--chromium PATH`` for another
 Chrome-like browser). WebGL runs on Chromium's software renderer (SwiftShader): no GPU and no X
-display needed. Any agent works (``--agent msdm`` needs the shipped weights).
+display needed. Any agent works (``--agent msdm``, the default, needs the shipped weights). On
+a loaded machine the page takes longer to draw: raise ``--settle`` if the shot is empty.
 """
 
 from __future__ import annotations
@@ -199,18 +200,18 @@ def style(meshcat, episode, object_opacity: float) -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scene", default=DEMO_SCENE, help="scene file (default: the demo's)")
-    parser.add_argument("--agent", default="random",
+    parser.add_argument("--agent", default="msdm",
                         choices=["random", "rmc", "msm", "msdm", "vpp"])
-    parser.add_argument("--budget", type=int, default=4)
+    parser.add_argument("--budget", type=int, default=10)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--steps", type=int, default=3,
+    parser.add_argument("--steps", type=int, default=4,
                         help="take the screenshot once this many actions are done")
     parser.add_argument("--simulated-views", action="store_true",
                         help="move the arm between views in simulation (default: kinematic)")
     parser.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
     parser.add_argument("--out", default="diagrams/demo_meshcat.png")
     parser.add_argument("--size", default="1280x800", help="browser window, WIDTHxHEIGHT")
-    parser.add_argument("--settle", type=float, default=5.0,
+    parser.add_argument("--settle", type=float, default=15.0,
                         help="seconds between the browser connecting and the shot")
     parser.add_argument("--object-opacity", type=float, default=0.3,
                         help="opacity of the objects (1: opaque; lower shows the voxels)")

@@ -18,7 +18,7 @@ GRID = VoxelGrid(0.02)
 
 @pytest.fixture(scope="module")
 def recording():
-    return bench.record_frames(bench.DEMO_SCENE, 2)
+    return bench.record_frames(bench.WALL_SCENE, 2)
 
 
 def test_record_frames_and_views(recording):
@@ -68,7 +68,7 @@ def test_reference_and_vectorised_information_gain_agree(recording):
 def test_push_execution_figures(recording):
     belief = bench.belief_of(GRID, recording.frames, bench.load_models(GRID, "", "", 0))
     q = recording.views.q[recording.frames[-1].view]
-    result = bench.bench_push_execution(bench.DEMO_SCENE, GRID, belief, q, k=6, count=2, seed=0)
+    result = bench.bench_push_execution(bench.WALL_SCENE, GRID, belief, q, k=6, count=2, seed=0)
     assert result["pushes"] == len(result["runs"]) >= 1
     for run in result["runs"]:
         assert run["completed"] and run["sim_s"] > 1.0 and run["wall_s"] > 0

@@ -16,7 +16,7 @@ from records import untimed
 
 from msdm_drake.cli import main
 from msdm_drake.errors import MsdmError
-from msdm_drake.eval.episode import DEMO_SCENE, locate, make_agent, run_episode
+from msdm_drake.eval.episode import WALL_SCENE, locate, make_agent, run_episode
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -43,7 +43,7 @@ from msdm_drake.systems.scene_viewer import localhost_meshcat
 GRID = VoxelGrid(0.02)
 SCENE = Scene((SceneObject("master_chef_can", (0.0, 0.14, 0.0)),
                SceneObject("cracker_box", (-0.2, 0.2, 0.0), (0, 0, 10))), "can_and_box")
-HANDCRAFTED = locate(DEMO_SCENE, "demo scene")  # hc_00_wall
+HANDCRAFTED = locate(WALL_SCENE, "wall scene")  # hc_00_wall
 METRICS = ("occ_iou", "sem_miou", "occ_ece", "sem_mece", "completion")
 STEP_KEYS = {"t", "action", *METRICS, "decision_s"}
 FINAL_KEYS = {*METRICS, "pushes", "steps"}

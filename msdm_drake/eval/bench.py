@@ -61,7 +61,7 @@ import torch
 
 from msdm_drake.data.push_execution import execute_push, rank_pushes
 from msdm_drake.errors import MsdmError
-from msdm_drake.eval.episode import DEMO_SCENE, locate, run_episode
+from msdm_drake.eval.episode import WALL_SCENE, locate, run_episode
 from msdm_drake.eval.octomap_compare import (
     frame_rays,
     import_octomap,
@@ -128,7 +128,7 @@ class BenchConfig:
     device: str = "cpu"
     repeats: int = 5
     slow_repeats: int = 3
-    scene: str = DEMO_SCENE
+    scene: str = WALL_SCENE
     frames: int = 3
     reference: bool = True
     reference_pair_views: int = 10

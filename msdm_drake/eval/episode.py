@@ -73,8 +73,11 @@ MODELS_NEEDED = {"random": (), "rmc": ("completion",), "msm": ("completion",),
                  "msdm": ("completion", "push"), "vpp": ("completion", "push")}
 #: The source checkout (``models/``, ``experiments/`` live there).
 CHECKOUT = Path(__file__).resolve().parents[2]
-#: The scene of ``msdm demo``.
-DEMO_SCENE = "experiments/scenes/handcrafted/hc_00_wall.yaml"
+#: The scene of ``msdm demo``: a corner scene where msdm takes two views, pushes, and ends
+#: above msm (README, "Commands").
+DEMO_SCENE = "experiments/scenes/handcrafted/hc_16_corner.yaml"
+#: A handcrafted scene of five objects before a wall: the bench's frames and episode.
+WALL_SCENE = "experiments/scenes/handcrafted/hc_00_wall.yaml"
 #: An object whose origin is farther than this outside the shelf's box has left it, m.
 _OFF_SHELF_MARGIN = 0.02
 #: An object whose origin moved farther than this during a step has moved, m.
