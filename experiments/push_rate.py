@@ -83,6 +83,9 @@ def main() -> None:
     parser.add_argument("--max-moved-objects", type=int, default=None,
                         help="policy.max_moved_objects of every msdm batch (0: no limit; "
                              "default: diagrams/episode.yaml's)")
+    parser.add_argument("--k-pushes", type=int, default=None,
+                        help="policy.k_pushes of every msdm batch (default: "
+                             "diagrams/episode.yaml's)")
     parser.add_argument("--push-reset-region", default="map",
                         help="policy.push_reset.region of every msdm batch (map, corridor)")
     parser.add_argument("--push-reset-keep", type=float, default=0.0,
@@ -104,6 +107,8 @@ def main() -> None:
             episode["policy"]["gamma"] = gamma
             if args.max_moved_objects is not None:
                 episode["policy"]["max_moved_objects"] = args.max_moved_objects
+            if args.k_pushes is not None:
+                episode["policy"]["k_pushes"] = args.k_pushes
             episode["policy"]["push_reset"] = {"region": args.push_reset_region,
                                                "keep": args.push_reset_keep}
             sampler = episode["policy"].setdefault("push_sampler", {})
@@ -112,6 +117,7 @@ def main() -> None:
                              episode, args.workers)
             row = {"gamma": gamma, "min_push_angle_deg": angle, "max_length": length,
                    "max_moved_objects": episode["policy"]["max_moved_objects"],
+                   "k_pushes": episode["policy"]["k_pushes"],
                    "push_reset": episode["policy"]["push_reset"], **summary(records, reference)}
             print(row, flush=True)
             out["settings"].append(row)

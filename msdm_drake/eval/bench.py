@@ -28,8 +28,8 @@ Each figure is the median wall time of ``repeats`` runs after one untimed warm-u
   simulated execution of the ``slow_repeats`` best-ranked ones on the bench scene
   (:func:`bench_push_execution`).
 * **Decision**: one full ``msdm`` decision with its stages (``DecisionInfo.timings``).
-* **Episode**: the wall time of a ``msdm`` episode of ``episode_budget`` actions in the
-  episode Diagram (the arm simulated between views, pushes executed in physics; the 95 %
+* **Episode**: the wall time of a ``msdm`` episode of ``episode_budget`` actions on
+  ``episode_scene`` in the episode Diagram (the arm simulated between views, pushes executed in physics; the 95 %
   completion stop is switched off so that it takes all its steps).
 * **Scaling**: the same at every voxel size and (for the information gain) every |V|. Views
   beyond the shipped ones are jittered copies of them (information-gain timing only).
@@ -61,7 +61,7 @@ import torch
 
 from msdm_drake.data.push_execution import execute_push, rank_pushes
 from msdm_drake.errors import MsdmError
-from msdm_drake.eval.episode import WALL_SCENE, locate, run_episode
+from msdm_drake.eval.episode import DEMO_SCENE, WALL_SCENE, locate, run_episode
 from msdm_drake.eval.octomap_compare import (
     frame_rays,
     import_octomap,
@@ -116,6 +116,7 @@ class BenchConfig:
         reference: time the per-ray Python reference of the information gain.
         reference_pair_views: the reference's pairs are those of the first this many views.
         episode_budget: actions of the timed episode (0: no episode).
+        episode_scene: the timed episode's scene (default: the demo's, where msdm pushes).
         seed: seed of push sampling, decisions, jittered views and random weights.
         episode_yaml: the episode scenario (None: ``diagrams/episode.yaml``).
     """
@@ -133,6 +134,7 @@ class BenchConfig:
     reference: bool = True
     reference_pair_views: int = 10
     episode_budget: int = 10
+    episode_scene: str = DEMO_SCENE
     seed: int = 0
     episode_yaml: str | None = None
 
@@ -480,7 +482,8 @@ def bench_episode(scene: str, budget: int, seed: int, models: Models, episode_ya
         wall = time.perf_counter() - started
     final = record["final"]
     decisions = [s["decision_s"] for s in record["steps"]]
-    return {"budget": budget, "steps": final["steps"], "pushes": final["pushes"],
+    return {"scene": record["scene"], "budget": budget, "steps": final["steps"],
+            "pushes": final["pushes"],
             "stop": final["stop"], "wall_s": wall, "sim_time": final["sim_time"],
             "decision_median_s": statistics.median(decisions) if decisions else None,
             "kinematic_views": config.planner.kinematic_views, "weights": models.weights}
@@ -579,7 +582,7 @@ def run_bench(config: BenchConfig, progress: Callable[[str], None] = lambda _: N
                 config.scene, grid, belief, q, config.k_pushes, config.slow_repeats, config.seed)
             if config.episode_budget:
                 progress(f"msdm episode, {config.episode_budget} actions")
-                headline["episode"] = bench_episode(config.scene, config.episode_budget,
+                headline["episode"] = bench_episode(config.episode_scene, config.episode_budget,
                                                     config.seed, models, config.episode_yaml,
                                                     config.device)
                 memory["episode"] = peak_memory_mb()

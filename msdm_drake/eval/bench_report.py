@@ -79,8 +79,8 @@ def markdown(result: dict) -> str:
                      f"{_ms(r['wall_s'])} |")
     if "episode" in head:
         e = head["episode"]
-        lines.append(f"| msdm episode: {e['steps']} steps, {e['pushes']} pushes, stop "
-                     f"{e['stop']} | {_ms(e['wall_s'])} |")
+        lines.append(f"| msdm episode on {e['scene']}: {e['steps']} "
+                     f"steps, {e['pushes']} pushes, stop {e['stop']} | {_ms(e['wall_s'])} |")
     lines += ["", "## Scaling (ms)", "",
               ("| voxel | naive | OctoMap | v_o | v_a (K) | sampling | planning | decision | "
               "weights |"), "|---|---|---|---|---|---|---|---|---|"]
