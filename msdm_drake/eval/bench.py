@@ -29,8 +29,8 @@ Each figure is the median wall time of ``repeats`` runs after one untimed warm-u
   (:func:`bench_push_execution`).
 * **Decision**: one full ``msdm`` decision with its stages (``DecisionInfo.timings``).
 * **Episode**: the wall time of a ``msdm`` episode of ``episode_budget`` actions on
-  ``episode_scene`` in the episode Diagram (the arm simulated between views, pushes executed in physics; the 95 %
-  completion stop is switched off so that it takes all its steps).
+  ``episode_scene`` in the episode Diagram (the arm simulated between views, pushes executed
+  in physics; the 95 % completion stop is switched off so that it takes all its steps).
 * **Scaling**: the same at every voxel size and (for the information gain) every |V|. Views
   beyond the shipped ones are jittered copies of them (information-gain timing only).
 

@@ -76,7 +76,7 @@ CHECKOUT = Path(__file__).resolve().parents[2]
 #: The scene of ``msdm demo``: a corner scene where msdm takes two views, pushes, and ends
 #: above msm (README, "Commands").
 DEMO_SCENE = "experiments/scenes/handcrafted/hc_16_corner.yaml"
-#: A handcrafted scene of five objects before a wall: the bench's frames and episode.
+#: A handcrafted scene of five objects before a wall: the scene of the bench's frames.
 WALL_SCENE = "experiments/scenes/handcrafted/hc_00_wall.yaml"
 #: An object whose origin is farther than this outside the shelf's box has left it, m.
 _OFF_SHELF_MARGIN = 0.02
