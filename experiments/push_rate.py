@@ -64,10 +64,13 @@ def _batch(folder: Path, name: str, agent: str, scenes: Path, episode: dict, wor
 
 
 def summary(records: list, reference: dict[str, float]) -> dict:
-    """Mean final IoU, episodes with a push step, and those above / below ``reference``."""
+    """Mean final occupancy IoU and semantic mIoU, episodes with a push step, and those above /
+    below ``reference`` (occupancy IoU)."""
     final = {r["scene"]: r["final"]["occ_iou"] for r in records}
     pushed = [r["scene"] for r in records if any(s["action"] == "push" for s in r["steps"])]
-    return {"mean_occ_iou": float(np.mean(list(final.values()))), "episodes": len(final),
+    return {"mean_occ_iou": float(np.mean(list(final.values()))),
+            "mean_sem_miou": float(np.mean([r["final"]["sem_miou"] for r in records])),
+            "episodes": len(final),
             "pushed": len(pushed),
             "pushed_above": sum(final[s] > reference[s] + MARGIN for s in pushed),
             "pushed_below": sum(final[s] < reference[s] - MARGIN for s in pushed)}

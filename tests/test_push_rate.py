@@ -7,7 +7,7 @@ push_rate = load_script("experiments/push_rate.py")
 
 
 def _record(scene: str, iou: float, actions: list[str]) -> dict:
-    return {"scene": scene, "final": {"occ_iou": iou},
+    return {"scene": scene, "final": {"occ_iou": iou, "sem_miou": 0.5},
             "steps": [{"action": a} for a in actions]}
 
 
@@ -19,4 +19,5 @@ def test_summary_counts_pushed_episodes_above_and_below_the_reference():
                _record("d", 0.60, ["view", "view"])]            # no push: not counted
     s = push_rate.summary(records, reference)
     assert s.pop("mean_occ_iou") == pytest.approx((0.90 + 0.70 + 0.803 + 0.60) / 4)
+    assert s.pop("mean_sem_miou") == pytest.approx(0.5)
     assert s == {"episodes": 4, "pushed": 3, "pushed_above": 1, "pushed_below": 1}
