@@ -16,7 +16,7 @@ from records import untimed
 
 from msdm_drake.cli import main
 from msdm_drake.errors import MsdmError
-from msdm_drake.eval.episode import WALL_SCENE, locate, make_agent, run_episode
+from msdm_drake.eval.episode import CHECKOUT, WALL_SCENE, locate, make_agent, run_episode
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -518,3 +518,14 @@ def test_a_view_without_motion_ends_the_episode_with_an_error():
 def test_unknown_agent_is_refused():
     with pytest.raises(MsdmError, match="unknown agent"):
         run_episode(SCENE, "oracle", 1, 0, _config())
+
+
+def test_the_shipped_scenarios_load_and_the_paper_one_keeps_every_push_candidate():
+    diagrams = CHECKOUT / "diagrams"
+    for path in sorted(diagrams.glob("*.yaml")):
+        load_episode_config(str(path)).policy.validate()
+    default = load_episode_config(None)
+    paper = load_episode_config(str(diagrams / "episode_paper_pushes.yaml"))
+    assert default.policy.max_moved_objects == 1 and paper.policy.max_moved_objects == 0
+    paper.policy.max_moved_objects = 1
+    assert dataclasses.asdict(paper) == dataclasses.asdict(default)
