@@ -11,6 +11,9 @@ import torch
 from msdm_drake import cli
 from msdm_drake.eval import bench
 from msdm_drake.eval.bench_report import write_bench
+from msdm_drake.eval.episode import locate
+from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.grid import VoxelGrid
 
 GRID = VoxelGrid(0.02)
@@ -117,3 +120,11 @@ def test_the_timed_episode_runs_on_its_own_scene(tmp_path):
     result = bench.bench_episode(bench.DEMO_SCENE, 1, 0, models, str(episode), "cpu")
     assert result["scene"] == "hc_16_corner" and result["steps"] == 1
     assert result["weights"].startswith("random") and result["wall_s"] > 0
+
+
+def test_random_weights_keep_the_shipped_architecture_prior_included():
+    models = bench.load_models(GRID, "models/completion.pt", "models/push.pt", 0)
+    shipped_push = PushModel.load(locate("models/push.pt", "weights")).net.config
+    shipped_completion = CompletionModel.load(locate("models/completion.pt", "weights")).net.config
+    assert models.push.net.config.prior == shipped_push.prior == "planar"
+    assert models.completion.net.config.evidence_residual == shipped_completion.evidence_residual

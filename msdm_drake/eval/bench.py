@@ -260,6 +260,9 @@ def load_models(grid: VoxelGrid, completion_path: str, push_path: str, seed: int
                                            "levels": shipped.levels}
         if kind == "completion" and shipped is not None:
             size["evidential"] = shipped.evidential
+            size["evidence_residual"] = shipped.evidence_residual
+        if kind == "push" and shipped is not None:
+            size["prior"] = shipped.prior
         nets[kind] = cls.create(grid, **size)
     weights = "shipped" if not reasons else "random (" + "; ".join(reasons) + ")"
     return Models(nets["completion"], nets["push"], weights)
