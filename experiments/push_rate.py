@@ -12,21 +12,23 @@ sees, about 15 min on 2 cores:
 
     python experiments/scenes/make_handcrafted.py --first-seed 100000 --count 20 \\
         --out data/handcrafted_tuning
-    python experiments/push_rate.py --scenes data/handcrafted_tuning --out experiments/push_rate.json
+    python experiments/push_rate.py --scenes data/handcrafted_tuning --max-moved-objects 0 \\
+        --out experiments/push_rate.json
 
-only the candidates whose planar rollout moves at most one object (``policy.max_moved_objects``;
+only the candidates whose planar rollout moves at most one object (``policy.max_moved_objects``,
+now the scenario's default; the other runs here kept every candidate, ``--max-moved-objects 0``;
 about 6 min):
 
-    python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 1.1,0.9,0.8 \
+    python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 1.1,0.9,0.8 \\
         --angles 0 --max-moved-objects 1 --out experiments/push_rate_moved1.json
 
 and the shorter pushes (``experiments/push_rate_length.json`` holds the settings of these two
 runs, whose msm references agree to 1e-16; about 12 and 8 min):
 
-    python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 0.9,0.8 \
-        --angles 0 --max-lengths 0.08,0.05 --out experiments/push_rate_length.json
-    python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 0.85,0.7 \
-        --angles 0 --max-lengths 0.05 --out /tmp/push_rate_length2.json
+    python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 0.9,0.8 \\
+        --angles 0 --max-lengths 0.08,0.05 --max-moved-objects 0 --out experiments/push_rate_length.json
+    python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 0.85,0.7 \\
+        --angles 0 --max-lengths 0.05 --max-moved-objects 0 --out /tmp/push_rate_length2.json
 """
 
 import argparse
@@ -112,8 +114,8 @@ def main() -> None:
                 episode["policy"]["max_moved_objects"] = args.max_moved_objects
             if args.k_pushes is not None:
                 episode["policy"]["k_pushes"] = args.k_pushes
-            episode["policy"]["push_reset"] = {"region": args.push_reset_region,
-                                               "keep": args.push_reset_keep}
+            episode["policy"].setdefault("push_reset", {}).update(
+                region=args.push_reset_region, keep=args.push_reset_keep)
             sampler = episode["policy"].setdefault("push_sampler", {})
             sampler["min_push_angle_deg"], sampler["max_length"] = angle, length
             records = _batch(folder, f"msdm_g{gamma}_a{angle}_l{length}", "msdm", args.scenes,
