@@ -91,10 +91,12 @@ def main() -> None:
     parser.add_argument("--k-pushes", type=int, default=None,
                         help="policy.k_pushes of every msdm batch (default: "
                              "diagrams/episode.yaml's)")
-    parser.add_argument("--push-reset-region", default="map",
-                        help="policy.push_reset.region of every msdm batch (map, corridor)")
-    parser.add_argument("--push-reset-keep", type=float, default=0.0,
-                        help="policy.push_reset.keep of every msdm batch")
+    parser.add_argument("--push-reset-region", default=None,
+                        help="policy.push_reset.region of every msdm batch (map, corridor; "
+                             "default: diagrams/episode.yaml's)")
+    parser.add_argument("--push-reset-keep", type=float, default=None,
+                        help="policy.push_reset.keep of every msdm batch (default: "
+                             "diagrams/episode.yaml's)")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
@@ -109,21 +111,24 @@ def main() -> None:
                 *(map(float, values.split(",")) for values in
                   (args.gammas, args.angles, args.max_lengths))):
             episode = copy.deepcopy(base)
-            episode["policy"]["gamma"] = gamma
+            policy = episode["policy"]
+            policy["gamma"] = gamma
             if args.max_moved_objects is not None:
-                episode["policy"]["max_moved_objects"] = args.max_moved_objects
+                policy["max_moved_objects"] = args.max_moved_objects
             if args.k_pushes is not None:
-                episode["policy"]["k_pushes"] = args.k_pushes
-            episode["policy"].setdefault("push_reset", {}).update(
-                region=args.push_reset_region, keep=args.push_reset_keep)
-            sampler = episode["policy"].setdefault("push_sampler", {})
+                policy["k_pushes"] = args.k_pushes
+            if args.push_reset_region is not None:
+                policy.setdefault("push_reset", {})["region"] = args.push_reset_region
+            if args.push_reset_keep is not None:
+                policy.setdefault("push_reset", {})["keep"] = args.push_reset_keep
+            sampler = policy.setdefault("push_sampler", {})
             sampler["min_push_angle_deg"], sampler["max_length"] = angle, length
             records = _batch(folder, f"msdm_g{gamma}_a{angle}_l{length}", "msdm", args.scenes,
                              episode, args.workers)
             row = {"gamma": gamma, "min_push_angle_deg": angle, "max_length": length,
-                   "max_moved_objects": episode["policy"]["max_moved_objects"],
-                   "k_pushes": episode["policy"]["k_pushes"],
-                   "push_reset": episode["policy"]["push_reset"], **summary(records, reference)}
+                   "max_moved_objects": policy["max_moved_objects"],
+                   "k_pushes": policy["k_pushes"], "push_reset": policy["push_reset"],
+                   **summary(records, reference)}
             print(row, flush=True)
             out["settings"].append(row)
     write_json_atomic(args.out, out)

@@ -70,7 +70,9 @@ from msdm_drake.eval.octomap_compare import (
     octomap_occupied,
 )
 from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.networks import CompletionNet
 from msdm_drake.learning.push_model import PushModel
+from msdm_drake.learning.push_net import PushNet
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.naive_update import (
@@ -234,12 +236,19 @@ class Models:
     weights: str  # "shipped" or "random (<why>)"
 
 
-def _shipped_config(cls, path: str):
-    """The network config of a weights file (any grid), or None when it does not load."""
+def _random_model(cls, path: str, grid: VoxelGrid):
+    """A model of ``cls`` on ``grid`` with random weights and the architecture of the weights
+    file at ``path`` (its network config with ``grid``'s shape), or the current defaults
+    where the file does not load."""
     try:
-        return cls.load(locate(path, "weights")).net.config
+        shipped = cls.load(locate(path, "weights")).net.config
     except MsdmError:
-        return None
+        return cls.create(grid)
+    if cls is PushModel:
+        return PushModel(PushNet(dataclasses.replace(shipped, voxel_size=grid.voxel_size,
+                                                     shape=grid.shape)))
+    return CompletionModel(CompletionNet(dataclasses.replace(shipped, shape=grid.shape)),
+                           grid.voxel_size)
 
 
 def load_models(grid: VoxelGrid, completion_path: str, push_path: str, seed: int) -> Models:
@@ -252,18 +261,9 @@ def load_models(grid: VoxelGrid, completion_path: str, push_path: str, seed: int
                             ("push", PushModel, push_path)):
         try:
             nets[kind] = cls.load(locate(path, f"{kind} weights"), grid)
-            continue
         except MsdmError as error:
             reasons.append(f"{kind}: {error}")
-        shipped = _shipped_config(cls, path)
-        size = {} if shipped is None else {"base_channels": shipped.base_channels,
-                                           "levels": shipped.levels}
-        if kind == "completion" and shipped is not None:
-            size["evidential"] = shipped.evidential
-            size["evidence_residual"] = shipped.evidence_residual
-        if kind == "push" and shipped is not None:
-            size["prior"] = shipped.prior
-        nets[kind] = cls.create(grid, **size)
+            nets[kind] = _random_model(cls, path, grid)
     weights = "shipped" if not reasons else "random (" + "; ".join(reasons) + ")"
     return Models(nets["completion"], nets["push"], weights)
 
