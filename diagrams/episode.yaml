@@ -24,6 +24,9 @@ policy:
   stop_completion: 0.95                 # stop once 95 % of the voxels are confident (p <= 0.1 or >= 0.9)
   views_after_push: 3                   # push only while 3 more steps of the budget remain
   max_moved_objects: 1                  # drop pushes whose planar rollout moves more objects (0: the paper, all)
+  moved_object_margin: 0.0              # m; objects this near a moved one count as moved too
+  views_before_push: 0                  # views since the start or the last push before a push (0: the paper)
+  max_pushes: 0                         # pushes per episode (0: no limit, the paper)
   push_reset:                           # what the map forgets after an executed push
     region: map                         # map: all of it; corridor: the columns along the push
     keep: 0.0                           # share of the evidence kept there (1: v_a's prediction as is)

@@ -88,6 +88,15 @@ def main() -> None:
     parser.add_argument("--max-moved-objects", type=int, default=None,
                         help="policy.max_moved_objects of every msdm batch (0: no limit; "
                              "default: diagrams/episode.yaml's)")
+    parser.add_argument("--moved-object-margin", type=float, default=None,
+                        help="policy.moved_object_margin of every msdm batch, m (default: "
+                             "diagrams/episode.yaml's)")
+    parser.add_argument("--views-before-push", type=int, default=None,
+                        help="policy.views_before_push of every msdm batch (default: "
+                             "diagrams/episode.yaml's)")
+    parser.add_argument("--max-pushes", type=int, default=None,
+                        help="policy.max_pushes of every msdm batch (0: no limit; default: "
+                             "diagrams/episode.yaml's)")
     parser.add_argument("--k-pushes", type=int, default=None,
                         help="policy.k_pushes of every msdm batch (default: "
                              "diagrams/episode.yaml's)")
@@ -97,13 +106,17 @@ def main() -> None:
     parser.add_argument("--push-reset-keep", type=float, default=None,
                         help="policy.push_reset.keep of every msdm batch (default: "
                              "diagrams/episode.yaml's)")
+    parser.add_argument("--keep", type=Path, default=None,
+                        help="folder to write the batches' settings and results to (default: "
+                             "a temporary folder, deleted at the end)")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
     base = yaml.safe_load(EPISODE_CONFIG.read_text())
     out = {"scenes": str(args.scenes), "margin": MARGIN, "settings": []}
     with tempfile.TemporaryDirectory() as tmp:
-        folder = Path(tmp)
+        folder = args.keep or Path(tmp)
+        folder.mkdir(parents=True, exist_ok=True)
         msm = _batch(folder, "msm", "msm", args.scenes, base, args.workers)
         reference = {r["scene"]: r["final"]["occ_iou"] for r in msm}
         out["msm_mean_occ_iou"] = float(np.mean(list(reference.values())))
@@ -115,6 +128,12 @@ def main() -> None:
             policy["gamma"] = gamma
             if args.max_moved_objects is not None:
                 policy["max_moved_objects"] = args.max_moved_objects
+            if args.moved_object_margin is not None:
+                policy["moved_object_margin"] = args.moved_object_margin
+            if args.views_before_push is not None:
+                policy["views_before_push"] = args.views_before_push
+            if args.max_pushes is not None:
+                policy["max_pushes"] = args.max_pushes
             if args.k_pushes is not None:
                 policy["k_pushes"] = args.k_pushes
             if args.push_reset_region is not None:
@@ -127,7 +146,9 @@ def main() -> None:
                              episode, args.workers)
             row = {"gamma": gamma, "min_push_angle_deg": angle, "max_length": length,
                    "max_moved_objects": policy["max_moved_objects"],
-                   "k_pushes": policy["k_pushes"], "push_reset": policy["push_reset"],
+                   "moved_object_margin": policy.get("moved_object_margin", 0.0),
+                   "views_before_push": policy.get("views_before_push", 0),
+                   "max_pushes": policy.get("max_pushes", 0), "k_pushes": policy["k_pushes"], "push_reset": policy["push_reset"],
                    **summary(records, reference)}
             print(row, flush=True)
             out["settings"].append(row)

@@ -94,8 +94,13 @@ def test_the_rollout_names_the_pushed_row_as_moved_and_not_the_box_aside():
     p, sem = _scene((18, 22, 8, 11, 6, 3), (18, 22, 11, 14, 6, 5), (30, 33, 8, 11, 6, 5))
     objects = belief_objects(p, sem, GRID)
     labels = objects.labels
-    assert rollout_push(objects, *_push(0.09, 0.21), GRID).moved == {labels[20, 9], labels[20, 12]}
-    assert rollout_push(objects, *_push(0.02, 0.1), GRID).moved == frozenset()
+    row = rollout_push(objects, *_push(0.09, 0.21), GRID)
+    assert row.moved == {labels[20, 9], labels[20, 12]}
+    # The columns the row covers before and after, not the box aside.
+    assert row.moved_columns[18:22, 8:14].all() and row.moved_columns[18:22, 14].any()
+    assert not row.moved_columns[30:33].any() and not row.moved_columns[:16].any()
+    nothing = rollout_push(objects, *_push(0.02, 0.1), GRID)
+    assert nothing.moved == frozenset() and not nothing.moved_columns.any()
 
 
 def test_an_object_below_the_gripper_is_passed_over():

@@ -261,6 +261,48 @@ def test_no_push_without_views_after_it(agent, views_after_push):
     assert "push_candidates" not in info.values  # Nothing sampled.
 
 
+@pytest.mark.parametrize("agent", ["msdm", "vpp"])
+@pytest.mark.parametrize("max_pushes, after_a_push", [(1, ViewAction), (0, PushAction)])
+def test_max_pushes_limits_the_executed_pushes(agent, max_pushes, after_a_push):
+    """With ``max_pushes`` 1 the agents push once, then look (0: no limit); a push that was
+    not executed does not count."""
+    policy = make_policy(agent, resources(push_model=RevealingModel(), max_pushes=max_pushes,
+                                          vpp_max_consecutive_pushes=2))
+    if agent == "vpp":
+        decide(policy, Belief.prior(GRID))  # Sets the reference gain; vpp then pushes.
+    policy.memory.reset()
+    first, _ = decide(policy, wall_belief(), Q_AWAY, 1)
+    assert isinstance(first, PushAction)
+    policy.memory.observe(VIEWS.q[first.fallback_view])  # Not executed: fell back.
+    assert policy.memory.pushes_executed == 0
+    policy.memory.record(ViewAction(0))  # Another view, so that vpp may push again.
+    second, _ = decide(policy, wall_belief(), Q_AWAY, 2)
+    assert isinstance(second, PushAction)
+    then, info = decide(policy, wall_belief(), Q_AWAY, 3)  # That push was executed.
+    assert isinstance(then, after_a_push) and policy.memory.pushes_executed == 1
+    assert ("push_candidates" in info.values) == (max_pushes == 0)
+    with pytest.raises(MsdmError, match="max_pushes"):
+        PolicyConfig(max_pushes=-1).validate()
+
+
+@pytest.mark.parametrize("agent", ["msdm", "vpp"])
+def test_views_before_push(agent):
+    """With ``views_before_push`` 2 the agents look twice before a push, since the start and
+    since the last executed push."""
+    policy = make_policy(agent, resources(push_model=RevealingModel(), views_before_push=2,
+                                          vpp_max_consecutive_pushes=2))
+    if agent == "vpp":
+        decide(policy, Belief.prior(GRID))  # Sets the reference gain; vpp then pushes.
+    policy.memory.reset()
+    kinds = []
+    for step in range(1, 7):
+        action, _ = decide(policy, wall_belief(), Q_AWAY, step)
+        kinds.append(type(action))
+    assert kinds == [ViewAction, ViewAction, PushAction, ViewAction, ViewAction, PushAction]
+    with pytest.raises(MsdmError, match="views_before_push"):
+        PolicyConfig(views_before_push=-1).validate()
+
+
 def test_views_after_push_must_be_positive():
     with pytest.raises(MsdmError, match="views_after_push"):
         PolicyConfig(views_after_push=0).validate()
@@ -283,6 +325,22 @@ def test_max_moved_objects_drops_the_pushes_that_shove_a_row():
     assert len(few_moved(belief, [row, single, empty], 2, GRID)) == 3
     with pytest.raises(MsdmError, match="max_moved_objects"):
         PolicyConfig(max_moved_objects=-1).validate()
+
+
+def test_moved_object_margin_counts_the_neighbours_of_a_moved_object():
+    """A box 4 cm beside the pushed one (2 cm voxels): the rollout moves only the pushed box,
+    but within a 6 cm margin the neighbour counts as moved too; 2 cm does not reach it."""
+    belief = Belief.prior(GRID)
+    belief.beta[:] = 20.0
+    for i0, i1, cls in ((18, 22, 3), (24, 28, 5)):         # 2 free columns (4 cm) between
+        belief.alpha[i0:i1, 8:11, :6], belief.beta[i0:i1, 8:11, :6] = 50.0, 1.0
+        belief.sem[i0:i1, 8:11, cls] = 50.0
+    push = PushCandidate.between([0.01, 0.09, 0.05], [0.01, 0.21, 0.05])  # the first box only
+    assert few_moved(belief, [push], 1, GRID, margin=0.02) == [push]
+    assert few_moved(belief, [push], 1, GRID, margin=0.06) == []
+    assert few_moved(belief, [push], 2, GRID, margin=0.06) == [push]
+    with pytest.raises(MsdmError, match="moved_object_margin"):
+        PolicyConfig(moved_object_margin=-0.01).validate()
 
 
 def test_msdm_views_when_a_view_pays_more():
@@ -349,9 +407,16 @@ def test_memory_follows_executed_actions():
     memory.record(push)
     memory.observe(VIEWS.q[1])  # The push was not executed; its fallback view was.
     assert memory.spent == {1, 2, 4} and memory.pushes_in_a_row == 1
+    assert memory.pushes_executed == 0
     memory.record(push)
     memory.observe(Q_AWAY)  # Executed: the scene changed, every view is worth a look.
     assert memory.spent == set() and memory.available().all()
+    assert memory.pushes_executed == 1
+    memory.record(ViewAction(2))
+    memory.observe(VIEWS.q[2])
+    memory.record(push)
+    memory.observe(VIEWS.q[3])  # Executed, its retreat ending at another view's configuration.
+    assert memory.spent == set() and memory.pushes_executed == 2 and memory.current == 3
 
 
 def test_vpp_switches_to_a_heuristic_push_then_looks_again():

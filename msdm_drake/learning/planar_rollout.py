@@ -225,10 +225,12 @@ class PlanarRollout:
     Attributes:
         field: the push's motion field (module docstring).
         moved: the labels of the objects it moves (by ``MIN_SHIFT`` or ``MIN_TURN``).
+        moved_columns: (X, Y) bool, the columns those objects cover before or after it.
     """
 
     field: MotionField
     moved: frozenset[int]
+    moved_columns: np.ndarray
 
 
 def rollout_push(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
@@ -243,8 +245,8 @@ def rollout_push(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
     xs, ys, _ = grid.axis_centres()
     with _without_cyclic_gc():
         moved = _moved(_simulate(objects, start, end, grid))
-        return PlanarRollout(_motion_field(objects, moved, xs, ys, grid.voxel_size),
-                             frozenset(moved))
+        field, moved_columns = _motion_field(objects, moved, xs, ys, grid.voxel_size)
+        return PlanarRollout(field, frozenset(moved), moved_columns)
 
 
 def _simulate(objects: BeliefObjects, start: np.ndarray, end: np.ndarray,
@@ -357,9 +359,9 @@ def _add_board_friction(space: pymunk.Space, body: pymunk.Body, mass: float,
 
 
 def _motion_field(objects: BeliefObjects, moved: dict, xs: np.ndarray, ys: np.ndarray,
-                  voxel: float) -> MotionField:
+                  voxel: float) -> tuple[MotionField, np.ndarray]:
     """Every column a moved object (``_moved``'s) covers takes the content of its preimage's
-    column."""
+    column; also the (X, Y) columns the moved objects cover before or after the push."""
     labels = objects.labels
     displacement = np.zeros(labels.shape + (2,), dtype=np.float32)
     covered = np.zeros(labels.shape, dtype=bool)
@@ -380,7 +382,7 @@ def _motion_field(objects: BeliefObjects, moved: dict, xs: np.ndarray, ys: np.nd
         displacement[window][hit] = np.stack(((px - bx)[hit], (py - by)[hit]), axis=-1)
         covered[window] |= hit
         left[cells[:, 0], cells[:, 1]] = True
-    return MotionField(displacement, ~(left & ~covered))
+    return MotionField(displacement, ~(left & ~covered)), left | covered
 
 
 def _destination_window(cells: np.ndarray, c: float, s: float, before: np.ndarray,

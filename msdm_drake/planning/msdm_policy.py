@@ -44,6 +44,7 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import ndimage
 
 from msdm_drake.learning.planar_rollout import belief_objects, rollout_push
 from msdm_drake.learning.push_model import PushParams
@@ -85,16 +86,23 @@ def push_params(candidate: PushCandidate) -> PushParams:
 
 
 def few_moved(belief: Belief, candidates: list[PushCandidate], limit: int,
-              grid: VoxelGrid) -> list[PushCandidate]:
+              grid: VoxelGrid, margin: float = 0.0) -> list[PushCandidate]:
     """The candidates whose planar rollout over the belief's objects moves at most ``limit``
     of them (``PolicyConfig.max_moved_objects``), in their order, each with its rollout's
-    motion field as ``prior_motion`` (v_a's planar prior reuses it)."""
+    motion field as ``prior_motion`` (v_a's planar prior reuses it). With ``margin`` (m,
+    ``PolicyConfig.moved_object_margin``) an object with a column within that distance of a
+    column a moved object covers before or after the push counts as moved too."""
     objects = belief_objects(belief.p_occupied(), belief.sem_probs(), grid)
+    cells = int(round(margin / grid.voxel_size))
     kept = []
     for c in candidates:
         rollout = rollout_push(objects, np.asarray(c.start_S, float),
                                np.asarray(c.end_S, float), grid)
-        if len(rollout.moved) <= limit:
+        moved = len(rollout.moved)
+        if cells and moved:
+            near = ndimage.binary_dilation(rollout.moved_columns, iterations=cells)
+            moved = len(np.unique(objects.labels[near & (objects.labels > 0)]))
+        if moved <= limit:
             c.prior_motion = rollout.field
             kept.append(c)
     return kept
@@ -125,7 +133,8 @@ class PushBranch:
         limit = self.config.max_moved_objects
         if limit and candidates:
             sampled = len(candidates)
-            candidates = few_moved(belief, candidates, limit, self.resources.grid)
+            candidates = few_moved(belief, candidates, limit, self.resources.grid,
+                                   self.config.moved_object_margin)
             info.values["push_candidates_moving_too_many"] = float(sampled - len(candidates))
         info.timings["push_sampling"] += time.perf_counter() - started
         info.values["push_candidates"] = float(len(candidates))

@@ -208,6 +208,7 @@ class ViewMemory:
         self.current: int | None = None
         self.last: ViewAction | PushAction | None = None
         self.pushes_in_a_row = 0
+        self.pushes_executed = 0
 
     def at_view(self, q: np.ndarray) -> int | None:
         """The view whose configuration ``q`` matches (the nearest), or None."""
@@ -222,11 +223,15 @@ class ViewMemory:
         """Updates the memory with what the last action did, seen from ``q``."""
         at = self.at_view(q)
         last = self.last
-        if isinstance(last, PushAction) and at is None:
-            self.spent.clear()  # The push was executed: the scene changed.
-        elif isinstance(last, ViewAction) and at is None:
-            at = last.view
         self.current = at
+        if isinstance(last, PushAction) and at != last.fallback_view:
+            # The push was executed: the scene changed. Its retreat ends outside the shelf,
+            # where no picture was taken, even where that matches a view's configuration.
+            self.spent.clear()
+            self.pushes_executed += 1
+            return
+        if isinstance(last, ViewAction) and at is None:
+            at = self.current = last.view
         if at is not None:
             self.spent.add(at)
 
@@ -341,8 +346,13 @@ class PolicyBase:
         raise NotImplementedError
 
     def _may_push(self, steps_left: int | None) -> bool:
-        """Whether a push fits the budget: ``views_after_push`` steps must remain after it."""
-        return steps_left is None or steps_left > self.config.views_after_push
+        """Whether a push may be taken now: ``views_before_push`` views taken since the start
+        or the last executed push, ``views_after_push`` steps of the budget left after it,
+        fewer than ``max_pushes`` pushes executed so far."""
+        config = self.config
+        return (len(self.memory.spent) >= config.views_before_push
+                and (steps_left is None or steps_left > config.views_after_push)
+                and (config.max_pushes == 0 or self.memory.pushes_executed < config.max_pushes))
 
     def _view_gains(self, belief: Belief, info: DecisionInfo) -> ViewGains:
         started = time.perf_counter()

@@ -66,6 +66,16 @@ class PolicyConfig:
             candidate (the paper). Default 1: a push that shoves a row leaves a scene v_o
             maps worse, one that moves a single object costs the map little
             (``experiments/pushes.md``, "Pushes that move one object").
+        moved_object_margin: with ``max_moved_objects``, an object within this distance (m)
+            of a column that a moved object covers before or after the rollout counts as
+            moved too: the plane keeps apart neighbours that the real push shoves. 0: only
+            the objects the rollout moves.
+        views_before_push: the pushing agents push only once this many distinct views have
+            been taken since the episode's start or the last executed push (0: the paper):
+            after one view the belief's objects, and so the rollout's count of the objects a
+            push moves, are too rough.
+        max_pushes: the pushing agents push only while fewer than this many pushes have been
+            executed in the episode; 0: no limit (the paper).
     """
 
     gamma: float = 1.1
@@ -82,6 +92,9 @@ class PolicyConfig:
     push_reset: PushResetConfig = field(default_factory=PushResetConfig)
     views_after_push: int = 3
     max_moved_objects: int = 1
+    moved_object_margin: float = 0.0
+    views_before_push: int = 0
+    max_pushes: int = 0
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
@@ -104,6 +117,15 @@ class PolicyConfig:
         if self.max_moved_objects < 0:
             raise MsdmError(f"policy: max_moved_objects must be >= 0 (0: no limit), got "
                             f"{self.max_moved_objects}")
+        if not 0.0 <= self.moved_object_margin <= 0.1:
+            raise MsdmError(f"policy: moved_object_margin must be in [0, 0.1] m, got "
+                            f"{self.moved_object_margin}")
+        if self.views_before_push < 0:
+            raise MsdmError(f"policy: views_before_push must be >= 0, got "
+                            f"{self.views_before_push}")
+        if self.max_pushes < 0:
+            raise MsdmError(f"policy: max_pushes must be >= 0 (0: no limit), got "
+                            f"{self.max_pushes}")
         if self.vpp_max_consecutive_pushes < 0:
             raise MsdmError(f"policy: vpp_max_consecutive_pushes must be >= 0, got "
                             f"{self.vpp_max_consecutive_pushes}")
