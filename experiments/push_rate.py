@@ -47,6 +47,12 @@ from msdm_drake.eval.results import latest_records, read_results, write_json_ato
 EPISODE_CONFIG = Path(__file__).resolve().parents[1] / "diagrams" / "episode.yaml"
 #: Final IoU difference to msm above which an episode counts as above (or below) it.
 MARGIN = 0.005
+#: The policy settings an option may change for every msdm batch: key, type, help note.
+POLICY_SETTINGS = (("max_moved_objects", int, "0: no limit; "),
+                   ("moved_object_margin", float, "m; "),
+                   ("views_before_push", int, ""),
+                   ("max_pushes", int, "0: no limit; "),
+                   ("k_pushes", int, ""))
 
 
 def _batch(folder: Path, name: str, agent: str, scenes: Path, episode: dict, workers: int) -> list:
@@ -85,21 +91,12 @@ def main() -> None:
     parser.add_argument("--angles", default="0,70", help="min_push_angle_deg values, degrees")
     parser.add_argument("--max-lengths", default="0.15",
                         help="push_sampler.max_length values, metres (min_length stays 0.05)")
-    parser.add_argument("--max-moved-objects", type=int, default=None,
-                        help="policy.max_moved_objects of every msdm batch (0: no limit; "
-                             "default: diagrams/episode.yaml's)")
-    parser.add_argument("--moved-object-margin", type=float, default=None,
-                        help="policy.moved_object_margin of every msdm batch, m (default: "
-                             "diagrams/episode.yaml's)")
-    parser.add_argument("--views-before-push", type=int, default=None,
-                        help="policy.views_before_push of every msdm batch (default: "
-                             "diagrams/episode.yaml's)")
-    parser.add_argument("--max-pushes", type=int, default=None,
-                        help="policy.max_pushes of every msdm batch (0: no limit; default: "
-                             "diagrams/episode.yaml's)")
-    parser.add_argument("--k-pushes", type=int, default=None,
-                        help="policy.k_pushes of every msdm batch (default: "
-                             "diagrams/episode.yaml's)")
+    for key, kind, note in POLICY_SETTINGS:
+        parser.add_argument("--" + key.replace("_", "-"), type=kind, default=None,
+                            help=f"policy.{key} of every msdm batch ({note}default: "
+                                 f"diagrams/episode.yaml's)")
+    parser.add_argument("--push-before-stop", action="store_true",
+                        help="policy.push_before_stop of every msdm batch")
     parser.add_argument("--push-reset-region", default=None,
                         help="policy.push_reset.region of every msdm batch (map, corridor; "
                              "default: diagrams/episode.yaml's)")
@@ -126,16 +123,11 @@ def main() -> None:
             episode = copy.deepcopy(base)
             policy = episode["policy"]
             policy["gamma"] = gamma
-            if args.max_moved_objects is not None:
-                policy["max_moved_objects"] = args.max_moved_objects
-            if args.moved_object_margin is not None:
-                policy["moved_object_margin"] = args.moved_object_margin
-            if args.views_before_push is not None:
-                policy["views_before_push"] = args.views_before_push
-            if args.max_pushes is not None:
-                policy["max_pushes"] = args.max_pushes
-            if args.k_pushes is not None:
-                policy["k_pushes"] = args.k_pushes
+            for key, _, _ in POLICY_SETTINGS:
+                if getattr(args, key) is not None:
+                    policy[key] = getattr(args, key)
+            if args.push_before_stop:
+                policy["push_before_stop"] = True
             if args.push_reset_region is not None:
                 policy.setdefault("push_reset", {})["region"] = args.push_reset_region
             if args.push_reset_keep is not None:
@@ -145,10 +137,9 @@ def main() -> None:
             records = _batch(folder, f"msdm_g{gamma}_a{angle}_l{length}", "msdm", args.scenes,
                              episode, args.workers)
             row = {"gamma": gamma, "min_push_angle_deg": angle, "max_length": length,
-                   "max_moved_objects": policy["max_moved_objects"],
-                   "moved_object_margin": policy.get("moved_object_margin", 0.0),
-                   "views_before_push": policy.get("views_before_push", 0),
-                   "max_pushes": policy.get("max_pushes", 0), "k_pushes": policy["k_pushes"], "push_reset": policy["push_reset"],
+                   **{key: policy[key] for key, _, _ in POLICY_SETTINGS},
+                   "push_before_stop": policy["push_before_stop"],
+                   "push_reset": policy["push_reset"],
                    **summary(records, reference)}
             print(row, flush=True)
             out["settings"].append(row)

@@ -327,6 +327,44 @@ def push_agent():
     return PushThenLook(PushPlanner(make_kinematic_model(), grid=GRID), candidate)
 
 
+class PushBeforeStopping(PushThenLook):
+    """Views only, and the planned push as the last push the first time it is asked; its
+    prediction is complete, so the view after it completes the map again."""
+
+    name = "push_before_stopping"
+
+    def __init__(self, planner: PushPlanner, candidate: PushCandidate):
+        super().__init__(planner, candidate)
+        self.predicted.beta[:] = 1000.0
+
+    def reset(self, seed):
+        self.asked = []
+
+    def decide(self, belief, q, step, info, steps_left=None):
+        return ViewAction(18)
+
+    def last_push(self, belief, q, step, info, steps_left=None):
+        self.asked.append(step)
+        return super().decide(belief, q, 0, info) if len(self.asked) == 1 else None
+
+
+def test_push_before_stop_pushes_once_instead_of_stopping_on_completion(push_agent):
+    """With ``push_before_stop`` the planner asks the policy for a last push when the
+    completion stop comes (the naive map of 5 views passes 1 %), and stops once it gives
+    none."""
+    config = _config()
+    config.policy = dataclasses.replace(config.policy, stop_completion=0.01,
+                                        push_before_stop=True)
+    agent = PushBeforeStopping(push_agent.planner, push_agent.candidate)
+    record = run_episode(SCENE, agent, 10, 0, config)
+    assert [step["action"] for step in record["steps"]] == ["view"] * 5 + ["push", "view"]
+    assert agent.asked == [5, 7] and record["final"]["stop"] == "completion"
+    config.policy = dataclasses.replace(config.policy, push_before_stop=False)
+    record = run_episode(SCENE, agent, 10, 0, config)
+    assert [step["action"] for step in record["steps"]] == ["view"] * 5 and agent.asked == []
+    assert record["final"]["stop"] == "completion"
+
+
 def test_push_moves_the_object_and_the_belief_becomes_the_prediction(push_agent, tmp_path):
     after = tmp_path / "after" / "scene.yaml"
     record = run_episode(SCENE, push_agent, 2, 0, _config(), save_scene_to=after)
@@ -529,3 +567,7 @@ def test_the_shipped_scenarios_load_and_the_paper_one_keeps_every_push_candidate
     assert default.policy.max_moved_objects == 1 and paper.policy.max_moved_objects == 0
     paper.policy.max_moved_objects = 1
     assert dataclasses.asdict(paper) == dataclasses.asdict(default)
+    cautious = load_episode_config(str(diagrams / "episode_cautious_pushes.yaml")).policy
+    assert cautious.push_before_stop and cautious.max_pushes == 1
+    assert dataclasses.replace(cautious, gamma=1.1, moved_object_margin=0.0, views_before_push=0,
+                               max_pushes=0, push_before_stop=False) == default.policy

@@ -43,8 +43,9 @@ it runs (``random``, ``rmc``, ``msm``, ``msdm``, ``vpp``; default: ``name``);
 **Budgets.** With ``derive_budgets`` (default) each (scene, agent, seed) runs once at the
 largest budget and every smaller budget's record is read from that episode's first steps
 (:func:`~msdm_drake.eval.batch.derive_record`). This is exact because the budget enters a
-decision only through ``Policy.decide``'s ``steps_left``, and only to rule out a push when
-``views_after_push`` or fewer actions are left (``PolicyConfig``); the stopping rule
+decision only through the ``steps_left`` of ``Policy.decide`` (and of ``Policy.last_push``,
+with ``push_before_stop``), and only to rule out a push when ``views_after_push`` or fewer
+actions are left (``PolicyConfig``); the stopping rule
 (``stop_reason``: budget first, then completion) does the rest. So a budget-5 episode is the
 budget-10 episode stopped after step 5 unless the latter pushed within steps 3-5 (with the
 default ``views_after_push: 3``); such a record is run on its own

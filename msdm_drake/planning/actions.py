@@ -92,3 +92,8 @@ class Policy(Protocol):
         step; fills ``info``. ``steps_left`` counts the actions the budget still allows,
         this one included (None: unbounded); a push is scored with the view after it
         (Eq. 3), so no push is chosen when it is 1."""
+
+    def last_push(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
+                  steps_left: int | None = None) -> PushAction | None:
+        """A push to take instead of stopping on completion, or None (``PlannerSystem``
+        asks only with ``push_before_stop``; see ``PolicyBase.last_push``)."""

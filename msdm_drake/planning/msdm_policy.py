@@ -22,7 +22,12 @@ Each decision, on the current belief Φ_t:
    (:mod:`~msdm_drake.planning.push_reset`; by default the whole map), and
    ``fallback_view = v_t*``). No candidate, or none planned, means the view; so do the
    budget's last ``views_after_push`` steps (steps 2-5 are skipped: after a push the map
-   starts over, and the views after it rebuild it).
+   starts over, and the views after it rebuild it), and likewise before ``views_before_push``
+   views and after ``max_pushes`` pushes (``PolicyBase._may_push``).
+
+With ``push_before_stop``, :meth:`~msdm_drake.planning.policies.PolicyBase.last_push` runs the
+same steps with γ = 0 when the completion stop comes: the best push, if any, instead of
+stopping.
 
 With ``lazy_planning`` steps 3-5 are reordered to plan as little as possible: every
 candidate gets the swept volume of the gripper moved along its straight entry and push
@@ -215,13 +220,22 @@ class MsdmPolicy(PolicyBase):
         super().__init__(resources)
 
     def _decide(self, belief, q, step, info, steps_left):
+        return self._choose(belief, q, info, steps_left, self.config.gamma)
+
+    def _last_push(self, belief, q, info, steps_left):
+        action = self._choose(belief, q, info, steps_left, 0.0)
+        return action if isinstance(action, PushAction) else None
+
+    def _choose(self, belief: Belief, q: np.ndarray, info: DecisionInfo,
+                steps_left: int | None, gamma: float) -> ViewAction | PushAction:
+        """Eq. (4) with the discount ``gamma`` (0: the best push, if any, over the view)."""
         seed = int(self.rng.integers(2**63))
         for stage in PUSH_STAGES:
             info.timings.setdefault(stage, 0.0)
         gains = self._view_gains(belief, info)
         a, _, pair = self._pair_choice(gains, info)
-        view_value = self.config.gamma * pair
-        info.values.update(gamma=self.config.gamma, view_value=view_value)
+        view_value = gamma * pair
+        info.values.update(gamma=gamma, view_value=view_value)
         view = ViewAction(a, float(gains.single[a]))
         if not self._may_push(steps_left):
             return view

@@ -345,6 +345,22 @@ class PolicyBase:
     def _decide(self, belief, q, step, info, steps_left):
         raise NotImplementedError
 
+    def last_push(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
+                  steps_left: int | None = None) -> PushAction | None:
+        """The push taken instead of stopping on completion (``push_before_stop``), or None:
+        the setting is off, a push was executed in the episode already, the agent does not
+        push, or no push may be taken or planned now. Arguments as :meth:`decide`'s."""
+        started = time.perf_counter()
+        self.memory.observe(q)
+        if not self.config.push_before_stop or self.memory.pushes_executed:
+            return None
+        action = self._last_push(belief, np.asarray(q, float), info, steps_left)
+        info.timings["total"] = time.perf_counter() - started
+        return None if action is None else self.memory.record(action)
+
+    def _last_push(self, belief, q, info, steps_left):
+        return None
+
     def _may_push(self, steps_left: int | None) -> bool:
         """Whether a push may be taken now: ``views_before_push`` views taken since the start
         or the last executed push, ``views_after_push`` steps of the budget left after it,

@@ -76,6 +76,11 @@ class PolicyConfig:
             push moves, are too rough.
         max_pushes: the pushing agents push only while fewer than this many pushes have been
             executed in the episode; 0: no limit (the paper).
+        push_before_stop: when the ``stop_completion`` stop would end an episode in which no
+            push was executed, ``msdm`` pushes once instead, if a push may be taken
+            (``_may_push``'s rules) and one is planned: its best push by Eq. (3), whatever the
+            view pair's gain (:meth:`~msdm_drake.planning.policies.PolicyBase.last_push`);
+            the episode then goes on and stops on completion again. False: the paper.
     """
 
     gamma: float = 1.1
@@ -95,6 +100,7 @@ class PolicyConfig:
     moved_object_margin: float = 0.0
     views_before_push: int = 0
     max_pushes: int = 0
+    push_before_stop: bool = False
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
@@ -114,20 +120,12 @@ class PolicyConfig:
         if self.views_after_push < 1:
             raise MsdmError(f"policy: views_after_push must be >= 1, got "
                             f"{self.views_after_push}")
-        if self.max_moved_objects < 0:
-            raise MsdmError(f"policy: max_moved_objects must be >= 0 (0: no limit), got "
-                            f"{self.max_moved_objects}")
         if not 0.0 <= self.moved_object_margin <= 0.1:
             raise MsdmError(f"policy: moved_object_margin must be in [0, 0.1] m, got "
                             f"{self.moved_object_margin}")
-        if self.views_before_push < 0:
-            raise MsdmError(f"policy: views_before_push must be >= 0, got "
-                            f"{self.views_before_push}")
-        if self.max_pushes < 0:
-            raise MsdmError(f"policy: max_pushes must be >= 0 (0: no limit), got "
-                            f"{self.max_pushes}")
-        if self.vpp_max_consecutive_pushes < 0:
-            raise MsdmError(f"policy: vpp_max_consecutive_pushes must be >= 0, got "
-                            f"{self.vpp_max_consecutive_pushes}")
+        for name in ("max_moved_objects", "views_before_push", "max_pushes",
+                     "vpp_max_consecutive_pushes"):
+            if getattr(self, name) < 0:
+                raise MsdmError(f"policy: {name} must be >= 0, got {getattr(self, name)}")
         self.push_sampler.validate()
         self.push_reset.validate()

@@ -230,7 +230,8 @@ def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig,
     belief.set_name("belief")
     planner = builder.AddSystem(PlannerSystem(
         policy, station.views, make_kinematic_model(config.station.placement), config.budget,
-        config.planner, config.policy.stop_completion, station.handles.q_home, grid))
+        config.planner, config.policy.stop_completion, station.handles.q_home, grid,
+        config.policy.push_before_stop))
     planner.set_name("planner")
     for port in ("depth_image", "label_image", "X_WC"):
         builder.Connect(station.diagram.GetOutputPort(port), belief.GetInputPort(port))

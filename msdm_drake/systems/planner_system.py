@@ -6,10 +6,11 @@ unrestricted update (every ``period`` seconds) by a small state machine:
 
 ``decide``
     Stop (phase ``done``) when :func:`~msdm_drake.planning.policies.stop_reason` says so
-    (``budget`` actions taken, or the belief's completion reached ``stop_completion``).
-    Otherwise call ``policy.decide(belief, q, step, info, steps_left)`` (``steps_left`` =
-    budget - step; wall time = the step's ``decision_s``) and plan the action's *legs*, trajectories followed one after the
-    other:
+    (``budget`` actions taken, or the belief's completion reached ``stop_completion``; with
+    ``push_before_stop`` a completion stop first asks ``policy.last_push`` for a push, and
+    stops only if it gives none). Otherwise call ``policy.decide(belief, q, step, info,
+    steps_left)`` (``steps_left`` = budget - step; wall time = the step's ``decision_s``) and
+    plan the action's *legs*, trajectories followed one after the other:
 
     * :class:`ViewAction` → one ``move`` leg to the view (:mod:`~msdm_drake.systems.
       arm_motion`).
@@ -241,7 +242,8 @@ class PlannerSystem(LeafSystem):
     def __init__(self, policy: Policy, views: CandidateViews, model: KinematicModel,
                  budget: int, config: PlannerConfig = PlannerConfig(),
                  stop_completion: float = PolicyConfig().stop_completion,
-                 q_initial: np.ndarray = Q_HOME, grid: VoxelGrid = VoxelGrid()):
+                 q_initial: np.ndarray = Q_HOME, grid: VoxelGrid = VoxelGrid(),
+                 push_before_stop: bool = False):
         """
         Args:
             policy: the agent (a plain member; ``reset`` it before an episode).
@@ -250,6 +252,9 @@ class PlannerSystem(LeafSystem):
                 changed by planning).
             budget: number of actions (views and pushes) of the episode.
             stop_completion: the episode stops once the belief's completion reaches this.
+            push_before_stop: before stopping on completion, ask the policy for a last push
+                (``policy.last_push``, ``PolicyConfig.push_before_stop``); stop if it gives
+                none.
             q_initial: the arm's configuration at time 0, rad.
             grid: the grid of the ``belief`` input (its port's model value).
         """
@@ -263,6 +268,7 @@ class PlannerSystem(LeafSystem):
         self._config = config
         self._budget = int(budget)
         self._stop_config = PolicyConfig(stop_completion=stop_completion)
+        self._push_before_stop = bool(push_before_stop)
         self._belief_port = self.DeclareAbstractInputPort(
             "belief", AbstractValue.Make(Belief.prior(grid)))
         self._state_port = self.DeclareVectorInputPort("ur5.state", 12)
@@ -347,12 +353,15 @@ class PlannerSystem(LeafSystem):
     def _decide(self, s: PlannerState, t: float, q: np.ndarray, belief: Belief) -> PlannerState:
         after_push = bool(s.records) and s.records[-1].action == "push"
         reason = stop_reason(belief, s.step, self._budget, self._stop_config, after_push)
-        if reason is not None:
+        last_chance = reason == "completion" and self._push_before_stop
+        if reason is not None and not last_chance:
             return dataclasses.replace(s, phase="done", stop=reason)
         info = DecisionInfo()
         started = time.perf_counter()
-        action = self.policy.decide(belief, q.copy(), s.step, info,
-                                    steps_left=self._budget - s.step)
+        decide = self.policy.last_push if last_chance else self.policy.decide
+        action = decide(belief, q.copy(), s.step, info, steps_left=self._budget - s.step)
+        if action is None:
+            return dataclasses.replace(s, phase="done", stop=reason)
         decision_s = time.perf_counter() - started
         s = dataclasses.replace(s, action=action, push=None, failed_push="", info=info,
                                 decision_s=decision_s)
