@@ -95,8 +95,9 @@ def few_moved(belief: Belief, candidates: list[PushCandidate], limit: int,
     """The candidates whose planar rollout over the belief's objects moves at most ``limit``
     of them (``PolicyConfig.max_moved_objects``), in their order, each with its rollout's
     motion field as ``prior_motion`` (v_a's planar prior reuses it). With ``margin`` (m,
-    ``PolicyConfig.moved_object_margin``) an object with a column within that distance of a
-    column a moved object covers before or after the push counts as moved too."""
+    ``PolicyConfig.moved_object_margin``) an object with a column within that distance (in
+    whole voxels, steps between edge-sharing columns) of a column a moved object covers
+    before or after the push counts as moved too."""
     objects = belief_objects(belief.p_occupied(), belief.sem_probs(), grid)
     cells = int(round(margin / grid.voxel_size))
     kept = []

@@ -66,10 +66,11 @@ class PolicyConfig:
             candidate (the paper). Default 1: a push that shoves a row leaves a scene v_o
             maps worse, one that moves a single object costs the map little
             (``experiments/pushes.md``, "Pushes that move one object").
-        moved_object_margin: with ``max_moved_objects``, an object within this distance (m)
-            of a column that a moved object covers before or after the rollout counts as
-            moved too: the plane keeps apart neighbours that the real push shoves. 0: only
-            the objects the rollout moves.
+        moved_object_margin: with ``max_moved_objects``, an object within this distance (m,
+            rounded to whole voxels, counted in steps between edge-sharing columns) of a
+            column that a moved object covers before or after the rollout counts as moved
+            too: the plane keeps apart neighbours that the real push shoves. 0: only the
+            objects the rollout moves.
         views_before_push: the pushing agents push only once this many distinct views have
             been taken since the episode's start or the last executed push (0: the paper):
             after one view the belief's objects, and so the rollout's count of the objects a
