@@ -11,6 +11,7 @@ import json
 import math
 import sys
 
+from msdm_drake.allocator import keep_freed_memory
 from msdm_drake.config_files import MAX_SEED
 from msdm_drake.errors import MsdmError
 
@@ -620,6 +621,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    keep_freed_memory()
     try:
         args.func(args)
     except MsdmError as e:

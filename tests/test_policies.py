@@ -67,7 +67,7 @@ class RevealingModel:
         self.reveal = reveal
         self.batches: list[int] = []
 
-    def predict_batch(self, belief, zetas):
+    def predict_beliefs(self, belief, zetas):
         self.batches.append(len(zetas))
         out = []
         for z in zetas:
@@ -75,7 +75,7 @@ class RevealingModel:
             b = belief.copy()
             if self.reveal:
                 b.alpha[:, 10, :], b.beta[:, 10, :] = 1.0, E
-            out.append((b, np.zeros(GRID.shape, np.float32)))
+            out.append(b)
         return out
 
 

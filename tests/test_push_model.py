@@ -163,6 +163,21 @@ def test_batch_predict_equals_single_predict():
     assert not np.allclose(batch[0][1], batch[1][1])
 
 
+def test_beliefs_without_the_change_head_are_the_batch_beliefs_exactly():
+    torch.manual_seed(0)
+    model = PushModel.create(GRID, base_channels=8, levels=2)
+    torch.nn.init.normal_(model.net.head.weight, std=0.05)
+    torch.nn.init.normal_(model.net.head.bias, std=0.05)
+    belief = _random_belief(GRID, 1)
+    zetas = [_params(GRID, seed) for seed in range(3)]
+    beliefs = model.predict_beliefs(belief, zetas)
+    assert len(beliefs) == 3 and model.predict_beliefs(belief, []) == []
+    for post, (post_b, _) in zip(beliefs, model.predict_batch(belief, zetas)):
+        for a, b in ((post.alpha, post_b.alpha), (post.beta, post_b.beta),
+                     (post.sem, post_b.sem)):
+            np.testing.assert_array_equal(a, b)
+
+
 def test_predict_refuses_another_grid_or_bad_params():
     model = PushModel.create(GRID, base_channels=8, levels=1)
     with pytest.raises(MsdmError, match="voxel size 0.01 m differs"):

@@ -225,8 +225,9 @@ class UNet2d(nn.Module):
         )
         self.head = nn.Conv2d(widths[0] + in_channels, out_channels, 1)
 
-    def trunk(self, x_in: Tensor) -> Tensor:
-        """Head output, channels last (B, X, Y, C_out), of the input (B, C_in, X, Y)."""
+    def trunk(self, x_in: Tensor, channels: int | None = None) -> Tensor:
+        """Head output, channels last (B, X, Y, C_out), of the input (B, C_in, X, Y); with
+        ``channels``, only the head's first ``channels`` outputs (B, X, Y, channels)."""
         nx, ny = x_in.shape[-2:]
         multiple = 2**self.levels
         pad_x, pad_y = -nx % multiple, -ny % multiple
@@ -239,7 +240,9 @@ class UNet2d(nn.Module):
             skips.append(x)
         for upsample, decoder, skip in zip(self.upsamplers, self.decoders, reversed(skips[:-1])):
             x = decoder(torch.cat((upsample(x), skip), dim=1))
-        return self.head(torch.cat((x[..., :nx, :ny], x_in), dim=1)).permute(0, 2, 3, 1)
+        features = torch.cat((x[..., :nx, :ny], x_in), dim=1)
+        head = F.conv2d(features, self.head.weight[:channels], self.head.bias[:channels])
+        return head.permute(0, 2, 3, 1)
 
 
 def _inverse_softplus(x: Tensor) -> Tensor:

@@ -114,8 +114,19 @@ class PushModel:
     def predict_batch(self, belief: Belief,
                       zetas: Sequence[PushParams]) -> list[tuple[Belief, np.ndarray]]:
         """``predict`` for K candidate pushes of one belief in one network pass ([] if K = 0)."""
+        beliefs, changes = self._run(belief, zetas, change=True)
+        return list(zip(beliefs, changes))
+
+    def predict_beliefs(self, belief: Belief, zetas: Sequence[PushParams]) -> list[Belief]:
+        """The beliefs of ``predict_batch`` alone: the change head is not evaluated (what the
+        planner needs, in less time)."""
+        return self._run(belief, zetas, change=False)[0]
+
+    def _run(self, belief: Belief, zetas: Sequence[PushParams],
+             change: bool) -> tuple[list[Belief], list[np.ndarray]]:
+        """The post-push beliefs of K pushes and, with ``change``, their change probabilities."""
         if not zetas:
-            return []
+            return [], []
         shape = self.net.config.shape
         if abs(belief.voxel_size - self.voxel_size) > 1e-9:
             raise MsdmError(f"belief voxel size {belief.voxel_size} m differs from the push "
@@ -153,13 +164,14 @@ class PushModel:
             prior_motion=tuple(z.prior_motion for z in zetas),
         )
         with torch.no_grad():
-            out = self.net(belief_t, zeta_t)
-            change_p = out.change_alpha / (out.change_alpha + out.change_beta)
+            out = self.net(belief_t, zeta_t, change=change)
+            change_p = (out.change_alpha / (out.change_alpha + out.change_beta) if change
+                        else None)
 
         def array(t: torch.Tensor) -> np.ndarray:
             return np.ascontiguousarray(t.numpy(), dtype=np.float32)
 
         post = out.belief
-        return [(Belief(alpha=array(post.alpha[i]), beta=array(post.beta[i]),
-                        sem=array(post.sem[i]), voxel_size=self.voxel_size), array(change_p[i]))
-                for i in range(k)]
+        beliefs = [Belief(alpha=array(post.alpha[i]), beta=array(post.beta[i]),
+                          sem=array(post.sem[i]), voxel_size=self.voxel_size) for i in range(k)]
+        return beliefs, [array(change_p[i]) for i in range(k)] if change else []

@@ -98,11 +98,12 @@ class PushTensors(NamedTuple):
 
 
 class PushNetOutput(NamedTuple):
-    """The post-push belief and the change Beta ``change_alpha``, ``change_beta`` (B, X, Y, Z)."""
+    """The post-push belief and the change Beta ``change_alpha``, ``change_beta`` (B, X, Y, Z);
+    None when the change head was not asked for."""
 
     belief: BeliefTensors
-    change_alpha: Tensor
-    change_beta: Tensor
+    change_alpha: Tensor | None
+    change_beta: Tensor | None
 
 
 @dataclass(frozen=True)
@@ -228,14 +229,21 @@ class PushNet(UNet2d):
         return BeliefTensors(*push_prior(belief.alpha, belief.beta, belief.sem, zeta.swept,
                                          zeta.start, zeta.end, self.xs, self.ys, self.zs))
 
-    def forward(self, belief: BeliefTensors, zeta: PushTensors) -> PushNetOutput:
-        """Belief tensors (B, X, Y, Z) / (B, X, Y, K) and B pushes -> the outputs, batch B."""
+    def forward(self, belief: BeliefTensors, zeta: PushTensors,
+                change: bool = True) -> PushNetOutput:
+        """Belief tensors (B, X, Y, Z) / (B, X, Y, K) and B pushes -> the outputs, batch B.
+
+        ``change=False`` leaves the change head out (its Betas are None): the planner needs
+        only the post-push belief, and the change head is nearly half of the output layer.
+        """
         grid = tuple(belief.alpha.shape[1:])
         if grid != self.config.shape or tuple(zeta.swept.shape[1:]) != self.config.shape:
             raise ValueError(f"grid {grid} / swept {tuple(zeta.swept.shape[1:])} != network "
                              f"{self.config.shape}")
         x_in = torch.cat((encode_belief(belief),
                           encode_push(zeta, self.xs, self.ys, self.height)), dim=1)
+        nz = self.config.shape[2]
+        channels = None if change else 2 * nz + _SEMANTIC_CHANNELS
         if self.config.prior == "planar":
             # The planar prior is mostly Python (pymunk): it runs in a second thread while
             # the trunk's kernels, which release the GIL, run in this one. The corridor prior
@@ -243,13 +251,14 @@ class PushNet(UNet2d):
             # runs faster after the trunk (K = 10: 0.12 s against 0.15 s in a thread).
             with ThreadPoolExecutor(max_workers=1) as pool:
                 base_job = pool.submit(self.prior, belief, zeta)
-                out = self.trunk(x_in)
+                out = self.trunk(x_in, channels)
                 base = base_job.result()
         else:
-            out, base = self.trunk(x_in), self.prior(belief, zeta)
-        nz = self.config.shape[2]
+            out, base = self.trunk(x_in, channels), self.prior(belief, zeta)
         occ = residual_concentration(torch.cat((base.alpha, base.beta), dim=-1), out[..., :2 * nz])
         sem = ordered_semantics(base.sem, out[..., 2 * nz], out[..., 2 * nz + 1])
-        change = F.softplus(out[..., 2 * nz + _SEMANTIC_CHANNELS:]) + 1.0
-        return PushNetOutput(BeliefTensors(alpha=occ[..., :nz], beta=occ[..., nz:], sem=sem),
-                             change[..., :nz], change[..., nz:])
+        post = BeliefTensors(alpha=occ[..., :nz], beta=occ[..., nz:], sem=sem)
+        if not change:
+            return PushNetOutput(post, None, None)
+        flips = F.softplus(out[..., 2 * nz + _SEMANTIC_CHANNELS:]) + 1.0
+        return PushNetOutput(post, flips[..., :nz], flips[..., nz:])

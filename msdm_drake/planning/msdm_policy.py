@@ -174,10 +174,10 @@ class PushBranch:
                 info: DecisionInfo) -> list[Belief]:
         """v_a's post-push beliefs of ``candidates``, one batch."""
         started = time.perf_counter()
-        out = self.resources.push_model.predict_batch(belief,
-                                                      [push_params(c) for c in candidates])
+        out = self.resources.push_model.predict_beliefs(belief,
+                                                        [push_params(c) for c in candidates])
         info.timings["push_prediction"] += time.perf_counter() - started
-        return [b for b, _ in out]
+        return out
 
     def action(self, belief: Belief, candidate: PushCandidate, predicted: Belief,
                fallback_view: int, gain: float) -> PushAction:
