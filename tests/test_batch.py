@@ -325,6 +325,11 @@ def test_resume_takes_a_setting_added_since_at_the_value_it_ran_with_before(tmp_
                                  default) == ["policy.added"]
     assert scenario_differences(stored, {"budget": 5, "policy": {"gamma": 1.1, "added": 0}},
                                  default) == ["budget"]
+    # A setting taken out of the code (REMOVED_SETTINGS) that old results hold is no
+    # difference; any other one the code lacks is.
+    old = {"budget": 10, "policy": {"gamma": 1.1, "view_match_tolerance": 0.05, "gone": 1}}
+    assert scenario_differences(old, {"budget": 10, "policy": {"gamma": 1.1}},
+                                default) == ["policy.gone"]
 
 
 def test_changed_weights_are_refused_or_rerun_and_the_new_records_win(tmp_path, assets):

@@ -214,6 +214,9 @@ class ScriptedViews:
     def decide(self, belief, q, step, info, steps_left=None):
         return ViewAction(self.views[step])
 
+    def observe(self, executed):
+        pass
+
 
 def test_sleeping_objects_leave_a_view_only_episode_as_it_was(tmp_path):
     # A settled scene, the same views with every object simulated throughout: the maps are
@@ -307,9 +310,16 @@ class PushThenLook:
         self.aborted = Belief.prior(GRID)
         self.aborted.beta[:] = 1000.0  # complete, unlike the prediction: tells them apart
         self.entry_from_start = False  # make the plan's entry begin at t = 0
+        self.observed = []
 
     def reset(self, seed):
-        pass
+        self.observed = []
+
+    def observe(self, executed):
+        """Notes what the planner says each step executed: ("view", k) or ("push", the
+        belief the push left)."""
+        self.observed.append(("view", executed.view) if isinstance(executed, ViewAction)
+                             else ("push", executed.predicted))
 
     def decide(self, belief, q, step, info, steps_left=None):
         if step > 0:
@@ -338,6 +348,7 @@ class PushBeforeStopping(PushThenLook):
         self.predicted.beta[:] = 1000.0
 
     def reset(self, seed):
+        super().reset(seed)
         self.asked = []
 
     def decide(self, belief, q, step, info, steps_left=None):
@@ -371,6 +382,7 @@ def test_push_moves_the_object_and_the_belief_becomes_the_prediction(push_agent,
     push, view = record["steps"]
     assert push["action"] == "push" and view == {**view, "action": "view", "view": 9}
     assert push["push"]["start"] == [0.0, 0.05, 0.05] and push["push"]["length"] == 0.1
+    assert push_agent.observed == [("push", push_agent.predicted), ("view", 9)]
     (moved,) = push["push"]["objects_moved"]  # the can, pushed along +y
     assert moved["index"] == 0 and moved["class"] == "master_chef_can"
     assert 0.03 < moved["distance"] < 0.12
@@ -417,6 +429,7 @@ def test_push_blocked_on_its_approach_is_aborted_and_the_fallback_view_taken(pus
     assert step["action"] == "view" and step["view"] == 9
     assert step["failed_push"].startswith("push aborted")
     assert (record["final"]["pushes"], record["final"]["failed_pushes"]) == (0, 1)
+    assert push_agent.observed == [("view", 9)]  # the planner says: the fallback view
 
 
 def test_push_blocked_in_the_shelf_is_a_push_step_with_its_aborted_belief(push_agent):
@@ -428,6 +441,7 @@ def test_push_blocked_in_the_shelf_is_a_push_step_with_its_aborted_belief(push_a
     assert push["completion"] == 1.0  # the aborted belief, not the prediction (0.0)
     assert view["action"] == "view" and view["view"] == 9
     assert (record["final"]["pushes"], record["final"]["failed_pushes"]) == (0, 1)
+    assert agent.observed == [("push", agent.aborted), ("view", 9)]  # objects may have moved
 
 
 def test_meshcat_shows_the_station_the_belief_and_the_status_line():
@@ -540,6 +554,9 @@ class LookAt:
         self.view = view
 
     def reset(self, seed):
+        pass
+
+    def observe(self, executed):
         pass
 
     def decide(self, belief, q, step, info, steps_left=None):

@@ -366,7 +366,7 @@ _EPISODE_KEYS = {
                    "settle_position_tolerance", "settle_velocity_tolerance", "settle_timeout",
                    "push_start_tolerance", "max_tracking_error"},
     ("policy",): {"gamma", "k_pushes", "stop_completion", "ray_stride", "device",
-                  "lazy_planning", "plan_pushes", "view_match_tolerance", "vpp_threshold",
+                  "lazy_planning", "plan_pushes", "vpp_threshold",
                   "vpp_max_consecutive_pushes", "push_sampler"},
     ("station", "camera"): {"width", "height", "fov_x_deg", "depth_min", "depth_max",
                             "clipping_near", "clipping_far"},

@@ -149,6 +149,7 @@ def _run_views(policy, belief, n):
     for step in range(n):
         action, _ = decide(policy, belief, q, step)
         assert isinstance(action, ViewAction)
+        policy.observe(action)
         chosen.append(action.view)
         q = VIEWS.q[action.view]
     return chosen
@@ -273,12 +274,13 @@ def test_max_pushes_limits_the_executed_pushes(agent, max_pushes, after_a_push):
     policy.memory.reset()
     first, _ = decide(policy, wall_belief(), Q_AWAY, 1)
     assert isinstance(first, PushAction)
-    policy.memory.observe(VIEWS.q[first.fallback_view])  # Not executed: fell back.
+    policy.observe(ViewAction(first.fallback_view))  # Not executed: fell back.
     assert policy.memory.pushes_executed == 0
     policy.memory.record(ViewAction(0))  # Another view, so that vpp may push again.
     second, _ = decide(policy, wall_belief(), Q_AWAY, 2)
     assert isinstance(second, PushAction)
-    then, info = decide(policy, wall_belief(), Q_AWAY, 3)  # That push was executed.
+    policy.observe(second)  # That push was executed.
+    then, info = decide(policy, wall_belief(), Q_AWAY, 3)
     assert isinstance(then, after_a_push) and policy.memory.pushes_executed == 1
     assert ("push_candidates" in info.values) == (max_pushes == 0)
     with pytest.raises(MsdmError, match="max_pushes"):
@@ -297,6 +299,7 @@ def test_views_before_push(agent):
     kinds = []
     for step in range(1, 7):
         action, _ = decide(policy, wall_belief(), Q_AWAY, step)
+        policy.observe(action)
         kinds.append(type(action))
     assert kinds == [ViewAction, ViewAction, PushAction, ViewAction, ViewAction, PushAction]
     with pytest.raises(MsdmError, match="views_before_push"):
@@ -317,6 +320,7 @@ def test_last_push_takes_the_best_push_whatever_the_views_gain():
     push = policy.last_push(wall_belief(), Q_AWAY, 1, info)
     assert isinstance(push, PushAction) and info.values["gamma"] == 0.0
     assert info.values["push_gain"] > 0 and "total" in info.timings
+    policy.observe(push)
     assert policy.last_push(wall_belief(), Q_AWAY, 2, DecisionInfo()) is None  # pushed already
     msm = make_policy("msm", resources(push_before_stop=True, **config))
     msm.reset(0)
@@ -414,41 +418,39 @@ def test_lazy_planning_plans_best_first():
 
 
 def test_memory_follows_executed_actions():
-    memory = ViewMemory(VIEWS, 0.05)
-    memory.observe(Q_AWAY)
+    memory = ViewMemory(len(VIEWS))
     assert memory.current is None and memory.available().all()
-    memory.record(ViewAction(2))
-    memory.observe(VIEWS.q[2] + 0.01)
+    memory.observe(ViewAction(2))
     assert memory.current == 2 and not memory.available()[2]
-    memory.record(ViewAction(4))
-    memory.observe(Q_AWAY)  # Not at a view: trust that view 4 was reached.
-    assert memory.spent == {2, 4}
+    memory.observe(ViewAction(4))
+    assert memory.spent == {2, 4} and memory.current == 4
     push = PushAction(candidate=None, predicted=None, fallback_view=1)
     memory.record(push)
-    memory.observe(VIEWS.q[1])  # The push was not executed; its fallback view was.
+    memory.observe(ViewAction(push.fallback_view))  # Not executed; its fallback view was.
     assert memory.spent == {1, 2, 4} and memory.pushes_in_a_row == 1
     assert memory.pushes_executed == 0
     memory.record(push)
-    memory.observe(Q_AWAY)  # Executed: the scene changed, every view is worth a look.
+    memory.observe(push)  # Executed: the scene changed, every view is worth a look.
     assert memory.spent == set() and memory.available().all()
-    assert memory.pushes_executed == 1
+    assert memory.pushes_executed == 1 and memory.current is None
     memory.record(ViewAction(2))
-    memory.observe(VIEWS.q[2])
-    memory.record(push)
-    memory.observe(VIEWS.q[3])  # Executed, its retreat ending at another view's configuration.
-    assert memory.spent == set() and memory.pushes_executed == 2 and memory.current == 3
+    assert memory.pushes_in_a_row == 0
+    with pytest.raises(MsdmError, match="executed view 99 does not exist"):
+        memory.observe(ViewAction(99))
 
 
 def test_vpp_switches_to_a_heuristic_push_then_looks_again():
     policy = make_policy("vpp", resources(push_model=RevealingModel()))
     first, info = decide(policy, Belief.prior(GRID))
     assert isinstance(first, ViewAction)
+    policy.observe(first)
     reference = info.values["reference_gain"]
     push, info = decide(policy, wall_belief(), VIEWS.q[first.view], 1)
     assert info.values["reference_gain"] == reference    # the largest gain so far
     assert isinstance(push, PushAction) and info.values["view_gain"] < 0.6 * reference
     assert info.values["push_score"] > 0 and push.fallback_view != first.view
     assert push.gain == pytest.approx(info.values["push_gain"])
+    policy.observe(push)
     after, _ = decide(policy, wall_belief(), Q_AWAY, 2)
     assert isinstance(after, ViewAction)  # One push in a row at most (default).
 

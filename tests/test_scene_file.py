@@ -97,6 +97,8 @@ OBJECT_ERRORS = {
     "string xyz": (_with(1, xyz="0 0 0"), "object 1 (mug): xyz must be a list of 3 numbers"),
     "two numbers": (_with(1, xyz=[0.0, 0.1]), "object 1 (mug): xyz must be a list of 3 numbers"),
     "strings in rpy": (_with(1, rpy_deg=["a", "b", "c"]), "object 1 (mug): rpy_deg must be 3"),
+    "absurd angle": (_with(1, rpy_deg=[0, 0.125, 2**63]),
+                     "object 1 (mug): rpy_deg must be 3 angles within +-360 degrees"),
     "bools in xyz": (_with(1, xyz=[True, 0.1, 0.0]), "object 1 (mug): xyz must be 3 finite"),
     "dict rpy": (_with(1, rpy_deg={"yaw": 3}), "object 1 (mug): rpy_deg must be a list"),
     "entry not a mapping": (yaml.safe_dump({**VALID, "objects": VALID["objects"][:1] + ["mug"]}),

@@ -497,6 +497,11 @@ def current_records(records: list[dict], batch: Batch) -> list[dict]:
 #: before they were added: what a results file that lacks the setting was made with.
 DEFAULTS_BEFORE_CHANGE = {("policy", "max_moved_objects"): 0}
 
+#: Settings taken out of the code, which a results file made before may hold: they differ
+#: from nothing now. ``policy.view_match_tolerance`` matched the arm's configuration to a
+#: view; the planner now tells the policy what each step executed.
+REMOVED_SETTINGS = {("policy", "view_match_tolerance")}
+
 
 def scenario_before_settings() -> dict:
     """The scenario a results file made before a setting was added ran that setting with:
@@ -514,10 +519,13 @@ def scenario_differences(stored: dict, now: dict, default: dict, prefix: str = "
     """The settings (dotted names) in which the episode scenario ``now`` differs from the
     ``stored`` one. A setting ``stored`` lacks, added to the code since, counts as the same
     when ``now`` holds the value the code ran with before (``default``:
-    :func:`scenario_before_settings`)."""
+    :func:`scenario_before_settings`); one of :data:`REMOVED_SETTINGS` that only ``stored``
+    holds is left out."""
     out = []
     for key in sorted(set(stored) | set(now)):
         name = f"{prefix}{key}"
+        if key not in now and tuple(name.split(".")) in REMOVED_SETTINGS:
+            continue
         if key not in stored:
             if not (key in default and now[key] == default[key]):
                 out.append(name)

@@ -93,6 +93,10 @@ class Policy(Protocol):
         this one included (None: unbounded); a push is scored with the view after it
         (Eq. 3), so no push is chosen when it is 1."""
 
+    def observe(self, executed: ViewAction | PushAction) -> None:
+        """What the last step executed: the view taken (a push's ``fallback_view`` where the
+        push was not executed) or the push (executed, or aborted once inside the shelf)."""
+
     def last_push(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
                   steps_left: int | None = None) -> PushAction | None:
         """A push to take instead of stopping on completion, or None (``PlannerSystem``

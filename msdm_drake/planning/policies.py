@@ -14,13 +14,12 @@ vpp        v_o, v_a         information-gain views, a heuristic push once view g
 
 **Views visited.** A policy remembers the views the camera visited since the last executed
 push ("spent" views) and never chooses one of them while an unspent view remains; it never
-chooses the view the camera is at while another view remains. It learns what was executed
-from the arm configuration ``q`` given to :meth:`decide`: the arm is *at view k* when ``q`` is
-within ``view_match_tolerance`` of ``views.q[k]`` (else, after a :class:`ViewAction`, it
-assumes that view was reached). After a :class:`PushAction` the arm is at the view
-``fallback_view`` when the push was not executed and the fallback view taken instead;
-anywhere else means the push was executed, the scene changed and every view is unspent
-again (a view seen before the push may now see new space).
+chooses the view the camera is at while another view remains. Whoever runs the policy tells
+it what each step executed (:meth:`PolicyBase.observe`; ``PlannerSystem`` does, once the
+step is integrated): the view taken (a push's ``fallback_view`` where the push was not
+executed), or the push. After an executed push the scene changed, the camera is at no view
+(no picture was taken where the retreat ends) and every view is unspent again (a view seen
+before the push may now see new space).
 
 **Information gain** (:mod:`~msdm_drake.planning.information_gain`). Eq. (2)'s best pair is
 found exactly by branch and bound over the per-voxel gains ``H(n) vis_v(n)`` of one
@@ -198,46 +197,32 @@ class ViewMemory:
     """The views spent since the last executed push and the view the camera is at (see the
     module docstring)."""
 
-    def __init__(self, views: CandidateViews, tolerance: float):
-        self._q = np.asarray(views.q, float).reshape(len(views), -1)
-        self._tolerance = tolerance
+    def __init__(self, num_views: int):
+        self._num_views = num_views
         self.reset()
 
     def reset(self) -> None:
         self.spent: set[int] = set()
         self.current: int | None = None
-        self.last: ViewAction | PushAction | None = None
         self.pushes_in_a_row = 0
         self.pushes_executed = 0
 
-    def at_view(self, q: np.ndarray) -> int | None:
-        """The view whose configuration ``q`` matches (the nearest), or None."""
-        q = np.asarray(q, float).ravel()
-        if q.shape != self._q.shape[1:]:
-            return None
-        error = np.max(np.abs(self._q - q), axis=1)
-        k = int(np.argmin(error))
-        return k if error[k] <= self._tolerance else None
-
-    def observe(self, q: np.ndarray) -> None:
-        """Updates the memory with what the last action did, seen from ``q``."""
-        at = self.at_view(q)
-        last = self.last
-        self.current = at
-        if isinstance(last, PushAction) and at != last.fallback_view:
-            # The push was executed: the scene changed. Its retreat ends outside the shelf,
-            # where no picture was taken, even where that matches a view's configuration.
+    def observe(self, executed: ViewAction | PushAction) -> None:
+        """Updates the memory with what the last step executed."""
+        if isinstance(executed, PushAction):
             self.spent.clear()
+            self.current = None
             self.pushes_executed += 1
             return
-        if isinstance(last, ViewAction) and at is None:
-            at = self.current = last.view
-        if at is not None:
-            self.spent.add(at)
+        if not 0 <= executed.view < self._num_views:
+            raise MsdmError(f"executed view {executed.view} does not exist "
+                            f"({self._num_views} views)")
+        self.current = executed.view
+        self.spent.add(executed.view)
 
     def available(self) -> np.ndarray:
         """(V,) bool: the views a policy may choose now."""
-        v = len(self._q)
+        v = self._num_views
         ok = np.ones(v, bool)
         ok[list(self.spent)] = False
         if not ok.any():
@@ -250,7 +235,8 @@ class ViewMemory:
         return ok
 
     def record(self, action: ViewAction | PushAction) -> ViewAction | PushAction:
-        self.last = action
+        """Notes a decided action (``pushes_in_a_row`` counts the pushes decided in a row,
+        executed or not)."""
         self.pushes_in_a_row = self.pushes_in_a_row + 1 if isinstance(action, PushAction) else 0
         return action
 
@@ -322,7 +308,7 @@ class PolicyBase:
     def __init__(self, resources: PolicyResources):
         self.resources = resources
         self.config = resources.config
-        self.memory = ViewMemory(resources.views, self.config.view_match_tolerance)
+        self.memory = ViewMemory(len(resources.views))
         self.reset(0)
 
     def reset(self, seed: int) -> None:
@@ -335,12 +321,16 @@ class PolicyBase:
     def decide(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
                steps_left: int | None = None) -> ViewAction | PushAction:
         started = time.perf_counter()
-        self.memory.observe(q)
         action = self._decide(belief, np.asarray(q, float), step, info, steps_left)
         info.timings["total"] = time.perf_counter() - started
         if isinstance(action, ViewAction):
             info.values["view"] = float(action.view)
         return self.memory.record(action)
+
+    def observe(self, executed: ViewAction | PushAction) -> None:
+        """What the last step executed: the view taken (a push's fallback view where the
+        push was not executed) or the push (executed, or aborted inside the shelf)."""
+        self.memory.observe(executed)
 
     def _decide(self, belief, q, step, info, steps_left):
         raise NotImplementedError
@@ -351,7 +341,6 @@ class PolicyBase:
         the setting is off, a push was executed in the episode already, the agent does not
         push, or no push may be taken or planned now. Arguments as :meth:`decide`'s."""
         started = time.perf_counter()
-        self.memory.observe(q)
         if not self.config.push_before_stop or self.memory.pushes_executed:
             return None
         action = self._last_push(belief, np.asarray(q, float), info, steps_left)

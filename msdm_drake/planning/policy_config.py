@@ -46,8 +46,6 @@ class PolicyConfig:
         plan_pushes: motion-plan the pushes with the resources' ``PushPlanner``. False skips
             planning (pushes get the straight-line gripper swept volume and no plan): for
             tests and decision benchmarks only, a system cannot execute such a push.
-        view_match_tolerance: the arm is "at view k" when every joint is within this of
-            the view's configuration, rad.
         vpp_threshold: the vpp agent pushes once the best view's gain falls below this
             fraction of the largest best view gain of the episode so far.
         vpp_max_consecutive_pushes: pushes the vpp agent makes in a row before it must
@@ -91,7 +89,6 @@ class PolicyConfig:
     device: str = "cpu"
     lazy_planning: bool = True
     plan_pushes: bool = True
-    view_match_tolerance: float = 0.05
     vpp_threshold: float = 0.6
     vpp_max_consecutive_pushes: int = 1
     push_sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
@@ -113,9 +110,6 @@ class PolicyConfig:
             raise MsdmError(f"policy: stop_completion {self.stop_completion} is not in (0, 1]")
         if self.ray_stride < 1:
             raise MsdmError(f"policy: ray_stride must be >= 1 pixel, got {self.ray_stride}")
-        if not self.view_match_tolerance > 0:
-            raise MsdmError(f"policy: view_match_tolerance must be positive, got "
-                            f"{self.view_match_tolerance}")
         if not 0.0 <= self.vpp_threshold <= 1.0:
             raise MsdmError(f"policy: vpp_threshold {self.vpp_threshold} is not in [0, 1]")
         if self.views_after_push < 1:

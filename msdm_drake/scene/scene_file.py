@@ -71,6 +71,11 @@ class Scene:
         return f"object {i} ({self.objects[i].class_name})"
 
 
+#: Largest roll, pitch or yaw a scene file may give, degrees (a larger one is a typo, and far
+#: beyond it float64 cannot even tell whole degrees apart).
+MAX_ANGLE_DEG = 360.0
+
+
 def _vector(value, what: str, where: str) -> tuple[float, float, float]:
     if not isinstance(value, (list, tuple)) or len(value) != 3:
         raise MsdmError(f"{where}: {what} must be a list of 3 numbers, got {value!r}")
@@ -130,6 +135,9 @@ def scene_from_dict(data, source: str = "scene", catalog: Catalog = DEFAULT_CATA
             raise MsdmError(f"{where}: missing xyz")
         xyz = _vector(o["xyz"], "xyz", where)
         rpy = _vector(o.get("rpy_deg", [0, 0, 0]), "rpy_deg", where)
+        if max(abs(a) for a in rpy) > MAX_ANGLE_DEG:
+            raise MsdmError(f"{where}: rpy_deg must be 3 angles within +-{MAX_ANGLE_DEG:g} "
+                            f"degrees, got {list(rpy)}")
         scale = o.get("scale", 1.0)
         if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not (
             SCALE_RANGE[0] <= scale <= SCALE_RANGE[1]

@@ -34,8 +34,10 @@ unrestricted update (every ``period`` seconds) by a small state machine:
     ``settle_timeout`` has passed, then emit the action on ``action`` (count + 1).
 ``integrate``
     Wait until the belief system reports the action handled (``action_count``): a view was
-    integrated, or the belief became the push's prediction. Then record the step
-    (:class:`StepRecord`) and go on deciding in the same update.
+    integrated, or the belief became the push's prediction. Then tell the policy what the
+    step executed (``policy.observe``: the view, the fallback view of a push not executed,
+    or the push), record the step (:class:`StepRecord`) and go on deciding in the same
+    update.
 
 A motion that cannot be planned for a view ends the episode (phase ``done``, ``stop``
 starting with ``error``).
@@ -447,6 +449,7 @@ class PlannerSystem(LeafSystem):
 
     def _record(self, s: PlannerState, t: float) -> PlannerState:
         action = s.action
+        self.policy.observe(action)
         push = None
         if isinstance(action, PushAction):
             c = action.candidate
