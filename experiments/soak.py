@@ -6,7 +6,9 @@ Runs ``--episodes`` (50) episodes one after the other in this process through th
 runner that ``msdm evaluate --workers 1`` uses (:func:`~msdm_drake.eval.batch.run_task`):
 the agents random, rmc, msm, msdm and vpp in turn, with the shipped weights at 1 cm, on the
 handcrafted scenes in turn, budget ``--budget`` (5), fast view moves (the batch setting;
-pushes are simulated). After each episode (and a ``gc.collect()``) it records the resident
+pushes are simulated), with glibc's malloc tuned as the ``msdm`` command tunes it
+(:func:`~msdm_drake.allocator.keep_freed_memory`; ``--default-malloc`` leaves it alone). After
+each episode (and a ``gc.collect()``) it records the resident
 set size (``VmRSS``), the open file descriptors (``/proc/self/fd``) and the threads
 (``/proc/self/task``). Targets: RSS growth from episode 5 to the last under 10 %, and no
 more descriptors or threads at the end than after episode 5.
@@ -21,6 +23,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from msdm_drake.allocator import keep_freed_memory
 from msdm_drake.eval.batch import plan_tasks, run_task
 from msdm_drake.eval.batch_config import load_batch
 
@@ -57,8 +60,9 @@ def _tasks(episodes: int, budget: int, scenes: Path, work: Path) -> list:
             for i in range(episodes)]
 
 
-def soak(episodes: int, budget: int, scenes: Path) -> dict:
-    """Runs the episodes; returns the per-episode samples and the summary."""
+def soak(episodes: int, budget: int, scenes: Path, malloc: str) -> dict:
+    """Runs the episodes; returns the per-episode samples and the summary (``malloc``: how
+    glibc's malloc was set, recorded)."""
     samples = []
     with tempfile.TemporaryDirectory(prefix="msdm_soak_") as work:
         tasks = _tasks(episodes, budget, scenes, Path(work))
@@ -76,7 +80,7 @@ def soak(episodes: int, budget: int, scenes: Path) -> dict:
     summary = {
         "episodes": episodes, "budget": budget, "agents": list(AGENTS),
         "setting": "shipped weights, 1 cm grid, fast view moves (kinematic_views), "
-                   "pushes simulated",
+                   "pushes simulated", "malloc": malloc,
         "start": start, f"episode_{WARM}": warm, f"episode_{episodes}": last,
         "rss_growth_percent": round(growth, 2),
         "max_rss_mb": max(s["rss_mb"] for s in samples),
@@ -96,10 +100,14 @@ def main() -> int:
     parser.add_argument("--scenes", type=Path, default=REPO / "experiments" / "scenes" /
                         "handcrafted", help="folder of scene files")
     parser.add_argument("--out", type=Path, help="JSON file for the samples and the summary")
+    parser.add_argument("--default-malloc", action="store_true",
+                        help="leave glibc's malloc as it is (the msdm command tunes it)")
     args = parser.parse_args()
     if args.episodes < WARM:
         parser.error(f"--episodes must be >= {WARM}")
-    result = soak(args.episodes, args.budget, args.scenes)
+    tuned = not args.default_malloc and keep_freed_memory()
+    result = soak(args.episodes, args.budget, args.scenes,
+                  "keep_freed_memory" if tuned else "glibc default")
     if args.out:
         args.out.write_text(json.dumps(result, indent=1) + "\n")
     print(json.dumps(result["summary"], indent=1))
