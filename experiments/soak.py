@@ -8,9 +8,9 @@ the agents random, rmc, msm, msdm and vpp in turn, with the shipped weights at 1
 handcrafted scenes in turn, budget ``--budget`` (5), fast view moves (the batch setting;
 pushes are simulated), with glibc's malloc tuned as the ``msdm`` command tunes it
 (:func:`~msdm_drake.allocator.keep_freed_memory`; ``--default-malloc`` leaves it alone). After
-each episode (and a ``gc.collect()``) it records the resident
-set size (``VmRSS``), the open file descriptors (``/proc/self/fd``) and the threads
-(``/proc/self/task``). Targets: RSS growth from episode 5 to the last under 10 %, and no
+each episode (and a ``gc.collect()``) it records the resident set size (``VmRSS``), the open
+file descriptors (``/proc/self/fd``) and the threads (``/proc/self/task``); at the end, the
+process's peak resident set size (``VmHWM``). Targets: RSS growth from episode 5 to the last under 10 %, and no
 more descriptors or threads at the end than after episode 5.
 """
 
@@ -33,16 +33,17 @@ AGENTS = ("random", "rmc", "msm", "msdm", "vpp")
 WARM = 5
 
 
-def _rss_mb() -> float:
+def _status_mb(field: str) -> float:
+    """``field`` of ``/proc/self/status`` (``VmRSS``: resident now; ``VmHWM``: the peak), MB."""
     for line in Path("/proc/self/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
+        if line.startswith(f"{field}:"):
             return int(line.split()[1]) / 1024
-    raise RuntimeError("no VmRSS in /proc/self/status")
+    raise RuntimeError(f"no {field} in /proc/self/status")
 
 
 def _sample() -> dict:
     gc.collect()
-    return {"rss_mb": round(_rss_mb(), 1), "fds": len(os.listdir("/proc/self/fd")),
+    return {"rss_mb": round(_status_mb("VmRSS"), 1), "fds": len(os.listdir("/proc/self/fd")),
             "threads": len(os.listdir("/proc/self/task"))}
 
 
@@ -84,6 +85,7 @@ def soak(episodes: int, budget: int, scenes: Path, malloc: str) -> dict:
         "start": start, f"episode_{WARM}": warm, f"episode_{episodes}": last,
         "rss_growth_percent": round(growth, 2),
         "max_rss_mb": max(s["rss_mb"] for s in samples),
+        "peak_rss_mb": round(_status_mb("VmHWM"), 1),
         "failed": sum(s["status"] != "ok" for s in samples),
         "wall_s": round(sum(s["wall_s"] for s in samples), 1),
         "targets": {"rss_growth_under_10_percent": growth < 10.0,

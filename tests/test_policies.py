@@ -307,22 +307,20 @@ def test_views_before_push(agent):
 
 
 def test_last_push_takes_the_best_push_whatever_the_views_gain():
-    """``last_push``: with ``push_before_stop`` msdm gives its best push even where Eq. (4)
-    takes the view; never after an executed push, never without the setting, never msm."""
+    """``last_push``: asked (the planner asks with ``push_before_stop``), msdm gives its best
+    push even where Eq. (4) takes the view; never after an executed push, never msm."""
     config = dict(push_model=RevealingModel(), gamma=1e6)
     policy = make_policy("msdm", resources(**config))
     policy.reset(0)
     assert isinstance(decide(policy, wall_belief())[0], ViewAction)  # Eq. (4): the view
-    info = DecisionInfo()
-    assert policy.last_push(wall_belief(), Q_AWAY, 1, info) is None  # the setting is off
-    policy = make_policy("msdm", resources(push_before_stop=True, **config))
     policy.reset(0)
+    info = DecisionInfo()
     push = policy.last_push(wall_belief(), Q_AWAY, 1, info)
     assert isinstance(push, PushAction) and info.values["gamma"] == 0.0
     assert info.values["push_gain"] > 0 and "total" in info.timings
     policy.observe(push)
     assert policy.last_push(wall_belief(), Q_AWAY, 2, DecisionInfo()) is None  # pushed already
-    msm = make_policy("msm", resources(push_before_stop=True, **config))
+    msm = make_policy("msm", resources(**config))
     msm.reset(0)
     assert msm.last_push(wall_belief(), Q_AWAY, 1, DecisionInfo()) is None
 

@@ -100,4 +100,4 @@ class Policy(Protocol):
     def last_push(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
                   steps_left: int | None = None) -> PushAction | None:
         """A push to take instead of stopping on completion, or None (``PlannerSystem``
-        asks only with ``push_before_stop``; see ``PolicyBase.last_push``)."""
+        asks only with ``PolicyConfig.push_before_stop``; see ``PolicyBase.last_push``)."""

@@ -25,9 +25,9 @@ Each decision, on the current belief Φ_t:
    starts over, and the views after it rebuild it), and likewise before ``views_before_push``
    views and after ``max_pushes`` pushes (``PolicyBase._may_push``).
 
-With ``push_before_stop``, :meth:`~msdm_drake.planning.policies.PolicyBase.last_push` runs the
-same steps with γ = 0 when the completion stop comes: the best push, if any, instead of
-stopping.
+:meth:`~msdm_drake.planning.policies.PolicyBase.last_push` runs the same steps with γ = 0 when
+the completion stop comes and the planner asks (``push_before_stop``): the best push, if any,
+instead of stopping.
 
 With ``lazy_planning`` steps 3-5 are reordered to plan as little as possible: every
 candidate gets the swept volume of the gripper moved along its straight entry and push

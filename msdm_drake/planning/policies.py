@@ -337,11 +337,12 @@ class PolicyBase:
 
     def last_push(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
                   steps_left: int | None = None) -> PushAction | None:
-        """The push taken instead of stopping on completion (``push_before_stop``), or None:
-        the setting is off, a push was executed in the episode already, the agent does not
-        push, or no push may be taken or planned now. Arguments as :meth:`decide`'s."""
+        """The push taken instead of stopping on completion, or None: a push was executed in
+        the episode already, the agent does not push, or no push may be taken or planned
+        now. Arguments as :meth:`decide`'s. Whoever stops the episode decides whether to ask
+        (``PlannerSystem`` asks with ``PolicyConfig.push_before_stop``)."""
         started = time.perf_counter()
-        if not self.config.push_before_stop or self.memory.pushes_executed:
+        if self.memory.pushes_executed:
             return None
         action = self._last_push(belief, np.asarray(q, float), info, steps_left)
         info.timings["total"] = time.perf_counter() - started
