@@ -23,7 +23,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from msdm_drake.allocator import keep_freed_memory
+from msdm_drake.allocator import keep_freed_memory, malloc_settings
 from msdm_drake.eval.batch import plan_tasks, run_task
 from msdm_drake.eval.batch_config import load_batch
 
@@ -61,7 +61,7 @@ def _tasks(episodes: int, budget: int, scenes: Path, work: Path) -> list:
             for i in range(episodes)]
 
 
-def soak(episodes: int, budget: int, scenes: Path, malloc: str) -> dict:
+def soak(episodes: int, budget: int, scenes: Path, malloc: dict | str) -> dict:
     """Runs the episodes; returns the per-episode samples and the summary (``malloc``: how
     glibc's malloc was set, recorded)."""
     samples = []
@@ -107,9 +107,9 @@ def main() -> int:
     args = parser.parse_args()
     if args.episodes < WARM:
         parser.error(f"--episodes must be >= {WARM}")
-    tuned = not args.default_malloc and keep_freed_memory()
-    result = soak(args.episodes, args.budget, args.scenes,
-                  "keep_freed_memory" if tuned else "glibc default")
+    if not args.default_malloc:
+        keep_freed_memory()
+    result = soak(args.episodes, args.budget, args.scenes, malloc_settings() or "glibc default")
     if args.out:
         args.out.write_text(json.dumps(result, indent=1) + "\n")
     print(json.dumps(result["summary"], indent=1))

@@ -54,3 +54,11 @@ def keep_freed_memory() -> bool:
     for name, value in ENVIRONMENT.items():
         os.environ[name] = value
     return True
+
+
+def malloc_settings() -> dict[str, str]:
+    """The glibc malloc variables of :data:`ENVIRONMENT` that this process's environment sets
+    (``{}``: glibc's defaults), for benchmark records. :func:`keep_freed_memory` sets them
+    together with its ``mallopt`` calls, and glibc applies a user's own at start-up, so the
+    environment says what is in effect."""
+    return {name: os.environ[name] for name in ENVIRONMENT if name in os.environ}

@@ -16,7 +16,7 @@ glibc = pytest.mark.skipif(not sys.platform.startswith("linux") or
 _PROBE = textwrap.dedent("""
     import ctypes, os
     import numpy as np
-    from msdm_drake.allocator import keep_freed_memory
+    from msdm_drake.allocator import keep_freed_memory, malloc_settings
 
     class Mallinfo2(ctypes.Structure):
         _fields_ = [(n, ctypes.c_size_t) for n in
@@ -34,7 +34,8 @@ _PROBE = textwrap.dedent("""
     before = free_in_heap_after_free()
     took = keep_freed_memory()
     after = free_in_heap_after_free()
-    print(before, took, after, os.environ.get("MALLOC_MMAP_MAX_"))
+    print(before, took, after, os.environ.get("MALLOC_MMAP_MAX_"),
+          ",".join(f"{k}={v}" for k, v in malloc_settings().items()) or "default")
 """)
 
 
@@ -51,17 +52,18 @@ def _clean_env() -> dict:
 
 @glibc
 def test_freed_large_blocks_stay_in_the_heap_and_children_inherit_it():
-    before, took, after, child_env = _probe(_clean_env())
+    before, took, after, child_env, settings = _probe(_clean_env())
     assert int(before) < 50_000_000  # glibc's default: a 100 MB block is unmapped on free
     assert took == "True"
     assert int(after) >= 100_000_000
     assert child_env == "0"
+    assert settings == "MALLOC_MMAP_MAX_=0,MALLOC_TRIM_THRESHOLD_=2147483647"
 
 
 @glibc
 def test_a_users_own_setting_wins():
     env = _clean_env() | {"MALLOC_TRIM_THRESHOLD_": "1000"}
-    before, took, after, child_env = _probe(env)
+    before, took, after, child_env, settings = _probe(env)
     assert took == "False"
     assert int(after) < 50_000_000
-    assert child_env == "None"
+    assert child_env == "None" and settings == "MALLOC_TRIM_THRESHOLD_=1000"

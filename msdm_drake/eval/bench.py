@@ -59,6 +59,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from msdm_drake.allocator import malloc_settings
 from msdm_drake.data.push_execution import execute_push, rank_pushes
 from msdm_drake.errors import MsdmError
 from msdm_drake.eval.episode import DEMO_SCENE, WALL_SCENE, locate, run_episode
@@ -502,7 +503,8 @@ def _machine(device: torch.device) -> dict:
             "python": platform.python_version(), "torch": torch.__version__,
             "drake": version("drake"), "device": str(device),
             "torch_threads": torch.get_num_threads(),
-            "omp_num_threads": os.environ.get("OMP_NUM_THREADS")}
+            "omp_num_threads": os.environ.get("OMP_NUM_THREADS"),
+            "malloc": malloc_settings() or "glibc default"}
     if device.type == "cuda":
         info["gpu"] = torch.cuda.get_device_name(device)
     return info
