@@ -10,8 +10,10 @@ pushes are simulated), with glibc's malloc tuned as the ``msdm`` command tunes i
 (:func:`~msdm_drake.allocator.keep_freed_memory`; ``--default-malloc`` leaves it alone). After
 each episode (and a ``gc.collect()``) it records the resident set size (``VmRSS``), the open
 file descriptors (``/proc/self/fd``) and the threads (``/proc/self/task``); at the end, the
-process's peak resident set size (``VmHWM``). Targets: RSS growth from episode 5 to the last under 10 %, and no
-more descriptors or threads at the end than after episode 5.
+process's peak resident set size (``VmHWM``) and its malloc setting
+(:func:`~msdm_drake.allocator.malloc_settings`; ``{}``: glibc's defaults). Targets: RSS growth
+from episode 5 to the last under 10 %, and no more descriptors or threads at the end than
+after episode 5.
 """
 
 import argparse
@@ -61,9 +63,8 @@ def _tasks(episodes: int, budget: int, scenes: Path, work: Path) -> list:
             for i in range(episodes)]
 
 
-def soak(episodes: int, budget: int, scenes: Path, malloc: dict | str) -> dict:
-    """Runs the episodes; returns the per-episode samples and the summary (``malloc``: how
-    glibc's malloc was set, recorded)."""
+def soak(episodes: int, budget: int, scenes: Path) -> dict:
+    """Runs the episodes; returns the per-episode samples and the summary."""
     samples = []
     with tempfile.TemporaryDirectory(prefix="msdm_soak_") as work:
         tasks = _tasks(episodes, budget, scenes, Path(work))
@@ -81,7 +82,7 @@ def soak(episodes: int, budget: int, scenes: Path, malloc: dict | str) -> dict:
     summary = {
         "episodes": episodes, "budget": budget, "agents": list(AGENTS),
         "setting": "shipped weights, 1 cm grid, fast view moves (kinematic_views), "
-                   "pushes simulated", "malloc": malloc,
+                   "pushes simulated", "malloc": malloc_settings(),
         "start": start, f"episode_{WARM}": warm, f"episode_{episodes}": last,
         "rss_growth_percent": round(growth, 2),
         "max_rss_mb": max(s["rss_mb"] for s in samples),
@@ -109,7 +110,7 @@ def main() -> int:
         parser.error(f"--episodes must be >= {WARM}")
     if not args.default_malloc:
         keep_freed_memory()
-    result = soak(args.episodes, args.budget, args.scenes, malloc_settings() or "glibc default")
+    result = soak(args.episodes, args.budget, args.scenes)
     if args.out:
         args.out.write_text(json.dumps(result, indent=1) + "\n")
     print(json.dumps(result["summary"], indent=1))

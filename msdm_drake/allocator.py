@@ -58,8 +58,8 @@ def keep_freed_memory() -> bool:
 
 
 def malloc_settings() -> dict[str, str]:
-    """The glibc malloc variables of :data:`ENVIRONMENT` that this process's environment sets
-    (``{}``: glibc's defaults), for benchmark records. :func:`keep_freed_memory` sets them
+    """The glibc malloc variables of :data:`ENVIRONMENT` that this process's environment sets,
+    for benchmark records (``{}``: glibc's defaults). :func:`keep_freed_memory` sets them
     together with its ``mallopt`` calls, and glibc applies a user's own at start-up, so the
     environment says what is in effect."""
     return {name: os.environ[name] for name in ENVIRONMENT if name in os.environ}

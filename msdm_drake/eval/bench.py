@@ -504,7 +504,7 @@ def _machine(device: torch.device) -> dict:
             "drake": version("drake"), "device": str(device),
             "torch_threads": torch.get_num_threads(),
             "omp_num_threads": os.environ.get("OMP_NUM_THREADS"),
-            "malloc": malloc_settings() or "glibc default"}
+            "malloc": malloc_settings()}
     if device.type == "cuda":
         info["gpu"] = torch.cuda.get_device_name(device)
     return info
