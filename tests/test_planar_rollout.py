@@ -4,6 +4,7 @@ stands ahead of it, the columns an object leaves are vacated, low objects pass u
 import numpy as np
 import torch
 
+from msdm_drake.learning import planar_rollout
 from msdm_drake.learning.planar_rollout import (
     belief_objects,
     object_blobs,
@@ -11,6 +12,7 @@ from msdm_drake.learning.planar_rollout import (
 )
 from msdm_drake.learning.push_prior import free_vacated, planar_push_prior
 from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.planning.push_motion import PushMotionConfig
 
 GRID = VoxelGrid(0.02)  # 40 x 20 x 20, x in [-0.4, 0.4], y in [0, 0.4]; column 20 at x 0.01
 K = 15
@@ -161,3 +163,10 @@ def test_a_box_against_the_back_wall_stops_the_gripper():
     field = _rollout(p, sem, *_push(0.2, 0.38), GRID)   # 4 cm into the box
     assert np.abs(field.displacement[..., 1]).max() <= 0.01
     assert field.known.sum() >= 40 * 20 - 3           # nothing vanishes into the wall
+
+
+def test_the_gripper_moves_at_the_executed_push_speeds():
+    """The rollout enters and pushes as fast as the planned pushes that made v_a's data do."""
+    assert planar_rollout.ENTRY_SPEED == 100.0 * PushMotionConfig().entry_speed
+    assert planar_rollout.PUSH_SPEED == 100.0 * PushMotionConfig().push_speed
+    assert planar_rollout.PUSH_SPEED < planar_rollout.ENTRY_SPEED

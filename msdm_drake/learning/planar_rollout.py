@@ -14,10 +14,11 @@ out in the top-down plane instead, with pymunk (Chipmunk2D), on the objects the 
 * **Gripper.** The footprints of the gripper's collision geometries in push pose (fingers
   and gripper body, ``push_sampler.gripper_primitives_F``; the camera housing rides above
   every object) form one body that follows the commanded fingertip, which enters the shelf
-  from the opening along +y_S to the push start, then moves to the push end at
-  ``PUSHER_SPEED``. It follows with a bounded force (``PUSHER_FORCE``), so that an object
-  pinned against a wall stops the gripper instead of passing through the wall. A geometry
-  touches an object only if the object rises above the geometry's lowest point.
+  from the opening along +y_S at ``ENTRY_SPEED`` to the push start, then moves to the push
+  end at ``PUSH_SPEED`` (the speeds of the executed push). It follows with a bounded force
+  (``PUSHER_FORCE``), so that an object pinned against a wall stops the gripper instead of
+  passing through the wall. A geometry touches an object only if the object rises above the
+  geometry's lowest point.
 * **Board and walls.** Each object slides on the board with Coulomb friction (``BOARD_MU``
   times its weight; the turning friction ``TURN_FRICTION`` times that force times its radius
   of gyration), and the shelf's side and back walls bound the plane. The front is open.
@@ -48,8 +49,11 @@ from scipy import ndimage
 from msdm_drake.learning.object_motion import MotionField
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import top_occupied
+from msdm_drake.planning.push_motion import PushMotionConfig
 from msdm_drake.planning.push_sampler import R_SF_PUSH, gripper_primitives_F
 from msdm_drake.scene.robot import CAMERA_HOUSING
+
+_CM = 100.0
 
 #: p(occupied) from which a voxel makes its column part of an object.
 OBJECT_P = 0.5
@@ -65,8 +69,11 @@ CONTACT_MU = 0.3
 #: The gripper follows the commanded fingertip with at most this many times the force that
 #: slides every simulated object at once (an object pinned to a wall stops it).
 PUSHER_FORCE = 1.0
-#: Gripper speed, cm/s; simulation step, s; solver iterations; settling steps after the push.
-PUSHER_SPEED = 20.0
+#: Gripper speed entering the shelf and along the push, cm/s: those of the executed pushes
+#: (``PushMotionConfig``'s defaults, which made the push data).
+ENTRY_SPEED = PushMotionConfig.entry_speed * _CM
+PUSH_SPEED = PushMotionConfig.push_speed * _CM
+#: Simulation step, s; solver iterations; settling steps after the push.
 TIME_STEP = 1.0 / 60.0
 ITERATIONS = 10
 SETTLE_STEPS = 30
@@ -76,7 +83,6 @@ MIN_TURN = np.radians(2.0)
 #: Only objects with a column within this distance (m) of the fingertip's path are simulated.
 SIMULATED_RADIUS = 0.15
 
-_CM = 100.0
 #: Wall thickness, cm.
 _WALL = 5.0
 #: Collision category of the objects; gripper geometry g has category 1 << (g + 2).
@@ -300,7 +306,6 @@ def _push(space: pymunk.Space, total_mass: float, waypoints) -> None:
     pusher = pymunk.Body(total_mass, float("inf"))             # the gripper, never turning
     grip = pymunk.PivotJoint(target, pusher, (0.0, 0.0), (0.0, 0.0))
     grip.max_force = PUSHER_FORCE * BOARD_MU * total_mass * _GRAVITY_CM
-    grip.max_bias = 2.0 * PUSHER_SPEED
     space.add(target, pusher, grip)
     for g, (lo, hi, _) in enumerate(gripper_footprint()):
         lo, hi = lo * _CM, hi * _CM
@@ -310,11 +315,12 @@ def _push(space: pymunk.Space, total_mass: float, waypoints) -> None:
         box.filter = pymunk.ShapeFilter(categories=1 << (g + 2), mask=1 << (g + 2))
         space.add(box)
     target.position = pusher.position = tuple(waypoints[0] * _CM)
-    for a, b in zip(waypoints[:-1], waypoints[1:]):
+    for a, b, speed in zip(waypoints[:-1], waypoints[1:], (ENTRY_SPEED, PUSH_SPEED)):
         length = np.linalg.norm(b - a) * _CM
+        grip.max_bias = 2.0 * speed
         if length > 1e-6:
-            target.velocity = tuple((b - a) * _CM / length * PUSHER_SPEED)
-            for _ in range(int(np.ceil(length / PUSHER_SPEED / TIME_STEP))):
+            target.velocity = tuple((b - a) * _CM / length * speed)
+            for _ in range(int(np.ceil(length / speed / TIME_STEP))):
                 space.step(TIME_STEP)
         target.position = tuple(b * _CM)
     target.velocity = (0.0, 0.0)
