@@ -29,10 +29,10 @@ came from; a column an object left and no object covers is vacated (``known`` Fa
 
 Constants were chosen on the first 160 validation pushes of ``data/pushes_v2`` with the
 shipped v_o's beliefs (``experiments/push_ceiling.py``; ``PUSHER_FORCE`` was also compared on
-the 200 new-seed pushes of ``data/pushes_test``, see ``experiments/pushes.md``); metres in S,
-arrays in the grid's ``[x, y]`` order, pymunk in centimetres and seconds. A belief's objects
-are cut once (``belief_objects``, about 3 ms) for all its candidate pushes; a rollout then
-takes about 6 ms on one core of the 2-core CPU.
+the 200 new-seed pushes of ``data/pushes_test``, see ``experiments/pushes.md``), the speeds
+are the executed push's; metres in S, arrays in the grid's ``[x, y]`` order, pymunk in
+centimetres and seconds. A belief's objects are cut once (``belief_objects``, about 3 ms) for
+all its candidate pushes; a rollout then takes about 6 ms on one core of the 2-core CPU.
 """
 
 from __future__ import annotations
