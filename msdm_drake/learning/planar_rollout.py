@@ -301,7 +301,8 @@ def _add_objects(space: pymunk.Space, objects: BeliefObjects, near: np.ndarray,
 
 
 def _push(space: pymunk.Space, total_mass: float, waypoints) -> None:
-    """Drive the gripper through ``waypoints`` (m, in S) and let the objects settle."""
+    """Drive the gripper through ``waypoints`` (m, in S: the opening, the push start and the
+    push end) at ``ENTRY_SPEED``, then ``PUSH_SPEED``, and let the objects settle."""
     target = pymunk.Body(body_type=pymunk.Body.KINEMATIC)       # the commanded fingertip
     pusher = pymunk.Body(total_mass, float("inf"))             # the gripper, never turning
     grip = pymunk.PivotJoint(target, pusher, (0.0, 0.0), (0.0, 0.0))
