@@ -2,6 +2,8 @@
 stands ahead of it, the columns an object leaves are vacated, low objects pass under."""
 
 import numpy as np
+import pymunk
+import pytest
 import torch
 
 from msdm_drake.learning import planar_rollout
@@ -166,7 +168,23 @@ def test_a_box_against_the_back_wall_stops_the_gripper():
 
 
 def test_the_gripper_moves_at_the_executed_push_speeds():
-    """The rollout enters and pushes as fast as the planned pushes that made v_a's data do."""
-    assert planar_rollout.ENTRY_SPEED == 100.0 * PushMotionConfig().entry_speed
-    assert planar_rollout.PUSH_SPEED == 100.0 * PushMotionConfig().push_speed
-    assert planar_rollout.PUSH_SPEED < planar_rollout.ENTRY_SPEED
+    """On an empty shelf the gripper enters at 20 cm/s and pushes at 10 cm/s: the speeds of
+    the planned pushes that made v_a's data (``PushMotionConfig``'s defaults)."""
+    space = pymunk.Space()
+    positions = []
+    step = space.step
+
+    def traced_step(dt):
+        step(dt)
+        pusher, = (b for b in space.bodies if b.body_type == pymunk.Body.DYNAMIC)
+        positions.append(pusher.position.y)
+
+    space.step = traced_step
+    waypoints = (np.array([0.0, 0.0]), np.array([0.0, 0.1]), np.array([0.0, 0.2]))
+    planar_rollout._push(space, 1.0, waypoints)
+    y = np.array(positions)  # cm
+    speed = np.diff(y) / planar_rollout.TIME_STEP  # cm/s
+    entering, pushing = speed[(y[1:] > 2.0) & (y[1:] < 9.0)], speed[(y[1:] > 12.0) & (y[1:] < 19.0)]
+    assert np.median(entering) == pytest.approx(100.0 * PushMotionConfig().entry_speed, rel=0.15)
+    assert np.median(pushing) == pytest.approx(100.0 * PushMotionConfig().push_speed, rel=0.05)
+    assert y[-1] == pytest.approx(20.0, abs=0.2)
