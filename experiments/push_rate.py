@@ -29,6 +29,17 @@ runs, whose msm references agree to 1e-16; about 12 and 8 min):
         --angles 0 --max-lengths 0.08,0.05 --max-moved-objects 0 --out experiments/push_rate_length.json
     python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 0.85,0.7 \\
         --angles 0 --max-lengths 0.05 --max-moved-objects 0 --out /tmp/push_rate_length2.json
+
+``--last-push-ranks`` sweeps ``policy.last_push_rank`` too (with ``--push-before-stop``: the
+last push takes the k-th best candidate instead of the best), and the output's ``oracle``
+takes, per scene, the best of the settings' episodes: the push-choice bound of
+``experiments/pushes.md`` on the 26 handcrafted scenes with the cautious settings (about
+7 min):
+
+    python experiments/push_rate.py --scenes experiments/scenes/handcrafted --gammas 0.9 \\
+        --angles 0 --max-moved-objects 1 --moved-object-margin 0.01 --views-before-push 2 \\
+        --max-pushes 1 --push-before-stop --last-push-ranks 0,1,2,3,4 \\
+        --out experiments/push_rate_last_push_rank_hc.json
 """
 
 import argparse
@@ -84,6 +95,25 @@ def summary(records: list, reference: dict[str, float]) -> dict:
             "pushed_below": sum(final[s] < reference[s] - MARGIN for s in pushed)}
 
 
+def oracle(settings: list[list], reference: dict[str, float]) -> dict:
+    """Per scene, the best final occupancy IoU of the settings' episodes that pushed (the
+    scenes where none pushed: ``reference``'s), and of those and ``reference``: the means,
+    the scenes with a push in some setting and those where the best push beats
+    ``reference`` by more than ``MARGIN``."""
+    pushed: dict[str, list[float]] = {}
+    for records in settings:
+        for r in records:
+            if r["final"].get("pushes", 0):
+                pushed.setdefault(r["scene"], []).append(r["final"]["occ_iou"])
+    best_push = {s: max(pushed.get(s, [v])) for s, v in reference.items()}
+    return {"best_push_mean_occ_iou": float(np.mean(list(best_push.values()))),
+            "best_mean_occ_iou": float(np.mean([max(best_push[s], v)
+                                                for s, v in reference.items()])),
+            "scenes_with_a_push": len(pushed),
+            "best_push_above": sum(max(v) > reference[s] + MARGIN for s, v in pushed.items()),
+            "best_push_below": sum(max(v) < reference[s] - MARGIN for s, v in pushed.items())}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenes", type=Path, required=True, help="folder of scene files")
@@ -97,6 +127,8 @@ def main() -> None:
                                  f"diagrams/episode.yaml's)")
     parser.add_argument("--push-before-stop", action="store_true",
                         help="policy.push_before_stop of every msdm batch")
+    parser.add_argument("--last-push-ranks", default="0",
+                        help="policy.last_push_rank values (with --push-before-stop)")
     parser.add_argument("--push-reset-region", default=None,
                         help="policy.push_reset.region of every msdm batch (map, corridor; "
                              "default: diagrams/episode.yaml's)")
@@ -117,12 +149,14 @@ def main() -> None:
         msm = _batch(folder, "msm", "msm", args.scenes, base, args.workers)
         reference = {r["scene"]: r["final"]["occ_iou"] for r in msm}
         out["msm_mean_occ_iou"] = float(np.mean(list(reference.values())))
-        for gamma, angle, length in itertools.product(
+        ranks = [int(k) for k in args.last_push_ranks.split(",")]
+        settings = []
+        for gamma, angle, length, rank in itertools.product(
                 *(map(float, values.split(",")) for values in
-                  (args.gammas, args.angles, args.max_lengths))):
+                  (args.gammas, args.angles, args.max_lengths)), ranks):
             episode = copy.deepcopy(base)
             policy = episode["policy"]
-            policy["gamma"] = gamma
+            policy["gamma"], policy["last_push_rank"] = gamma, rank
             for key, _, _ in POLICY_SETTINGS:
                 if getattr(args, key) is not None:
                     policy[key] = getattr(args, key)
@@ -134,15 +168,20 @@ def main() -> None:
                 policy.setdefault("push_reset", {})["keep"] = args.push_reset_keep
             sampler = policy.setdefault("push_sampler", {})
             sampler["min_push_angle_deg"], sampler["max_length"] = angle, length
-            records = _batch(folder, f"msdm_g{gamma}_a{angle}_l{length}", "msdm", args.scenes,
-                             episode, args.workers)
+            name = f"msdm_g{gamma}_a{angle}_l{length}" + (f"_r{rank}" if rank else "")
+            records = _batch(folder, name, "msdm", args.scenes, episode, args.workers)
+            settings.append(records)
             row = {"gamma": gamma, "min_push_angle_deg": angle, "max_length": length,
+                   "last_push_rank": rank,
                    **{key: policy[key] for key, _, _ in POLICY_SETTINGS},
                    "push_before_stop": policy["push_before_stop"],
                    "push_reset": policy["push_reset"],
                    **summary(records, reference)}
             print(row, flush=True)
             out["settings"].append(row)
+        if len(settings) > 1:
+            out["oracle"] = oracle(settings, reference)
+            print(out["oracle"], flush=True)
     write_json_atomic(args.out, out)
 
 

@@ -461,3 +461,39 @@ def test_msdm_with_a_real_push_model():
     assert isinstance(action, (ViewAction, PushAction))
     assert info.values["push_planned"] == 4 and info.timings["push_prediction"] > 0
     assert np.isfinite(info.values["push_gain"])
+
+
+class LocalRevealingModel(RevealingModel):
+    """Stand-in for v_a whose push removes the wall only within the push's length of its
+    start (along x), so candidates differ in what they reveal."""
+
+    def predict_beliefs(self, belief, zetas):
+        out = []
+        x = GRID.lower[0] + (np.arange(GRID.shape[0]) + 0.5) * GRID.voxel_size
+        for z in zetas:
+            b = belief.copy()
+            near = np.abs(x - z.start_S[0]) <= np.linalg.norm(z.end_S - z.start_S)
+            b.alpha[near, 10, :], b.beta[near, 10, :] = 1.0, E
+            out.append(b)
+        return out
+
+
+def test_last_push_rank_takes_the_candidate_of_that_rank():
+    """``last_push_rank`` k: the last push is the k-th best candidate by its push gain (what a
+    push reveals depends on where it starts here), none past the candidates; 0 is the best."""
+    gains, starts = {}, {}
+    for rank in (0, 1, 2, 1000):
+        policy = make_policy("msdm", resources(push_model=LocalRevealingModel(),
+                                               last_push_rank=rank))
+        policy.reset(0)
+        info = DecisionInfo()
+        push = policy.last_push(wall_belief(), Q_AWAY, 1, info)
+        if rank == 1000:
+            assert push is None
+            continue
+        assert info.values.get("push_rank", 0) == rank
+        gains[rank], starts[rank] = push.gain, tuple(push.candidate.start_S)
+    assert gains[0] >= gains[1] >= gains[2] and gains[0] > gains[2]
+    assert len(set(starts.values())) == 3
+    with pytest.raises(MsdmError, match="last_push_rank"):
+        PolicyConfig(last_push_rank=-1).validate()

@@ -27,7 +27,8 @@ Each decision, on the current belief Φ_t:
 
 :meth:`~msdm_drake.planning.policies.PolicyBase.last_push` runs the same steps with γ = 0 when
 the completion stop comes and the planner asks (``push_before_stop``): the best push, if any,
-instead of stopping.
+instead of stopping; with ``last_push_rank`` k > 0 (an analysis setting) the candidate ranked
+k by its push gain with straight-line sweeps instead (``info.values["push_rank"]``).
 
 With ``lazy_planning`` steps 3-5 are reordered to plan as little as possible: every
 candidate gets the swept volume of the gripper moved along its straight entry and push
@@ -224,8 +225,33 @@ class MsdmPolicy(PolicyBase):
         return self._choose(belief, q, info, steps_left, self.config.gamma)
 
     def _last_push(self, belief, q, info, steps_left):
+        if self.config.last_push_rank:
+            return self._ranked_push(belief, q, info, steps_left, self.config.last_push_rank)
         action = self._choose(belief, q, info, steps_left, 0.0)
         return action if isinstance(action, PushAction) else None
+
+    def _ranked_push(self, belief: Belief, q: np.ndarray, info: DecisionInfo,
+                     steps_left: int | None, rank: int) -> PushAction | None:
+        """The candidate ranked ``rank`` by its push gain with straight-line sweeps, planned
+        and scored again with its planned sweep; None if there is none or its plan fails."""
+        seed = int(self.rng.integers(2**63))
+        for stage in PUSH_STAGES:
+            info.timings.setdefault(stage, 0.0)
+        a, _, _ = self._pair_choice(self._view_gains(belief, info), info)
+        if not self._may_push(steps_left):
+            return None
+        branch = self.branch
+        candidates = branch.sample(belief, seed, info)
+        if len(candidates) <= rank:
+            return None
+        branch.estimate_sweeps(candidates, info)
+        gains = branch.gains(branch.predict(belief, candidates, info), info).max(axis=1)
+        i = int(np.argsort(-gains, kind="stable")[rank])
+        if not branch.plan([candidates[i]], [i], q, info)[0]:
+            return None
+        push = branch.best(belief, [candidates[i]], [i], info)
+        info.values.update(push_gain=push.gain, push_view=float(push.view), push_rank=rank)
+        return branch.action(belief, push.candidate, push.predicted, a, push.gain)
 
     def _choose(self, belief: Belief, q: np.ndarray, info: DecisionInfo,
                 steps_left: int | None, gamma: float) -> ViewAction | PushAction:

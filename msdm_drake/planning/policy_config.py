@@ -80,6 +80,11 @@ class PolicyConfig:
             (``_may_push``'s rules) and one is planned: its best push by Eq. (3), whatever the
             view pair's gain (:meth:`~msdm_drake.planning.policies.PolicyBase.last_push`);
             the episode then goes on and stops on completion again. False: the paper.
+        last_push_rank: an analysis setting for the push-choice bound of
+            ``experiments/pushes.md``: with k > 0 that last push is the candidate ranked k
+            (counting from 0) by its gain estimated with straight-line sweeps, and none if
+            fewer candidates survive the filters or its plan fails. 0: the best push (the
+            default, with the fallback to the next best of ``lazy_planning``).
     """
 
     gamma: float = 1.1
@@ -99,6 +104,7 @@ class PolicyConfig:
     views_before_push: int = 0
     max_pushes: int = 0
     push_before_stop: bool = False
+    last_push_rank: int = 0
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
@@ -119,7 +125,7 @@ class PolicyConfig:
             raise MsdmError(f"policy: moved_object_margin must be in [0, 0.1] m, got "
                             f"{self.moved_object_margin}")
         for name in ("max_moved_objects", "views_before_push", "max_pushes",
-                     "vpp_max_consecutive_pushes"):
+                     "vpp_max_consecutive_pushes", "last_push_rank"):
             if getattr(self, name) < 0:
                 raise MsdmError(f"policy: {name} must be >= 0, got {getattr(self, name)}")
         self.push_sampler.validate()
