@@ -31,6 +31,7 @@ policy:
   views_before_push: 2                  # views since the start or the last push before a push (0: the paper)
   max_pushes: 1                         # pushes per episode (0: no limit, the paper)
   push_before_stop: true                # msdm: push once instead of a completion stop, if it has not pushed
+  last_push_rank: 0                     # that last push: the best (0) or the k-th best candidate (analysis)
   push_reset:                           # what the map forgets after an executed push
     region: map                         # map: all of it; corridor: the columns along the push
     keep: 0.0                           # share of the evidence kept there (1: v_a's prediction as is)
