@@ -83,14 +83,16 @@ def _batch(folder: Path, name: str, agent: str, scenes: Path, episode: dict, wor
 
 
 def summary(records: list, reference: dict[str, float]) -> dict:
-    """Mean final occupancy IoU and semantic mIoU, episodes with a push step, and those above /
-    below ``reference`` (occupancy IoU)."""
+    """Mean final occupancy IoU and semantic mIoU, episodes with a push step (``pushed``) and
+    with an executed push (``executed``, aborted pushes left out), and those with a push step
+    above / below ``reference`` (occupancy IoU)."""
     final = {r["scene"]: r["final"]["occ_iou"] for r in records}
     pushed = [r["scene"] for r in records if any(s["action"] == "push" for s in r["steps"])]
     return {"mean_occ_iou": float(np.mean(list(final.values()))),
             "mean_sem_miou": float(np.mean([r["final"]["sem_miou"] for r in records])),
             "episodes": len(final),
             "pushed": len(pushed),
+            "executed": sum(r["final"].get("pushes", 0) > 0 for r in records),
             "pushed_above": sum(final[s] > reference[s] + MARGIN for s in pushed),
             "pushed_below": sum(final[s] < reference[s] - MARGIN for s in pushed)}
 
