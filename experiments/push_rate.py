@@ -100,8 +100,8 @@ def summary(records: list, reference: dict[str, float]) -> dict:
 def oracle(settings: list[list], reference: dict[str, float]) -> dict:
     """Per scene, the best final occupancy IoU of the settings' episodes that pushed (the
     scenes where none pushed: ``reference``'s), and of those and ``reference``: the means,
-    the scenes with a push in some setting and those where the best push beats
-    ``reference`` by more than ``MARGIN``."""
+    the scenes with an executed push in some setting and those where the best push is above /
+    below ``reference`` by more than ``MARGIN``."""
     pushed: dict[str, list[float]] = {}
     for records in settings:
         for r in records:

@@ -184,7 +184,8 @@ def test_the_gripper_moves_at_the_executed_push_speeds():
     planar_rollout._push(space, 1.0, waypoints)
     y = np.array(positions)  # cm
     speed = np.diff(y) / planar_rollout.TIME_STEP  # cm/s
-    entering, pushing = speed[(y[1:] > 2.0) & (y[1:] < 9.0)], speed[(y[1:] > 12.0) & (y[1:] < 19.0)]
+    entering = speed[(y[1:] > 2.0) & (y[1:] < 9.0)]
+    pushing = speed[(y[1:] > 12.0) & (y[1:] < 19.0)]
     assert np.median(entering) == pytest.approx(100.0 * PushMotionConfig().entry_speed, rel=0.15)
     assert np.median(pushing) == pytest.approx(100.0 * PushMotionConfig().push_speed, rel=0.05)
     assert y[-1] == pytest.approx(20.0, abs=0.2)
