@@ -250,7 +250,8 @@ class MsdmPolicy(PolicyBase):
         if not branch.plan([candidates[i]], [i], q, info)[0]:
             return None
         push = branch.best(belief, [candidates[i]], [i], info)
-        info.values.update(push_gain=push.gain, push_view=float(push.view), push_rank=rank)
+        info.values.update(push_gain=push.gain, push_view=float(push.view),
+                           push_rank=float(rank))
         return branch.action(belief, push.candidate, push.predicted, a, push.gain)
 
     def _choose(self, belief: Belief, q: np.ndarray, info: DecisionInfo,
