@@ -225,38 +225,13 @@ class MsdmPolicy(PolicyBase):
         return self._choose(belief, q, info, steps_left, self.config.gamma)
 
     def _last_push(self, belief, q, info, steps_left):
-        if self.config.last_push_rank:
-            return self._ranked_push(belief, q, info, steps_left, self.config.last_push_rank)
-        action = self._choose(belief, q, info, steps_left, 0.0)
+        action = self._choose(belief, q, info, steps_left, 0.0, self.config.last_push_rank)
         return action if isinstance(action, PushAction) else None
 
-    def _ranked_push(self, belief: Belief, q: np.ndarray, info: DecisionInfo,
-                     steps_left: int | None, rank: int) -> PushAction | None:
-        """The candidate ranked ``rank`` by its push gain with straight-line sweeps, planned
-        and scored again with its planned sweep; None if there is none or its plan fails."""
-        seed = int(self.rng.integers(2**63))
-        for stage in PUSH_STAGES:
-            info.timings.setdefault(stage, 0.0)
-        a, _, _ = self._pair_choice(self._view_gains(belief, info), info)
-        if not self._may_push(steps_left):
-            return None
-        branch = self.branch
-        candidates = branch.sample(belief, seed, info)
-        if len(candidates) <= rank:
-            return None
-        branch.estimate_sweeps(candidates, info)
-        gains = branch.gains(branch.predict(belief, candidates, info), info).max(axis=1)
-        i = int(np.argsort(-gains, kind="stable")[rank])
-        if not branch.plan([candidates[i]], [i], q, info)[0]:
-            return None
-        push = branch.best(belief, [candidates[i]], [i], info)
-        info.values.update(push_gain=push.gain, push_view=float(push.view),
-                           push_rank=float(rank))
-        return branch.action(belief, push.candidate, push.predicted, a, push.gain)
-
     def _choose(self, belief: Belief, q: np.ndarray, info: DecisionInfo,
-                steps_left: int | None, gamma: float) -> ViewAction | PushAction:
-        """Eq. (4) with the discount ``gamma`` (0: the best push, if any, over the view)."""
+                steps_left: int | None, gamma: float, rank: int = 0) -> ViewAction | PushAction:
+        """Eq. (4) with the discount ``gamma`` (0: the best push, if any, over the view);
+        ``rank`` > 0 scores only the candidate of that rank (``last_push_rank``)."""
         seed = int(self.rng.integers(2**63))
         for stage in PUSH_STAGES:
             info.timings.setdefault(stage, 0.0)
@@ -267,7 +242,7 @@ class MsdmPolicy(PolicyBase):
         view = ViewAction(a, float(gains.single[a]))
         if not self._may_push(steps_left):
             return view
-        push = self._best_push(belief, q, seed, view_value, info)
+        push = self._best_push(belief, q, seed, view_value, info, rank)
         if push is None:
             return view
         info.values.update(push_gain=push.gain, push_view=float(push.view))
@@ -276,23 +251,28 @@ class MsdmPolicy(PolicyBase):
         return self.branch.action(belief, push.candidate, push.predicted, a, push.gain)
 
     def _best_push(self, belief: Belief, q: np.ndarray, seed: int, view_value: float,
-                   info: DecisionInfo) -> ScoredPush | None:
+                   info: DecisionInfo, rank: int = 0) -> ScoredPush | None:
         branch = self.branch
         candidates = branch.sample(belief, seed, info)
         info.values["push_planned"] = 0.0
         if not candidates:
             return None
         indices = list(range(len(candidates)))
-        if not (self.config.lazy_planning and self.config.plan_pushes):
+        if not rank and not (self.config.lazy_planning and self.config.plan_pushes):
             ok = branch.plan(candidates, indices, q, info)
             planned = [i for i in indices if ok[i]]
             info.values["push_planned"] = float(len(planned))
             return branch.best(belief, [candidates[i] for i in planned], planned, info)
-        # Lazy: score with estimated sweeps, plan best first while a push could still win.
+        # Lazy: score with estimated sweeps, plan best first while a push could still win; a
+        # rank plans only the candidate of that rank, with no fallback.
         branch.estimate_sweeps(candidates, info)
         gains = branch.gains(branch.predict(belief, candidates, info), info).max(axis=1)
         info.values["push_gain_estimate"] = float(gains.max())
-        for i in np.argsort(-gains, kind="stable"):
+        order = np.argsort(-gains, kind="stable")
+        if rank:
+            info.values["push_rank"] = float(rank)
+            order = order[rank:rank + 1]
+        for i in order:
             if view_value > gains[i]:
                 break
             if branch.plan([candidates[i]], [int(i)], q, info)[0]:
