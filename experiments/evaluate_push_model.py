@@ -58,7 +58,6 @@ from msdm_drake.learning.map_dataset import split_scenes
 from msdm_drake.learning.push_dataset import PushDataset, collate_pushes, read_push_manifest
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.learning.push_net import PushTensors
-from msdm_drake.learning.push_prior import rollout_fields
 from msdm_drake.learning.train_push import PushTrainConfig, pre_push_beliefs
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -121,10 +120,8 @@ def per_push_metrics(weights: str, completion: str, data: str, pushes: list[int]
         for batch in loader:
             pre = pre_push_beliefs(v_o, batch)
             zeta = PushTensors(swept=batch.swept, start=batch.start, end=batch.end)
-            if net.config.prior == "planar":  # Roll each push out once, for v_a and its prior.
-                zeta = zeta._replace(prior_motion=tuple(rollout_fields(
-                    pre.alpha, pre.beta, pre.sem, batch.start, batch.end, net.grid)))
-            beliefs = {"v_a": net(pre, zeta).belief, "nothing": pre, "prior": net.prior(pre, zeta)}
+            out = net(pre, zeta)
+            beliefs = {"v_a": out.belief, "nothing": pre, "prior": out.prior}
             for i in range(batch.valid.shape[0]):
                 gt_occ = batch.gt_occ_post[i].numpy() > 0.5
                 gt_pre = batch.gt_occ_pre[i].numpy() > 0.5

@@ -12,7 +12,7 @@ from msdm_drake.learning.planar_rollout import (
     object_blobs,
     rollout_push,
 )
-from msdm_drake.learning.push_prior import free_vacated, planar_push_prior, rollout_fields
+from msdm_drake.learning.push_prior import free_vacated, planar_push_prior
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.push_motion import PushMotionConfig
 
@@ -143,9 +143,6 @@ def test_the_planar_prior_uses_a_rollout_made_already_and_rolls_out_the_others()
     first = _rollout(p, sem, *pushes[0], GRID)
     reused = planar_push_prior(alpha, beta, sem_alpha, swept, start, end, GRID, (first, None))
     assert all(torch.equal(x, y) for x, y in zip(rolled, reused))
-    fields = rollout_fields(alpha, beta, sem_alpha, start, end, GRID, (first, None))
-    assert fields[0] is first
-    assert np.array_equal(fields[1].displacement, _rollout(p, sem, *pushes[1], GRID).displacement)
     # A given field is used as it is: the box left where it stood, vacated.
     still = planar_push_prior(alpha, beta, sem_alpha, swept, start, end, GRID,
                               (_rollout(p, sem, *_push(0.02, 0.1), GRID), None))

@@ -14,7 +14,7 @@ from msdm_drake.learning import train_push as train_push_module
 from msdm_drake.learning.checkpoints import resume_checkpoint
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.map_dataset import read_manifest
-from msdm_drake.learning.networks import residual_concentration
+from msdm_drake.learning.networks import BeliefTensors, residual_concentration
 from msdm_drake.learning.push_dataset import (
     PushDataset,
     collate_pushes,
@@ -387,6 +387,22 @@ def test_untrained_planar_push_model_predicts_the_planar_prior():
           for a in (zeta.swept, zeta.start_S, zeta.end_S)), GRID)
     alpha, beta = (residual_concentration(t, torch.zeros_like(t)) for t in (alpha, beta))
     np.testing.assert_allclose(post.p_occupied(), (alpha / (alpha + beta))[0].numpy(), atol=1e-4)
+
+
+@pytest.mark.parametrize("prior", ["corridor", "planar"])
+def test_the_output_carries_the_prior_the_residual_was_made_over(prior):
+    """``PushNetOutput.prior`` is ``PushNet.prior``'s belief, so a caller that wants both
+    (``experiments/evaluate_push_model.py``) plays the push out once."""
+    net = PushModel.create(GRID, base_channels=8, levels=2, prior=prior).net.eval()
+    belief = _random_belief(GRID, 3)
+    zeta = _params(GRID, 2)
+    pre = BeliefTensors(*(torch.from_numpy(a)[None] for a in (belief.alpha, belief.beta,
+                                                                belief.sem)))
+    push = PushTensors(*(torch.from_numpy(a.astype(np.float32))[None]
+                         for a in (zeta.swept, zeta.start_S, zeta.end_S)))
+    with torch.no_grad():
+        out, again = net(pre, push), net.prior(pre, push)
+    assert all(torch.equal(a, b) for a, b in zip(out.prior, again))
 
 
 def test_the_prior_is_named_in_the_weights_and_a_fine_tune_may_change_it(dataset, trained,

@@ -98,12 +98,14 @@ class PushTensors(NamedTuple):
 
 
 class PushNetOutput(NamedTuple):
-    """The post-push belief and the change Beta ``change_alpha``, ``change_beta`` (B, X, Y, Z);
-    None when the change head was not asked for."""
+    """The post-push belief, the change Beta ``change_alpha``, ``change_beta`` (B, X, Y, Z;
+    None when the change head was not asked for) and the prior post-push belief the residual
+    was made over (``PushNet.prior``'s)."""
 
     belief: BeliefTensors
     change_alpha: Tensor | None
     change_beta: Tensor | None
+    prior: BeliefTensors
 
 
 @dataclass(frozen=True)
@@ -259,6 +261,6 @@ class PushNet(UNet2d):
         sem = ordered_semantics(base.sem, out[..., 2 * nz], out[..., 2 * nz + 1])
         post = BeliefTensors(alpha=occ[..., :nz], beta=occ[..., nz:], sem=sem)
         if not change:
-            return PushNetOutput(post, None, None)
+            return PushNetOutput(post, None, None, base)
         flips = F.softplus(out[..., 2 * nz + _SEMANTIC_CHANNELS:]) + 1.0
-        return PushNetOutput(post, flips[..., :nz], flips[..., nz:])
+        return PushNetOutput(post, flips[..., :nz], flips[..., nz:], base)

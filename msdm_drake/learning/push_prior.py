@@ -181,12 +181,16 @@ def free_vacated(alpha: Tensor, beta: Tensor, sem: Tensor,
             torch.where(vacated[..., None], background, sem))
 
 
-def rollout_fields(alpha: Tensor, beta: Tensor, sem: Tensor, start: Tensor, end: Tensor,
-                   grid: VoxelGrid, fields: Sequence[MotionField | None] | None = None
-                   ) -> list[MotionField]:
-    """The planar rollouts' motion fields of B pushes over their beliefs (``alpha``, ``beta``
-    (B, X, Y, Z), ``sem`` (B, X, Y, K); ``start``, ``end`` (B, 3), m, in S): ``fields``' where
-    given, the others rolled out here (``planar_rollout.rollout_push``)."""
+def planar_push_prior(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, start: Tensor,
+                      end: Tensor, grid: VoxelGrid,
+                      fields: Sequence[MotionField | None] | None = None
+                      ) -> tuple[Tensor, Tensor, Tensor]:
+    """The prior post-push belief from a planar rollout of each push over the belief's
+    objects (``planar_rollout``): the belief warped by the rollout's motion field, the swept
+    voxels made free (``warp_belief``) and the vacated columns freed (``free_vacated``).
+    Arguments as ``push_prior``'s, the grid instead of its axes; ``fields`` (B,) holds the
+    rollouts' motion fields already made over this belief (``None`` where not: those are
+    rolled out here)."""
     fields = list(fields) if fields is not None else [None] * alpha.shape[0]
     missing = [b for b, f in enumerate(fields) if f is None]
     if missing:
@@ -200,20 +204,6 @@ def rollout_fields(alpha: Tensor, beta: Tensor, sem: Tensor, start: Tensor, end:
             fields[b] = rollout_push(objects[0 if shared else b],
                                      start[b].detach().cpu().numpy(),
                                      end[b].detach().cpu().numpy(), grid).field
-    return fields
-
-
-def planar_push_prior(alpha: Tensor, beta: Tensor, sem: Tensor, swept: Tensor, start: Tensor,
-                      end: Tensor, grid: VoxelGrid,
-                      fields: Sequence[MotionField | None] | None = None
-                      ) -> tuple[Tensor, Tensor, Tensor]:
-    """The prior post-push belief from a planar rollout of each push over the belief's
-    objects (``planar_rollout``): the belief warped by the rollout's motion field, the swept
-    voxels made free (``warp_belief``) and the vacated columns freed (``free_vacated``).
-    Arguments as ``push_prior``'s, the grid instead of its axes; ``fields`` (B,) holds the
-    rollouts' motion fields already made over this belief (``None`` where not: those are
-    rolled out here)."""
-    fields = rollout_fields(alpha, beta, sem, start, end, grid, fields)
     motion = torch.as_tensor(np.stack([f.displacement for f in fields]), device=alpha.device)
     known = torch.as_tensor(np.stack([f.known for f in fields]), device=alpha.device)
     xs, ys, _ = (torch.as_tensor(c, dtype=alpha.dtype, device=alpha.device)
