@@ -4,8 +4,9 @@ Every network pass and information-gain evaluation allocates and frees tensors o
 megabytes (at 5 mm the Beta of one v_a batch of K = 10 is 20 million float32, 82 MB).
 glibc serves an allocation above its mmap threshold (at most 32 MB) with a fresh ``mmap`` and
 returns it to the system on ``free``, so the next tensor of that size pays a page fault for
-every 4 KiB it touches: on this 2-core CPU an elementwise op over 20 million float32 took 70 ms in fresh
-memory and 12 ms in reused memory. PyTorch's CPU allocator has no cache of its own; its
+every 4 KiB it touches: on this 2-core CPU an elementwise op over 20 million float32 took
+70 ms in fresh memory and 12 ms in reused memory. PyTorch's CPU allocator has no cache of its
+own; its
 tuning guide points to jemalloc or tcmalloc, which are system packages that must be
 preloaded (``LD_PRELOAD``) before the process starts, out of reach of a pip-installed command.
 
