@@ -6,8 +6,7 @@ glibc serves an allocation above its mmap threshold (at most 32 MB) with a fresh
 returns it to the system on ``free``, so the next tensor of that size pays a page fault for
 every 4 KiB it touches: on this 2-core CPU an elementwise op over 20 million float32 took
 70 ms in fresh memory and 12 ms in reused memory. PyTorch's CPU allocator has no cache of its
-own; its
-tuning guide points to jemalloc or tcmalloc, which are system packages that must be
+own; its tuning guide points to jemalloc or tcmalloc, which are system packages that must be
 preloaded (``LD_PRELOAD``) before the process starts, out of reach of a pip-installed command.
 
 :func:`keep_freed_memory` makes glibc serve every allocation from its heaps and keep what is
