@@ -218,6 +218,24 @@ class ScriptedViews:
         pass
 
 
+def test_the_observer_sees_each_step_and_the_final_map_the_record_scores(tmp_path):
+    seen = []
+
+    def observer(step, belief, truth):
+        p = belief.alpha / (belief.alpha + belief.beta)
+        seen.append((step, float(np.count_nonzero((p > 0.5) & truth.occupancy))
+                     / np.count_nonzero((p > 0.5) | truth.occupancy), belief.alpha.copy()))
+
+    path = tmp_path / "belief.npz"
+    record = run_episode(SCENE, ScriptedViews([0, 18]), 2, 0, _config(), save_belief=path,
+                         observer=observer)
+    assert [s for s, _, _ in seen] == [0, 1, None]
+    assert [iou for _, iou, _ in seen] == pytest.approx(
+        [s["occ_iou"] for s in record["steps"]] + [record["final"]["occ_iou"]])
+    assert not np.array_equal(seen[0][2], seen[1][2])  # each step's own map, not a view
+    np.testing.assert_array_equal(seen[-1][2], np.load(path)["occ_alpha"])
+
+
 def test_sleeping_objects_leave_a_view_only_episode_as_it_was(tmp_path):
     # A settled scene, the same views with every object simulated throughout: the maps are
     # the same (the arm never touches the objects and settles at the views alike). The

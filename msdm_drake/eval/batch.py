@@ -270,21 +270,20 @@ def _run_record(task: EpisodeTask, budget: int) -> dict:
     from msdm_drake.eval.episode import run_episode
 
     scene = load_task_scene(task.scene, task.scene_cache)
+    belief_path = None
     if task.belief_dir is not None:
         Path(task.belief_dir).mkdir(parents=True, exist_ok=True)
         belief_path = Path(task.belief_dir) / (
             f"{task.scene.name}__{task.agent}__b{budget}__s{task.seed}.npz")
-        record = run_episode(scene, task.policy, budget, task.seed, task.episode_config,
-                             save_belief=belief_path)
-        with np.load(belief_path) as saved:
-            reliability = reliability_summary(**{k: saved[k] for k in saved.files})
-    else:
-        with tempfile.TemporaryDirectory(prefix="msdm_belief_") as tmp:
-            belief_path = Path(tmp) / "belief.npz"
-            record = run_episode(scene, task.policy, budget, task.seed, task.episode_config,
-                                 save_belief=belief_path)
-            with np.load(belief_path) as saved:
-                reliability = reliability_summary(**{k: saved[k] for k in saved.files})
+    reliability = {}
+
+    def observe_final(step, belief, truth) -> None:
+        if step is None:
+            reliability.update(reliability_summary(belief.alpha, belief.beta, belief.sem,
+                                                   truth.occupancy, truth.semantic))
+
+    record = run_episode(scene, task.policy, budget, task.seed, task.episode_config,
+                         save_belief=belief_path, observer=observe_final)
     record["final"]["reliability"] = reliability
     return {"scene": task.scene.name, "agent": task.agent, "budget": record["budget"],
             "seed": record["seed"], "steps": record["steps"], "final": record["final"],

@@ -34,12 +34,18 @@ plan; ``sim_time`` is the simulated time at which the belief had taken the step 
 
 Same scene, agent, budget, seed and config give the same record, timings (``decision_s``,
 ``decision["timings"]``, ``wall_s``) aside.
+
+An ``observer`` (:data:`EpisodeObserver`) sees each step's belief and ground truth as its
+metrics are taken, and the final ones once more at the end (step index None): the batch's
+reliability bins and experiments that need the maps themselves read them there, instead of
+from a saved file.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -82,6 +88,9 @@ WALL_SCENE = "experiments/scenes/handcrafted/hc_00_wall.yaml"
 _OFF_SHELF_MARGIN = 0.02
 #: An object whose origin moved farther than this during a step has moved, m.
 MOVED_DISTANCE = 0.005
+#: ``observer(step, belief, truth)``: the 0-based step index (None for the episode's final
+#: state), the belief after it and the ground truth then, both read-only.
+EpisodeObserver = Callable[[int | None, Belief, GroundTruth], None]
 
 
 def locate(path: str | Path, what: str) -> Path:
@@ -250,7 +259,8 @@ def _output_file(path: str | Path, what: str) -> Path:
 def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, seed: int,
                 config: EpisodeConfig | None = None, meshcat=None,
                 save_belief: str | Path | None = None,
-                save_scene_to: str | Path | None = None) -> dict:
+                save_scene_to: str | Path | None = None,
+                observer: EpisodeObserver | None = None) -> dict:
     """Runs one episode and returns its record (module docstring).
 
     Args:
@@ -269,6 +279,8 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
             file. After a push the objects may rest tilted, a few millimetres into the board
             or a wall (contact is compliant): load such a file with ``check_geometry=False``
             (``msdm run --skip-geometry-check``).
+        observer: called with each step's belief and ground truth, then with the final ones
+            (module docstring).
     """
     started = time.perf_counter()
     if save_belief is not None:
@@ -302,8 +314,10 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
         state = episode.planner.get_state(planner_context)
         for record in state.records[len(steps):]:
             truth, moved = tracker.update(root_context)
-            steps.append(_step_entry(record, _metrics(
-                episode.belief_system.get_belief(belief_context), truth), moved))
+            belief = episode.belief_system.get_belief(belief_context)
+            if observer is not None:
+                observer(len(steps), belief, truth)
+            steps.append(_step_entry(record, _metrics(belief, truth), moved))
         if state.phase == "done":
             return EventStatus.ReachedTermination(episode.planner, "episode done")
         return EventStatus.Succeeded()
@@ -331,6 +345,8 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     state = episode.planner.get_state(planner_context)
     belief = episode.belief_system.get_belief(belief_context)
     truth, _ = tracker.update(context)
+    if observer is not None:
+        observer(None, belief, truth)
     final = _metrics(belief, truth)
     final.update({
         "pushes": sum(s["action"] == "push" and "failed_push" not in s for s in steps),
