@@ -15,7 +15,8 @@ tuning run of the README ("Pushes and the map"), about 2 min:
     python experiments/scenes/make_handcrafted.py --first-seed 100000 --count 20 \\
         --out data/handcrafted_tuning
     python experiments/post_push_scene.py --gamma 0.9 --min-push-angle 70 \\
-        --scenes data/handcrafted_tuning/hc_02_alcove.yaml data/handcrafted_tuning/hc_08_alcove.yaml \\
+        --scenes data/handcrafted_tuning/hc_02_alcove.yaml \\
+        data/handcrafted_tuning/hc_08_alcove.yaml \\
         data/handcrafted_tuning/hc_11_alcove.yaml data/handcrafted_tuning/hc_15_wall.yaml \\
         --out experiments/post_push_scene.json
 

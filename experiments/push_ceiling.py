@@ -25,7 +25,7 @@ post-push occupancy IoU of:
 each from the belief of the shipped v_o (``belief``) and from the pre-push ground truth
 itself as a near-certain belief (``truth``).
 
-    python experiments/push_ceiling.py > experiments/push_ceiling.json     # about 4 min (400 pushes)
+    python experiments/push_ceiling.py > experiments/push_ceiling.json  # 4 min (400 pushes)
 
 (``push_ceiling.json`` was made with the v_o the v_a before the shipped one was trained with,
 before the two ``true_motion`` rules existed; ``push_ceiling_shipped_v_o.json`` is this

@@ -26,7 +26,8 @@ and the shorter pushes (``experiments/push_rate_length.json`` holds the settings
 runs, whose msm references agree to 1e-16; about 12 and 8 min):
 
     python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 0.9,0.8 \\
-        --angles 0 --max-lengths 0.08,0.05 --max-moved-objects 0 --out experiments/push_rate_length.json
+        --angles 0 --max-lengths 0.08,0.05 --max-moved-objects 0 \\
+        --out experiments/push_rate_length.json
     python experiments/push_rate.py --scenes data/handcrafted_tuning --gammas 0.85,0.7 \\
         --angles 0 --max-lengths 0.05 --max-moved-objects 0 --out /tmp/push_rate_length2.json
 

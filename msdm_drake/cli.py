@@ -454,7 +454,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = scene_sub.add_parser("sample", help="sample and settle a scene, write it to --out")
     p.add_argument("--kind", choices=["random", "structured"], default="random")
     p.add_argument("--seed", type=_SEED, required=True)
-    p.add_argument("--objects", type=_POSITIVE, default=None, help="number of objects (default: random)")
+    p.add_argument("--objects", type=_POSITIVE, default=None,
+                   help="number of objects (default: random)")
     p.add_argument("--out", required=True)
     p.set_defaults(func=_scene_sample)
     p = scene_sub.add_parser("check", help="validate a scene file and report what is visible")
@@ -487,13 +488,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_generate_maps)
 
     p = generate_sub.add_parser("pushes", help="push-dynamics dataset (msdm-pushes/1)")
-    p.add_argument("--scenes", type=_POSITIVE, required=True, help="samples (one scene, one push each)")
+    p.add_argument("--scenes", type=_POSITIVE, required=True,
+                   help="samples (one scene, one push each)")
     p.add_argument("--out", required=True)
     p.add_argument("--workers", type=_POSITIVE, default=1)
     p.add_argument("--seed", type=_SEED, default=0, help="seed of sample 0 (sample i: seed + i)")
     p.add_argument("--views-before", type=_POSITIVE, default=3, dest="views_before",
                    help="random views in the belief the pushes are sampled from")
-    p.add_argument("--objects", type=_POSITIVE, default=None, help="objects per scene (default: random)")
+    p.add_argument("--objects", type=_POSITIVE, default=None,
+                   help="objects per scene (default: random)")
     p.add_argument("--voxel", type=_number(), default=0.01, help="voxel size, m")
     p.set_defaults(func=_generate_pushes)
 

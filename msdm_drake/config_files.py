@@ -108,7 +108,9 @@ def _mismatch(value, annotation, where: str) -> str:
 
 def _scalar_mismatch(value, annotation, name: str) -> str:
     if annotation is bool:
-        return "" if isinstance(value, bool) else f"{name} must be true or false, got {_show(value)}"
+        if isinstance(value, bool):
+            return ""
+        return f"{name} must be true or false, got {_show(value)}"
     if annotation is int:
         if isinstance(value, bool) or not isinstance(value, int):
             return f"{name} must be an integer, got {_show(value)}"

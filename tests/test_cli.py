@@ -28,7 +28,8 @@ def test_views_json(capsys):
 
 
 @pytest.mark.parametrize("text", ["format: msdm-scene/2\nobjects: []\n",
-                                  "format: msdm-scene/1\nobjects:\n  - class: teapot\n    xyz: [0, 0.1, 0]\n",
+                                  "format: msdm-scene/1\nobjects:\n  - class: teapot\n"
+                                  "    xyz: [0, 0.1, 0]\n",
                                   "objects: [\n"])
 def test_bad_scene_is_one_line_exit_2(tmp_path, capsys, text):
     path = tmp_path / "bad.yaml"

@@ -49,7 +49,8 @@ def test_a_pushed_scene_is_the_settled_scene_moved_by_one_push_and_is_determinis
 def test_a_manifest_with_pushed_scenes_records_their_push_settings():
     pushed = generation_record(MapGenerationJob(out="x", scenes=1, kinds=("random", "pushed")))
     assert pushed["pushed"]["sampler"]["max_length"] == 0.15
-    assert pushed["pushed"]["time_step"] > 0 and "realtime_rate" not in pushed["pushed"]["execution"]
+    assert pushed["pushed"]["time_step"] > 0
+    assert "realtime_rate" not in pushed["pushed"]["execution"]
     assert generation_record(MapGenerationJob(out="x", scenes=1)) == {
         "seed": 0, "kinds": ["random", "structured"]}
     assert json.loads(json.dumps(pushed)) == pushed   # compares equal once read back

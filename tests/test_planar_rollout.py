@@ -156,7 +156,8 @@ def test_free_vacated_touches_only_the_unknown_columns():
     known[0, 1, 2] = False
     a, b, s = free_vacated(alpha, beta, sem, known)
     assert torch.equal(a[known], alpha[known]) and torch.equal(s[known], sem[known])
-    assert torch.all(a[0, 1, 2] == 1) and torch.allclose(b[0, 1, 2], alpha[0, 1, 2] + beta[0, 1, 2] - 1)
+    assert torch.all(a[0, 1, 2] == 1)
+    assert torch.allclose(b[0, 1, 2], alpha[0, 1, 2] + beta[0, 1, 2] - 1)
     assert torch.allclose(s[0, 1, 2, 1:], torch.ones(K - 1))
 
 

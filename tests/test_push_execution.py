@@ -72,7 +72,8 @@ def test_outcome_scene_round_trips(pushed, tmp_path):
 
 
 def test_an_object_just_outside_the_shelf_stays_and_one_far_out_is_lost():
-    box = SceneObject("cracker_box", (0.0, 0.2, -0.006), (0.0, 0.0, 0.0), 1.0)  # 6 mm into the board
+    # 6 mm into the board:
+    box = SceneObject("cracker_box", (0.0, 0.2, -0.006), (0.0, 0.0, 0.0), 1.0)
     kept, reason = place_after_push(box, DEFAULT_CATALOG)
     assert reason is None and kept.xyz[2] == pytest.approx(0.0, abs=1e-6)
     assert kept.xyz[:2] == box.xyz[:2] and kept.rpy_deg == box.rpy_deg

@@ -3,7 +3,7 @@
 **Wiring.** :func:`execute_push` wraps the station's diagram once (per diagram; cached, see
 :class:`PushExecutor`) in an outer Diagram::
 
-    TrajectorySource(q(t), derivative order 1) ──[q_d(t), q̇_d(t)]──► station.ur5.desired_state
+    TrajectorySource(q(t), derivative order 1) ──[q_d, q̇_d]──► station.ur5.desired_state
     station.query_object ──► MeshcatVisualizer   (only with a Meshcat)
 
 so the arm's joint PD actuators (station docstring) track the plan's ``q(t)`` with its

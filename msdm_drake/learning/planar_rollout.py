@@ -382,7 +382,8 @@ def _motion_field(objects: BeliefObjects, moved: dict, xs: np.ndarray, ys: np.nd
         px, py = np.meshgrid(xs[window[0]], ys[window[1]], indexing="ij")
         qx, qy = px - before[0] - shift[0] / _CM, py - before[1] - shift[1] / _CM
         bx, by = c * qx + s * qy + before[0], -s * qx + c * qy + before[1]
-        i, j = np.round((bx - xs[0]) / voxel).astype(int), np.round((by - ys[0]) / voxel).astype(int)
+        i = np.round((bx - xs[0]) / voxel).astype(int)
+        j = np.round((by - ys[0]) / voxel).astype(int)
         on_grid = (i >= 0) & (i < len(xs)) & (j >= 0) & (j < len(ys))
         hit = np.zeros(px.shape, dtype=bool)
         hit[on_grid] = labels[i[on_grid], j[on_grid]] == k

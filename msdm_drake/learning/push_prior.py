@@ -4,17 +4,16 @@
 base it says a push is worth nothing: every view scores on the predicted belief what it scores
 now. This prior encodes what a push does to a packed shelf, and v_a learns the rest:
 
-* **The corridor is shoved along.** Whatever stands in front of the fingers is carried
-  along the push from the moment they touch it: the contact is the first column on the push
-  line whose p(occupied) reaches 0.5 somewhere between the fingertip and ``CONTACT_BAND``
-  above it, and the corridor's content moves by the push length left after it,
-  ``shift = L - gap`` (nothing moves when the line meets nothing). In the corridor, the columns whose centre lies within
-  ``CORRIDOR_HALF_WIDTH`` of the push line and between the start point and ``REACH`` beyond
-  the end point (all heights: a pushed object moves as a whole), each column takes the
-  occupancy and semantic belief of the column ``shift`` behind it (nearest column centre;
-  sources outside the grid are clamped to its edge): what stood ahead of the contact lands
-  ``shift`` further on, and the corridor's start takes the free space the gripper came
-  through.
+* **The corridor is shoved along.** Whatever stands in front of the fingers is carried along the
+  push from the moment they touch it: the contact is the first column on the push line whose
+  p(occupied) reaches 0.5 somewhere between the fingertip and ``CONTACT_BAND`` above it, and the
+  corridor's content moves by the push length left after it, ``shift = L - gap`` (nothing moves
+  when the line meets nothing). In the corridor, the columns whose centre lies within
+  ``CORRIDOR_HALF_WIDTH`` of the push line and between the start point and ``REACH`` beyond the
+  end point (all heights: a pushed object moves as a whole), each column takes the occupancy and
+  semantic belief of the column ``shift`` behind it (nearest column centre; sources outside the
+  grid are clamped to its edge): what stood ahead of the contact lands ``shift`` further on, and
+  the corridor's start takes the free space the gripper came through.
 * **Swept voxels are free.** The gripper occupied every voxel of the swept volume during the
   push: each swept voxel gets the free evidence of one clean observation (``SWEPT_FREE``,
   the naive update's free weight) and keeps ``KEEP`` of its occupied evidence.
@@ -69,7 +68,8 @@ def contact_gap(p_column: Tensor, start: Tensor, end: Tensor, xs: Tensor, ys: Te
     delta = end[:, :2] - start[:, :2]
     length = torch.linalg.norm(delta, dim=1)
     t = torch.arange(0.0, float(length.max()) + step, step / 2, device=xs.device)   # (T,)
-    points = start[:, None, :2] + t[None, :, None] * delta[:, None] / length.clamp_min(1e-9)[:, None, None]
+    points = (start[:, None, :2]                                                      # (B, T, 2)
+              + t[None, :, None] * delta[:, None] / length.clamp_min(1e-9)[:, None, None])
     i = torch.round((points[..., 0] - xs[0]) / step).clamp(0, nx - 1).long()
     j = torch.round((points[..., 1] - ys[0]) / step).clamp(0, ny - 1).long()
     hit = (p_column.flatten(1).gather(1, i * ny + j) >= 0.5) & (t[None] <= length[:, None])

@@ -1,13 +1,13 @@
 """Training of the map-completion model v_o (paper Sec. II-D.2) on an ``msdm-maps/1`` dataset.
 
-Every epoch, every training scene gives a sequence of ``l`` in [min_views = 1, max_views = 10] of its
-views (drawn without replacement, seeded by seed, epoch and scene; see ``map_dataset``),
-mirrored in x with probability 1/2. Starting from the uniform prior (alpha = beta = 1, sem = 1), the network is
-applied recursively, ``belief_t = v_o(belief_{t-1}, evidence_t)``, and the losses of all steps
-are summed: occupancy (Beta vs ``gt_occ``) plus semantics (Dirichlet vs one-hot ``gt_sem``),
-each the voxel / column mean of one scene, averaged over the batch. The evidential model uses
-``evidential_loss`` with KL weight ``min(max_kl_weight, epoch / anneal_epochs)`` (times
-``semantic_kl_weight`` in the semantic term); the plain twin BCE + CE.
+Every epoch, every training scene gives a sequence of ``l`` in [min_views = 1, max_views = 10]
+of its views (drawn without replacement, seeded by seed, epoch and scene; see ``map_dataset``),
+mirrored in x with probability 1/2. Starting from the uniform prior (alpha = beta = 1, sem = 1),
+the network is applied recursively, ``belief_t = v_o(belief_{t-1}, evidence_t)``, and the losses
+of all steps are summed: occupancy (Beta vs ``gt_occ``) plus semantics (Dirichlet vs one-hot
+``gt_sem``), each the voxel / column mean of one scene, averaged over the batch. The evidential
+model uses ``evidential_loss`` with KL weight ``min(max_kl_weight, epoch / anneal_epochs)``
+(times ``semantic_kl_weight`` in the semantic term); the plain twin BCE + CE.
 ``occupied_weight`` multiplies the occupancy loss of occupied voxels (class balancing).
 
 Recursion: the belief is **detached between steps** (truncated back-propagation of one step).
@@ -21,9 +21,10 @@ same objective, with the epoch's KL weight; per scene, summed over its steps) an
 validation occupancy IoU and ECE and semantic mIoU and mECE of ``mapping.metrics`` (means
 over scenes), on the final belief of each validation sequence (fixed sequences, no
 mirroring). A checkpoint (model, optimiser, epoch, torch RNG state, history, training time)
-is written atomically after every epoch; a run finds it and resumes after its last epoch. When all epochs are done,
-or ``max_minutes`` ran out (checked after each epoch), the weights and model card are written
-with ``weights.save_weights``. The same config and seed give the same weights.
+is written atomically after every epoch; a run finds it and resumes after its last epoch. When
+all epochs are done, or ``max_minutes`` ran out (checked after each epoch), the weights and
+model card are written with ``weights.save_weights``. The same config and seed give the same
+weights.
 
 Checkpoints and ``init_weights`` go through ``checkpoints``, shared with the push trainer.
 """

@@ -113,9 +113,9 @@ class NaiveWeights:
     Beta(1, 1) to Beta(5, 1), p = 0.83, seen free once to p = 0.17; a second agreeing
     observation takes it to p = 0.9 / 0.1, and one contradicting observation brings a
     once-seen voxel back to 0.5. The fifth agreeing observation makes it confident in the
-    sense of :data:`msdm_drake.mapping.belief.CONFIDENT_BELIEF` (belief mass 20 / 22). One semantic vote of weight 14 equals the
-    prior mass of the other 14 classes, so the voted class becomes the majority (p = 0.52)
-    while a single conflicting vote can still tie it.
+    sense of :data:`msdm_drake.mapping.belief.CONFIDENT_BELIEF` (belief mass 20 / 22). One
+    semantic vote of weight 14 equals the prior mass of the other 14 classes, so the voted class
+    becomes the majority (p = 0.52) while a single conflicting vote can still tie it.
 
     Attributes:
         hit: added to alpha per hit.

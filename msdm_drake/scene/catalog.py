@@ -161,7 +161,8 @@ class Catalog:
         for c in self.classes:
             if c.name == name:
                 return c
-        raise MsdmError(f"unknown class {name!r} (known: {', '.join(c.name for c in self.classes)})")
+        known = ", ".join(c.name for c in self.classes)
+        raise MsdmError(f"unknown class {name!r} (known: {known})")
 
     def by_id(self, class_id: int) -> ObjectClass:
         for c in self.classes:
@@ -202,7 +203,8 @@ def _with_normals(mesh: Path, cache: str | Path | None) -> Path:
     text = mesh.read_bytes()
     if b"\nvn " in text:
         return mesh
-    out = Path(cache or cache_root()) / "user_meshes" / f"{mesh.stem}-{hashlib.sha256(text).hexdigest()[:16]}.obj"
+    digest = hashlib.sha256(text).hexdigest()[:16]
+    out = Path(cache or cache_root()) / "user_meshes" / f"{mesh.stem}-{digest}.obj"
     if not out.exists():
         try:
             loaded = trimesh.load(mesh, force="mesh")
