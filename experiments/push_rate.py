@@ -98,23 +98,36 @@ def summary(records: list, reference: dict[str, float]) -> dict:
             "pushed_below": sum(final[s] < reference[s] - MARGIN for s in pushed)}
 
 
+def _push_length(record: dict) -> float:
+    """The length of the episode's first executed push, m."""
+    return next(s["push"]["length"] for s in record["steps"]
+                if s["action"] == "push" and "failed_push" not in s)
+
+
 def oracle(settings: list[list], reference: dict[str, float]) -> dict:
     """Per scene, the best final occupancy IoU of the settings' episodes that pushed (the
     scenes where none pushed: ``reference``'s), and of those and ``reference``: the means,
     the scenes with an executed push in some setting and those where the best push is above /
-    below ``reference`` by more than ``MARGIN``."""
-    pushed: dict[str, list[float]] = {}
+    below ``reference`` by more than ``MARGIN``. Beside it a rule a policy could follow, not
+    knowing the outcomes: per scene the episode of the shortest of those pushes
+    (``shortest_push_mean_occ_iou``; the first setting's on a tie)."""
+    pushed: dict[str, list[tuple[float, float]]] = {}
     for records in settings:
         for r in records:
             if r["final"].get("pushes", 0):
-                pushed.setdefault(r["scene"], []).append(r["final"]["occ_iou"])
-    best_push = {s: max(pushed.get(s, [v])) for s, v in reference.items()}
+                pushed.setdefault(r["scene"], []).append((r["final"]["occ_iou"],
+                                                          _push_length(r)))
+    best_push = {s: max(iou for iou, _ in pushed[s]) if s in pushed else v
+                 for s, v in reference.items()}
+    shortest = {s: min(pushed[s], key=lambda e: e[1])[0] if s in pushed else v
+                for s, v in reference.items()}
     return {"best_push_mean_occ_iou": float(np.mean(list(best_push.values()))),
             "best_mean_occ_iou": float(np.mean([max(best_push[s], v)
                                                 for s, v in reference.items()])),
+            "shortest_push_mean_occ_iou": float(np.mean(list(shortest.values()))),
             "scenes_with_a_push": len(pushed),
-            "best_push_above": sum(max(v) > reference[s] + MARGIN for s, v in pushed.items()),
-            "best_push_below": sum(max(v) < reference[s] - MARGIN for s, v in pushed.items())}
+            "best_push_above": sum(best_push[s] > reference[s] + MARGIN for s in pushed),
+            "best_push_below": sum(best_push[s] < reference[s] - MARGIN for s in pushed)}
 
 
 def main() -> None:
