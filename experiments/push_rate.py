@@ -54,6 +54,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from msdm_drake.eval.paired import paired_difference
 from msdm_drake.eval.results import latest_records, read_results, write_json_atomic
 
 EPISODE_CONFIG = Path(__file__).resolve().parents[1] / "diagrams" / "episode.yaml"
@@ -85,8 +86,10 @@ def _batch(folder: Path, name: str, agent: str, scenes: Path, episode: dict, wor
 
 def summary(records: list, reference: dict[str, float]) -> dict:
     """Mean final occupancy IoU and semantic mIoU, episodes with a push step (``pushed``) and
-    with an executed push (``executed``, aborted pushes left out), and those with a push step
-    above / below ``reference`` (occupancy IoU)."""
+    with an executed push (``executed``, aborted pushes left out), those with a push step
+    above / below ``reference`` (occupancy IoU), and the paired difference to ``reference``
+    over all the scenes (``minus_reference``: mean, 95 % bootstrap interval, scenes better /
+    worse / tied)."""
     final = {r["scene"]: r["final"]["occ_iou"] for r in records}
     pushed = [r["scene"] for r in records if any(s["action"] == "push" for s in r["steps"])]
     return {"mean_occ_iou": float(np.mean(list(final.values()))),
@@ -95,7 +98,8 @@ def summary(records: list, reference: dict[str, float]) -> dict:
             "pushed": len(pushed),
             "executed": sum(r["final"].get("pushes", 0) > 0 for r in records),
             "pushed_above": sum(final[s] > reference[s] + MARGIN for s in pushed),
-            "pushed_below": sum(final[s] < reference[s] - MARGIN for s in pushed)}
+            "pushed_below": sum(final[s] < reference[s] - MARGIN for s in pushed),
+            "minus_reference": paired_difference(final, reference).to_dict()}
 
 
 def _push_length(record: dict) -> float:

@@ -30,6 +30,10 @@ def test_summary_counts_pushed_episodes_above_and_below_the_reference():
     s = push_rate.summary(records, reference)
     assert s.pop("mean_occ_iou") == pytest.approx((0.90 + 0.70 + 0.803 + 0.60) / 4)
     assert s.pop("mean_sem_miou") == pytest.approx(0.5)
+    paired = s.pop("minus_reference")
+    assert paired["mean"] == pytest.approx((0.10 - 0.10 + 0.003 - 0.20) / 4)
+    assert (paired["n"], paired["better"], paired["worse"]) == (4, 2, 2)
+    assert paired["low"] < paired["mean"] < paired["high"]
     assert s == {"episodes": 4, "pushed": 3, "executed": 2, "pushed_above": 1,
                  "pushed_below": 1}
 
