@@ -41,8 +41,10 @@ takes, per scene, the best of the settings' episodes: the push-choice bound of
         --angles 0 --max-moved-objects 1 --moved-object-margin 0.01 --views-before-push 2 \\
         --max-pushes 1 --push-before-stop --last-push-ranks 0,1,2,3,4 \\
         --out experiments/push_rate_last_push_rank_hc.json
+
 The same on 40 handcrafted scenes no setting was chosen on, ranks 0-2 (about 3 min; with
 ``--k-pushes 20`` → ``push_rate_cautious_k20_check.json``):
+
     python experiments/scenes/make_handcrafted.py --first-seed 300000 --count 40 \\
         --out data/handcrafted_check
     python experiments/push_rate.py --scenes data/handcrafted_check --gammas 0.9 --angles 0 \\
