@@ -34,6 +34,7 @@ import numpy as np
 from scipy import ndimage
 
 from msdm_drake.eval.episode import run_episode
+from msdm_drake.eval.results import executed_pushes
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.metrics import occupancy_iou
 from msdm_drake.planning.push_reset import PushResetConfig, disturbed_columns
@@ -82,8 +83,7 @@ def scene_row(scene: Path, config: EpisodeConfig) -> dict:
     msm, _ = _maps(scene, "msm", config)
     msdm, seen = _maps(scene, "msdm", config)
     row = {"scene": scene.stem, "msm": msm["final"]["occ_iou"], "msdm": msdm["final"]["occ_iou"]}
-    pushes = [i for i, s in enumerate(msdm["steps"])
-              if s["action"] == "push" and "failed_push" not in s]
+    pushes = executed_pushes(msdm["steps"])
     if not pushes or pushes[0] == 0:
         return row
     (p_before, truth_before), (p_after, truth_after) = seen[pushes[0] - 1], seen[-1]

@@ -32,7 +32,12 @@ from pathlib import Path
 import numpy as np
 from scipy.stats import spearmanr
 
-from msdm_drake.eval.results import latest_records, read_results, write_json_atomic
+from msdm_drake.eval.results import (
+    executed_pushes,
+    latest_records,
+    read_results,
+    write_json_atomic,
+)
 
 #: The features of a push step (``features``), in order.
 FEATURES = ("length", "angle_from_y", "start_x", "start_y", "end_y", "push_gain",
@@ -44,7 +49,7 @@ FIG3 = Path(__file__).resolve().parent / "results" / "fig3.jsonl"
 def features(record: dict) -> list[float] | None:
     """The :data:`FEATURES` of the episode's first executed push (None without one)."""
     steps = record["steps"]
-    pushed = [i for i, s in enumerate(steps) if s["action"] == "push" and "failed_push" not in s]
+    pushed = executed_pushes(steps)
     if not pushed:
         return None
     i = pushed[0]

@@ -64,7 +64,12 @@ import numpy as np
 import yaml
 
 from msdm_drake.eval.paired import paired_difference
-from msdm_drake.eval.results import latest_records, read_results, write_json_atomic
+from msdm_drake.eval.results import (
+    executed_pushes,
+    latest_records,
+    read_results,
+    write_json_atomic,
+)
 
 EPISODE_CONFIG = Path(__file__).resolve().parents[1] / "diagrams" / "episode.yaml"
 #: Final IoU difference to msm above which an episode counts as above (or below) it.
@@ -113,8 +118,7 @@ def summary(records: list, reference: dict[str, float]) -> dict:
 
 def _push_length(record: dict) -> float:
     """The length of the episode's first executed push, m."""
-    return next(s["push"]["length"] for s in record["steps"]
-                if s["action"] == "push" and "failed_push" not in s)
+    return record["steps"][executed_pushes(record["steps"])[0]]["push"]["length"]
 
 
 def oracle(settings: list[list], reference: dict[str, float]) -> dict:

@@ -54,6 +54,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.eval.results import executed_pushes
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.lifetime import release_diagram
@@ -349,7 +350,7 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
         observer(None, belief, truth)
     final = _metrics(belief, truth)
     final.update({
-        "pushes": sum(s["action"] == "push" and "failed_push" not in s for s in steps),
+        "pushes": len(executed_pushes(steps)),
         "steps": len(steps),
         "failed_pushes": sum("failed_push" in s for s in steps),
         "stop": error or state.stop,

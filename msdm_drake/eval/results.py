@@ -40,6 +40,12 @@ def record_key(record: dict) -> tuple[str, str, int, int]:
             int(record["seed"]))
 
 
+def executed_pushes(steps: list[dict]) -> list[int]:
+    """The indices of the executed pushes among an episode record's ``steps``: the push steps
+    without a ``failed_push`` (an aborted push's step keeps one)."""
+    return [i for i, s in enumerate(steps) if s["action"] == "push" and "failed_push" not in s]
+
+
 def failed(record: dict) -> bool:
     """True for the record of an episode that raised (``status: failed``)."""
     return record.get("status") == "failed"
