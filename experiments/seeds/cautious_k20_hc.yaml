@@ -1,0 +1,17 @@
+# msdm with the cautious scenario with K = 20 on the 26 handcrafted scenes at seeds 0-4 (budget 10), against msm
+# (experiments/pushes.md, "Seeds"); about 5 min:
+#   OMP_NUM_THREADS=1 msdm evaluate --config experiments/seeds/cautious_k20_hc.yaml --workers 2
+results: experiments/results/seeds_cautious_k20_hc.jsonl
+episode_config: experiments/seeds/episode_cautious_k20.yaml
+kinematic_views: true
+budgets: [10]
+repeats: 5
+seed: 0
+scene_sets:
+  - name: handcrafted
+    folder: experiments/scenes/handcrafted
+agents:
+  - name: msdm
+    repeats: 5
+  - name: msm
+    repeats: 5
