@@ -2,6 +2,7 @@
 after kill -9, failing episodes, local worker processes and Ray. Tiny: 2 cm grid, one- or
 two-object scenes, budgets 1-3, fast view moves."""
 
+import dataclasses
 import json
 import os
 import signal
@@ -31,7 +32,7 @@ from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.scene.scene_file import Scene, SceneObject, save_scene
-from msdm_drake.systems.episode_diagram import EpisodeConfig
+from msdm_drake.systems.episode_diagram import EpisodeConfig, load_episode_config
 
 GRID = VoxelGrid(0.02)
 SCENES = {
@@ -449,3 +450,15 @@ def test_the_shipped_experiment_configs_follow_the_paper():
     small = load_config(REPO / "experiments" / "small.yaml", BatchConfig, defaults=BatchConfig())
     assert small.scene_sets[0].random.count == 20 and small.budgets == [5, 10]
     assert {a.name for a in small.agents} == {"random", "rmc", "msm", "msdm", "vpp", "msm_plain"}
+
+
+def test_the_seed_batches_run_msdm_at_five_seeds_in_their_scenarios(monkeypatch):
+    monkeypatch.chdir(REPO)
+    cautious = load_episode_config("diagrams/episode_cautious_pushes.yaml")
+    for name, k in (("cautious_hc", 10), ("cautious_k20_hc", 20), ("default_hc", 10)):
+        batch = load_batch(REPO / "experiments" / "seeds" / f"{name}.yaml")
+        msdm = next(a for a in batch.agents if a.name == "msdm")
+        assert batch.seeds(msdm) == [0, 1, 2, 3, 4] and len(batch.scenes) == 26
+        assert batch.episode_config.policy.k_pushes == k
+    k20 = load_batch(REPO / "experiments" / "seeds" / "cautious_k20_hc.yaml").episode_config
+    assert dataclasses.replace(k20.policy, k_pushes=10) == cautious.policy
