@@ -10,7 +10,8 @@ Each ``GROUP=DIR`` is a folder that ``push_rate.py --last-push-ranks ... --keep 
 (above: the runs of ``experiments/push_rate_last_push_rank{,_k20}_hc.json``,
 ``..._rank{,_k20}_tune.json``, ``push_rate_cautious{,_k20}_check.json`` and
 ``push_rate_last_push_rank_k20_random.json``, each with ``--keep``):
-its ``msdm*.jsonl`` batches (one per rank; ``_rK`` in the name gives the rank, none rank 0) and
+its ``msdm*.jsonl`` batches (one per rank, read from the ``policy.last_push_rank`` of the
+``*_episode.yaml`` that ``push_rate.py`` writes beside each) and
 its ``msm.jsonl`` (or, if it has none, msm's episodes at budget 10 in
 ``experiments/results/fig3.jsonl``). Every episode with an executed push is one sample: the
 features of its first executed push as the policy saw them (:data:`FEATURES`: the push's
@@ -30,6 +31,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import yaml
 from scipy.stats import spearmanr
 
 from msdm_drake.eval.results import (
@@ -71,7 +73,8 @@ def folder_samples(folder: Path) -> list[tuple[str, int, list[float], float]]:
            if r["agent"] == "msm" and r["budget"] == 10}
     samples = []
     for path in sorted(folder.glob("msdm*.jsonl")):
-        rank = int(path.stem.rsplit("_r", 1)[1]) if "_r" in path.stem else 0
+        scenario = yaml.safe_load(path.with_name(f"{path.stem}_episode.yaml").read_text())
+        rank = int(scenario["policy"].get("last_push_rank", 0))
         for r in latest_records(read_results(path).records):
             x = features(r)
             if x is not None:

@@ -52,5 +52,7 @@ def test_a_folder_gives_one_sample_per_pushing_episode_against_its_msm(tmp_path)
     (tmp_path / "msdm_x.jsonl").write_text(dumps(_record("a", 0.85, 0.1)) + "\n"
                                            + dumps(_record("b", 0.7, 0.1, failed=True)) + "\n")
     (tmp_path / "msdm_x_r2.jsonl").write_text(dumps(_record("b", 0.75, 0.05)) + "\n")
+    for name, rank in (("msdm_x", 0), ("msdm_x_r2", 2)):  # as push_rate.py writes them
+        (tmp_path / f"{name}_episode.yaml").write_text(f"policy:\n  last_push_rank: {rank}\n")
     samples = learned.folder_samples(tmp_path)
     assert [(s, r, round(t, 3)) for s, r, _, t in samples] == [("a", 0, 0.05), ("b", 2, -0.05)]
