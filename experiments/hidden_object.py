@@ -1,0 +1,179 @@
+"""Do msdm's pushes find the object that the handcrafted scenes hide? Score each agent's final
+map on that object alone.
+
+    OMP_NUM_THREADS=1 python experiments/hidden_object.py --scenes experiments/scenes/handcrafted \\
+        --out experiments/hidden_object_hc.json --workers 2
+
+Every handcrafted scene hides object 0 (a small box or can) from every candidate view
+(``experiments/scenes/make_handcrafted.py``): only a push, or v_o's completion of occluded
+space, can put it in the map. For each scene and each *run* (an agent and an episode config;
+budget 10, seed 0, kinematic views, as ``msdm evaluate`` runs them) the final map is scored
+against the final ground truth (where the push left the object) on:
+
+* ``hidden_occ_recall``: the share of the hidden object's voxels the map holds occupied
+  (p_occ > 0.5), and ``hidden_occ_p``, their mean p_occ;
+* ``hidden_sem_recall``: the share of the columns whose top voxel is the hidden object's in
+  which the semantic map's most probable class is the object's class;
+* ``others_occ_recall``, ``others_sem_recall``: the same over the scene's other objects'
+  voxels and columns, for reference;
+* ``hidden_visible_pixels``: the pixels showing the hidden object, summed over every
+  candidate view, in the scene as the episode left it (``run_episode(save_scene_to=...)``;
+  None when the object left the shelf): above 0, some view could have mapped it;
+* ``occ_iou`` and the number of executed pushes, from the episode's record.
+
+The summary gives each run's means and, paired per scene against the first run (msm by
+default), the hidden object's recall differences with their bootstrap 95 % intervals.
+"""
+
+import argparse
+import dataclasses
+import json
+import sys
+import tempfile
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+from msdm_drake.errors import MsdmError
+from msdm_drake.eval.episode import run_episode
+from msdm_drake.eval.paired import paired_difference
+from msdm_drake.eval.results import executed_pushes
+from msdm_drake.eval.scene_check import visible_pixels
+from msdm_drake.mapping.belief import Belief
+from msdm_drake.mapping.ground_truth import GroundTruth, top_label, top_occupied
+from msdm_drake.scene.scene_file import load_scene
+from msdm_drake.scene.station import ShelfStation, StationConfig
+from msdm_drake.systems.episode_diagram import load_episode_config
+
+#: The runs compared by default: ``agent:episode config``; the first is the reference.
+DEFAULT_RUNS = ("msm:diagrams/episode.yaml", "msdm:diagrams/episode.yaml",
+                "msdm:diagrams/episode_cautious_pushes.yaml", "vpp:diagrams/episode.yaml")
+#: The object every handcrafted scene hides (``handcrafted_candidate``).
+HIDDEN = 0
+BUDGET, SEED = 10, 0
+_METRICS = ("hidden_occ_recall", "hidden_occ_p", "hidden_sem_recall", "others_occ_recall",
+            "others_sem_recall", "occ_iou", "pushes")
+
+
+def object_recall(belief: Belief, truth: GroundTruth, hidden: int = HIDDEN) -> dict[str, float]:
+    """The hidden object's and the other objects' recall in ``belief`` (module docstring).
+
+    Raises ValueError when ``truth`` holds no voxel of object ``hidden``.
+    """
+    p = belief.p_occupied()
+    mine = truth.objects == hidden
+    if not mine.any():
+        raise ValueError(f"the ground truth holds no voxel of object {hidden}")
+    others = truth.occupancy & ~mine
+    top = top_occupied(truth.occupancy)
+    top_object = top_label(truth.objects, top, -1)
+    sem_hit = belief.sem_argmax() == truth.semantic
+    hidden_cols, other_cols = top_object == hidden, top_object >= 0
+    other_cols &= ~hidden_cols
+    return {
+        "hidden_occ_recall": float((p[mine] > 0.5).mean()),
+        "hidden_occ_p": float(p[mine].mean()),
+        "hidden_sem_recall": float(sem_hit[hidden_cols].mean()) if hidden_cols.any() else 0.0,
+        "others_occ_recall": float((p[others] > 0.5).mean()) if others.any() else float("nan"),
+        "others_sem_recall": float(sem_hit[other_cols].mean()) if other_cols.any()
+        else float("nan"),
+    }
+
+
+def parse_run(text: str) -> tuple[str, str]:
+    """``agent:config`` → (agent, config path); ValueError naming the text otherwise."""
+    agent, sep, config = text.partition(":")
+    if not sep or not agent or not config:
+        raise ValueError(f"run {text!r} is not 'agent:episode_config.yaml'")
+    return agent, config
+
+
+def hidden_visible_pixels(left: Path, hidden_class: str, station: ShelfStation) -> int | None:
+    """Pixels showing the hidden object over every candidate view in the scene file ``left``
+    (as an episode left it); None when its first object is no longer of ``hidden_class`` (the
+    hidden object left the shelf, and the file leaves it out)."""
+    scene = load_scene(left, check_geometry=False)
+    if not scene.objects or scene.objects[HIDDEN].class_name != hidden_class:
+        return None
+    return int(visible_pixels(scene, station)[HIDDEN])
+
+
+def scene_row(scene: Path, runs: list[str]) -> dict:
+    """Every run's hidden-object scores on ``scene``."""
+    row = {"scene": scene.stem}
+    hidden_class = load_scene(scene).objects[HIDDEN].class_name
+    station = ShelfStation(config=StationConfig(label_mode="object"))
+    for run in runs:
+        agent, config_path = parse_run(run)
+        config = load_episode_config(config_path)
+        config.planner = dataclasses.replace(config.planner, kinematic_views=True)
+        final = {}
+
+        def observer(step, belief, truth, final=final):
+            if step is None:
+                final.update(object_recall(belief, truth))
+
+        with tempfile.TemporaryDirectory(prefix="msdm_hidden_") as tmp:
+            left = Path(tmp) / "left.yaml"
+            record = run_episode(scene, agent, BUDGET, SEED, config, save_scene_to=left,
+                                 observer=observer)
+            final["hidden_visible_pixels"] = hidden_visible_pixels(left, hidden_class, station)
+        final["occ_iou"] = record["final"]["occ_iou"]
+        final["pushes"] = len(executed_pushes(record["steps"]))
+        row[run] = final
+    return row
+
+
+def summary(rows: list[dict], runs: list[str]) -> dict:
+    """Each run's means and its paired differences to the first run on the hidden object."""
+    out = {"scenes": len(rows)}
+    reference = runs[0]
+    for run in runs:
+        scores = {m: np.array([r[run][m] for r in rows], dtype=float) for m in _METRICS}
+        entry = {m: float(np.nanmean(v)) for m, v in scores.items()}
+        entry["episodes_with_push"] = int(np.sum(scores["pushes"] > 0))
+        entry["hidden_found"] = int(np.sum(scores["hidden_occ_recall"] >= 0.5))
+        pixels = [r[run]["hidden_visible_pixels"] for r in rows]
+        entry["hidden_in_view"] = sum(1 for n in pixels if n)
+        entry["hidden_left_shelf"] = sum(1 for n in pixels if n is None)
+        if run != reference:
+            for m in ("hidden_occ_recall", "hidden_sem_recall", "occ_iou"):
+                entry[f"{m}_minus_reference"] = paired_difference(
+                    {r["scene"]: r[run][m] for r in rows},
+                    {r["scene"]: r[reference][m] for r in rows}).to_dict()
+        out[run] = entry
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenes", required=True, help="a folder of handcrafted scene files")
+    parser.add_argument("--runs", nargs="+", default=list(DEFAULT_RUNS),
+                        help="agent:episode_config.yaml, the first the reference")
+    parser.add_argument("--out", required=True, help="the JSON file to write")
+    parser.add_argument("--workers", type=int, default=1)
+    args = parser.parse_args()
+    scenes = sorted(Path(args.scenes).glob("*.yaml"))
+    if not scenes:
+        raise SystemExit(f"hidden_object: no *.yaml scenes in {args.scenes}")
+    try:
+        for run in args.runs:
+            load_episode_config(parse_run(run)[1])
+    except (ValueError, MsdmError) as err:
+        raise SystemExit(f"hidden_object: {err}") from None
+    if args.workers > 1:
+        with ProcessPoolExecutor(args.workers) as pool:
+            rows = list(pool.map(scene_row, scenes, [args.runs] * len(scenes)))
+    else:
+        rows = [scene_row(scene, args.runs) for scene in scenes]
+    out = {"scenes": args.scenes, "runs": args.runs, "summary": summary(rows, args.runs),
+           "rows": rows}
+    Path(args.out).write_text(json.dumps(out, indent=1) + "\n")
+    json.dump(out["summary"], sys.stdout, indent=1)
+    print()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,105 @@
+"""experiments/hidden_object.py: scoring the final map on the object a handcrafted scene hides."""
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from repo_scripts import load_script
+
+from msdm_drake.mapping.belief import NUM_CLASSES, Belief
+from msdm_drake.mapping.ground_truth import GroundTruth
+
+hidden = load_script("experiments/hidden_object.py")
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _truth():
+    # Four columns of two voxels: object 0 (class 3) fills column 0, object 1 (class 5)
+    # the bottom of columns 1 and 2, column 3 is empty.
+    objects = np.full((4, 1, 2), -1, np.int16)
+    objects[0, 0, :] = 0
+    objects[1:3, 0, 0] = 1
+    classes = np.where(objects == 0, 3, np.where(objects == 1, 5, 0)).astype(np.uint8)
+    semantic = np.array([[3], [5], [5], [0]], np.uint8)
+    return GroundTruth(occupancy=objects >= 0, classes=classes, objects=objects,
+                       semantic=semantic)
+
+
+def _belief(p_occ, sem_ids):
+    p = np.asarray(p_occ, np.float32)
+    sem = np.ones((4, 1, NUM_CLASSES), np.float32)
+    for x, c in enumerate(sem_ids):
+        sem[x, 0, c] = 10.0
+    return Belief(alpha=10 * p, beta=10 * (1 - p), sem=sem, voxel_size=0.01)
+
+
+def test_the_hidden_object_is_scored_apart_from_the_others():
+    truth = _truth()
+    p = np.full((4, 1, 2), 0.1)
+    p[0, 0, 0] = 0.9    # half the hidden object held occupied
+    p[1:3, 0, 0] = 0.8  # every voxel of the other object
+    scores = hidden.object_recall(_belief(p, [0, 5, 2, 0]), truth)
+    assert scores["hidden_occ_recall"] == 0.5
+    assert scores["hidden_occ_p"] == pytest.approx(0.5)
+    assert scores["hidden_sem_recall"] == 0.0  # column 0 called background
+    assert scores["others_occ_recall"] == 1.0
+    assert scores["others_sem_recall"] == 0.5  # column 2 called class 2
+    found = hidden.object_recall(_belief(np.full((4, 1, 2), 0.9), [3, 5, 5, 0]), truth)
+    assert found["hidden_occ_recall"] == 1.0 and found["hidden_sem_recall"] == 1.0
+
+
+def test_a_truth_without_the_hidden_object_is_an_error():
+    truth = _truth()
+    truth.objects[truth.objects == 0] = 2
+    with pytest.raises(ValueError, match="no voxel of object 0"):
+        hidden.object_recall(_belief(np.full((4, 1, 2), 0.5), [0] * 4), truth)
+
+
+def test_a_run_is_an_agent_and_a_config():
+    assert hidden.parse_run("msdm:diagrams/episode.yaml") == ("msdm", "diagrams/episode.yaml")
+    for bad in ("msdm", ":diagrams/episode.yaml", "msdm:"):
+        with pytest.raises(ValueError, match="is not 'agent:episode_config.yaml'"):
+            hidden.parse_run(bad)
+
+
+def test_the_summary_pairs_every_run_with_the_first():
+    def scores(recall, pushes, pixels):
+        return {"hidden_occ_recall": recall, "hidden_occ_p": recall, "hidden_sem_recall": recall,
+                "others_occ_recall": 1.0, "others_sem_recall": 1.0, "occ_iou": 0.8,
+                "pushes": pushes, "hidden_visible_pixels": pixels}
+
+    rows = [{"scene": "a", "msm": scores(0.0, 0, 0), "msdm": scores(0.8, 1, 120)},
+            {"scene": "b", "msm": scores(0.2, 0, 0), "msdm": scores(0.2, 0, None)}]
+    out = hidden.summary(rows, ["msm", "msdm"])
+    assert out["msm"]["hidden_found"] == 0 and out["msdm"]["hidden_found"] == 1
+    assert out["msdm"]["episodes_with_push"] == 1
+    assert (out["msdm"]["hidden_in_view"], out["msdm"]["hidden_left_shelf"]) == (1, 1)
+    assert (out["msm"]["hidden_in_view"], out["msm"]["hidden_left_shelf"]) == (0, 0)
+    diff = out["msdm"]["hidden_occ_recall_minus_reference"]
+    assert diff["mean"] == pytest.approx(0.4) and (diff["better"], diff["ties"]) == (1, 1)
+    assert "hidden_occ_recall_minus_reference" not in out["msm"]
+
+
+def test_msm_on_a_handcrafted_scene_neither_sees_nor_maps_the_object_no_view_shows(tmp_path, monkeypatch):
+    scenes = tmp_path / "scenes"
+    scenes.mkdir()
+    (scenes / "hc_00_wall.yaml").write_text(
+        (REPO / "experiments/scenes/handcrafted/hc_00_wall.yaml").read_text())
+    out = tmp_path / "out.json"
+    monkeypatch.chdir(REPO)
+    monkeypatch.setattr(sys, "argv", ["hidden_object.py", "--scenes", str(scenes), "--runs",
+                                      "msm:diagrams/episode.yaml", "--out", str(out)])
+    assert hidden.main() == 0
+    row = json.loads(out.read_text())["rows"][0]["msm:diagrams/episode.yaml"]
+    assert row["hidden_occ_recall"] < 0.5 < row["others_occ_recall"]
+    assert row["pushes"] == 0 and row["hidden_visible_pixels"] == 0
+
+
+def test_an_unreadable_run_config_is_named(tmp_path, monkeypatch):
+    (tmp_path / "hc.yaml").write_text("")
+    monkeypatch.setattr(sys, "argv", ["hidden_object.py", "--scenes", str(tmp_path), "--runs",
+                                      "msm:nowhere.yaml", "--out", str(tmp_path / "o.json")])
+    with pytest.raises(SystemExit, match="nowhere.yaml"):
+        hidden.main()
