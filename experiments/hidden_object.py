@@ -6,7 +6,8 @@ map on that object alone.
 
 Every handcrafted scene hides object 0 (a small box or can) from every candidate view
 (``experiments/scenes/make_handcrafted.py``): only a push, or v_o's completion of occluded
-space, can put it in the map. For each scene and each *run* (an agent and an episode config;
+space, can put it in the map. For each scene and each *run* (an agent, an episode config and,
+optionally, settings changed in it: ``msdm:diagrams/episode.yaml:policy.max_moved_objects=0``;
 budget 10, seed 0, kinematic views, as ``msdm evaluate`` runs them) the final map is scored
 against the final ground truth (where the push left the object) on:
 
@@ -34,6 +35,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.eval.episode import run_episode
@@ -81,11 +83,46 @@ def object_recall(belief: Belief, truth: GroundTruth, hidden: int = HIDDEN) -> d
     }
 
 
-def parse_run(text: str) -> tuple[str, str]:
-    """``agent:config`` → (agent, config path); ValueError naming the text otherwise."""
-    agent, sep, config = text.partition(":")
-    if not sep or not agent or not config:
-        raise ValueError(f"run {text!r} is not 'agent:episode_config.yaml'")
+def parse_run(text: str) -> tuple[str, str, dict]:
+    """``agent:config[:key=value,...]`` → (agent, config path, {dotted key: value}); the values
+    are read as YAML. ValueError naming the text otherwise."""
+    parts = text.split(":", 2)
+    if len(parts) < 2 or not all(parts):
+        raise ValueError(f"run {text!r} is not 'agent:episode_config.yaml[:key=value,...]'")
+    agent, config, items = parts[0], parts[1], parts[2].split(",") if len(parts) == 3 else []
+    settings = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ValueError(f"run {text!r}: setting {item!r} is not key=value")
+        settings[key] = yaml.safe_load(value)
+    return agent, config, settings
+
+
+def with_settings(config, settings: dict):
+    """``config`` with each dotted key of ``settings`` (``policy.max_moved_objects``) set;
+    ValueError naming a key the config does not have."""
+    for key, value in settings.items():
+        *parents, name = key.split(".")
+        chain = [config]
+        for part in parents:
+            chain.append(getattr(chain[-1], part, None))
+        if not all(dataclasses.is_dataclass(c) for c in chain) or name not in {
+                f.name for f in dataclasses.fields(chain[-1])}:
+            raise ValueError(f"the episode config has no setting {key!r}")
+        value = dataclasses.replace(chain[-1], **{name: value})
+        for parent, part in zip(reversed(chain[:-1]), reversed(parents)):
+            value = dataclasses.replace(parent, **{part: value})
+        config = value
+    return config
+
+
+def run_config(run: str):
+    """The (agent, EpisodeConfig) of a run (:func:`parse_run`), with kinematic view moves."""
+    agent, path, settings = parse_run(run)
+    config = with_settings(load_episode_config(path), settings)
+    config.validate()
+    config.planner = dataclasses.replace(config.planner, kinematic_views=True)
     return agent, config
 
 
@@ -105,9 +142,7 @@ def scene_row(scene: Path, runs: list[str]) -> dict:
     hidden_class = load_scene(scene).objects[HIDDEN].class_name
     station = ShelfStation(config=StationConfig(label_mode="object"))
     for run in runs:
-        agent, config_path = parse_run(run)
-        config = load_episode_config(config_path)
-        config.planner = dataclasses.replace(config.planner, kinematic_views=True)
+        agent, config = run_config(run)
         final = {}
 
         def observer(step, belief, truth, final=final):
@@ -150,7 +185,8 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenes", required=True, help="a folder of handcrafted scene files")
     parser.add_argument("--runs", nargs="+", default=list(DEFAULT_RUNS),
-                        help="agent:episode_config.yaml, the first the reference")
+                        help="agent:episode_config.yaml[:key=value,...] (dotted keys, "
+                             "policy.max_moved_objects=0), the first the reference")
     parser.add_argument("--out", required=True, help="the JSON file to write")
     parser.add_argument("--workers", type=int, default=1)
     args = parser.parse_args()
@@ -159,7 +195,7 @@ def main() -> int:
         raise SystemExit(f"hidden_object: no *.yaml scenes in {args.scenes}")
     try:
         for run in args.runs:
-            load_episode_config(parse_run(run)[1])
+            run_config(run)
     except (ValueError, MsdmError) as err:
         raise SystemExit(f"hidden_object: {err}") from None
     if args.workers > 1:

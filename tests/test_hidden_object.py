@@ -57,11 +57,23 @@ def test_a_truth_without_the_hidden_object_is_an_error():
         hidden.object_recall(_belief(np.full((4, 1, 2), 0.5), [0] * 4), truth)
 
 
-def test_a_run_is_an_agent_and_a_config():
-    assert hidden.parse_run("msdm:diagrams/episode.yaml") == ("msdm", "diagrams/episode.yaml")
-    for bad in ("msdm", ":diagrams/episode.yaml", "msdm:"):
-        with pytest.raises(ValueError, match="is not 'agent:episode_config.yaml'"):
+def test_a_run_is_an_agent_a_config_and_settings_changed_in_it(monkeypatch):
+    assert hidden.parse_run("msdm:diagrams/episode.yaml") == (
+        "msdm", "diagrams/episode.yaml", {})
+    for bad in ("msdm", ":diagrams/episode.yaml", "msdm:", "msdm:diagrams/episode.yaml:"):
+        with pytest.raises(ValueError, match="is not 'agent:episode_config.yaml"):
             hidden.parse_run(bad)
+    with pytest.raises(ValueError, match="setting 'gamma' is not key=value"):
+        hidden.parse_run("msdm:diagrams/episode.yaml:gamma")
+    monkeypatch.chdir(REPO)
+    agent, config = hidden.run_config(
+        "msdm:diagrams/episode.yaml:policy.max_moved_objects=0,policy.push_sampler.k=7")
+    assert agent == "msdm" and config.policy.max_moved_objects == 0
+    assert config.policy.push_sampler.k == 7 and config.planner.kinematic_views
+    assert hidden.run_config("msm:diagrams/episode.yaml")[1].policy.max_moved_objects == 1
+    for key in ("policy.no_such_setting", "policy.gamma.deeper", "nowhere.k"):
+        with pytest.raises(ValueError, match=f"no setting '{key}'"):
+            hidden.run_config(f"msdm:diagrams/episode.yaml:{key}=1")
 
 
 def test_the_summary_pairs_every_run_with_the_first():
