@@ -1,9 +1,6 @@
 """Do msdm's pushes find the object that the handcrafted scenes hide? Score each agent's final
 map on that object alone.
 
-    OMP_NUM_THREADS=1 python experiments/hidden_object.py --scenes experiments/scenes/handcrafted \\
-        --out experiments/hidden_object_hc.json --workers 2
-
 Every handcrafted scene hides object 0 (a small box or can) from every candidate view
 (``experiments/scenes/make_handcrafted.py``): only a push, or v_o's completion of occluded
 space, can put it in the map. For each scene and each *run* (an agent, an episode config and,
@@ -24,6 +21,36 @@ against the final ground truth (where the push left the object) on:
 
 The summary gives each run's means and, paired per scene against the first run (msm by
 default), the hidden object's recall differences with their bootstrap 95 % intervals.
+
+The agents on the 26 handcrafted scenes:
+
+    OMP_NUM_THREADS=1 python experiments/hidden_object.py --scenes experiments/scenes/handcrafted \\
+        --runs msm:diagrams/episode.yaml msdm:diagrams/episode.yaml \\
+        msdm:diagrams/episode_cautious_pushes.yaml \\
+        msdm:experiments/seeds/episode_cautious_k20.yaml vpp:diagrams/episode.yaml \\
+        --out experiments/hidden_object_hc.json --workers 2
+
+(5 min on 2 cores). The moved-object filter on and off, with the last push's rank (9 min; the
+cautious K = 20 scenario ``C=experiments/seeds/episode_cautious_k20.yaml``):
+
+    R=msm:diagrams/episode.yaml
+    for f in 1 0; do for r in 0 1 2 3 4; do
+        R="$R msdm:$C:policy.max_moved_objects=$f,policy.last_push_rank=$r"; done; done
+    python experiments/hidden_object.py --scenes experiments/scenes/handcrafted --runs $R \\
+        --out experiments/hidden_object_filter_hc.json --workers 2
+
+and, on the tuning scenes (``data/handcrafted_tuning``, 5 min) and on 40 handcrafted scenes no
+setting was chosen on (``data/handcrafted_check``, 3 min; both made by ``make_handcrafted.py``):
+
+    python experiments/hidden_object.py --scenes data/handcrafted_tuning --runs \\
+        msm:diagrams/episode.yaml msdm:$C msdm:$C:policy.max_moved_objects=0 \\
+        msdm:$C:policy.max_moved_objects=2 msdm:$C:policy.max_moved_objects=3 \\
+        msdm:$C:policy.moved_object_margin=0 \\
+        msdm:$C:policy.max_moved_objects=2,policy.moved_object_margin=0 \\
+        --out experiments/hidden_object_filter_tune.json --workers 2
+    python experiments/hidden_object.py --scenes data/handcrafted_check --runs \\
+        msm:diagrams/episode.yaml msdm:$C msdm:$C:policy.max_moved_objects=0 \\
+        --out experiments/hidden_object_filter_check.json --workers 2
 """
 
 import argparse
