@@ -16,7 +16,8 @@ against the final ground truth (where the push left the object) on:
   voxels and columns, for reference;
 * ``hidden_visible_pixels``: the pixels showing the hidden object, summed over every
   candidate view, in the scene as the episode left it (``run_episode(save_scene_to=...)``;
-  None when the object left the shelf): above 0, some view could have mapped it;
+  None when the object left the shelf): above 0, some view could have mapped it; and
+  ``hidden_pixels_taken``, those in the views the episode took after its last push;
 * ``occ_iou`` and the number of executed pushes, from the episode's record.
 
 The summary gives each run's means and, paired per scene against the first run (msm by
@@ -68,7 +69,6 @@ from msdm_drake.errors import MsdmError
 from msdm_drake.eval.episode import run_episode
 from msdm_drake.eval.paired import paired_difference
 from msdm_drake.eval.results import executed_pushes
-from msdm_drake.eval.scene_check import visible_pixels
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.ground_truth import GroundTruth, top_label, top_occupied
 from msdm_drake.scene.scene_file import load_scene
@@ -153,14 +153,24 @@ def run_config(run: str):
     return agent, config
 
 
-def hidden_visible_pixels(left: Path, hidden_class: str, station: ShelfStation) -> int | None:
-    """Pixels showing the hidden object over every candidate view in the scene file ``left``
-    (as an episode left it); None when its first object is no longer of ``hidden_class`` (the
-    hidden object left the shelf, and the file leaves it out)."""
+def hidden_pixels_per_view(left: Path, hidden_class: str,
+                           station: ShelfStation) -> np.ndarray | None:
+    """[candidate views] pixels showing the hidden object in the scene file ``left`` (as an
+    episode left it); None when its first object is no longer of ``hidden_class`` (the hidden
+    object left the shelf, and the file leaves it out)."""
     scene = load_scene(left, check_geometry=False)
     if not scene.objects or scene.objects[HIDDEN].class_name != hidden_class:
         return None
-    return int(visible_pixels(scene, station)[HIDDEN])
+    station.set_scene(scene)
+    return station.object_visible_pixels()[:, HIDDEN]
+
+
+def views_after_last_push(steps: list[dict]) -> list[int]:
+    """The candidate views an episode record's ``steps`` took after its last executed push
+    (all of them without one), the fallback views of aborted pushes included."""
+    pushes = executed_pushes(steps)
+    first = pushes[-1] + 1 if pushes else 0
+    return [s["view"] for s in steps[first:] if "view" in s]
 
 
 def scene_row(scene: Path, runs: list[str]) -> dict:
@@ -180,7 +190,10 @@ def scene_row(scene: Path, runs: list[str]) -> dict:
             left = Path(tmp) / "left.yaml"
             record = run_episode(scene, agent, BUDGET, SEED, config, save_scene_to=left,
                                  observer=observer)
-            final["hidden_visible_pixels"] = hidden_visible_pixels(left, hidden_class, station)
+            pixels = hidden_pixels_per_view(left, hidden_class, station)
+        taken = views_after_last_push(record["steps"])
+        final["hidden_visible_pixels"] = None if pixels is None else int(pixels.sum())
+        final["hidden_pixels_taken"] = None if pixels is None else int(pixels[taken].sum())
         final["occ_iou"] = record["final"]["occ_iou"]
         final["pushes"] = len(executed_pushes(record["steps"]))
         row[run] = final
@@ -198,6 +211,7 @@ def summary(rows: list[dict], runs: list[str]) -> dict:
         entry["hidden_found"] = int(np.sum(scores["hidden_occ_recall"] >= 0.5))
         pixels = [r[run]["hidden_visible_pixels"] for r in rows]
         entry["hidden_in_view"] = sum(1 for n in pixels if n)
+        entry["hidden_seen"] = sum(1 for r in rows if r[run]["hidden_pixels_taken"])
         entry["hidden_left_shelf"] = sum(1 for n in pixels if n is None)
         if run != reference:
             for m in ("hidden_occ_recall", "hidden_sem_recall", "occ_iou"):

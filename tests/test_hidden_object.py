@@ -76,11 +76,22 @@ def test_a_run_is_an_agent_a_config_and_settings_changed_in_it(monkeypatch):
             hidden.run_config(f"msdm:diagrams/episode.yaml:{key}=1")
 
 
+def test_the_views_that_count_are_those_after_the_last_executed_push():
+    steps = [{"action": "view", "view": 3}, {"action": "push", "push": {}},
+             {"action": "view", "view": 5},
+             {"action": "push", "failed_push": "no plan", "view": 7},  # its fallback view
+             {"action": "push", "push": {}, "failed_push": "aborted"},
+             {"action": "view", "view": 9}]
+    assert hidden.views_after_last_push(steps) == [5, 7, 9]
+    assert hidden.views_after_last_push(steps[:1] + steps[2:4]) == [3, 5, 7]
+
+
 def test_the_summary_pairs_every_run_with_the_first():
     def scores(recall, pushes, pixels):
         return {"hidden_occ_recall": recall, "hidden_occ_p": recall, "hidden_sem_recall": recall,
                 "others_occ_recall": 1.0, "others_sem_recall": 1.0, "occ_iou": 0.8,
-                "pushes": pushes, "hidden_visible_pixels": pixels}
+                "pushes": pushes, "hidden_visible_pixels": pixels,
+                "hidden_pixels_taken": pixels and pixels // 2}
 
     rows = [{"scene": "a", "msm": scores(0.0, 0, 0), "msdm": scores(0.8, 1, 120)},
             {"scene": "b", "msm": scores(0.2, 0, 0), "msdm": scores(0.2, 0, None)}]
@@ -89,6 +100,7 @@ def test_the_summary_pairs_every_run_with_the_first():
     assert out["msdm"]["episodes_with_push"] == 1
     assert (out["msdm"]["hidden_in_view"], out["msdm"]["hidden_left_shelf"]) == (1, 1)
     assert (out["msm"]["hidden_in_view"], out["msm"]["hidden_left_shelf"]) == (0, 0)
+    assert (out["msdm"]["hidden_seen"], out["msm"]["hidden_seen"]) == (1, 0)
     diff = out["msdm"]["hidden_occ_recall_minus_reference"]
     assert diff["mean"] == pytest.approx(0.4) and (diff["better"], diff["ties"]) == (1, 1)
     assert "hidden_occ_recall_minus_reference" not in out["msm"]
@@ -106,7 +118,7 @@ def test_msm_on_a_handcrafted_scene_neither_sees_nor_maps_the_object_no_view_sho
     assert hidden.main() == 0
     row = json.loads(out.read_text())["rows"][0]["msm:diagrams/episode.yaml"]
     assert row["hidden_occ_recall"] < 0.5 < row["others_occ_recall"]
-    assert row["pushes"] == 0 and row["hidden_visible_pixels"] == 0
+    assert row["pushes"] == 0 and row["hidden_visible_pixels"] == row["hidden_pixels_taken"] == 0
 
 
 def test_an_unreadable_run_config_is_named(tmp_path, monkeypatch):
