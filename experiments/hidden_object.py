@@ -56,7 +56,6 @@ setting was chosen on (``data/handcrafted_check``, 3 min; both made by ``make_ha
 
 import argparse
 import dataclasses
-import json
 import sys
 import tempfile
 from concurrent.futures import ProcessPoolExecutor
@@ -68,7 +67,7 @@ import yaml
 from msdm_drake.errors import MsdmError
 from msdm_drake.eval.episode import run_episode
 from msdm_drake.eval.paired import paired_difference
-from msdm_drake.eval.results import executed_pushes
+from msdm_drake.eval.results import executed_pushes, write_json_atomic
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.ground_truth import GroundTruth, top_label, top_occupied
 from msdm_drake.scene.scene_file import load_scene
@@ -246,9 +245,12 @@ def main() -> int:
         rows = [scene_row(scene, args.runs) for scene in scenes]
     out = {"scenes": args.scenes, "runs": args.runs, "summary": summary(rows, args.runs),
            "rows": rows}
-    Path(args.out).write_text(json.dumps(out, indent=1) + "\n")
-    json.dump(out["summary"], sys.stdout, indent=1)
-    print()
+    write_json_atomic(args.out, out)
+    for run in args.runs:
+        entry = out["summary"][run]
+        print(f"{run}: occupancy IoU {entry['occ_iou']:.4f}, episodes with a push "
+              f"{entry['episodes_with_push']}, hidden object in view {entry['hidden_in_view']}, "
+              f"seen {entry['hidden_seen']}, its voxels held {entry['hidden_occ_recall']:.3f}")
     return 0
 
 
