@@ -21,7 +21,9 @@ against the final ground truth (where the push left the object) on:
 * ``occ_iou`` and the number of executed pushes, from the episode's record.
 
 The summary gives each run's means and, paired per scene against the first run (msm by
-default), the hidden object's recall differences with their bootstrap 95 % intervals.
+default), the hidden object's recall differences with their bootstrap 95 % intervals; an
+episode that pushed the hidden object off the shelf has no hidden-object scores (null) and is
+left out of those means and pairs.
 
 The agents on the 26 handcrafted scenes:
 
@@ -85,24 +87,21 @@ _METRICS = ("hidden_occ_recall", "hidden_occ_p", "hidden_sem_recall", "others_oc
 
 
 def object_recall(belief: Belief, truth: GroundTruth, hidden: int = HIDDEN) -> dict[str, float]:
-    """The hidden object's and the other objects' recall in ``belief`` (module docstring).
-
-    Raises ValueError when ``truth`` holds no voxel of object ``hidden``.
-    """
+    """The hidden object's and the other objects' recall in ``belief`` (module docstring);
+    the hidden object's are NaN when ``truth`` holds no voxel of it (it left the shelf)."""
     p = belief.p_occupied()
     mine = truth.objects == hidden
-    if not mine.any():
-        raise ValueError(f"the ground truth holds no voxel of object {hidden}")
     others = truth.occupancy & ~mine
     top = top_occupied(truth.occupancy)
     top_object = top_label(truth.objects, top, -1)
     sem_hit = belief.sem_argmax() == truth.semantic
     hidden_cols, other_cols = top_object == hidden, top_object >= 0
     other_cols &= ~hidden_cols
+    nan = float("nan")
     return {
-        "hidden_occ_recall": float((p[mine] > 0.5).mean()),
-        "hidden_occ_p": float(p[mine].mean()),
-        "hidden_sem_recall": float(sem_hit[hidden_cols].mean()) if hidden_cols.any() else 0.0,
+        "hidden_occ_recall": float((p[mine] > 0.5).mean()) if mine.any() else nan,
+        "hidden_occ_p": float(p[mine].mean()) if mine.any() else nan,
+        "hidden_sem_recall": float(sem_hit[hidden_cols].mean()) if hidden_cols.any() else nan,
         "others_occ_recall": float((p[others] > 0.5).mean()) if others.any() else float("nan"),
         "others_sem_recall": float(sem_hit[other_cols].mean()) if other_cols.any()
         else float("nan"),
@@ -214,9 +213,11 @@ def summary(rows: list[dict], runs: list[str]) -> dict:
         entry["hidden_left_shelf"] = sum(1 for n in pixels if n is None)
         if run != reference:
             for m in ("hidden_occ_recall", "hidden_sem_recall", "occ_iou"):
+                both = [r for r in rows if np.isfinite(np.array(
+                    [r[run][m], r[reference][m]], dtype=float)).all()]
                 entry[f"{m}_minus_reference"] = paired_difference(
-                    {r["scene"]: r[run][m] for r in rows},
-                    {r["scene"]: r[reference][m] for r in rows}).to_dict()
+                    {r["scene"]: r[run][m] for r in both},
+                    {r["scene"]: r[reference][m] for r in both}).to_dict()
         out[run] = entry
     return out
 

@@ -50,11 +50,15 @@ def test_the_hidden_object_is_scored_apart_from_the_others():
     assert found["hidden_occ_recall"] == 1.0 and found["hidden_sem_recall"] == 1.0
 
 
-def test_a_truth_without_the_hidden_object_is_an_error():
+def test_a_hidden_object_that_left_the_shelf_has_no_scores():
     truth = _truth()
-    truth.objects[truth.objects == 0] = 2
-    with pytest.raises(ValueError, match="no voxel of object 0"):
-        hidden.object_recall(_belief(np.full((4, 1, 2), 0.5), [0] * 4), truth)
+    truth.objects[truth.objects == 0] = -1
+    truth.occupancy[0] = False
+    truth.semantic[0] = 0
+    scores = hidden.object_recall(_belief(np.full((4, 1, 2), 0.9), [0, 5, 5, 0]), truth)
+    assert all(np.isnan(scores[k]) for k in ("hidden_occ_recall", "hidden_occ_p",
+                                             "hidden_sem_recall"))
+    assert scores["others_occ_recall"] == 1.0
 
 
 def test_a_run_is_an_agent_a_config_and_settings_changed_in_it(monkeypatch):
@@ -93,16 +97,20 @@ def test_the_summary_pairs_every_run_with_the_first():
                 "pushes": pushes, "hidden_visible_pixels": pixels,
                 "hidden_pixels_taken": pixels and pixels // 2}
 
+    gone = {**scores(0.0, 1, None), "hidden_occ_recall": None, "hidden_sem_recall": None}
     rows = [{"scene": "a", "msm": scores(0.0, 0, 0), "msdm": scores(0.8, 1, 120)},
-            {"scene": "b", "msm": scores(0.2, 0, 0), "msdm": scores(0.2, 0, None)}]
+            {"scene": "b", "msm": scores(0.2, 0, 0), "msdm": scores(0.2, 0, 0)},
+            {"scene": "c", "msm": scores(0.1, 0, 0), "msdm": gone}]  # pushed off the shelf
     out = hidden.summary(rows, ["msm", "msdm"])
     assert out["msm"]["hidden_found"] == 0 and out["msdm"]["hidden_found"] == 1
-    assert out["msdm"]["episodes_with_push"] == 1
+    assert out["msdm"]["episodes_with_push"] == 2
     assert (out["msdm"]["hidden_in_view"], out["msdm"]["hidden_left_shelf"]) == (1, 1)
+    assert out["msdm"]["hidden_occ_recall"] == pytest.approx(0.5)  # scene c left out
     assert (out["msm"]["hidden_in_view"], out["msm"]["hidden_left_shelf"]) == (0, 0)
     assert (out["msdm"]["hidden_seen"], out["msm"]["hidden_seen"]) == (1, 0)
     diff = out["msdm"]["hidden_occ_recall_minus_reference"]
     assert diff["mean"] == pytest.approx(0.4) and (diff["better"], diff["ties"]) == (1, 1)
+    assert out["msdm"]["occ_iou_minus_reference"]["n"] == 3
     assert "hidden_occ_recall_minus_reference" not in out["msm"]
 
 
