@@ -5,8 +5,8 @@ Every handcrafted scene hides object 0 (a small box or can) from every candidate
 (``experiments/scenes/make_handcrafted.py``): only a push, or v_o's completion of occluded
 space, can put it in the map. For each scene and each *run* (an agent, an episode config and,
 optionally, settings changed in it: ``msdm:diagrams/episode.yaml:policy.max_moved_objects=0``;
-budget 10, seed 0, kinematic views, as ``msdm evaluate`` runs them) the final map is scored
-against the final ground truth (where the push left the object) on:
+budget 10, ``--seed`` 0 by default, kinematic views, as ``msdm evaluate`` runs them) the final
+map is scored against the final ground truth (where the push left the object) on:
 
 * ``hidden_occ_recall``: the share of the hidden object's voxels the map holds occupied
   (p_occ > 0.5), and ``hidden_occ_p``, their mean p_occ;
@@ -81,7 +81,7 @@ DEFAULT_RUNS = ("msm:diagrams/episode.yaml", "msdm:diagrams/episode.yaml",
                 "msdm:diagrams/episode_cautious_pushes.yaml", "vpp:diagrams/episode.yaml")
 #: The object every handcrafted scene hides (``handcrafted_candidate``).
 HIDDEN = 0
-BUDGET, SEED = 10, 0
+BUDGET = 10
 _METRICS = ("hidden_occ_recall", "hidden_occ_p", "hidden_sem_recall", "others_occ_recall",
             "others_sem_recall", "occ_iou", "pushes")
 
@@ -171,8 +171,8 @@ def views_after_last_push(steps: list[dict]) -> list[int]:
     return [s["view"] for s in steps[first:] if "view" in s]
 
 
-def scene_row(scene: Path, runs: list[str]) -> dict:
-    """Every run's hidden-object scores on ``scene``."""
+def scene_row(scene: Path, runs: list[str], seed: int = 0) -> dict:
+    """Every run's hidden-object scores on ``scene``, episodes at ``seed``."""
     row = {"scene": scene.stem}
     hidden_class = load_scene(scene).objects[HIDDEN].class_name
     station = ShelfStation(config=StationConfig(label_mode="object"))
@@ -186,7 +186,7 @@ def scene_row(scene: Path, runs: list[str]) -> dict:
 
         with tempfile.TemporaryDirectory(prefix="msdm_hidden_") as tmp:
             left = Path(tmp) / "left.yaml"
-            record = run_episode(scene, agent, BUDGET, SEED, config, save_scene_to=left,
+            record = run_episode(scene, agent, BUDGET, seed, config, save_scene_to=left,
                                  observer=observer)
             pixels = hidden_pixels_per_view(left, hidden_class, station)
         taken = views_after_last_push(record["steps"])
@@ -230,6 +230,7 @@ def main() -> int:
                              "policy.max_moved_objects=0), the first the reference")
     parser.add_argument("--out", required=True, help="the JSON file to write")
     parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--seed", type=int, default=0, help="every episode's seed")
     args = parser.parse_args()
     scenes = sorted(Path(args.scenes).glob("*.yaml"))
     if not scenes:
@@ -241,11 +242,12 @@ def main() -> int:
         raise SystemExit(f"hidden_object: {err}") from None
     if args.workers > 1:
         with ProcessPoolExecutor(args.workers) as pool:
-            rows = list(pool.map(scene_row, scenes, [args.runs] * len(scenes)))
+            rows = list(pool.map(scene_row, scenes, [args.runs] * len(scenes),
+                                 [args.seed] * len(scenes)))
     else:
-        rows = [scene_row(scene, args.runs) for scene in scenes]
-    out = {"scenes": args.scenes, "runs": args.runs, "summary": summary(rows, args.runs),
-           "rows": rows}
+        rows = [scene_row(scene, args.runs, args.seed) for scene in scenes]
+    out = {"scenes": args.scenes, "runs": args.runs, "seed": args.seed,
+           "summary": summary(rows, args.runs), "rows": rows}
     write_json_atomic(args.out, out)
     for run in args.runs:
         entry = out["summary"][run]
