@@ -68,7 +68,7 @@ import yaml
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.eval.episode import run_episode
-from msdm_drake.eval.paired import paired_difference
+from msdm_drake.eval.paired import paired_difference, scene_means
 from msdm_drake.eval.results import executed_pushes, write_json_atomic
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.ground_truth import GroundTruth, top_label, top_occupied
@@ -86,26 +86,25 @@ _METRICS = ("hidden_occ_recall", "hidden_occ_p", "hidden_sem_recall", "others_oc
             "others_sem_recall", "occ_iou", "pushes")
 
 
+def _mean(values: np.ndarray) -> float:
+    """The mean of ``values``, NaN when there are none."""
+    return float(values.mean()) if values.size else float("nan")
+
+
 def object_recall(belief: Belief, truth: GroundTruth, hidden: int = HIDDEN) -> dict[str, float]:
     """The hidden object's and the other objects' recall in ``belief`` (module docstring);
     the hidden object's are NaN when ``truth`` holds no voxel of it (it left the shelf)."""
     p = belief.p_occupied()
     mine = truth.objects == hidden
     others = truth.occupancy & ~mine
-    top = top_occupied(truth.occupancy)
-    top_object = top_label(truth.objects, top, -1)
+    top_object = top_label(truth.objects, top_occupied(truth.occupancy), -1)
     sem_hit = belief.sem_argmax() == truth.semantic
-    hidden_cols, other_cols = top_object == hidden, top_object >= 0
-    other_cols &= ~hidden_cols
-    nan = float("nan")
-    return {
-        "hidden_occ_recall": float((p[mine] > 0.5).mean()) if mine.any() else nan,
-        "hidden_occ_p": float(p[mine].mean()) if mine.any() else nan,
-        "hidden_sem_recall": float(sem_hit[hidden_cols].mean()) if hidden_cols.any() else nan,
-        "others_occ_recall": float((p[others] > 0.5).mean()) if others.any() else float("nan"),
-        "others_sem_recall": float(sem_hit[other_cols].mean()) if other_cols.any()
-        else float("nan"),
-    }
+    hidden_cols = top_object == hidden
+    other_cols = (top_object >= 0) & ~hidden_cols
+    return {"hidden_occ_recall": _mean(p[mine] > 0.5), "hidden_occ_p": _mean(p[mine]),
+            "hidden_sem_recall": _mean(sem_hit[hidden_cols]),
+            "others_occ_recall": _mean(p[others] > 0.5),
+            "others_sem_recall": _mean(sem_hit[other_cols])}
 
 
 def parse_run(text: str) -> tuple[str, str, dict]:
@@ -213,11 +212,9 @@ def summary(rows: list[dict], runs: list[str]) -> dict:
         entry["hidden_left_shelf"] = sum(1 for n in pixels if n is None)
         if run != reference:
             for m in ("hidden_occ_recall", "hidden_sem_recall", "occ_iou"):
-                both = [r for r in rows if np.isfinite(np.array(
-                    [r[run][m], r[reference][m]], dtype=float)).all()]
                 entry[f"{m}_minus_reference"] = paired_difference(
-                    {r["scene"]: r[run][m] for r in both},
-                    {r["scene"]: r[reference][m] for r in both}).to_dict()
+                    scene_means(rows, lambda r, m=m: r[run][m]),
+                    scene_means(rows, lambda r, m=m: r[reference][m])).to_dict()
         out[run] = entry
     return out
 

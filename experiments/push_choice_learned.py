@@ -26,7 +26,6 @@ best in hindsight, over the scenes with a push.
 """
 
 import argparse
-import json
 import sys
 from pathlib import Path
 

@@ -97,7 +97,8 @@ def test_the_summary_pairs_every_run_with_the_first():
                 "pushes": pushes, "hidden_visible_pixels": pixels,
                 "hidden_pixels_taken": pixels and pixels // 2}
 
-    gone = {**scores(0.0, 1, None), "hidden_occ_recall": None, "hidden_sem_recall": None}
+    nan = float("nan")  # what object_recall gives when the object left the shelf
+    gone = {**scores(0.0, 1, None), "hidden_occ_recall": nan, "hidden_sem_recall": nan}
     rows = [{"scene": "a", "msm": scores(0.0, 0, 0), "msdm": scores(0.8, 1, 120)},
             {"scene": "b", "msm": scores(0.2, 0, 0), "msdm": scores(0.2, 0, 0)},
             {"scene": "c", "msm": scores(0.1, 0, 0), "msdm": gone}]  # pushed off the shelf
