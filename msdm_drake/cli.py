@@ -14,6 +14,7 @@ import sys
 from msdm_drake.allocator import keep_freed_memory
 from msdm_drake.config_files import MAX_SEED
 from msdm_drake.errors import MsdmError
+from msdm_drake.files import check_output_file, check_output_folder, describe_os_error
 
 
 class _Parser(argparse.ArgumentParser):
@@ -58,6 +59,7 @@ def _scene_sample(args) -> None:
     from msdm_drake.scene.scene_file import save_scene
     from msdm_drake.scene.settle import sample_settled_scene
 
+    check_output_file(args.out, "scene file")
     result = sample_settled_scene(args.kind, args.seed, args.objects)
     save_scene(result.scene, args.out)
     for removed in result.removed:
@@ -110,6 +112,7 @@ def _views(args) -> None:
 def _generate_maps(args) -> None:
     from msdm_drake.data.generate_maps import MapGenerationJob, generate_maps
 
+    check_output_folder(args.out, "map dataset")
     kinds = {} if args.kinds is None else {
         "kinds": tuple(k.strip() for k in args.kinds.split(",") if k.strip())}
     out = generate_maps(MapGenerationJob(out=args.out, scenes=args.scenes, seed=args.seed,
@@ -143,6 +146,7 @@ def _training_config(path, defaults):
 def _train_completion(args) -> None:
     from msdm_drake.learning.train_completion import CompletionTrainConfig, train_completion
 
+    check_output_file(args.out, "weights file")
     config = _training_config(args.config, CompletionTrainConfig())
     config.data_dir = args.data
     config.out_file = args.out
@@ -157,6 +161,7 @@ def _train_completion(args) -> None:
 def _generate_pushes(args) -> None:
     from msdm_drake.data.generate_pushes import PushGenerationJob, generate_pushes
 
+    check_output_folder(args.out, "push dataset")
     result = generate_pushes(PushGenerationJob(
         out=args.out, scenes=args.scenes, seed=args.seed, voxel_size=args.voxel,
         workers=args.workers, views_before=args.views_before, objects=args.objects))
@@ -169,6 +174,7 @@ def _train_push(args) -> None:
 
     from msdm_drake.learning.train_push import PushTrainConfig, train_push
 
+    check_output_file(args.out, "weights file")
     config = _training_config(args.config, PushTrainConfig())
     config.data_dir = args.data
     config.out_file = args.out
@@ -227,6 +233,7 @@ def _push_execute(args) -> None:
     from msdm_drake.scene.scene_file import load_scene, save_scene
 
     scene = load_scene(args.scene)
+    check_output_file(args.out, "scene file")
     meshcat = None
     if args.meshcat:
         from msdm_drake.systems.scene_viewer import localhost_meshcat
@@ -356,6 +363,7 @@ def _diagram(args) -> None:
         render_graphviz,
     )
 
+    check_output_file(args.out, "picture")
     if output_format(args.out) != "dot":
         dot_executable()  # No Graphviz: fail before building anything.
     config = _episode_config(args)
@@ -376,6 +384,7 @@ def _evaluate(args) -> None:
     from msdm_drake.eval.batch_config import load_batch
 
     batch = load_batch(args.config, results=args.out)
+    check_output_file(batch.results, "results file")
     summary = run_batch(batch, workers=args.workers, backend=args.backend,
                         address=args.address, resume=args.resume,
                         retry_failed=args.retry_failed, rerun_changed=args.rerun_changed,
@@ -395,6 +404,7 @@ def _evaluate(args) -> None:
 def _report(args) -> None:
     from msdm_drake.eval.report import make_report
 
+    check_output_folder(args.out, "report")
     result = make_report(args.results, args.out)
     missed = [g for g in result["targets"] if g["status"] == "MISSED"]
     print(f"{args.out}/report.md: {result['records']} records, {result['failed']} failed, "
@@ -421,6 +431,8 @@ def _bench(args) -> None:
     from msdm_drake.eval.bench import BenchConfig, run_bench
     from msdm_drake.eval.bench_report import write_bench
 
+    if args.out:
+        check_output_folder(args.out, "bench results")
     config = BenchConfig(voxel_sizes=args.voxel, view_counts=args.views, device=args.device,
                          repeats=args.repeats, episode_budget=args.episode_budget)
     config.headline_voxel = 0.01 if 0.01 in config.voxel_sizes else config.voxel_sizes[0]
@@ -631,7 +643,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"msdm: error: {' '.join(str(e).splitlines())}", file=sys.stderr)  # One line.
         return 2
     except OSError as e:  # A file or folder the command could not read or write.
-        print(f"msdm: error: {e}", file=sys.stderr)
+        print(f"msdm: error: {describe_os_error(e)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("msdm: interrupted", file=sys.stderr)

@@ -7,6 +7,8 @@ z_C = 1, the parameter t of the first intersection is exactly Drake's depth alon
 from __future__ import annotations
 
 import numpy as np
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from msdm_drake.scene.observation import Observation
@@ -67,3 +69,18 @@ def observation(
     X_SC = look_at(eye_S, target_S)
     depth, label = render_boxes(K, X_SC, width, height, boxes, board)
     return Observation(depth=depth, label=label, K=K, X_WC=X_WS.multiply(X_SC), X_WS=X_WS)
+
+
+def junk_depth_images(height: int, width: int) -> st.SearchStrategy[np.ndarray]:
+    """float32 depth images mixing plausible depths (m) with NaN, +-inf, +-0 and extreme
+    magnitudes. The constants are float32 values, so that every allowed hypothesis version
+    accepts them for a float32 array."""
+    constants = [float(np.float32(v)) for v in
+                 (np.nan, np.inf, -np.inf, 0.0, -0.0, 1e30, -1e30, 1e-30)]
+    return hnp.arrays(np.float32, (height, width), elements=st.one_of(
+        st.floats(-2.0, 3.0, width=32), st.sampled_from(constants)))
+
+
+def junk_label_images(height: int, width: int) -> st.SearchStrategy[np.ndarray]:
+    """int16 label images of any value."""
+    return hnp.arrays(np.int16, (height, width), elements=st.integers(-32768, 32767))

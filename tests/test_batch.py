@@ -27,7 +27,7 @@ from msdm_drake.eval.batch import (
 )
 from msdm_drake.eval.batch_config import load_batch
 from msdm_drake.eval.episode import run_episode
-from msdm_drake.eval.results import ResultsWriter, read_results, record_key, repair
+from msdm_drake.eval.results import ResultsWriter, TailRepair, read_results, record_key
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.grid import VoxelGrid
@@ -253,10 +253,100 @@ def test_appends_are_whole_lines_and_a_torn_tail_is_cut(tmp_path):
     assert read_results(path).bad_lines == [4]
     assert read_results(path).records[0]["v"] is None  # Strict JSON: no NaN.
     with ResultsWriter(path) as w:
-        assert w.repaired_bytes == len(b'{"scene": "c", "agent": "x", "bud')
+        assert w.tail.cut_bytes == len(b'{"scene": "c", "agent": "x", "bud')
+        assert not w.tail.newline_added
         w.append([{"scene": "c", "agent": "x", "budget": 1, "seed": 0}])
     assert len(read_results(path).records) == 4 and not read_results(path).bad_lines
-    assert repair(path) == 0
+    with ResultsWriter(path) as w:
+        assert w.tail == TailRepair()
+
+
+def test_a_complete_last_record_without_its_newline_is_kept(tmp_path):
+    path = tmp_path / "r.jsonl"
+    path.write_text('{"scene":"a","agent":"x","budget":1,"seed":0}\n'
+                    '{"scene":"b","agent":"x","budget":1,"seed":0}')
+    with ResultsWriter(path) as w:
+        assert w.tail == TailRepair(newline_added=True)
+        w.append([{"scene": "c", "agent": "x", "budget": 1, "seed": 0}])
+    assert [r["scene"] for r in read_results(path).records] == ["a", "b", "c"]
+    assert path.read_bytes().endswith(b"}\n")
+
+
+def test_the_lock_is_on_the_file_so_every_name_of_it_is_refused(tmp_path):
+    path = tmp_path / "r.jsonl"
+    path.write_text('{"scene":"a","agent":"x","budget":1,"seed":0}\n')
+    (tmp_path / "alias.jsonl").symlink_to(path)
+    os.link(path, tmp_path / "hard.jsonl")
+    (tmp_path / "sub").mkdir()
+    with ResultsWriter(path):
+        for other in ("alias.jsonl", "hard.jsonl", "sub/../r.jsonl"):
+            with pytest.raises(MsdmError, match="another process is writing"):
+                ResultsWriter(tmp_path / other).open()
+
+
+def test_a_writer_refused_before_writing_leaves_no_empty_file(tmp_path):
+    path = tmp_path / "new.jsonl"
+    with ResultsWriter(path):
+        assert path.exists()
+    assert not path.exists()
+
+
+def _evaluate(*args) -> int:
+    return main(["evaluate", *map(str, args), "--no-progress"])
+
+
+def test_cli_resume_keeps_a_newline_less_record_and_reruns_a_torn_one(tmp_path, assets,
+                                                                      capsys):
+    config = _config(tmp_path, assets, budgets="[1]", repeats=2)
+    results = tmp_path / "results.jsonl"
+    assert _evaluate("--config", config) == 0
+    full = results.read_bytes()
+    capsys.readouterr()
+    results.write_bytes(full[:-1])  # Only the final newline removed (an editor, head -c).
+    assert _evaluate("--config", config, "--resume") == 0
+    out, err = capsys.readouterr()
+    assert "0 runs, 0 records written; 4 records were already there" in out
+    assert "kept it and added the newline" in err
+    assert results.read_bytes() == full  # Every record kept, the newline back.
+    last = full[:-1].rsplit(b"\n", 1)[1]
+    results.write_bytes(full[:-1 - len(last) // 2])  # The last line cut in half.
+    assert _evaluate("--config", config, "--resume") == 0
+    out, err = capsys.readouterr()
+    assert "1 runs, 1 records written; 3 records were already there" in out
+    assert "cut a torn last line" in err and "its episode runs again" in err
+    records = read_results(results).records
+    keys = [record_key(r) for r in records]
+    assert len(keys) == len(set(keys)) == 4 and not read_results(results).bad_lines
+    assert untimed_steps(records[-1]["steps"]) == untimed_steps(json.loads(last)["steps"])
+
+
+def test_cli_a_second_writer_through_a_symlink_exits_2_with_one_line(tmp_path, assets):
+    config = _config(tmp_path, assets, budgets="[1]", repeats=3)
+    results = tmp_path / "results.jsonl"
+    alias = tmp_path / "alias.jsonl"
+    alias.symlink_to(results)
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    first = subprocess.Popen([sys.executable, "-m", "msdm_drake.cli", "evaluate", "--config",
+                              str(config), "--no-progress"], env=env, cwd=tmp_path,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 240
+        while not results.exists() and first.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert first.poll() is None, first.communicate()[1][-2000:]
+        second = subprocess.run([sys.executable, "-m", "msdm_drake.cli", "evaluate",
+                                 "--config", str(config), "--out", str(alias), "--resume",
+                                 "--no-progress"], env=env, cwd=tmp_path, capture_output=True,
+                                text=True, timeout=240)
+        out, err = first.communicate(timeout=240)
+    finally:
+        if first.poll() is None:
+            first.kill()
+    assert first.returncode == 0, err[-2000:]
+    assert second.returncode == 2 and second.stderr.count("\n") == 1, second.stderr
+    assert "another process is writing this results file" in second.stderr
+    keys = [record_key(r) for r in read_results(results).records]
+    assert len(keys) == len(set(keys)) == 6
 
 
 # Batches.

@@ -1,10 +1,19 @@
 """The command line: scene sample / check / views, and one-line errors with exit status 2."""
 
+import errno
 import json
+import os
+import pickle
+import subprocess
 
 import pytest
+from console import console_script
 
 from msdm_drake.cli import main
+from msdm_drake.errors import MsdmError
+from msdm_drake.files import atomic_write, describe_os_error, write_text_atomic
+from msdm_drake.learning.weights import CARD_FORMAT, card_path, sha256_of
+from msdm_drake.scene.scene_file import Scene, SceneObject, save_scene
 
 
 def test_sample_then_check_json(tmp_path, capsys):
@@ -53,3 +62,92 @@ def test_an_unwritable_output_is_one_line_exit_2(tmp_path, capsys):
     assert main(["scene", "sample", "--seed", "1", "--out", str(out)]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "a_file" in err and "Traceback" not in err
+
+
+# Output paths are checked before any work, and a failed write leaves nothing behind.
+
+
+def _no_work(monkeypatch, target: str) -> None:
+    def refuse(*args, **kwargs):
+        raise AssertionError(f"{target} ran before the output path was checked")
+
+    monkeypatch.setattr(target, refuse)
+
+
+def test_save_scene_into_a_file_fails_before_the_episode(tmp_path, capsys, monkeypatch):
+    _no_work(monkeypatch, "msdm_drake.eval.episode.build_episode_diagram")
+    scene = tmp_path / "scene.yaml"
+    save_scene(Scene((SceneObject("master_chef_can", (0.0, 0.14, 0.0)),), "can"), scene)
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    assert main(["run", "--scene", str(scene), "--agent", "random", "--budget", "1", "--seed",
+                 "0", "--save-scene", str(blocker / "after.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "a_file is a file, not a folder" in err
+
+
+@pytest.mark.parametrize("argv, target", [
+    (["scene", "sample", "--seed", "1", "--out", "{folder}"],
+     "msdm_drake.scene.settle.sample_settled_scene"),
+    (["report", "{results}", "--out", "{file}"], "msdm_drake.eval.report.make_report"),
+    (["generate", "maps", "--scenes", "1", "--out", "{file}"],
+     "msdm_drake.data.generate_maps.generate_maps"),
+    (["train", "completion", "--data", "{folder}", "--out", "{folder}"],
+     "msdm_drake.learning.train_completion.train_completion"),
+])
+def test_every_output_path_is_checked_first_and_nothing_is_left(tmp_path, capsys, monkeypatch,
+                                                                argv, target):
+    _no_work(monkeypatch, target)
+    folder = tmp_path / "existing_folder"
+    folder.mkdir()
+    file = tmp_path / "C.log"
+    file.write_text("a file\n")
+    results = tmp_path / "r.jsonl"
+    results.write_text("")
+    values = {"folder": folder, "file": file, "results": results}
+    assert main([a.format(**values) for a in argv]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err and "Errno" not in err, err
+    assert ("is a folder; expected a file path" in err or "is a file; expected a folder" in err)
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["C.log", "existing_folder",
+                                                           "r.jsonl"]
+
+
+def test_a_failed_write_leaves_no_temporary_file(tmp_path):
+    target = tmp_path / "out.txt"
+    target.write_text("old")
+    with pytest.raises(RuntimeError), atomic_write(target) as f:
+        f.write("half of the new content")
+        raise RuntimeError("disk full")
+    assert target.read_text() == "old" and [p.name for p in tmp_path.iterdir()] == ["out.txt"]
+    with pytest.raises(MsdmError, match="is a folder"):
+        write_text_atomic(tmp_path, "x")
+    assert [p.name for p in tmp_path.iterdir()] == ["out.txt"]
+
+
+def test_os_errors_name_the_path_and_what_was_expected():
+    message = describe_os_error(FileExistsError(errno.EEXIST, "File exists", "C.log"))
+    assert message == "C.log: exists and is not a folder"
+
+
+# A weights file this package did not write: one line, and no advice to unpickle it.
+
+
+def test_a_foreign_weights_file_is_one_line_that_says_what_to_do(tmp_path):
+    weights = tmp_path / "foreign.pt"
+    with open(weights, "wb") as f:
+        pickle.dump({"model": "not ours"}, f, protocol=5)  # torch warns on protocol 5
+    card_path(weights).write_text(json.dumps({"format": CARD_FORMAT, "weights_file": weights.name,
+                                              "sha256": sha256_of(weights)}))
+    scene = tmp_path / "scene.yaml"
+    save_scene(Scene((SceneObject("master_chef_can", (0.0, 0.14, 0.0)),), "can"), scene)
+    scenario = tmp_path / "episode.yaml"
+    scenario.write_text(f"voxel_size: 0.02\ncompletion_weights: {weights}\n")
+    result = subprocess.run([console_script(), "run", "--scene", str(scene), "--agent", "msm",
+                             "--budget", "1", "--seed", "0", "--config", str(scenario)],
+                            capture_output=True, text=True, timeout=240, cwd=tmp_path,
+                            env={**os.environ, "OMP_NUM_THREADS": "1"})
+    assert result.returncode == 2 and result.stderr.count("\n") == 1, result.stderr
+    assert "foreign.pt is not a weights file msdm_drake wrote" in result.stderr
+    assert "msdm train" in result.stderr and "models/" in result.stderr
+    assert "weights_only" not in result.stderr and "Warning" not in result.stderr

@@ -307,7 +307,7 @@ def test_refuses_corrupt_file_even_with_matching_card(saved):
     card = json.loads(card_path(saved).read_text())
     card["sha256"] = hashlib.sha256(saved.read_bytes()).hexdigest()
     card_path(saved).write_text(json.dumps(card))
-    with pytest.raises(MsdmError, match="m.pt is corrupt"):
+    with pytest.raises(MsdmError, match="m.pt is not a weights file msdm_drake wrote"):
         CompletionModel.load(saved)
 
 

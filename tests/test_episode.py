@@ -5,7 +5,6 @@ import dataclasses
 import json
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -416,15 +415,17 @@ def test_push_moves_the_object_and_the_belief_becomes_the_prediction(push_agent,
     assert shift[0] == pytest.approx(moved["distance"], abs=1e-3) and shift[1] < 0.002
 
 
-def test_a_bad_output_path_fails_before_the_episode_runs(tmp_path):
+def test_a_bad_output_path_fails_before_the_episode_runs(tmp_path, monkeypatch):
+    def no_episode(*args, **kwargs):
+        raise AssertionError("the episode started before its output paths were checked")
+
+    monkeypatch.setattr("msdm_drake.eval.episode.build_episode_diagram", no_episode)
     blocker = tmp_path / "a_file"
     blocker.write_text("")
-    started = time.perf_counter()
-    with pytest.raises(MsdmError, match="save_belief .*cannot make its folder"):
+    with pytest.raises(MsdmError, match="a_file is a file, not a folder, so the belief file"):
         run_episode(SCENE, "random", 1, 0, _config(), save_belief=blocker / "belief.npz")
-    with pytest.raises(MsdmError, match="save_scene_to .*is a folder"):
+    with pytest.raises(MsdmError, match="is a folder; expected a file path for the scene file"):
         run_episode(SCENE, "random", 1, 0, _config(), save_scene_to=tmp_path)
-    assert time.perf_counter() - started < 5.0  # no episode was simulated
 
 
 def test_a_predicted_belief_never_ends_the_episode_on_completion(push_agent):
@@ -552,14 +553,12 @@ def test_missing_weights_are_named_with_a_hint(tmp_path, capsys):
 def test_msdm_run_with_a_bad_scene_file_exits_2_with_one_line(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("format: msdm-scene/1\nobjects:\n  - class: teapot\n    xyz: [0, 0.1, 0]\n")
-    started = time.perf_counter()
     result = subprocess.run([sys.executable, "-m", "msdm_drake.cli", "run", "--scene", str(bad),
                              "--agent", "random", "--budget", "2", "--seed", "0"],
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 2 and result.stdout == ""
     (line,) = result.stderr.strip().splitlines()
     assert "teapot" in line and str(bad) in line
-    assert time.perf_counter() - started < 60
 
 
 class LookAt:

@@ -25,11 +25,11 @@ import numpy as np
 import pytest
 import torch
 import yaml
+from console import console_script
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from hypothesis.extra import numpy as hnp
 from pydrake.math import RigidTransform
-from synthetic_depth import intrinsics, look_at
+from synthetic_depth import intrinsics, junk_depth_images, junk_label_images, look_at
 
 from msdm_drake.cli import main
 from msdm_drake.errors import MsdmError
@@ -426,7 +426,7 @@ def test_generated_bad_training_configs(tmp_path, tally, trainer, config):
 def test_the_console_script_exits_2_with_one_line(tmp_path, tally, args, content):
     path = _write(tmp_path / "bad.yaml", content)
     tally["console script", "tried"] += 1
-    result = subprocess.run(["msdm", *args, str(path)], capture_output=True, text=True,
+    result = subprocess.run([console_script(), *args, str(path)], capture_output=True, text=True,
                             timeout=120, cwd=tmp_path, check=False,
                             env={**os.environ, "OMP_NUM_THREADS": "1"})
     assert result.returncode == 2, result.stderr
@@ -443,10 +443,8 @@ def v_o():
 
 
 H, W = 24, 32
-_JUNK_DEPTH = hnp.arrays(np.float32, (H, W), elements=st.one_of(
-    st.floats(-2.0, 3.0, width=32),
-    st.sampled_from([np.nan, np.inf, -np.inf, 0.0, -0.0, 1e30, -1e30, 1e-30])))
-_JUNK_LABEL = hnp.arrays(np.int16, (H, W), elements=st.integers(-32768, 32767))
+_JUNK_DEPTH = junk_depth_images(H, W)
+_JUNK_LABEL = junk_label_images(H, W)
 
 
 @settings(FUZZ, max_examples=25)
@@ -563,7 +561,7 @@ def _fix_card(path: Path) -> None:
 
 @pytest.mark.parametrize("case, expected", [
     ("truncated", "does not match the sha256"), ("corrupt", "is corrupt"),
-    ("code", "is corrupt or not a torch weights file"), ("wrong grid", "voxel size 0.04 m"),
+    ("code", "is not a weights file msdm_drake wrote"), ("wrong grid", "voxel size 0.04 m"),
     ("wrong kind", "holds a 'push' model"), ("wrong classes", "predicts 14 classes"),
     ("no card", "model card"),
 ])
@@ -585,7 +583,7 @@ def test_a_checkpoint_with_code_is_refused_and_not_run(tmp_path, weights):
     ckpt = tmp_path / "w.ckpt"
     torch.save({"version": 1, "model": _Payload(marker)}, ckpt)
     net = CompletionModel.create(GRID, base_channels=4, levels=1).net
-    with pytest.raises(MsdmError, match=r"w.ckpt is corrupt or not a torch weights file"):
+    with pytest.raises(MsdmError, match=r"w.ckpt is not a checkpoint msdm_drake wrote"):
         resume_checkpoint(ckpt, resume_fields={}, net=net,
                           optimizer=torch.optim.Adam(net.parameters()), what="completion")
     assert not marker.exists()

@@ -4,10 +4,9 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from hypothesis.extra import numpy as hnp
 from pydrake.common.yaml import yaml_load_typed
 from pydrake.math import RigidTransform, RollPitchYaw
-from synthetic_depth import intrinsics, look_at, observation
+from synthetic_depth import intrinsics, junk_depth_images, junk_label_images, look_at, observation
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
@@ -226,14 +225,8 @@ def test_bad_weights_evidence_and_images_raise():
 
 
 H, W = 24, 32
-_JUNK_DEPTH = hnp.arrays(
-    np.float32, (H, W),
-    elements=st.one_of(
-        st.floats(-2.0, 3.0, width=32),
-        st.sampled_from([np.nan, np.inf, -np.inf, 0.0, 1e30, -1e30, 1e-30]),
-    ),
-)
-_JUNK_LABEL = hnp.arrays(np.int16, (H, W), elements=st.integers(-32768, 32767))
+_JUNK_DEPTH = junk_depth_images(H, W)
+_JUNK_LABEL = junk_label_images(H, W)
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])

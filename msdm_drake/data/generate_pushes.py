@@ -42,7 +42,6 @@ from __future__ import annotations
 
 import json
 import multiprocessing
-import os
 import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
@@ -53,6 +52,7 @@ from tqdm import tqdm
 from msdm_drake.data.push_execution import ExecutionConfig, PushOutcome, execute_push
 from msdm_drake.data.scene_kinds import DEFAULT_KINDS, scene_kind
 from msdm_drake.errors import MsdmError
+from msdm_drake.files import write_text_atomic
 from msdm_drake.eval.results import write_json_atomic
 from msdm_drake.learning.map_dataset import check_generation
 from msdm_drake.learning.push_dataset import (
@@ -332,10 +332,8 @@ def generate_pushes(job: PushGenerationJob, progress: bool = True) -> dict:
             done.add(i)
         else:
             skipped[i] = skip
-            tmp = out / (SKIPPED_FILE + ".tmp")
-            tmp.write_text("".join(json.dumps(skipped[k]) + "\n" for k in sorted(skipped)),
-                           encoding="utf-8")
-            os.replace(tmp, out / SKIPPED_FILE)
+            write_text_atomic(out / SKIPPED_FILE,
+                              "".join(json.dumps(skipped[k]) + "\n" for k in sorted(skipped)))
         write_manifest()
 
     bar = tqdm(total=job.scenes, initial=job.scenes - len(todo), desc="pushes",

@@ -67,7 +67,6 @@ import os
 import shlex
 import signal
 import sys
-import tempfile
 import time
 import traceback
 from collections import deque
@@ -75,7 +74,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import yaml
 from tqdm import tqdm
 
 from msdm_drake.errors import MsdmError
@@ -152,20 +150,10 @@ def plan_tasks(batch: Batch, done: set[tuple] = frozenset()) -> list[EpisodeTask
 # Running one run (in whatever process).
 
 
-def _save_scene_atomic(scene, path: Path) -> None:
-    from msdm_drake.scene.scene_file import scene_to_dict
-
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    with os.fdopen(fd, "w", encoding="utf-8") as f:
-        f.write(yaml.safe_dump(scene_to_dict(scene), sort_keys=False, default_flow_style=None))
-    os.replace(tmp, path)
-
-
 def load_task_scene(ref: SceneRef, scene_cache: str | Path):
     """The :class:`~msdm_drake.scene.scene_file.Scene` of ``ref``, named ``ref.name``: the
     scene file, or the cached settled sample (sampled, settled and cached if new)."""
-    from msdm_drake.scene.scene_file import load_scene
+    from msdm_drake.scene.scene_file import load_scene, save_scene
 
     if ref.file is not None:
         return dataclasses.replace(load_scene(ref.file), name=ref.name)
@@ -174,7 +162,7 @@ def load_task_scene(ref: SceneRef, scene_cache: str | Path):
         from msdm_drake.scene.settle import sample_settled_scene
 
         result = sample_settled_scene(ref.kind, ref.seed, ref.objects)
-        _save_scene_atomic(dataclasses.replace(result.scene, name=ref.name), cache)
+        save_scene(dataclasses.replace(result.scene, name=ref.name), cache)
     # Always the cached (rounded) file, so that every run sees the same scene; it passed the
     # geometry checks when it was settled.
     return dataclasses.replace(load_scene(cache, check_geometry=False), name=ref.name)
@@ -614,9 +602,32 @@ def run_batch(batch: Batch, *, workers: int | None = None, backend: str = "local
     if rerun_changed and not resume:
         raise MsdmError("--rerun-changed needs --resume")
     path = batch.results
+    if dry_run:
+        return _plan(batch, read_results(path), resume, retry_failed, rerun_changed,
+                     dry_run=True)[0]
+    # Lock and repair the file before reading it, so that what the summary counts is what
+    # the file holds, and no other writer (through any name of the file) can interleave.
+    with ResultsWriter(path) as writer:
+        if writer.tail.newline_added:
+            print(f"msdm evaluate: {path} ended in a complete record without its final "
+                  f"newline; kept it and added the newline", file=sys.stderr)
+        if writer.tail.cut_bytes:
+            print(f"msdm evaluate: cut a torn last line ({writer.tail.cut_bytes} bytes, not a "
+                  f"complete record) off {path}; its episode runs again", file=sys.stderr)
+        summary, tasks, meta = _plan(batch, read_results(path), resume, retry_failed,
+                                     rerun_changed)
+        _run_tasks(batch, tasks, summary, meta, writer, workers, backend, address, progress,
+                   command)
+    return summary
+
+
+def _plan(batch: Batch, existing, resume: bool, retry_failed: bool, rerun_changed: bool,
+          dry_run: bool = False) -> tuple[BatchSummary, list[EpisodeTask], dict]:
+    """The summary to fill, the runs to do and the meta file's old content, from the records
+    the results file holds; refuses an existing file without ``resume`` (unless a
+    ``dry_run``) and a resume whose scenario or weights differ."""
+    path = batch.results
     meta_path = side_path(path, ".meta.json")
-    episode_config = json.loads(json.dumps(dataclasses.asdict(batch.episode_config)))
-    existing = read_results(path)
     if (existing.records or existing.bad_lines) and not resume and not dry_run:
         raise MsdmError(f"{path} already holds {len(existing.records)} records; pass --resume "
                         f"to continue it, or choose another results file (--out)")
@@ -626,15 +637,26 @@ def run_batch(batch: Batch, *, workers: int | None = None, backend: str = "local
             meta = json.loads(meta_path.read_text())
         except ValueError:
             meta = {}
-        _check_resume(meta, batch, episode_config, rerun_changed)
+        _check_resume(meta, batch, _episode_config_dict(batch), rerun_changed)
     done = finished_keys(current_records(existing.records, batch), retry_failed)
     tasks = plan_tasks(batch, done)
     summary = BatchSummary(str(path), len(tasks),
                            skipped_records=len(expected_keys(batch) & done))
-    if dry_run:
-        return summary
-    runner = make_backend(backend, workers, address)
+    return summary, tasks, meta
 
+
+def _episode_config_dict(batch: Batch) -> dict:
+    """The batch's episode config as plain JSON values (as the meta file holds it)."""
+    return json.loads(json.dumps(dataclasses.asdict(batch.episode_config)))
+
+
+def _run_tasks(batch: Batch, tasks: list[EpisodeTask], summary: BatchSummary, meta: dict,
+               writer: ResultsWriter, workers, backend, address, progress, command) -> None:
+    """Runs ``tasks``, appending each run's records through ``writer`` and keeping the meta
+    file up to date."""
+    path = batch.results
+    meta_path = side_path(path, ".meta.json")
+    runner = make_backend(backend, workers, address)
     started = time.perf_counter()
     session = {"command": command or shlex.join(["msdm", *sys.argv[1:]]),
                "started": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
@@ -643,7 +665,7 @@ def run_batch(batch: Batch, *, workers: int | None = None, backend: str = "local
                "planned_runs": len(tasks), "runs": 0, "failed_runs": 0, "wall_s": 0.0,
                "interrupted": False}
     meta = {"format": "msdm-batch-meta/1", **meta, "batch": batch.describe(),
-            "episode_config": episode_config,
+            "episode_config": _episode_config_dict(batch),
             "agents": {**meta.get("agents", {}), **_meta_agents(batch)}}
     meta["sessions"] = [*meta.get("sessions", []), session]
     last_meta = [0.0]
@@ -656,43 +678,38 @@ def run_batch(batch: Batch, *, workers: int | None = None, backend: str = "local
             write_json_atomic(meta_path, meta)
             last_meta[0] = now
 
-    with ResultsWriter(path) as writer:
-        if writer.repaired_bytes:
-            print(f"msdm evaluate: cut a torn last line ({writer.repaired_bytes} bytes) off "
-                  f"{path}", file=sys.stderr)
+    save_meta(force=True)
+    bar = tqdm(total=len(tasks), desc="evaluate", unit="run", disable=not progress,
+               dynamic_ncols=True, file=sys.stderr, smoothing=0.05)
+
+    def on_done(task: EpisodeTask, records: list[dict]) -> None:
+        writer.append(records)
+        summary.runs += 1
+        summary.records += len(records)
+        if any(failed(r) for r in records):
+            summary.failed_runs += 1
+            summary.failures.append(f"{task.label()}: {records[0].get('error')}")
+            if progress:
+                bar.write(f"episode failed: {task.label()}: {records[0].get('error')}",
+                          file=sys.stderr)
+        bar.update(1)
+        bar.set_postfix_str(f"{task.scene.name} {task.agent}"
+                            + (f", {summary.failed_runs} failed" if summary.failed_runs
+                               else ""), refresh=False)
+        save_meta()
+
+    try:
+        if tasks:
+            runner.run(tasks, on_done)
+    except KeyboardInterrupt:
+        summary.interrupted = True
+        print(f"\nmsdm evaluate: interrupted; {summary.runs} runs saved in {path}, "
+              f"continue with --resume", file=sys.stderr)
+        raise
+    finally:
+        bar.close()
+        summary.wall_s = time.perf_counter() - started
         save_meta(force=True)
-        bar = tqdm(total=len(tasks), desc="evaluate", unit="run", disable=not progress,
-                   dynamic_ncols=True, file=sys.stderr, smoothing=0.05)
-
-        def on_done(task: EpisodeTask, records: list[dict]) -> None:
-            writer.append(records)
-            summary.runs += 1
-            summary.records += len(records)
-            if any(failed(r) for r in records):
-                summary.failed_runs += 1
-                summary.failures.append(f"{task.label()}: {records[0].get('error')}")
-                if progress:
-                    bar.write(f"episode failed: {task.label()}: {records[0].get('error')}",
-                              file=sys.stderr)
-            bar.update(1)
-            bar.set_postfix_str(f"{task.scene.name} {task.agent}"
-                                + (f", {summary.failed_runs} failed" if summary.failed_runs
-                                   else ""), refresh=False)
-            save_meta()
-
-        try:
-            if tasks:
-                runner.run(tasks, on_done)
-        except KeyboardInterrupt:
-            summary.interrupted = True
-            print(f"\nmsdm evaluate: interrupted; {summary.runs} runs saved in {path}, "
-                  f"continue with --resume", file=sys.stderr)
-            raise
-        finally:
-            bar.close()
-            summary.wall_s = time.perf_counter() - started
-            save_meta(force=True)
-    return summary
 
 
 def expected_keys(batch: Batch) -> set[tuple]:

@@ -54,6 +54,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.files import atomic_write, check_output_file
 from msdm_drake.eval.results import executed_pushes
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.push_model import PushModel
@@ -244,19 +245,6 @@ def _step_entry(record: StepRecord, metrics: dict, moved: list[dict]) -> dict:
     return entry
 
 
-def _output_file(path: str | Path, what: str) -> Path:
-    """``path`` with its folder made, checked before an episode so that a bad output path
-    fails at once instead of after the episode, losing it."""
-    path = Path(path)
-    if path.is_dir():
-        raise MsdmError(f"{what} {path}: is a folder, expected a file name")
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise MsdmError(f"{what} {path}: cannot make its folder ({e.strerror})") from e
-    return path
-
-
 def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, seed: int,
                 config: EpisodeConfig | None = None, meshcat=None,
                 save_belief: str | Path | None = None,
@@ -285,9 +273,9 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     """
     started = time.perf_counter()
     if save_belief is not None:
-        save_belief = _output_file(save_belief, "save_belief")
+        save_belief = check_output_file(save_belief, "belief file (save_belief)")
     if save_scene_to is not None:
-        save_scene_to = _output_file(save_scene_to, "save_scene_to")
+        save_scene_to = check_output_file(save_scene_to, "scene file (save_scene_to)")
     config = dataclasses.replace(config or EpisodeConfig(), budget=int(budget))
     config.validate()
     if isinstance(scene, Scene):
@@ -362,8 +350,10 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     if final["stop"].startswith("error"):
         final["error"] = final["stop"]
     if save_belief is not None:
-        np.savez_compressed(save_belief, occ_alpha=belief.alpha, occ_beta=belief.beta,
-                            sem_alpha=belief.sem, gt_occ=truth.occupancy, gt_sem=truth.semantic)
+        with atomic_write(save_belief, "wb") as f:
+            np.savez_compressed(f, occ_alpha=belief.alpha, occ_beta=belief.beta,
+                                sem_alpha=belief.sem, gt_occ=truth.occupancy,
+                                gt_sem=truth.semantic)
     if save_scene_to is not None:
         save_scene(tracker.scene, save_scene_to)
     del simulator

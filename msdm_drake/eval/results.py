@@ -11,10 +11,13 @@ One line per finished episode: the record of DESIGN.md (``scene``, ``agent``, ``
   records derived from it) with a single ``write(2)`` on a descriptor opened ``O_APPEND``,
   then ``fsync``\\ s it: once it returns, the lines are on disk. A process killed at any point
   (``kill -9`` included) leaves at most one unfinished last line without its newline.
-* :meth:`ResultsWriter.open` (and so every batch start) first cuts such a torn tail off, so
-  appending never glues a new line onto a broken one.
-* Only one writer: the batch process holds an exclusive ``flock`` on ``RESULTS.lock`` while
-  it runs; a second ``msdm evaluate`` on the same file is refused.
+* :meth:`ResultsWriter.open` (and so every batch start) first repairs the last line: a
+  complete record that lost only its final newline (an editor, ``head -c``) is kept and the
+  newline added; a line that is not a complete record is torn and cut off, so appending never
+  glues a new line onto a broken one, and the episode it held runs again on ``--resume``.
+* Only one writer: the batch process holds an exclusive ``flock`` on the results file itself
+  while it runs, so a second ``msdm evaluate`` on the same file is refused through any of its
+  names (a symlink, a hard link, another relative path).
 * :func:`read_results` skips a torn or unreadable line (counted in ``bad_lines``);
   :func:`finished_keys` is what ``--resume`` skips. A key is written once: the batch runs only
   keys not yet in the file. The one exception is ``--retry-failed``, which re-runs the keys
@@ -24,6 +27,7 @@ One line per finished episode: the record of DESIGN.md (``scene``, ``agent``, ``
 
 from __future__ import annotations
 
+import contextlib
 import fcntl
 import json
 import math
@@ -32,6 +36,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.files import describe_os_error, write_text_atomic
 
 
 def record_key(record: dict) -> tuple[str, str, int, int]:
@@ -124,61 +129,88 @@ def finished_keys(records: list[dict], retry_failed: bool = False) -> set[tuple]
             if not (retry_failed and failed(r))}
 
 
-def repair(path: str | Path) -> int:
-    """Cuts a torn last line (no final newline) off the file; returns the bytes removed."""
-    path = Path(path)
-    if not path.exists():
-        return 0
-    with open(path, "r+b") as f:
-        size = f.seek(0, os.SEEK_END)
-        if size == 0:
-            return 0
-        f.seek(size - 1)
-        if f.read(1) == b"\n":
-            return 0
-        # Find the last newline, reading backwards in blocks.
-        end = size
-        keep = 0
-        while end > 0:
-            start = max(0, end - 65536)
-            f.seek(start)
-            block = f.read(end - start)
-            i = block.rfind(b"\n")
-            if i >= 0:
-                keep = start + i + 1
-                break
-            end = start
-        f.truncate(keep)
-        f.flush()
-        os.fsync(f.fileno())
-        return size - keep
+def _is_record(raw: bytes) -> bool:
+    """True if ``raw`` (one line, without its newline) is a complete JSON record."""
+    try:
+        record_key(json.loads(raw))
+    except (ValueError, KeyError, TypeError):
+        return False
+    return True
+
+
+@dataclass
+class TailRepair:
+    """What :func:`repair_tail` did to the end of a results file.
+
+    Attributes:
+        newline_added: the last line was a complete record without its final newline; the
+            newline was added and the record kept.
+        cut_bytes: bytes of a torn last line (one that is not a complete record) cut off.
+    """
+
+    newline_added: bool = False
+    cut_bytes: int = 0
+
+
+def repair_tail(fd: int) -> TailRepair:
+    """Ends the file open on ``fd`` (read-write) with a newline: a last line without one is
+    kept (newline added) if it is a complete record, else cut off as torn."""
+    size = os.fstat(fd).st_size
+    if size == 0 or os.pread(fd, 1, size - 1) == b"\n":
+        return TailRepair()
+    end, keep = size, 0  # Find the last newline, reading backwards in blocks.
+    while end > 0:
+        start = max(0, end - 65536)
+        i = os.pread(fd, end - start, start).rfind(b"\n")
+        if i >= 0:
+            keep = start + i + 1
+            break
+        end = start
+    if _is_record(os.pread(fd, size - keep, keep)):
+        os.lseek(fd, 0, os.SEEK_END)
+        os.write(fd, b"\n")
+        os.fsync(fd)
+        return TailRepair(newline_added=True)
+    os.ftruncate(fd, keep)
+    os.fsync(fd)
+    return TailRepair(cut_bytes=size - keep)
 
 
 class ResultsWriter:
     """The one writer of a results file (see the module docstring). Use as a context
-    manager: it takes the lock, repairs a torn tail and appends lines durably."""
+    manager: it takes the lock, repairs the tail and appends lines durably.
+
+    The lock is an exclusive ``flock`` on the results file itself, so every name of the file
+    (a symlink, a hard link, a relative path) is excluded, not only the path given.
+
+    Attributes:
+        tail: what opening did to the file's last line (:class:`TailRepair`).
+        created: the file did not exist before :meth:`open`.
+    """
 
     def __init__(self, path: str | Path):
         self.path = Path(path)
         self._fd: int | None = None
-        self._lock = None
-        self.repaired_bytes = 0
+        self.tail = TailRepair()
+        self.created = False
+        self._appended = False
 
     def open(self) -> ResultsWriter:
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        lock_path = self.path.with_name(self.path.name + ".lock")
-        self._lock = open(lock_path, "a+")
         try:
-            fcntl.flock(self._lock.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self.created = not self.path.exists()
+            fd = os.open(self.path, os.O_RDWR | os.O_APPEND | os.O_CREAT, 0o644)
+        except OSError as e:
+            raise MsdmError(f"cannot open the results file: {describe_os_error(e)}") from None
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            self._lock.close()
-            self._lock = None
+            os.close(fd)
             raise MsdmError(f"{self.path}: another process is writing this results file "
-                            f"(lock {lock_path.name} is held)") from None
-        created = not self.path.exists()
-        self.repaired_bytes = repair(self.path)
-        self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
-        if created:  # Make the new directory entry durable too.
+                            f"(it is locked)") from None
+        self._fd = fd
+        self.tail = repair_tail(fd)
+        if self.created:  # Make the new directory entry durable too.
             dir_fd = os.open(self.path.parent, os.O_RDONLY)
             try:
                 os.fsync(dir_fd)
@@ -198,15 +230,18 @@ class ResultsWriter:
             written = os.write(self._fd, view)
             view = view[written:]
         os.fsync(self._fd)
+        self._appended = True
 
     def close(self) -> None:
-        if self._fd is not None:
-            os.close(self._fd)
-            self._fd = None
-        if self._lock is not None:
-            fcntl.flock(self._lock.fileno(), fcntl.LOCK_UN)
-            self._lock.close()
-            self._lock = None
+        """Releases the lock. A file this writer created and never wrote to is removed, so a
+        batch refused before its first episode leaves no empty results file behind."""
+        if self._fd is None:
+            return
+        if self.created and not self._appended and os.fstat(self._fd).st_size == 0:
+            with contextlib.suppress(OSError):
+                os.unlink(self.path)
+        os.close(self._fd)  # Closing the descriptor releases its flock.
+        self._fd = None
 
     def __enter__(self) -> ResultsWriter:
         return self.open()
@@ -217,10 +252,4 @@ class ResultsWriter:
 
 def write_json_atomic(path: str | Path, data) -> None:
     """Writes ``data`` as indented JSON to ``path`` via a temporary file and a rename."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(json.dumps(_clean(data), indent=2, allow_nan=False) + "\n")
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    write_text_atomic(path, json.dumps(_clean(data), indent=2, allow_nan=False) + "\n")

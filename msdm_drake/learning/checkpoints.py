@@ -86,7 +86,7 @@ def resume_checkpoint(path: Path, *, resume_fields: dict, net: torch.nn.Module,
     """
     if not path.exists():
         return 0, [], 0.0
-    ck = safe_torch_load(path, "checkpoint")
+    ck = safe_torch_load(path, "checkpoint", "delete it to train from the start")
     if not isinstance(ck, dict) or ck.get("version") != _CHECKPOINT_VERSION:
         raise MsdmError(f"checkpoint {path} is not a version {_CHECKPOINT_VERSION} "
                         f"{what} checkpoint")

@@ -46,6 +46,7 @@ import torch
 from torch.utils.data import Dataset
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.files import atomic_write, write_text_atomic
 
 MAPS_FORMAT = "msdm-maps/1"
 MANIFEST_NAME = "manifest.json"
@@ -119,11 +120,7 @@ def write_manifest(directory: str | os.PathLike, *, voxel_size: float,
                 "num_views": int(num_views), "shards": [str(s) for s in shards]}
     if generation is not None:
         manifest["generation"] = json.loads(json.dumps(generation))
-    path = directory / MANIFEST_NAME
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(manifest, indent=2) + "\n")
-    os.replace(tmp, path)
-    return path
+    return write_text_atomic(directory / MANIFEST_NAME, json.dumps(manifest, indent=2) + "\n")
 
 
 def write_map_shard(path: str | os.PathLike, *, gt_occ: np.ndarray, gt_sem: np.ndarray,
@@ -163,12 +160,9 @@ def to_float16(a: np.ndarray) -> np.ndarray:
 
 
 def save_npz_atomic(path: Path, arrays: dict[str, np.ndarray]) -> Path:
-    """``np.savez_compressed`` to ``path.tmp``, then rename it to ``path``; return ``path``."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "wb") as f:
+    """``np.savez_compressed`` to ``path`` atomically; return ``path``."""
+    with atomic_write(path, "wb") as f:
         np.savez_compressed(f, **arrays)
-    os.replace(tmp, path)
     return path
 
 

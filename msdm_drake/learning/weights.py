@@ -23,6 +23,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -30,6 +31,7 @@ from pathlib import Path
 import torch
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.files import atomic_write, write_text_atomic
 
 WEIGHTS_FORMAT = "msdm-weights"
 WEIGHTS_FORMAT_VERSION = 1
@@ -62,23 +64,37 @@ def sha256_of(path: str | os.PathLike) -> str:
 
 def atomic_torch_save(obj: object, path: str | os.PathLike) -> None:
     """``torch.save`` to a temporary file beside ``path``, then rename it into place."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    torch.save(obj, tmp)
-    os.replace(tmp, path)
+    with atomic_write(path, "wb") as f:
+        torch.save(obj, f)
 
 
-def safe_torch_load(path: str | os.PathLike, what: str) -> object:
-    """``torch.load(weights_only=True)``; ``MsdmError`` naming ``what`` if unreadable."""
+#: What to do about a weights file that is not one of ours.
+SHIPPED_WEIGHTS_ADVICE = ("use the weights shipped in the package's models/ folder (restore "
+                          "them with `git checkout -- models/` in a checkout, or reinstall "
+                          "msdm_drake), or train your own with `msdm train`")
+
+
+def safe_torch_load(path: str | os.PathLike, what: str, advice: str = SHIPPED_WEIGHTS_ADVICE
+                    ) -> object:
+    """``torch.load(weights_only=True)`` of a file this package wrote.
+
+    torch's own warnings (e.g. about the pickle protocol) are silenced and its error text,
+    which suggests loading untrusted files with ``weights_only=False``, is not passed on.
+
+    Raises:
+        MsdmError: one line naming ``what`` and ``path``, saying it is not a file this package
+            wrote, and ``advice`` on what to do.
+    """
     path = Path(path)
     if not path.is_file():
         raise MsdmError(f"{what} {path} does not exist")
     try:
-        return torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as e:  # torch raises many kinds for truncated, corrupt or unsafe files
-        reason = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
-        raise MsdmError(f"{what} {path} is corrupt or not a torch weights file ({reason})") from e
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return torch.load(path, map_location="cpu", weights_only=True)
+    except Exception:  # torch raises many kinds for truncated, corrupt or unsafe files
+        raise MsdmError(f"{what} {path} is not a {what} msdm_drake wrote (it is corrupt, "
+                        f"truncated, or holds objects other than tensors); {advice}") from None
 
 
 def save_weights(path: str | os.PathLike, state_dict: dict, config: dict, card: dict) -> dict:
@@ -102,10 +118,7 @@ def save_weights(path: str | os.PathLike, state_dict: dict, config: dict, card: 
     )
     full_card = {**card, "format": CARD_FORMAT, "weights_file": path.name,
                  "sha256": sha256_of(path), "config": config}
-    out = card_path(path)
-    tmp = out.with_name(out.name + ".tmp")
-    tmp.write_text(json.dumps(full_card, indent=2, sort_keys=True) + "\n")
-    os.replace(tmp, out)
+    write_text_atomic(card_path(path), json.dumps(full_card, indent=2, sort_keys=True) + "\n")
     return full_card
 
 

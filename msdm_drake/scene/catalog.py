@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.files import write_text_atomic
 
 
 @dataclass(frozen=True)
@@ -194,7 +195,6 @@ class Catalog:
 def _with_normals(mesh: Path, cache: str | Path | None) -> Path:
     """``mesh`` itself if it has vertex normals, else a cached copy with normals."""
     import hashlib
-    import os
 
     import trimesh
 
@@ -210,10 +210,7 @@ def _with_normals(mesh: Path, cache: str | Path | None) -> Path:
             loaded = trimesh.load(mesh, force="mesh")
         except Exception as e:  # trimesh raises many types for a malformed file
             raise MsdmError(f"{mesh}: not a readable OBJ mesh ({e.__class__.__name__})") from None
-        out.parent.mkdir(parents=True, exist_ok=True)
-        tmp = out.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(trimesh.exchange.obj.export_obj(loaded, include_normals=True))
-        tmp.replace(out)
+        write_text_atomic(out, trimesh.exchange.obj.export_obj(loaded, include_normals=True))
     return out
 
 

@@ -28,6 +28,7 @@ from pydrake.math import RigidTransform, RollPitchYaw
 
 from msdm_drake.config_files import read_yaml_file
 from msdm_drake.errors import MsdmError
+from msdm_drake.files import write_text_atomic
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
 
 SCENE_FORMAT = "msdm-scene/1"
@@ -181,9 +182,5 @@ def load_scene(path: str | Path, catalog: Catalog = DEFAULT_CATALOG, check_geome
 
 def save_scene(scene: Scene, path: str | Path) -> None:
     """Writes a scene file atomically."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(yaml.safe_dump(scene_to_dict(scene), sort_keys=False,
-                                  default_flow_style=None), encoding="utf-8")
-    tmp.replace(path)
+    write_text_atomic(path, yaml.safe_dump(scene_to_dict(scene), sort_keys=False,
+                                           default_flow_style=None))

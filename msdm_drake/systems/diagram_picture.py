@@ -19,6 +19,7 @@ from pathlib import Path
 from pydrake.geometry import Meshcat
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.files import atomic_write, describe_os_error, write_text_atomic
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.planning.actions import Policy
 from msdm_drake.scene.scene_file import Scene
@@ -77,22 +78,20 @@ def render_graphviz(dot_source: str, out: str | Path) -> Path:
     out = Path(out)
     fmt = output_format(out)
     try:
-        out.parent.mkdir(parents=True, exist_ok=True)
         if fmt == "dot":
-            out.write_text(dot_source)
+            write_text_atomic(out, dot_source)
             return out
         dot = dot_executable()
-        tmp = out.with_name(f".{out.name}.tmp")
-        result = subprocess.run([dot, f"-T{fmt}", "-o", str(tmp)], input=dot_source.encode(),
+        result = subprocess.run([dot, f"-T{fmt}"], input=dot_source.encode(),
                                 capture_output=True, timeout=DOT_TIMEOUT, check=False)
         if result.returncode != 0:
-            tmp.unlink(missing_ok=True)
             lines = result.stderr.decode(errors="replace").strip().splitlines() or ["no output"]
             raise MsdmError(f"graphviz `dot -T{fmt}` failed (exit {result.returncode}): "
                             f"{lines[0]}")
-        tmp.replace(out)
+        with atomic_write(out, "wb") as f:
+            f.write(result.stdout)
     except subprocess.TimeoutExpired:
         raise MsdmError(f"graphviz `dot -T{fmt}` took longer than {DOT_TIMEOUT:.0f} s") from None
     except OSError as e:
-        raise MsdmError(f"{out}: cannot write the picture: {e.strerror or e}") from None
+        raise MsdmError(f"cannot write the picture: {describe_os_error(e)}") from None
     return out
