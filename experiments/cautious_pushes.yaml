@@ -1,9 +1,9 @@
 # msdm and vpp on the Fig. 3 scenes (100 random + 26 handcrafted), budget 10, with cautious
-# pushes (diagrams/episode_cautious_pushes.yaml; experiments/pushes.md, "A last push before
+# pushes (the cautious_pushes scenario; docs/research/pushes.md, "A last push before
 # stopping"), about 8 min; compare with msm's episodes in experiments/results/fig3.jsonl:
 #   OMP_NUM_THREADS=1 msdm evaluate --config experiments/cautious_pushes.yaml --workers 2
 results: experiments/results/cautious_pushes.jsonl
-episode_config: diagrams/episode_cautious_pushes.yaml
+scenario_name: cautious_pushes
 kinematic_views: true
 budgets: [10]
 repeats: 1

@@ -16,7 +16,10 @@ confidently free, the figures behind ``belief.CONFIDENT_BELIEF``:
 data/maps_test2 --out experiments/completion_eval_test2.json``. The curve on scenes of the
 handcrafted templates: ``msdm generate maps --scenes 60 --seed 3500000 --kinds handcrafted
 --out data/maps_test_hc``, then ``--curve --data data/maps_test_hc --views 10 --out
-experiments/completion_curve_hc.json``.
+experiments/completion_curve_hc.json``. The candidate v_o trained on pushed scenes too
+(``models/completion_pushed.pt``) against the shipped v_o on the same 160 scenes, in the
+second slot (its figures under ``plain``): ``--data data/maps_test2 --plain
+models/completion_pushed.pt --out experiments/completion_eval_test2_v_o_pushed.json``.
 """
 
 import argparse

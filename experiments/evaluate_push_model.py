@@ -14,33 +14,26 @@ by whether the voxel's true occupancy changed in the push, which says where a so
 are; and the occupancy IoU read at other thresholds than 0.5, which says whether a
 differently calibrated model would score more.
 
-The earlier v_a (800 pushes) has an architecture only the commits before d56a1d5 load; score
-it with that code and this script, then pair the shipped one against it (about 2 min each):
+With ``--all`` every push of ``--data`` is scored: a dataset no v_a trained on. The shipped
+v_a's held-out figures (README, "Measured figures"; docs/research/pushes.md, the last section)
+on 999 new-seed pushes, each run paired against the v_a before it (``git show
+36adec8:models/push.pt``) scored the same way with ``--weights`` and ``--out
+RUN_OF_THE_V_A_BEFORE.json`` (``runs/push_two_speed.pt`` is the file shipped as
+``models/push.pt``, the same sha256; the default ``--weights`` scores it as well):
 
-    git worktree add /tmp/va2 d56a1d5~1
-    (cd /tmp && PYTHONPATH=/tmp/va2 python /work/main/experiments/evaluate_push_model.py \\
-        --weights /tmp/va2/models/push.pt --completion /tmp/va2/models/completion.pt \\
-        --data /work/main/data/pushes_v2 --train-config /tmp/va2/experiments/train/push.yaml \\
-        --also-held-out-from 800 --out /tmp/va2.json)
-    python experiments/evaluate_push_model.py --also-held-out-from 800 --against /tmp/va2.json \\
-        --out experiments/push_model_eval.json
+    msdm generate pushes --scenes 600 --seed 11000000 --out data/pushes_fresh4 --workers 2
+    msdm generate pushes --scenes 200 --seed 6000000 --out data/pushes_test --workers 2
+    msdm generate pushes --scenes 200 --seed 7000000 --out data/pushes_tune --workers 2
+    python experiments/evaluate_push_model.py --all --data data/pushes_fresh4 \
+        --against RUN_OF_THE_V_A_BEFORE.json --out experiments/push_model_eval_fresh4.json
+    python experiments/evaluate_push_model.py --all --data data/pushes_test \
+        --against RUN_OF_THE_V_A_BEFORE.json --out experiments/push_model_eval_two_speed_test.json
+    python experiments/evaluate_push_model.py --all --data data/pushes_tune \
+        --against RUN_OF_THE_V_A_BEFORE.json --out experiments/push_model_eval_two_speed_tune.json
 
-(``push_model_eval.json`` was made while the third v_a, ``git show cd5aeae:models/push.pt``, was
-the shipped one; pass it as ``--weights`` to repeat it.) The shipped v_a on its own validation
-pushes, with the shipped v_o's beliefs, paired against its first fine-tune stage's run:
-
-    python experiments/evaluate_push_model.py \
-        --against experiments/push_model_eval_val_finetuned.json \
-        --out experiments/push_model_eval_val_finetuned2.json
-
-With ``--all`` every push of ``--data`` is scored: for a dataset no v_a trained on, e.g. the
-shipped v_a on the beliefs of the v_o before the shipped one against the shipped v_o's
-(``msdm generate pushes --scenes 200 --seed 6000000 --out data/pushes_test --workers 2``):
-
-    python experiments/evaluate_push_model.py --all --data data/pushes_test \\
-        --completion PREVIOUS_V_O.pt --out /tmp/previous_v_o.json
-    python experiments/evaluate_push_model.py --all --data data/pushes_test \\
-        --against /tmp/previous_v_o.json --out experiments/push_model_eval_new_v_o.json
+The runs of the earlier v_a generations (``--also-held-out-from``, their ``push_model_eval_*.json``
+outputs and the commands that made them) are kept under the git tag ``archive/research-log``
+(``git show 3edec78:experiments/evaluate_push_model.py``).
 """
 
 import argparse

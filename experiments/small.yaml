@@ -7,7 +7,7 @@
 #   msdm evaluate --config experiments/small.yaml --workers 2     # add --resume to continue
 #   msdm report experiments/results/small.jsonl --out experiments/reports/small
 results: experiments/results/small.jsonl
-episode_config: diagrams/episode.yaml
+scenario_name: default
 kinematic_views: true
 budgets: [5, 10]
 derive_budgets: true

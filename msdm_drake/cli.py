@@ -52,6 +52,8 @@ def _number(low: float = 0.0):
 
 
 _SEED = _integer(0, MAX_SEED)
+#: Actions of the ``msdm demo`` episode.
+DEMO_BUDGET = 10
 _POSITIVE = _integer(1)
 
 
@@ -277,14 +279,10 @@ def _push_execute(args) -> None:
 def _episode_config(args):
     from msdm_drake.systems.episode_diagram import load_episode_config
 
-    config = load_episode_config(args.config)
-    config.meshcat = config.meshcat or args.meshcat
-    if getattr(args, "kinematic_views", False):
-        config.planner.kinematic_views = True
-    return config
+    return load_episode_config(args.scenario_file, args.scenario_name)
 
 
-def _episode(args, scene_path, agent: str, budget: int | None, seed: int, print_status: bool):
+def _episode(args, scene_path, agent: str, budget: int, seed: int, print_status: bool):
     """Runs one episode for ``msdm run`` / ``msdm demo``; returns its record."""
     from dataclasses import replace
     from pathlib import Path
@@ -294,7 +292,6 @@ def _episode(args, scene_path, agent: str, budget: int | None, seed: int, print_
     from msdm_drake.scene.scene_geometry import check_scene_geometry
 
     config = _episode_config(args)
-    config.print_status = config.print_status or print_status
     scene = load_scene(scene_path, check_geometry=False)
     if not getattr(args, "skip_geometry_check", False):
         try:
@@ -306,15 +303,16 @@ def _episode(args, scene_path, agent: str, budget: int | None, seed: int, print_
     scene = scene if scene.name else replace(scene, name=Path(scene_path).stem)
     model_files(agent, config)  # Missing weights: fail before anything starts.
     meshcat = None
-    if config.meshcat:
+    if args.meshcat:
         from msdm_drake.systems.scene_viewer import localhost_meshcat
 
         meshcat = localhost_meshcat(args.meshcat_host)
         print(f"Meshcat: {meshcat.web_url()}", flush=True)
-    budget = config.budget if budget is None else budget
     return run_episode(scene, agent, budget, seed, config, meshcat,
                        save_belief=getattr(args, "save_belief", None),
-                       save_scene_to=getattr(args, "save_scene", None))
+                       save_scene_to=getattr(args, "save_scene", None),
+                       kinematic_views=getattr(args, "kinematic_views", False),
+                       print_status=print_status)
 
 
 def _print_record(record: dict) -> None:
@@ -350,7 +348,7 @@ def _demo(args) -> None:
     from msdm_drake.eval.episode import DEMO_SCENE, locate
 
     scene = args.scene or locate(DEMO_SCENE, "demo scene")
-    _print_record(_episode(args, scene, args.agent, None, 0, print_status=True))
+    _print_record(_episode(args, scene, args.agent, DEMO_BUDGET, 0, print_status=True))
 
 
 def _diagram(args) -> None:
@@ -370,7 +368,7 @@ def _diagram(args) -> None:
     scene = load_scene(args.scene or locate(DEMO_SCENE, "demo scene"))
     policy, completion = make_agent(args.agent, config)
     meshcat = None
-    if config.meshcat:
+    if args.meshcat:
         from msdm_drake.systems.scene_viewer import localhost_meshcat
 
         meshcat = localhost_meshcat()
@@ -383,7 +381,8 @@ def _evaluate(args) -> None:
     from msdm_drake.eval.batch import run_batch
     from msdm_drake.eval.batch_config import load_batch
 
-    batch = load_batch(args.config, results=args.out)
+    batch = load_batch(args.config, results=args.out, scenario_file=args.scenario_file,
+                       scenario_name=args.scenario_name)
     check_output_file(batch.results, "results file")
     summary = run_batch(batch, workers=args.workers, backend=args.backend,
                         address=args.address, resume=args.resume,
@@ -449,6 +448,18 @@ def _bench(args) -> None:
               f"({t['kind']} {t['limit']:g})")
     print(f"{result['wall_s']:.0f} s" + (f"; wrote {', '.join(str(f) for f in files.values())}"
                                          if files else ""))
+
+
+def _add_scenario(p: argparse.ArgumentParser, batch: bool = False) -> None:
+    """``--scenario-file`` and ``--scenario-name`` (for a batch: overriding its config's)."""
+    file_default, name_default = (("the batch config's", "the batch config's") if batch
+                                  else ("the package's scenarios", "default"))
+    p.add_argument("--scenario-file", dest="scenario_file", metavar="FILE",
+                   help=f"YAML file of named episode scenarios (default: {file_default})")
+    p.add_argument("--scenario-name", dest="scenario_name", metavar="NAME",
+                   default=None if batch else "default",
+                   help=f"the scenario of that file: default, cautious_pushes, paper_pushes, "
+                        f"v_o_pushed, ... (default: {name_default})")
 
 
 def _add_meshcat_host(p: argparse.ArgumentParser) -> None:
@@ -565,8 +576,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="run the scene without checking that its objects lie inside the shelf "
                         "and apart (for a --save-scene file written after a push)")
     p.add_argument("--kinematic-views", dest="kinematic_views", action="store_true",
-                   help="batch setting: fast view-to-view moves (pushes stay simulated)")
-    p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
+                   help="fast view-to-view moves, as the batches run (pushes stay simulated)")
+    _add_scenario(p)
     _add_meshcat_host(p)
     p.set_defaults(func=_run)
     p = sub.add_parser("demo", help="the full msdm agent on a built-in handcrafted scene")
@@ -575,7 +586,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--agent", default="msdm", choices=["random", "rmc", "msm", "msdm", "vpp"],
                    help="another agent (default msdm; vpp pushes, e.g. on "
                         "experiments/scenes/handcrafted/hc_12_wall.yaml)")
-    p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
+    _add_scenario(p)
     _add_meshcat_host(p)
     p.set_defaults(func=_demo)
     p = sub.add_parser("diagram", help="render the episode Diagram's system graph (Graphviz)")
@@ -588,7 +599,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--agent", default="random", choices=["random", "rmc", "msm", "msdm", "vpp"],
                    help="the planner's agent (default random: needs no weights)")
     p.add_argument("--scene", help="scene file (default: the demo scene)")
-    p.add_argument("--config", help="episode scenario YAML (default: diagrams/episode.yaml)")
+    _add_scenario(p)
     p.set_defaults(func=_diagram)
     p = sub.add_parser("evaluate", help="run an evaluation batch into a results file "
                        "(resumable; local processes or Ray)")
@@ -610,6 +621,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="print what the batch would run (JSON) and exit")
     p.add_argument("--no-progress", dest="no_progress", action="store_true",
                    help="no progress bar")
+    _add_scenario(p, batch=True)
     p.set_defaults(func=_evaluate)
     p = sub.add_parser("report", help="Markdown + PNG report of evaluation results")
     p.add_argument("results", nargs="+", help="results files (JSON lines)")

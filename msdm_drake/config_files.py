@@ -46,8 +46,12 @@ def read_yaml_file(path, what: str):
         raise MsdmError(f"{path}: not valid YAML (a value cannot be read: {reason})") from None
 
 
-def load_config(path, schema, defaults=None):
+def load_config(path, schema, defaults=None, child_name: str | None = None):
     """Reads ``path`` into a ``schema`` dataclass, starting from ``defaults`` if given.
+
+    With ``child_name`` the file is a mapping of named configs (e.g. the named scenarios of a
+    scenario file, which may merge each other with YAML's ``<<:``) and the one of that name
+    is read.
 
     The parsed YAML is checked against the dataclass's field types first (unknown keys,
     mappings, lists, scalar types, finite floats, 64-bit integers), so every refusal names
@@ -57,7 +61,19 @@ def load_config(path, schema, defaults=None):
     if not isinstance(data, dict):
         raise MsdmError(f"{path}: expected a mapping of config keys, got "
                         f"{type(data).__name__}")
-    problem = _mismatch(data, schema, "")
+    where = ""
+    if child_name is not None:
+        names = [k for k in data if isinstance(k, str) and not k.startswith(".")]
+        if child_name not in data:
+            raise MsdmError(f"{path}: no scenario named {child_name!r} (it has "
+                            f"{', '.join(names) or 'none'})")
+        data, where = data[child_name], child_name
+        if data is None:
+            data = {}
+        if not isinstance(data, dict):
+            raise MsdmError(f"{path}: {child_name}: expected a mapping of config keys, got "
+                            f"{type(data).__name__}")
+    problem = _mismatch(data, schema, where)
     if problem:
         raise MsdmError(f"{path}: {problem}")
     # Imported here, not at the top: keeps `msdm --help` fast.
@@ -65,6 +81,8 @@ def load_config(path, schema, defaults=None):
 
     try:
         kwargs = {"schema": schema} if defaults is None else {"defaults": defaults}
+        if child_name is not None:
+            kwargs["child_name"] = child_name
         return yaml_load_typed(data=text, **kwargs)
     except Exception as e:  # noqa: BLE001 - whatever Drake's reader raises is a file problem
         message = str(e).splitlines()[0] if str(e) else e.__class__.__name__

@@ -71,11 +71,7 @@ def _config(tmp_path, assets, agents="  - name: random\n", budgets="[1, 2]", rep
 
 
 def _episode_config() -> EpisodeConfig:
-    import dataclasses
-
-    config = EpisodeConfig(voxel_size=GRID.voxel_size)
-    config.planner = dataclasses.replace(config.planner, kinematic_views=True)
-    return config
+    return EpisodeConfig(voxel_size=GRID.voxel_size)
 
 
 # Configs.
@@ -88,9 +84,9 @@ def test_config_names_scene_sets_agents_budgets_and_repeats(tmp_path, assets):
               "  - {name: rmc, repeats: 1}\n")
     # msm's default weights (models/completion.pt) may not exist: point the scenario at ours.
     scenario = tmp_path / "episode.yaml"
-    scenario.write_text(f"completion_weights: {assets / 'completion.pt'}\n")
+    scenario.write_text(f"mine:\n  completion_weights: {assets / 'completion.pt'}\n")
     path = _config(tmp_path, assets, agents, budgets="[5, 10]", repeats=3,
-                   extra=f"episode_config: {scenario}\n",
+                   extra=f"scenario_file: {scenario}\nscenario_name: mine\n",
                    scenes=f"  - name: tiny\n    folder: {assets / 'scenes'}\n    limit: 1\n"
                           f"  - name: sampled\n    random: {{first_seed: 7, count: 2}}\n")
     batch = load_batch(path)
@@ -158,8 +154,8 @@ def test_a_shorter_budget_is_the_first_steps_of_a_longer_episode(assets, agent, 
     config.completion_weights = str(assets / "completion.pt")
     config.push_weights = str(assets / "push.pt")
     config.policy = dataclasses.replace(config.policy, k_pushes=2, views_after_push=1)
-    shorter = run_episode(SCENES["box"], agent, short, 1, config)
-    longer = run_episode(SCENES["box"], agent, short + 1, 1, config)
+    shorter = run_episode(SCENES["box"], agent, short, 1, config, kinematic_views=True)
+    longer = run_episode(SCENES["box"], agent, short + 1, 1, config, kinematic_views=True)
     assert len(longer["steps"]) == short + 1 and len(shorter["steps"]) == short
     assert derivable(longer, short, 1)
     derived = derive_record(longer, short)
@@ -387,40 +383,23 @@ def test_resume_refuses_another_scenario(tmp_path, assets):
         run_batch(load_batch(path), resume=True, progress=False)
 
 
-def _without_max_moved_objects(tmp_path) -> None:
-    """Makes the results of ``tmp_path`` look older than ``policy.max_moved_objects``."""
-    meta_path = tmp_path / "results.meta.json"
-    meta = json.loads(meta_path.read_text())
-    del meta["episode_config"]["policy"]["max_moved_objects"]
-    meta_path.write_text(json.dumps(meta))
+def test_scenario_differences_name_every_setting_that_differs():
+    stored = {"kinematic_views": True, "policy": {"gamma": 1.1, "gone": 1}}
+    assert scenario_differences(stored, {"kinematic_views": True, "policy": {"gamma": 1.1}}) \
+        == ["policy.gone"]
+    assert scenario_differences(stored, {"kinematic_views": False,
+                                         "policy": {"gamma": 0.9, "gone": 1, "new": 0}}) == [
+        "kinematic_views", "policy.gamma", "policy.new"]
 
 
-def test_resume_takes_a_setting_added_since_at_the_value_it_ran_with_before(tmp_path, assets):
-    scenes = f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n"
-    # Before the setting existed every candidate was kept (0); its default is 1 now.
-    path = _config(tmp_path / "default", assets, budgets="[1]", repeats=1, scenes=scenes)
+def test_resume_refuses_another_named_scenario(tmp_path, assets):
+    path = _config(tmp_path, assets, budgets="[1]", repeats=1,
+                   scenes=f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n")
     run_batch(load_batch(path), progress=False)
-    _without_max_moved_objects(tmp_path / "default")
-    with pytest.raises(MsdmError, match="policy.max_moved_objects"):
-        run_batch(load_batch(path), resume=True, progress=False)
-    episode = tmp_path / "all_pushes.yaml"
-    episode.write_text("policy: {max_moved_objects: 0}\n")
-    path = _config(tmp_path / "all", assets, budgets="[1]", repeats=1, scenes=scenes,
-                   extra=f"episode_config: {episode}\n")
-    run_batch(load_batch(path), progress=False)
-    _without_max_moved_objects(tmp_path / "all")
-    assert run_batch(load_batch(path), resume=True, progress=False).skipped_records == 1
-    default = {"budget": 10, "policy": {"gamma": 1.1, "added": 0}}
-    stored = {"budget": 10, "policy": {"gamma": 1.1}}
-    assert scenario_differences(stored, {"budget": 10, "policy": {"gamma": 1.1, "added": 3}},
-                                 default) == ["policy.added"]
-    assert scenario_differences(stored, {"budget": 5, "policy": {"gamma": 1.1, "added": 0}},
-                                 default) == ["budget"]
-    # A setting taken out of the code (REMOVED_SETTINGS) that old results hold is no
-    # difference; any other one the code lacks is.
-    old = {"budget": 10, "policy": {"gamma": 1.1, "view_match_tolerance": 0.05, "gone": 1}}
-    assert scenario_differences(old, {"budget": 10, "policy": {"gamma": 1.1}},
-                                default) == ["policy.gone"]
+    with pytest.raises(MsdmError, match="differs in policy.max_moved_objects"):
+        run_batch(load_batch(path, scenario_name="paper_pushes"), resume=True, progress=False)
+    assert main(["evaluate", "--config", str(path), "--resume", "--no-progress",
+                 "--scenario-name", "default"]) == 0
 
 
 def test_changed_weights_are_refused_or_rerun_and_the_new_records_win(tmp_path, assets):
@@ -544,7 +523,7 @@ def test_the_shipped_experiment_configs_follow_the_paper():
 
 def test_the_seed_batches_run_msdm_at_five_seeds_in_their_scenarios(monkeypatch):
     monkeypatch.chdir(REPO)
-    cautious = load_episode_config("diagrams/episode_cautious_pushes.yaml")
+    cautious = load_episode_config(None, "cautious_pushes")
     for name, k in (("cautious_hc", 10), ("cautious_k20_hc", 20), ("default_hc", 10)):
         batch = load_batch(REPO / "experiments" / "seeds" / f"{name}.yaml")
         msdm = next(a for a in batch.agents if a.name == "msdm")

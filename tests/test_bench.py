@@ -114,10 +114,11 @@ def test_run_bench_writes_the_schema(tmp_path):
 
 def test_the_timed_episode_runs_on_its_own_scene(tmp_path):
     episode = tmp_path / "episode.yaml"
-    episode.write_text("voxel_size: 0.02\nplanner: {kinematic_views: true}\n")
+    episode.write_text("default:\n  voxel_size: 0.02\n")
     models = bench.load_models(GRID, "models/completion.pt", "models/push.pt", 0)
     assert bench.BenchConfig().episode_scene == bench.DEMO_SCENE != bench.BenchConfig().scene
-    result = bench.bench_episode(bench.DEMO_SCENE, 1, 0, models, str(episode), "cpu")
+    result = bench.bench_episode(bench.DEMO_SCENE, 1, 0, models, str(episode), "cpu",
+                                 kinematic_views=True)
     assert result["scene"] == "hc_16_corner" and result["steps"] == 1
     assert result["weights"].startswith("random") and result["wall_s"] > 0
 

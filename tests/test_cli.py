@@ -142,9 +142,9 @@ def test_a_foreign_weights_file_is_one_line_that_says_what_to_do(tmp_path):
     scene = tmp_path / "scene.yaml"
     save_scene(Scene((SceneObject("master_chef_can", (0.0, 0.14, 0.0)),), "can"), scene)
     scenario = tmp_path / "episode.yaml"
-    scenario.write_text(f"voxel_size: 0.02\ncompletion_weights: {weights}\n")
+    scenario.write_text(f"default:\n  voxel_size: 0.02\n  completion_weights: {weights}\n")
     result = subprocess.run([console_script(), "run", "--scene", str(scene), "--agent", "msm",
-                             "--budget", "1", "--seed", "0", "--config", str(scenario)],
+                             "--budget", "1", "--seed", "0", "--scenario-file", str(scenario)],
                             capture_output=True, text=True, timeout=240, cwd=tmp_path,
                             env={**os.environ, "OMP_NUM_THREADS": "1"})
     assert result.returncode == 2 and result.stderr.count("\n") == 1, result.stderr

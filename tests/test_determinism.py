@@ -37,11 +37,13 @@ def batch(tmp_path_factory):
     CompletionModel.create(GRID, base_channels=4, levels=2).save(root / "completion.pt", {})
     PushModel.create(GRID, base_channels=4, levels=2).save(root / "push.pt", {})
     (root / "episode.yaml").write_text(
-        f"voxel_size: 0.02\ncompletion_weights: {root / 'completion.pt'}\n"
-        f"push_weights: {root / 'push.pt'}\npolicy:\n  k_pushes: 2\n  views_after_push: 1\n")
+        f"tiny:\n  voxel_size: 0.02\n  completion_weights: {root / 'completion.pt'}\n"
+        f"  push_weights: {root / 'push.pt'}\n  policy:\n    k_pushes: 2\n"
+        f"    views_after_push: 1\n")
     config = root / "batch.yaml"
     config.write_text(
-        f"episode_config: {root / 'episode.yaml'}\nkinematic_views: true\nbudgets: [4]\n"
+        f"scenario_file: {root / 'episode.yaml'}\nscenario_name: tiny\nkinematic_views: true\n"
+        f"budgets: [4]\n"
         f"repeats: 1\nseed: 7\nscene_sets:\n  - name: one\n    files: [{root / 'box.yaml'}]\n"
         "agents:\n" + "".join(f"  - name: {a}\n" for a in AGENTS))
     return root, config

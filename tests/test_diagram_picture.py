@@ -75,9 +75,10 @@ def test_cli_writes_the_dot_text(tmp_path, capsys):
     scene = tmp_path / "scene.yaml"
     save_scene(SCENE, scene)
     config = tmp_path / "episode.yaml"
-    config.write_text("voxel_size: 0.02\n")
+    config.write_text("coarse:\n  voxel_size: 0.02\n")
     out = tmp_path / "episode.dot"
-    assert main(["diagram", "--scene", str(scene), "--config", str(config),
+    assert main(["diagram", "--scene", str(scene), "--scenario-file", str(config),
+                 "--scenario-name", "coarse",
                  "--out", str(out)]) == 0
     assert "name=shelf_station" in out.read_text()
     assert str(out) in capsys.readouterr().out

@@ -15,7 +15,7 @@ from records import untimed
 
 from msdm_drake.cli import main
 from msdm_drake.errors import MsdmError
-from msdm_drake.eval.episode import CHECKOUT, WALL_SCENE, locate, make_agent, run_episode
+from msdm_drake.eval.episode import WALL_SCENE, locate, make_agent, run_episode
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
@@ -32,7 +32,7 @@ from msdm_drake.systems.arm_motion import (
     retrace,
 )
 from msdm_drake.systems.episode_diagram import (
-    EPISODE_YAML,
+    SCENARIO_FILE,
     EpisodeConfig,
     build_episode_diagram,
     load_episode_config,
@@ -48,11 +48,15 @@ STEP_KEYS = {"t", "action", *METRICS, "decision_s"}
 FINAL_KEYS = {*METRICS, "pushes", "steps"}
 
 
-def _config(kinematic_views: bool = True, **planner) -> EpisodeConfig:
+def _config(**planner) -> EpisodeConfig:
     config = EpisodeConfig(voxel_size=GRID.voxel_size)
-    config.planner = dataclasses.replace(config.planner, kinematic_views=kinematic_views,
-                                         **planner)
+    config.planner = dataclasses.replace(config.planner, **planner)
     return config
+
+
+def _run(*args, **kwargs) -> dict:
+    """``run_episode`` with fast view moves, as the batches run."""
+    return run_episode(*args, kinematic_views=True, **kwargs)
 
 
 @pytest.fixture(scope="module")
@@ -171,7 +175,7 @@ def test_retrace_goes_back_along_the_path(views):
 @pytest.fixture(scope="module")
 def random_records():
     """Two episodes of the random agent, same seed (fast view moves)."""
-    return [run_episode(SCENE, "random", 2, 3, _config()) for _ in range(2)]
+    return [_run(SCENE, "random", 2, 3, _config()) for _ in range(2)]
 
 
 def test_record_has_the_design_keys_and_metrics_in_range(random_records):
@@ -226,7 +230,7 @@ def test_the_observer_sees_each_step_and_the_final_map_the_record_scores(tmp_pat
                      / np.count_nonzero((p > 0.5) | truth.occupancy), belief.alpha.copy()))
 
     path = tmp_path / "belief.npz"
-    record = run_episode(SCENE, ScriptedViews([0, 18]), 2, 0, _config(), save_belief=path,
+    record = _run(SCENE, ScriptedViews([0, 18]), 2, 0, _config(), save_belief=path,
                          observer=observer)
     assert [s for s, _, _ in seen] == [0, 1, None]
     assert [iou for _, iou, _ in seen] == pytest.approx(
@@ -245,7 +249,7 @@ def test_sleeping_objects_leave_a_view_only_episode_as_it_was(tmp_path):
         config = _config()
         config.sleep = dataclasses.replace(config.sleep, enabled=enabled)
         path = tmp_path / f"sleep_{enabled}.npz"
-        run_episode(HANDCRAFTED, ScriptedViews([0, 18, 35]), 3, 0, config, save_belief=path)
+        _run(HANDCRAFTED, ScriptedViews([0, 18, 35]), 3, 0, config, save_belief=path)
         saved.append(np.load(path))
     asleep, awake = saved
     for key in ("occ_alpha", "occ_beta", "sem_alpha"):
@@ -254,10 +258,11 @@ def test_sleeping_objects_leave_a_view_only_episode_as_it_was(tmp_path):
     np.testing.assert_array_equal(asleep["gt_sem"], awake["gt_sem"])
 
 
-def _views_reached(config, policy, until=20.0):
+def _views_reached(config, policy, budget, kinematic_views, until=20.0):
     """Runs the episode Diagram; the planner's final state and (view, arm state [q, v]) at
     each recorded step."""
-    episode = build_episode_diagram(SCENE, policy, config)
+    episode = build_episode_diagram(SCENE, policy, config, budget,
+                                    kinematic_views=kinematic_views)
     simulator = Simulator(episode.diagram, episode.create_context())
     context = simulator.get_mutable_context()
     station_context = episode.station.diagram.GetMyContextFromRoot(context)
@@ -279,11 +284,10 @@ def _views_reached(config, policy, until=20.0):
 
 
 def test_arm_moves_to_each_view_in_the_simulated_diagram():
-    config = _config(kinematic_views=False)
-    config.budget = 2
+    config = _config()
     policy, _ = make_agent("random", config)
     policy.reset(1)
-    episode, context, state, arm = _views_reached(config, policy)
+    episode, context, state, arm = _views_reached(config, policy, 2, kinematic_views=False)
     assert state.phase == "done" and state.stop == "budget" and len(arm) == 2
     q_views = episode.station.views.q
     for view, x in arm:
@@ -297,9 +301,9 @@ def test_arm_moves_to_each_view_in_the_simulated_diagram():
 def test_kinematic_view_moves_are_tracked_to_the_view():
     # 1 -> 15 is a 1.9 rad move via home; squeezed into 0.2 s the real arm cut the corner,
     # stuck in the shelf and never reached view 15.
-    config = _config(kinematic_views=True)
-    config.budget = 4
-    episode, _, state, arm = _views_reached(config, ScriptedViews([16, 14, 1, 15]))
+    config = _config()
+    episode, _, state, arm = _views_reached(config, ScriptedViews([16, 14, 1, 15]), 4,
+                                            kinematic_views=True)
     assert state.stop == "budget" and [view for view, _ in arm] == [16, 14, 1, 15]
     q_views = episode.station.views.q
     for view, x in arm:
@@ -309,7 +313,7 @@ def test_kinematic_view_moves_are_tracked_to_the_view():
 def test_episode_stops_once_the_belief_is_complete_enough():
     config = _config()
     config.policy.stop_completion = 0.001
-    record = run_episode(SCENE, "random", 9, 0, config)
+    record = _run(SCENE, "random", 9, 0, config)
     # A naive voxel is confident after five agreeing views, so no earlier stop is possible.
     assert 5 <= record["final"]["steps"] < 9 and record["final"]["stop"] == "completion"
     assert record["steps"][3]["completion"] == 0.0 < record["steps"][-1]["completion"]
@@ -384,18 +388,18 @@ def test_push_before_stop_pushes_once_instead_of_stopping_on_completion(push_age
     config.policy = dataclasses.replace(config.policy, stop_completion=0.01,
                                         push_before_stop=True)
     agent = PushBeforeStopping(push_agent.planner, push_agent.candidate)
-    record = run_episode(SCENE, agent, 10, 0, config)
+    record = _run(SCENE, agent, 10, 0, config)
     assert [step["action"] for step in record["steps"]] == ["view"] * 5 + ["push", "view"]
     assert agent.asked == [5, 7] and record["final"]["stop"] == "completion"
     config.policy = dataclasses.replace(config.policy, push_before_stop=False)
-    record = run_episode(SCENE, agent, 10, 0, config)
+    record = _run(SCENE, agent, 10, 0, config)
     assert [step["action"] for step in record["steps"]] == ["view"] * 5 and agent.asked == []
     assert record["final"]["stop"] == "completion"
 
 
 def test_push_moves_the_object_and_the_belief_becomes_the_prediction(push_agent, tmp_path):
     after = tmp_path / "after" / "scene.yaml"
-    record = run_episode(SCENE, push_agent, 2, 0, _config(), save_scene_to=after)
+    record = _run(SCENE, push_agent, 2, 0, _config(), save_scene_to=after)
     push, view = record["steps"]
     assert push["action"] == "push" and view == {**view, "action": "view", "view": 9}
     assert push["push"]["start"] == [0.0, 0.05, 0.05] and push["push"]["length"] == 0.1
@@ -423,9 +427,9 @@ def test_a_bad_output_path_fails_before_the_episode_runs(tmp_path, monkeypatch):
     blocker = tmp_path / "a_file"
     blocker.write_text("")
     with pytest.raises(MsdmError, match="a_file is a file, not a folder, so the belief file"):
-        run_episode(SCENE, "random", 1, 0, _config(), save_belief=blocker / "belief.npz")
+        _run(SCENE, "random", 1, 0, _config(), save_belief=blocker / "belief.npz")
     with pytest.raises(MsdmError, match="is a folder; expected a file path for the scene file"):
-        run_episode(SCENE, "random", 1, 0, _config(), save_scene_to=tmp_path)
+        _run(SCENE, "random", 1, 0, _config(), save_scene_to=tmp_path)
 
 
 def test_a_predicted_belief_never_ends_the_episode_on_completion(push_agent):
@@ -435,7 +439,7 @@ def test_a_predicted_belief_never_ends_the_episode_on_completion(push_agent):
     agent.predicted = confident
     config = _config()
     config.policy.stop_completion = 0.5
-    record = run_episode(SCENE, agent, 3, 0, config)
+    record = _run(SCENE, agent, 3, 0, config)
     assert [s["action"] for s in record["steps"]] == ["push", "view"]
     assert record["steps"][0]["completion"] == 1.0  # complete, yet the view was taken
     assert record["final"]["stop"] == "completion"  # ... and counts once observed
@@ -443,7 +447,7 @@ def test_a_predicted_belief_never_ends_the_episode_on_completion(push_agent):
 
 def test_push_blocked_on_its_approach_is_aborted_and_the_fallback_view_taken(push_agent):
     config = _config(max_tracking_error=1e-4)  # any tracking lag counts as blocked
-    record = run_episode(SCENE, push_agent, 1, 0, config)
+    record = _run(SCENE, push_agent, 1, 0, config)
     (step,) = record["steps"]
     assert step["action"] == "view" and step["view"] == 9
     assert step["failed_push"].startswith("push aborted")
@@ -454,7 +458,7 @@ def test_push_blocked_on_its_approach_is_aborted_and_the_fallback_view_taken(pus
 def test_push_blocked_in_the_shelf_is_a_push_step_with_its_aborted_belief(push_agent):
     agent = PushThenLook(push_agent.planner, push_agent.candidate)
     agent.entry_from_start = True  # so the first tracking lag falls in the entry
-    record = run_episode(SCENE, agent, 2, 0, _config(max_tracking_error=1e-4))
+    record = _run(SCENE, agent, 2, 0, _config(max_tracking_error=1e-4))
     push, view = record["steps"]
     assert push["action"] == "push" and push["failed_push"].startswith("push aborted")
     assert push["completion"] == 1.0  # the aborted belief, not the prediction (0.0)
@@ -467,7 +471,7 @@ def test_meshcat_shows_the_station_the_belief_and_the_status_line():
     meshcat = localhost_meshcat()
     config = _config()
     config.realtime_rate = 0.0
-    record = run_episode(SCENE, "random", 1, 0, config, meshcat=meshcat)
+    record = _run(SCENE, "random", 1, 0, config, meshcat=meshcat)
     assert record["final"]["steps"] == 1
     assert meshcat.HasPath("/drake/visualizer") and meshcat.HasPath("/belief")
     status = [b for b in meshcat.GetButtonNames() if b.startswith("done")]
@@ -479,23 +483,32 @@ def test_completion_agent_integrates_with_v_o(tmp_path):
     CompletionModel.create(GRID, base_channels=4, levels=2).save(path, {"note": "untrained"})
     config = _config()
     config.completion_weights = str(path)
-    record = run_episode(SCENE, "rmc", 1, 0, config)
+    record = _run(SCENE, "rmc", 1, 0, config)
     assert record["agent"] == "rmc" and record["final"]["steps"] == 1
 
 
 # Configuration and command line.
 
 
-def test_scenario_file_holds_the_defaults():
-    assert dataclasses.asdict(load_episode_config(EPISODE_YAML)) == \
+def test_the_default_scenario_holds_the_defaults():
+    assert dataclasses.asdict(load_episode_config(SCENARIO_FILE, "default")) == \
         dataclasses.asdict(EpisodeConfig())
+
+
+def test_an_unknown_scenario_name_lists_the_names(capsys):
+    assert main(["run", "--scene", "x.yaml", "--agent", "random", "--budget", "1", "--seed",
+                 "0", "--scenario-name", "fast"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "no scenario named 'fast'" in err
+    assert "default, cautious_pushes, paper_pushes, v_o_pushed" in err
 
 
 def _scene_file(tmp_path):
     path = tmp_path / "scene.yaml"
     save_scene(SCENE, path)
     config = tmp_path / "episode.yaml"
-    config.write_text(f"voxel_size: {GRID.voxel_size}\ncompletion_weights: {tmp_path}/none.pt\n")
+    config.write_text(f"default:\n  voxel_size: {GRID.voxel_size}\n"
+                      f"  completion_weights: {tmp_path}/none.pt\n")
     return path, config
 
 
@@ -507,7 +520,7 @@ def test_msdm_run_checks_the_scene_geometry_unless_told_not_to(tmp_path, capsys)
     save_scene(Scene((SceneObject("master_chef_can", (0.0, 0.4 - radius + 0.005, 0.0)),)),
                scene)
     args = ["run", "--scene", str(scene), "--agent", "random", "--budget", "1", "--seed", "0",
-            "--json", "--kinematic-views", "--config", str(config)]
+            "--json", "--kinematic-views", "--scenario-file", str(config)]
     assert main(args) == 2
     err = capsys.readouterr().err
     assert "outside the shelf" in err and "--skip-geometry-check" in err
@@ -519,7 +532,7 @@ def test_msdm_run_prints_the_record_and_saves_the_belief(tmp_path, capsys):
     scene, config = _scene_file(tmp_path)
     out = tmp_path / "belief.npz"
     assert main(["run", "--scene", str(scene), "--agent", "random", "--budget", "1", "--seed",
-                 "0", "--json", "--kinematic-views", "--config", str(config),
+                 "0", "--json", "--kinematic-views", "--scenario-file", str(config),
                  "--save-belief", str(out), "--save-scene", str(tmp_path / "left.yaml")]) == 0
     record = json.loads(capsys.readouterr().out)
     assert record["scene"] == "can_and_box" and record["final"]["steps"] == 1
@@ -534,17 +547,17 @@ def test_msdm_run_prints_the_record_and_saves_the_belief(tmp_path, capsys):
 
 def test_demo_takes_another_agent_and_scene_and_exits(tmp_path, capsys):
     scene, config = _scene_file(tmp_path)
-    config.write_text(config.read_text() + "budget: 1\n")
-    assert main(["demo", "--agent", "random", "--scene", str(scene), "--config",
+    config.write_text(config.read_text() + "  policy: {stop_completion: 0.000001}\n")
+    assert main(["demo", "--agent", "random", "--scene", str(scene), "--scenario-file",
                  str(config)]) == 0
     out = capsys.readouterr().out
-    assert "can_and_box: agent random, budget 1, seed 0" in out and "1 steps" in out
+    assert "can_and_box: agent random, budget 10, seed 0" in out and "stop: completion" in out
 
 
 def test_missing_weights_are_named_with_a_hint(tmp_path, capsys):
     scene, config = _scene_file(tmp_path)
     assert main(["run", "--scene", str(scene), "--agent", "msm", "--budget", "1", "--seed", "0",
-                 "--config", str(config)]) == 2
+                 "--scenario-file", str(config)]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "none.pt does not exist" in err
     assert "msdm train completion" in err
@@ -581,7 +594,7 @@ class LookAt:
 
 
 def test_a_view_without_motion_ends_the_episode_with_an_error():
-    record = run_episode(SCENE, LookAt(999), 2, 0, _config())
+    record = _run(SCENE, LookAt(999), 2, 0, _config())
     final = record["final"]
     assert record["steps"] == [] and final["steps"] == 0
     assert final["error"] == final["stop"] and "no motion to view 999" in final["error"]
@@ -589,19 +602,55 @@ def test_a_view_without_motion_ends_the_episode_with_an_error():
 
 def test_unknown_agent_is_refused():
     with pytest.raises(MsdmError, match="unknown agent"):
-        run_episode(SCENE, "oracle", 1, 0, _config())
+        _run(SCENE, "oracle", 1, 0, _config())
 
 
-def test_the_shipped_scenarios_load_and_the_paper_one_keeps_every_push_candidate():
-    diagrams = CHECKOUT / "diagrams"
-    for path in sorted(diagrams.glob("*.yaml")):
-        load_episode_config(str(path)).policy.validate()
+def test_the_shipped_scenarios_change_only_what_their_names_say():
     default = load_episode_config(None)
-    paper = load_episode_config(str(diagrams / "episode_paper_pushes.yaml"))
+    paper = load_episode_config(None, "paper_pushes")
     assert default.policy.max_moved_objects == 1 and paper.policy.max_moved_objects == 0
     paper.policy.max_moved_objects = 1
     assert dataclasses.asdict(paper) == dataclasses.asdict(default)
-    cautious = load_episode_config(str(diagrams / "episode_cautious_pushes.yaml")).policy
+    cautious = load_episode_config(None, "cautious_pushes").policy
     assert cautious.push_before_stop and cautious.max_pushes == 1
     assert dataclasses.replace(cautious, gamma=1.1, moved_object_margin=0.0, views_before_push=0,
                                max_pushes=0, push_before_stop=False) == default.policy
+    k20 = load_episode_config(None, "cautious_pushes_k20").policy
+    assert dataclasses.replace(k20, k_pushes=10) == cautious
+    pushed = load_episode_config(None, "v_o_pushed")
+    assert pushed.completion_weights == "models/completion_pushed.pt"
+    pushed.completion_weights = default.completion_weights
+    assert dataclasses.asdict(pushed) == dataclasses.asdict(load_episode_config(None,
+                                                                                "paper_pushes"))
+
+
+def test_a_cloned_context_goes_on_with_identical_decisions():
+    """Everything a decision depends on lives in the Context: a clone taken mid-episode and
+    the original, simulated on one after the other with the one shared policy object, take
+    the same views (the random agent draws them from its generator, whose state is there)."""
+    config = _config()
+    policy, _ = make_agent("random", config)
+    policy.reset(7)
+    episode = build_episode_diagram(SCENE, policy, config, 6, kinematic_views=True)
+
+    def views_after(context, steps: int) -> list[int]:
+        planner_context = episode.planner.GetMyContextFromRoot(context)
+
+        def monitor(_):
+            state = episode.planner.get_state(planner_context)
+            if state.phase == "done" or len(state.records) >= steps:
+                return EventStatus.ReachedTermination(episode.planner, "enough steps")
+            return EventStatus.Succeeded()
+
+        simulator = Simulator(episode.diagram, context)
+        simulator.set_monitor(monitor)
+        simulator.AdvanceTo(120.0)
+        return [r.view for r in episode.planner.get_state(planner_context).records]
+
+    context = episode.create_context()
+    assert len(views_after(context, 2)) == 2
+    clone = context.Clone()
+    original = views_after(context, 6)
+    cloned = views_after(clone, 6)
+    assert len(original) == 6 and cloned == original
+    assert len(set(original)) == 6  # no view taken twice: the view memory went on too

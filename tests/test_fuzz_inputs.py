@@ -230,7 +230,8 @@ def valid_batch(tmp_path_factory):
             "agents": [{"name": "random"}]}
 
 
-BATCH_FIELDS = {"results": str, "episode_config": str, "kinematic_views": bool,
+BATCH_FIELDS = {"results": str, "scenario_file": str, "scenario_name": str,
+                "kinematic_views": bool,
                 "voxel_size": float, "derive_budgets": bool, "repeats": int, "seed": int,
                 "save_beliefs": bool}
 
@@ -279,7 +280,7 @@ def _bad_batches(valid: dict):
         st.builds(lambda n: _edit(valid, ("scene_sets", 0), {"name": "r", "random": {
             "objects": n}}), st.integers(-5, 0) | st.integers(101, 10**15)),
         st.integers(-5, 0).map(lambda n: _edit(valid, ("scene_sets", 0, "limit"), n)),
-        st.sampled_from(["folder", "files", "episode_config", "completion_weights"]).map(
+        st.sampled_from(["folder", "files", "scenario_file", "completion_weights"]).map(
             lambda k: _missing_path(valid, k)),
     )
     return field_values | unknown | out_of_range | _truncated(valid)
@@ -291,8 +292,8 @@ def _missing_path(valid: dict, key: str) -> dict:
         return _edit(valid, ("scene_sets", 0), {"name": "f", "folder": "/nonexistent"})
     if key == "files":
         return _edit(valid, ("scene_sets", 0, "files"), [missing])
-    if key == "episode_config":
-        return _edit(valid, ("episode_config",), missing)
+    if key == "scenario_file":
+        return _edit(valid, ("scenario_file",), missing)
     return _edit(valid, ("agents", 0), {"name": "msm", "completion_weights": "/nonexistent.pt"})
 
 
@@ -318,12 +319,12 @@ def test_binary_junk_evaluate_configs(tmp_path, tally, junk):
     _refused(tally, "evaluate config", ["evaluate", "--config", str(path), "--dry-run"], path)
 
 
-# --- episode scenarios (`msdm run --config FILE`) --------------------------------------------
+# --- episode scenarios (`msdm run --scenario-file FILE`, the scenario `default`) -------------
 
 EPISODE_FIELDS = {
-    ("voxel_size",): float, ("budget",): int, ("completion_weights",): str, ("meshcat",): bool,
+    ("voxel_size",): float, ("completion_weights",): str,
     ("realtime_rate",): float, ("max_sim_time",): float, ("max_wall_time",): float,
-    ("planner", "period"): float, ("planner", "kinematic_views"): bool,
+    ("planner", "period"): float, ("planner", "kinematic_view_duration"): float,
     ("planner", "motion", "speed_factor"): float,
     ("planner", "motion", "acceleration_limit"): float, ("policy", "gamma"): float,
     ("policy", "k_pushes"): int, ("policy", "stop_completion"): float,
@@ -332,13 +333,13 @@ EPISODE_FIELDS = {
 }
 EPISODE_RANGES = st.sampled_from([
     (("voxel_size",), 0.0), (("voxel_size",), 0.013), (("voxel_size",), 5.0),
-    (("budget",), -1), (("realtime_rate",), -1.0), (("max_sim_time",), 0.0),
+    (("realtime_rate",), -1.0), (("max_sim_time",), 0.0),
     (("planner", "period"), 0.0), (("planner", "settle_timeout"), -2.0),
     (("planner", "motion", "speed_factor"), 1.5),
     (("planner", "motion", "acceleration_limit"), 0.0), (("sleep", "wake_distance"), 0.0),
     (("policy", "gamma"), 0.0), (("policy", "k_pushes"), -1), (("policy", "k_pushes"), 10**6),
     (("policy", "stop_completion"), 1.5), (("policy", "ray_stride"), 0),
-    (("policy", "vpp_threshold"), 2.0), (("station", "label_mode"), "body"),
+    (("policy", "vpp_threshold"), 2.0), (("station", "time_step"), 0.0),
 ])
 
 
@@ -356,13 +357,12 @@ BAD_EPISODES = st.one_of(
     st.tuples(st.sampled_from([(), ("planner",), ("policy",), ("station", "camera")]),
               _unknown_key(set())).filter(lambda a: a[1] not in _EPISODE_KEYS[a[0]]).map(
         lambda a: _nested((*a[0], a[1]), 1)),
-    _truncated({"voxel_size": 0.02, "planner": {"kinematic_views": True}}),
+    _truncated({"default": {"voxel_size": 0.02, "planner": {"period": 0.05}}}),
 )
 _EPISODE_KEYS = {
-    (): {"voxel_size", "budget", "completion_weights", "push_weights", "meshcat",
-         "realtime_rate", "print_status", "max_sim_time", "max_wall_time", "planner",
-         "policy", "station"},
-    ("planner",): {"period", "kinematic_views", "kinematic_view_duration", "motion",
+    (): {"voxel_size", "completion_weights", "push_weights", "realtime_rate", "max_sim_time",
+         "max_wall_time", "planner", "policy", "station", "sleep"},
+    ("planner",): {"period", "kinematic_view_duration", "motion",
                    "settle_position_tolerance", "settle_velocity_tolerance", "settle_timeout",
                    "push_start_tolerance", "max_tracking_error"},
     ("policy",): {"gamma", "k_pushes", "stop_completion", "ray_stride", "device",
@@ -376,11 +376,12 @@ _EPISODE_KEYS = {
 @FUZZ
 @given(scenario=BAD_EPISODES)
 def test_generated_bad_episode_scenarios(tmp_path, tally, valid_batch, scenario):
-    path = _write(tmp_path / "episode.yaml", scenario)
+    path = _write(tmp_path / "episode.yaml",
+                  scenario if isinstance(scenario, str) else {"default": scenario})
     scene = valid_batch["scene_sets"][0]["files"][0]
     _refused(tally, "episode scenario", ["run", "--scene", scene, "--agent", "random",
-                                         "--budget", "1", "--seed", "0", "--config", str(path)],
-             path)
+                                         "--budget", "1", "--seed", "0", "--kinematic-views",
+                                         "--scenario-file", str(path)], path)
 
 
 # --- training configs (`msdm train completion|push --config FILE`) ---------------------------
@@ -568,10 +569,10 @@ def _fix_card(path: Path) -> None:
 def test_bad_weights_files_are_refused_by_msdm_run(tally, weights, case, expected):
     root, scene, bad, marker = weights
     scenario = _write(root / f"episode_{case.replace(' ', '_')}.yaml",
-                      {"voxel_size": 0.02, "completion_weights": str(bad[case]),
-                       "planner": {"kinematic_views": True}})
+                      {"default": {"voxel_size": 0.02, "completion_weights": str(bad[case])}})
     message = _refused(tally, "weights file", ["run", "--scene", str(scene), "--agent", "msm",
-                                               "--budget", "1", "--seed", "0", "--config",
+                                               "--budget", "1", "--seed", "0",
+                                               "--kinematic-views", "--scenario-file",
                                                str(scenario)], bad[case])
     assert expected in message
     assert not marker.exists()  # The pickled code never ran.

@@ -6,14 +6,14 @@ import pytest
 
 from msdm_drake.eval.scene_check import visible_pixels
 from msdm_drake.scene.scene_file import load_scene
-from msdm_drake.scene.station import ShelfStation, StationConfig
+from msdm_drake.scene.station import ShelfStation
 
 FILES = sorted((Path(__file__).parents[1] / "experiments/scenes/handcrafted").glob("*.yaml"))
 
 
 @pytest.fixture(scope="module")
 def station():
-    return ShelfStation(config=StationConfig(label_mode="object"))
+    return ShelfStation(label_mode="object")
 
 
 def test_there_are_26_handcrafted_scenes():

@@ -10,6 +10,7 @@ from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning import information_gain as ig
 from msdm_drake.planning.information_gain import ViewRays
 from msdm_drake.planning.reference_information_gain import (
+    benchmark_information_gain,
     reference_information_gain,
     reference_visibility,
 )
@@ -231,8 +232,8 @@ def test_cuda_matches_cpu(coarse):
 
 
 def test_benchmark_reports_timings():
-    result = ig.benchmark_information_gain(voxel_size=0.04, stride=24, X_SC=POSES[:2],
-                                           batch=2, repeats=1)
+    result = benchmark_information_gain(voxel_size=0.04, stride=24, X_SC=POSES[:2],
+                                        batch=2, repeats=1)
     assert result["views"] == 2 and result["rays"] > 0
     for key in ("precompute_s", "views_s", "pairs_s", "batch_s", "reference_view_s"):
         assert result[key] > 0

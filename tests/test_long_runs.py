@@ -1,6 +1,6 @@
 """Long runs hold: an episode's Diagram (station, belief, planner, displays) is freed when the
 episode ends, and a station's old diagram when it gets a new scene (pydrake keeps Python
-systems alive otherwise; see ``msdm_drake.lifetime``). ``experiments/soak.py`` measures the
+systems alive otherwise; see ``msdm_drake.lifetime``). ``tests/soak.py`` measures the
 memory of 50 episodes; this checks the cause cheaply (2 cm grid, budget 1)."""
 
 import gc
@@ -42,9 +42,8 @@ def _alive(made) -> list[str]:
 def test_an_episode_frees_its_systems(instances):
     import dataclasses
 
-    config = EpisodeConfig(voxel_size=0.02, print_status=True)
-    config.planner = dataclasses.replace(config.planner, kinematic_views=True)
-    record = run_episode(SCENE, "random", 1, 0, config)
+    config = EpisodeConfig(voxel_size=0.02)
+    record = run_episode(SCENE, "random", 1, 0, config, kinematic_views=True, print_status=True)
     assert record["final"]["steps"] == 1
     assert {name for name, _ in instances} == {"FramePoseSystem", "BeliefSystem",
                                                "PlannerSystem", "StatusHud"}

@@ -10,14 +10,14 @@ from msdm_drake.errors import MsdmError
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.planning.actions import DecisionInfo, PushAction, ViewAction
+from msdm_drake.planning.actions import DecisionInfo, PolicyMemory, PushAction, ViewAction
+from msdm_drake.planning.agents import AGENTS, make_policy
 from msdm_drake.planning.msdm_policy import few_moved, straight_line_sweep
 from msdm_drake.planning.policies import (
     PolicyConfig,
     PolicyResources,
     ViewGains,
     ViewMemory,
-    make_policy,
     stop_reason,
 )
 from msdm_drake.planning.push_motion import PushPlanner
@@ -99,7 +99,6 @@ class FakePlanner:
 
 def resources(push_model=None, planner=None, **config) -> PolicyResources:
     config.setdefault("ray_stride", 16)
-    config.setdefault("plan_pushes", planner is not None)
     return PolicyResources.build(VIEWS, GRID, PolicyConfig(**config), push_model=push_model,
                                  push_planner=planner)
 
@@ -111,16 +110,16 @@ def decide(policy, belief, q=Q_AWAY, step=0, steps_left=None):
 
 def test_make_policy_agents_and_errors():
     res = resources(push_model=RevealingModel())
-    flags = {name: make_policy(name, res).uses_completion
-             for name in ("random", "rmc", "msm", "msdm", "vpp")}
+    assert AGENTS == ("random", "rmc", "msm", "msdm", "vpp")
+    flags = {name: make_policy(name, res).uses_completion for name in AGENTS}
     assert flags == {"random": False, "rmc": True, "msm": True, "msdm": True, "vpp": True}
-    assert make_policy("msdm", res).name == "msdm"
+    assert {name: make_policy(name, res).name for name in AGENTS} == {a: a for a in AGENTS}
     with pytest.raises(MsdmError, match="unknown agent"):
         make_policy("greedy", res)
     with pytest.raises(MsdmError, match="push model"):
         make_policy("msdm", resources())
-    with pytest.raises(MsdmError, match="push planner"):
-        make_policy("vpp", resources(push_model=RevealingModel(), plan_pushes=True))
+    # Without a push planner the pushes are not motion-planned (tests, decision benchmarks).
+    assert not res.plans_pushes and resources(planner=FakePlanner()).plans_pushes
     with pytest.raises(MsdmError, match="stride"):
         PolicyResources(GRID, VIEWS, res.rays, PolicyConfig(ray_stride=8)).validate("msm")
 
@@ -254,10 +253,10 @@ def test_no_push_without_views_after_it(agent, views_after_push):
         decide(policy, Belief.prior(GRID))  # Sets the reference gain; vpp then pushes.
     n = views_after_push
     for steps_left, kind in ((n, ViewAction), (n + 1, PushAction), (None, PushAction)):
-        policy.memory.reset()
+        policy.view_memory.reset()
         action, info = decide(policy, wall_belief(), Q_AWAY, 1, steps_left)
         assert isinstance(action, kind), steps_left
-    policy.memory.reset()
+    policy.view_memory.reset()
     action, info = decide(policy, wall_belief(), Q_AWAY, 1, n)
     assert "push_candidates" not in info.values  # Nothing sampled.
 
@@ -271,17 +270,17 @@ def test_max_pushes_limits_the_executed_pushes(agent, max_pushes, after_a_push):
                                           vpp_max_consecutive_pushes=2))
     if agent == "vpp":
         decide(policy, Belief.prior(GRID))  # Sets the reference gain; vpp then pushes.
-    policy.memory.reset()
+    policy.view_memory.reset()
     first, _ = decide(policy, wall_belief(), Q_AWAY, 1)
     assert isinstance(first, PushAction)
     policy.observe(ViewAction(first.fallback_view))  # Not executed: fell back.
-    assert policy.memory.pushes_executed == 0
-    policy.memory.record(ViewAction(0))  # Another view, so that vpp may push again.
+    assert policy.view_memory.pushes_executed == 0
+    policy.view_memory.record(ViewAction(0))  # Another view, so that vpp may push again.
     second, _ = decide(policy, wall_belief(), Q_AWAY, 2)
     assert isinstance(second, PushAction)
     policy.observe(second)  # That push was executed.
     then, info = decide(policy, wall_belief(), Q_AWAY, 3)
-    assert isinstance(then, after_a_push) and policy.memory.pushes_executed == 1
+    assert isinstance(then, after_a_push) and policy.view_memory.pushes_executed == 1
     assert ("push_candidates" in info.values) == (max_pushes == 0)
     with pytest.raises(MsdmError, match="max_pushes"):
         PolicyConfig(max_pushes=-1).validate()
@@ -295,7 +294,7 @@ def test_views_before_push(agent):
                                           vpp_max_consecutive_pushes=2))
     if agent == "vpp":
         decide(policy, Belief.prior(GRID))  # Sets the reference gain; vpp then pushes.
-    policy.memory.reset()
+    policy.view_memory.reset()
     kinds = []
     for step in range(1, 7):
         action, _ = decide(policy, wall_belief(), Q_AWAY, step)
@@ -463,37 +462,67 @@ def test_msdm_with_a_real_push_model():
     assert np.isfinite(info.values["push_gain"])
 
 
-class LocalRevealingModel(RevealingModel):
-    """Stand-in for v_a whose push removes the wall only within the push's length of its
-    start (along x), so candidates differ in what they reveal."""
+def _steps(policy, beliefs, first_step):
+    """Decides on each belief in turn and observes the action as executed; the actions as
+    comparable keys (a view index, or a push's start, end and fallback view)."""
+    keys = []
+    for step, belief in enumerate(beliefs, first_step):
+        action, _ = decide(policy, belief, Q_AWAY, step)
+        policy.observe(action)
+        if isinstance(action, PushAction):
+            keys.append(("push", tuple(action.candidate.start_S), tuple(action.candidate.end_S),
+                         action.fallback_view))
+        else:
+            keys.append(("view", action.view))
+    return keys
 
-    def predict_beliefs(self, belief, zetas):
-        out = []
-        x = GRID.lower[0] + (np.arange(GRID.shape[0]) + 0.5) * GRID.voxel_size
-        for z in zetas:
-            b = belief.copy()
-            near = np.abs(x - z.start_S[0]) <= np.linalg.norm(z.end_S - z.start_S)
-            b.alpha[near, 10, :], b.beta[near, 10, :] = 1.0, E
-            out.append(b)
-        return out
+
+@pytest.mark.parametrize("agent", ["random", "msm", "vpp", "msdm"])
+def test_memory_snapshot_restores_the_decisions(agent):
+    """A snapshot taken mid-episode, restored into a fresh policy of the same kind and into
+    the original, gives the same next actions and the same memory afterwards."""
+    res = resources(push_model=RevealingModel())
+    policy = make_policy(agent, res)
+    policy.reset(7)
+    half_known = Belief.prior(GRID)
+    half_known.beta[20:] = E
+    _steps(policy, [Belief.prior(GRID), half_known], 0)
+    snapshot = policy.memory()
+    assert isinstance(snapshot, PolicyMemory) and snapshot.seed == 7
+    assert len(snapshot.spent) == 2 and snapshot.current in snapshot.spent
+    if agent == "vpp":
+        assert [name for name, _ in snapshot.extra] == ["reference_gain"]
+        assert dict(snapshot.extra)["reference_gain"] > 0
+    else:
+        assert snapshot.extra == ()
+    later = [wall_belief(), wall_belief()]
+    first = _steps(policy, later, 2)
+    after = policy.memory()
+    assert after != snapshot
+    if agent in ("vpp", "msdm"):
+        assert first[0][0] == "push" and after.pushes_executed >= 1  # pushes restored too
+    fresh = make_policy(agent, res)  # reset with seed 0
+    fresh.restore(snapshot)
+    assert fresh.memory() == snapshot
+    assert _steps(fresh, later, 2) == first and fresh.memory() == after
+    policy.restore(snapshot)
+    assert policy.memory() == snapshot
+    assert _steps(policy, later, 2) == first and policy.memory() == after
 
 
-def test_last_push_rank_takes_the_candidate_of_that_rank():
-    """``last_push_rank`` k: the last push is the k-th best candidate by its push gain (what a
-    push reveals depends on where it starts here), none past the candidates; 0 is the best."""
-    gains, starts = {}, {}
-    for rank in (0, 1, 2, 1000):
-        policy = make_policy("msdm", resources(push_model=LocalRevealingModel(),
-                                               last_push_rank=rank))
-        policy.reset(0)
-        info = DecisionInfo()
-        push = policy.last_push(wall_belief(), Q_AWAY, 1, info)
-        if rank == 1000:
-            assert push is None
-            continue
-        assert info.values.get("push_rank", 0) == rank
-        gains[rank], starts[rank] = push.gain, tuple(push.candidate.start_S)
-    assert gains[0] >= gains[1] >= gains[2] and gains[0] > gains[2]
-    assert len(set(starts.values())) == 3
-    with pytest.raises(MsdmError, match="last_push_rank"):
-        PolicyConfig(last_push_rank=-1).validate()
+def test_memory_snapshots_are_values_and_must_fit():
+    res = resources(push_model=RevealingModel())
+    policy = make_policy("random", res)
+    policy.reset(3)
+    snapshot = policy.memory()
+    assert snapshot.rng_state is not policy.memory().rng_state  # a copy, not the generator's
+    _run_views(policy, Belief.prior(GRID), 2)
+    assert policy.memory() != snapshot  # the snapshot did not follow the policy
+    vpp = make_policy("vpp", res)
+    with pytest.raises(MsdmError, match="policy memory"):
+        vpp.restore(snapshot)  # no reference gain
+    with pytest.raises(MsdmError, match="policy memory"):
+        policy.restore(vpp.memory())  # random keeps no reference gain
+    bad = PolicyMemory(3, snapshot.rng_state, frozenset({99}), None, 0, 0)
+    with pytest.raises(MsdmError, match="view 99 does not exist"):
+        policy.restore(bad)

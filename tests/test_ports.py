@@ -87,13 +87,14 @@ def scene(tmp_path_factory):
     root = tmp_path_factory.mktemp("ports")
     save_scene(Scene((SceneObject("master_chef_can", (0.0, 0.14, 0.0)),), "can"),
                root / "can.yaml")
-    (root / "episode.yaml").write_text("voxel_size: 0.02\nplanner:\n  kinematic_views: true\n")
+    (root / "episode.yaml").write_text("default:\n  voxel_size: 0.02\n")
     return root
 
 
 def _run(scene: Path, *extra: str) -> list[str]:
     return ["run", "--scene", str(scene / "can.yaml"), "--agent", "random", "--budget", "2",
-            "--seed", "0", "--config", str(scene / "episode.yaml"), *extra]
+            "--seed", "0", "--scenario-file", str(scene / "episode.yaml"), "--kinematic-views",
+            *extra]
 
 
 def test_headless_run_opens_no_socket(scene):

@@ -47,7 +47,7 @@ def station():
 @pytest.fixture(scope="module")
 def object_station():
     check_scene_geometry(HIDDEN_SCENE)
-    return ShelfStation(HIDDEN_SCENE, StationConfig(label_mode="object"))
+    return ShelfStation(HIDDEN_SCENE, label_mode="object")
 
 
 def test_exported_ports(station):
@@ -216,14 +216,13 @@ shelf_xyz: [0.0, 0.62, 0.01]
 camera: {width: 320, height: 240}
 views: {y_S: [-0.3]}
 time_step: 0.001
-label_mode: object
 """)
     assert config.placement.xyz == (0.0, 0.62, 0.01)
     assert config.camera.width == 320 and config.camera.fov_x_deg == 58.0
     assert config.views.y_S == [-0.3]
-    assert config.time_step == 0.001 and config.label_mode == "object"
+    assert config.time_step == 0.001
     with pytest.raises(MsdmError, match="label_mode"):
-        ShelfStation(Scene(), StationConfig(label_mode="instance"))
+        ShelfStation(Scene(), label_mode="instance")
     path = tmp_path / "station.yaml"
     path.write_text("shelf_xyz: [0.0, 0.6, 0.0]\nbogus: 1\n")
     with pytest.raises(MsdmError, match="bogus"):

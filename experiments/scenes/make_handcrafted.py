@@ -10,7 +10,7 @@ A tuning set that the evaluation never sees (other seeds, another folder)::
     python experiments/scenes/make_handcrafted.py --first-seed 100000 --count 20 \
         --out data/handcrafted_tuning
 
-**Occluders apart** (``experiments/pushes.md``, "Occluders apart"). The templates stand their
+**Occluders apart** (``docs/research/pushes.md``, "Occluders apart"). The templates stand their
 occluders side by side, 4 mm apart, so that a push on one shoves its neighbours too. With
 ``--spread D`` every occluder that does not stand in line with the hidden object (its centre
 more than 1 cm from the hidden object's in x) is moved D metres further from it along x, the
@@ -29,7 +29,7 @@ from msdm_drake.eval.scene_check import visible_pixels
 from msdm_drake.scene.handcrafted import TEMPLATES, handcrafted_candidate
 from msdm_drake.scene.scene_file import Scene, save_scene
 from msdm_drake.scene.scene_geometry import find_geometry_problems
-from msdm_drake.scene.station import ShelfStation, StationConfig
+from msdm_drake.scene.station import ShelfStation
 
 OUT = Path(__file__).with_name("handcrafted")
 #: An occluder whose centre is this near the hidden object's in x stays where it is, m.
@@ -82,7 +82,7 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     for old in out.glob(f"{args.prefix}_*.yaml"):
         old.unlink()
-    station = ShelfStation(config=StationConfig(label_mode="object"))
+    station = ShelfStation(label_mode="object")
     kept = 0
     for seed in range(args.first_seed, args.first_seed + args.max_seed):
         if kept == args.count:

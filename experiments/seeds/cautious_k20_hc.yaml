@@ -1,8 +1,8 @@
 # msdm with the cautious scenario with K = 20 on the 26 handcrafted scenes at seeds 0-4 (budget 10), against msm
-# (experiments/pushes.md, "Seeds"); about 5 min:
+# (docs/research/pushes.md, "Seeds"); about 5 min:
 #   OMP_NUM_THREADS=1 msdm evaluate --config experiments/seeds/cautious_k20_hc.yaml --workers 2
 results: experiments/results/seeds_cautious_k20_hc.jsonl
-episode_config: experiments/seeds/episode_cautious_k20.yaml
+scenario_name: cautious_pushes_k20
 kinematic_views: true
 budgets: [10]
 repeats: 5

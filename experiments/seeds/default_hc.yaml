@@ -1,8 +1,8 @@
 # msdm and vpp with the default scenario on the 26 handcrafted scenes at seeds 0-4 (budget
-# 10), against msm (experiments/pushes.md, "Seeds"); about 6 min:
+# 10), against msm (docs/research/pushes.md, "Seeds"); about 6 min:
 #   OMP_NUM_THREADS=1 msdm evaluate --config experiments/seeds/default_hc.yaml --workers 2
 results: experiments/results/seeds_default_hc.jsonl
-episode_config: diagrams/episode.yaml
+scenario_name: default
 kinematic_views: true
 budgets: [10]
 repeats: 5

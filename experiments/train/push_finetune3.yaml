@@ -5,8 +5,8 @@
 #   OMP_NUM_THREADS=2 msdm train push --data data/pushes_v2 --out models/push_ft3.pt \
 #       --config experiments/train/push_finetune3.yaml
 # 32 min on 2 cores beside other jobs. On held-out pushes the same occupancy IoU and better calibrated
-# (experiments/push_model_eval_*finetuned3.json), but in episodes msdm pushed more and mapped
-# worse, so it was not shipped (experiments/pushes.md, "A third stage").
+# (experiments/push_model_eval_*finetuned3.json, under the git tag archive/research-log), but in episodes msdm pushed more and mapped
+# worse, so it was not shipped (docs/research/pushes.md, "A third stage").
 data_dir: data/pushes_v2
 out_file: models/push_ft3.pt
 completion_weights: models/completion.pt

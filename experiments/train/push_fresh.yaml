@@ -1,5 +1,5 @@
 # A fine-tune of the shipped v_a (models/push.pt, the planar prior) on pushes generated with
-# the current code from seeds no other push set uses (experiments/pushes.md, "v_a on pushes of
+# the current code from seeds no other push set uses (docs/research/pushes.md, "v_a on pushes of
 # the current code"):
 #   OMP_NUM_THREADS=1 msdm generate pushes --scenes 1500 --seed 10000000 \
 #       --out data/pushes_train3 --workers 2

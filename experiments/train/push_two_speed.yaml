@@ -1,6 +1,6 @@
 # The shipped v_a: the v_a before it (models/push.pt of commit 36adec8, itself the planar
 # fine-tune of experiments/train/push_planar.yaml) fine-tuned for one epoch over the two-speed
-# rollout (experiments/pushes.md, "The rollout pushes at the executed push's speed") on the
+# rollout (docs/research/pushes.md, "The rollout pushes at the executed push's speed") on the
 # 1 500 pushes of data/pushes_train3 (1 200 training, 300 validation), at the shipped
 # fine-tune's learning rate and KL weight, 20 min beside a push generation run:
 #   OMP_NUM_THREADS=1 msdm generate pushes --scenes 1500 --seed 10000000 \

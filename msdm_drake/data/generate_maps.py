@@ -25,15 +25,11 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from msdm_drake.data.dataset_dir import open_dataset_dir
 from msdm_drake.data.pushed_scenes import PushedScenes, pushed_generation
 from msdm_drake.data.scene_kinds import DEFAULT_KINDS, KINDS, scene_kind
 from msdm_drake.errors import MsdmError
-from msdm_drake.learning.map_dataset import (
-    MAPS_FORMAT,
-    check_generation,
-    write_manifest,
-    write_map_shard,
-)
+from msdm_drake.learning.map_dataset import MAPS_FORMAT, write_manifest, write_map_shard
 from msdm_drake.mapping.belief import NUM_CLASSES
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
@@ -140,15 +136,11 @@ def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:
 
     Raises:
         MsdmError: bad job parameters, or ``job.out`` holds a dataset generated with other
-            ones (:func:`~msdm_drake.learning.map_dataset.check_generation`).
+            ones (``dataset_dir.open_dataset_dir``).
     """
     job.validate()
-    out = Path(job.out)
     generation = generation_record(job)
-    check_generation(out, MAPS_FORMAT, job.voxel_size, generation)
-    out.mkdir(parents=True, exist_ok=True)
-    grid = VoxelGrid(job.voxel_size)
-    num_views = len(ShelfStation().views)
+    out, grid, num_views = open_dataset_dir(job.out, MAPS_FORMAT, job.voxel_size, generation)
     done = sorted(shard_name(i) for i in range(job.scenes) if (out / shard_name(i)).exists())
     todo = [(i, job.seed, job.voxel_size, str(out), job.kinds) for i in range(job.scenes)
             if not (out / shard_name(i)).exists()]

@@ -49,12 +49,12 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from msdm_drake.data.dataset_dir import open_dataset_dir
 from msdm_drake.data.push_execution import ExecutionConfig, PushOutcome, execute_push
 from msdm_drake.data.scene_kinds import DEFAULT_KINDS, scene_kind
 from msdm_drake.errors import MsdmError
-from msdm_drake.files import write_text_atomic
 from msdm_drake.eval.results import write_json_atomic
-from msdm_drake.learning.map_dataset import check_generation
+from msdm_drake.files import write_text_atomic
 from msdm_drake.learning.push_dataset import (
     PUSHES_FORMAT,
     write_push_manifest,
@@ -302,18 +302,16 @@ def generate_pushes(job: PushGenerationJob, progress: bool = True) -> dict:
     """Generates (or completes) the dataset; returns ``{"out", "shards", "skipped"}``.
 
     Raises:
-        MsdmError: bad job parameters, or ``job.out`` holds a dataset generated with other
-            ones (:func:`~msdm_drake.learning.map_dataset.check_generation`).
+        MsdmError: bad job parameters, or a dataset in ``job.out`` generated with other
+            sampling or execution settings (``dataset_dir.open_dataset_dir``; settings a
+            manifest predates count as their defaults).
     """
     job.validate()
-    out = Path(job.out)
     generation = generation_record(job)
     defaults = generation_record(replace(job, sampler=PushSamplerConfig(),
                                          execution=ExecutionConfig()))
-    check_generation(out, PUSHES_FORMAT, job.voxel_size, generation, defaults)
-    out.mkdir(parents=True, exist_ok=True)
-    grid = VoxelGrid(job.voxel_size)
-    num_views = len(ShelfStation().views)
+    out, grid, num_views = open_dataset_dir(job.out, PUSHES_FORMAT, job.voxel_size, generation,
+                                            defaults)
     skipped = read_skipped(out)
     done = {i for i in range(job.scenes) if (out / shard_name(i)).exists()}
     todo = [(job, i) for i in range(job.scenes) if i not in done and i not in skipped]

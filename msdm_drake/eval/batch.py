@@ -112,6 +112,7 @@ class EpisodeTask:
     scene_cache: str
     belief_dir: str | None = None
     crashes: int = 0
+    kinematic_views: bool = True
 
     def keys(self) -> list[tuple[str, str, int, int]]:
         return [(self.scene.name, self.agent, b, self.seed) for b in self.budgets]
@@ -143,7 +144,8 @@ def plan_tasks(batch: Batch, done: set[tuple] = frozenset()) -> list[EpisodeTask
                 for budgets in groups:
                     tasks.append(EpisodeTask(scene, agent.name, agent.policy, seed,
                                              max(budgets), budgets, agent.episode_config,
-                                             agent.models, scene_cache, belief_dir))
+                                             agent.models, scene_cache, belief_dir,
+                                             kinematic_views=batch.config.kinematic_views))
     return tasks
 
 
@@ -271,7 +273,8 @@ def _run_record(task: EpisodeTask, budget: int) -> dict:
                                                    truth.occupancy, truth.semantic))
 
     record = run_episode(scene, task.policy, budget, task.seed, task.episode_config,
-                         save_belief=belief_path, observer=observe_final)
+                         save_belief=belief_path, observer=observe_final,
+                         kinematic_views=task.kinematic_views)
     record["final"]["reliability"] = reliability
     return {"scene": task.scene.name, "agent": task.agent, "budget": record["budget"],
             "seed": record["seed"], "steps": record["steps"], "final": record["final"],
@@ -480,48 +483,16 @@ def current_records(records: list[dict], batch: Batch) -> list[dict]:
     return [r for r in records if current(r)]
 
 
-#: Settings whose default changed after they were added, with the value the code ran with
-#: before they were added: what a results file that lacks the setting was made with.
-DEFAULTS_BEFORE_CHANGE = {("policy", "max_moved_objects"): 0}
-
-#: Settings taken out of the code, which a results file made before may hold: they differ
-#: from nothing now. ``policy.view_match_tolerance`` matched the arm's configuration to a
-#: view; the planner now tells the policy what each step executed.
-REMOVED_SETTINGS = {("policy", "view_match_tolerance")}
-
-
-def scenario_before_settings() -> dict:
-    """The scenario a results file made before a setting was added ran that setting with:
-    ``EpisodeConfig()``'s, with :data:`DEFAULTS_BEFORE_CHANGE` in place."""
-    scenario = json.loads(json.dumps(dataclasses.asdict(EpisodeConfig())))
-    for (*path, key), value in DEFAULTS_BEFORE_CHANGE.items():
-        section = scenario
-        for name in path:
-            section = section[name]
-        section[key] = value
-    return scenario
-
-
-def scenario_differences(stored: dict, now: dict, default: dict, prefix: str = "") -> list[str]:
+def scenario_differences(stored: dict, now: dict, prefix: str = "") -> list[str]:
     """The settings (dotted names) in which the episode scenario ``now`` differs from the
-    ``stored`` one. A setting ``stored`` lacks, added to the code since, counts as the same
-    when ``now`` holds the value the code ran with before (``default``:
-    :func:`scenario_before_settings`); one of :data:`REMOVED_SETTINGS` that only ``stored``
-    holds is left out."""
+    ``stored`` one (a setting only one of them holds differs too)."""
     out = []
     for key in sorted(set(stored) | set(now)):
         name = f"{prefix}{key}"
-        if key not in now and tuple(name.split(".")) in REMOVED_SETTINGS:
-            continue
-        if key not in stored:
-            if not (key in default and now[key] == default[key]):
-                out.append(name)
-        elif key not in now:
+        if key not in stored or key not in now:
             out.append(name)
         elif isinstance(stored[key], dict) and isinstance(now[key], dict):
-            nested = default.get(key)
-            out += scenario_differences(stored[key], now[key],
-                                        nested if isinstance(nested, dict) else {}, f"{name}.")
+            out += scenario_differences(stored[key], now[key], f"{name}.")
         elif stored[key] != now[key]:
             out.append(name)
     return out
@@ -531,8 +502,7 @@ def _check_resume(meta: dict, batch: Batch, episode_config: dict,
                   rerun_changed: bool = False) -> None:
     where = side_path(batch.results, ".meta.json")
     stored = meta.get("episode_config")
-    changed = ([] if stored is None
-               else scenario_differences(stored, episode_config, scenario_before_settings()))
+    changed = [] if stored is None else scenario_differences(stored, episode_config)
     if changed:
         raise MsdmError(f"{batch.results}: these results were made with another episode "
                         f"scenario (differs in {', '.join(changed)}; see {where.name}); "
@@ -646,8 +616,11 @@ def _plan(batch: Batch, existing, resume: bool, retry_failed: bool, rerun_change
 
 
 def _episode_config_dict(batch: Batch) -> dict:
-    """The batch's episode config as plain JSON values (as the meta file holds it)."""
-    return json.loads(json.dumps(dataclasses.asdict(batch.episode_config)))
+    """The batch's episode scenario as plain JSON values, with the batch's
+    ``kinematic_views`` (how views are run), as the meta file holds it: what a resumed batch
+    must run the same."""
+    return {**json.loads(json.dumps(dataclasses.asdict(batch.episode_config))),
+            "kinematic_views": bool(batch.config.kinematic_views)}
 
 
 def _run_tasks(batch: Batch, tasks: list[EpisodeTask], summary: BatchSummary, meta: dict,

@@ -5,8 +5,9 @@ through :func:`~msdm_drake.config_files.load_config`; every key but ``scene_sets
 ``agents`` is optional)::
 
     results: experiments/results/fig3.jsonl   # JSON lines, one per episode (--out overrides)
-    episode_config: diagrams/episode.yaml     # the scenario (default: the shipped one)
-    kinematic_views: true                     # batch setting: fast view-to-view moves
+    scenario_file: ""           # file of named scenarios (default: the package's)
+    scenario_name: default      # the episode scenario (--scenario-name overrides)
+    kinematic_views: true       # fast view-to-view moves (pushes stay simulated)
     voxel_size: null                          # override the scenario's voxel size, m
     budgets: [5, 10]
     derive_budgets: true        # run the largest budget only, smaller ones = its first steps
@@ -50,8 +51,8 @@ actions are left (``PolicyConfig``); the stopping rule
 budget-10 episode stopped after step 5 unless the latter pushed within steps 3-5 (with the
 default ``views_after_push: 3``); such a record is run on its own
 (:func:`~msdm_drake.eval.batch.derivable`). ``tests/test_batch.py`` checks it (budget 2
-vs the first two steps of budget 3, for every agent). :data:`BUDGET_AWARE_AGENTS` lists
-policies for which it would not hold (none); they are run once per budget.
+vs the first two steps of budget 3, for every agent), so every agent's smaller budgets are
+derived.
 
 Paths (scene folders, weights, the scenario) are looked up in the working directory, then in
 the source checkout (:func:`~msdm_drake.eval.episode.locate`); ``results`` is relative to the
@@ -69,15 +70,13 @@ from typing import List, Optional
 
 from msdm_drake.config_files import load_config
 from msdm_drake.errors import MsdmError
-from msdm_drake.planning.policy_config import AGENTS
+from msdm_drake.planning.agents import AGENTS
 from msdm_drake.scene.sampler import MAX_REQUESTED_OBJECTS, SCENE_KINDS
 from msdm_drake.scene.scene_file import load_scene
 from msdm_drake.systems.episode_diagram import EpisodeConfig, load_episode_config
 
 #: Agents whose choices are random (repeated ``repeats`` times per scene, paper Sec. III-C).
 STOCHASTIC_AGENTS = frozenset({"random", "rmc"})
-#: Policies whose choices depend on the budget (their smaller budgets are run, not derived).
-BUDGET_AWARE_AGENTS = frozenset()
 #: Largest budget, repeats and random-scene count a batch may ask for (a typo such as
 #: ``count: 1000000000`` is refused instead of planning for hours).
 MAX_BUDGET = 1000
@@ -128,7 +127,8 @@ class BatchConfig:
     """An evaluation batch (see the module docstring)."""
 
     results: str = ""
-    episode_config: str = ""
+    scenario_file: str = ""
+    scenario_name: str = "default"
     kinematic_views: bool = True
     voxel_size: Optional[float] = None
     budgets: List[int] = field(default_factory=lambda: [5, 10])
@@ -183,7 +183,7 @@ class Batch:
 
     def derives(self, agent: ResolvedAgent) -> bool:
         """True when the agent's smaller budgets are read from its largest-budget episode."""
-        return self.config.derive_budgets and agent.policy not in BUDGET_AWARE_AGENTS
+        return self.config.derive_budgets
 
     def episode_count(self) -> int:
         """Records the batch produces (scenes x agents x seeds x budgets)."""
@@ -194,7 +194,10 @@ class Batch:
         sets: dict[str, int] = {}
         for s in self.scenes:
             sets[s.scene_set] = sets.get(s.scene_set, 0) + 1
-        return {"config": self.source, "results": str(self.results), "scene_sets": sets,
+        return {"config": self.source, "results": str(self.results),
+                "scenario": {"file": self.config.scenario_file or "(the package's)",
+                             "name": self.config.scenario_name},
+                "kinematic_views": self.config.kinematic_views, "scene_sets": sets,
                 "agents": {a.name: {"policy": a.policy, "seeds": self.seeds(a),
                                     "models": a.models} for a in self.agents},
                 "budgets": self.budgets, "derive_budgets": self.config.derive_budgets,
@@ -290,8 +293,11 @@ def _resolve_agent(entry: AgentEntry, where: str, base: EpisodeConfig,
                          {kind: _model_info(Path(path)) for kind, path in files.items()})
 
 
-def load_batch(path: str | Path, results: str | Path | None = None) -> Batch:
-    """Reads and checks a batch config; ``results`` replaces its ``results`` path.
+def load_batch(path: str | Path, results: str | Path | None = None,
+               scenario_file: str | Path | None = None,
+               scenario_name: str | None = None) -> Batch:
+    """Reads and checks a batch config; ``results``, ``scenario_file`` and ``scenario_name``
+    replace its ``results``, ``scenario_file`` and ``scenario_name``.
 
     Raises:
         MsdmError: a one-line message naming the file and the problem (unknown keys, no
@@ -315,15 +321,15 @@ def load_batch(path: str | Path, results: str | Path | None = None) -> Batch:
         raise MsdmError(f"{where}: no scene_sets")
     if not config.agents:
         raise MsdmError(f"{where}: no agents")
+    if scenario_file:
+        config.scenario_file = str(scenario_file)
+    if scenario_name:
+        config.scenario_name = str(scenario_name)
     try:
-        base = load_episode_config(_locate(config.episode_config, "episode config")
-                                   if config.episode_config else None)
+        base = load_episode_config(_locate(config.scenario_file, "scenario file")
+                                   if config.scenario_file else None, config.scenario_name)
     except MsdmError as e:
-        raise MsdmError(f"{where}: episode_config: {e}") from None
-    base.planner = dataclasses.replace(base.planner,
-                                       kinematic_views=bool(config.kinematic_views))
-    base.meshcat = False
-    base.print_status = False
+        raise MsdmError(f"{where}: scenario: {e}") from None
     if config.voxel_size is not None:
         base.voxel_size = float(config.voxel_size)
     try:

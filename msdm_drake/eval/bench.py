@@ -28,6 +28,8 @@ Each figure is the median wall time of ``repeats`` runs after one untimed warm-u
   simulated execution of the ``slow_repeats`` best-ranked ones on the bench scene
   (:func:`bench_push_execution`).
 * **Decision**: one full ``msdm`` decision with its stages (``DecisionInfo.timings``).
+  :func:`benchmark_decision` times the same on a made-up two-box belief, with or without
+  push motion planning (``plan_pushes``), outside ``msdm bench``.
 * **Episode**: the wall time of a ``msdm`` episode of ``episode_budget`` actions on
   ``episode_scene`` in the episode Diagram (the arm simulated between views, pushes executed
   in physics; the 95 % completion stop is switched off so that it takes all its steps).
@@ -82,17 +84,19 @@ from msdm_drake.mapping.naive_update import (
     integrate,
     observation_evidence,
 )
-from msdm_drake.planning.actions import DecisionInfo
-from msdm_drake.planning.information_gain import ViewRays, binary_entropy
+from msdm_drake.planning.actions import DecisionInfo, PushAction
+from msdm_drake.planning.agents import make_policy
+from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE, ViewRays, binary_entropy
 from msdm_drake.planning.msdm_policy import push_params, straight_line_sweep
-from msdm_drake.planning.policies import PolicyConfig, PolicyResources, make_policy
+from msdm_drake.planning.policies import PolicyConfig, PolicyResources
 from msdm_drake.planning.push_motion import PushPlanner
-from msdm_drake.planning.push_sampler import PushSamplerConfig, sample_pushes
+from msdm_drake.planning.push_sampler import PushSamplerConfig, box_scene_belief, sample_pushes
 from msdm_drake.planning.reference_information_gain import reference_visibility
 from msdm_drake.scene.observation import Observation
 from msdm_drake.scene.scene_file import load_scene
+from msdm_drake.scene.shelf import ShelfPlacement
 from msdm_drake.scene.station import ShelfStation
-from msdm_drake.scene.views import CandidateViews, make_kinematic_model
+from msdm_drake.scene.views import CandidateViews, load_views, make_kinematic_model
 from msdm_drake.systems.episode_diagram import load_episode_config
 
 #: Result format tag.
@@ -121,7 +125,8 @@ class BenchConfig:
         episode_budget: actions of the timed episode (0: no episode).
         episode_scene: the timed episode's scene (default: the demo's, where msdm pushes).
         seed: seed of push sampling, decisions, jittered views and random weights.
-        episode_yaml: the episode scenario (None: ``diagrams/episode.yaml``).
+        episode_yaml: a file of named scenarios whose ``default`` the episodes run (None: the
+            package's).
     """
 
     voxel_sizes: list[float] = field(default_factory=lambda: [0.02, 0.01, 0.005])
@@ -469,9 +474,91 @@ def bench_decision(grid: VoxelGrid, views: CandidateViews, models: Models, belie
             "total_s": statistics.median(timings["total"]), "actions": actions}
 
 
+def benchmark_decision(voxel_size: float = 0.01, k: int = 10, repeats: int = 3,
+                       seed: int = 0, lazy_planning: bool = False, plan_pushes: bool = True,
+                       stride: int = DEFAULT_RAY_STRIDE,
+                       push_model_path: str | None = None) -> dict:
+    """Median wall time per stage of one ``msdm`` decision, seconds, on a made-up belief (no
+    recorded frames; :func:`bench_decision` is ``msdm bench``'s, on recorded ones).
+
+    Setup (not timed in the stages): the default candidate views (``load_views``), their rays
+    at ``stride`` px, a push model (``push_model_path``, else an untrained
+    ``PushModel.create`` seeded with ``seed``: same cost), the push planner on the default
+    shelf placement. ``plan_pushes`` False leaves the planner out: the pushes are not
+    motion-planned (each gets its straight-line gripper sweep), which times the rest of a
+    decision alone. The belief is a two-box scene (two confident boxes, free around them,
+    unknown behind them: :func:`~msdm_drake.planning.push_sampler.box_scene_belief`), the arm
+    at view 0; each repeat is a fresh episode (``reset(seed + r)``) deciding at step 1.
+
+    Returns:
+        ``voxel_size``, ``stride``, ``views``, ``k``, ``threads``, ``lazy_planning``,
+        ``plan_pushes``, ``setup_s`` and per stage (``view_ig``, ``push_sampling``,
+        ``push_planning``, ``push_prediction``, ``push_ig``, ``total``) the median wall
+        seconds (``<stage>_s``), ``cpu_s`` the median process CPU seconds of a decision
+        (all threads; steadier than wall time on a shared machine), plus the median numbers
+        of candidates, planned candidates and the actions taken.
+    """
+    started = time.perf_counter()
+    grid = VoxelGrid(voxel_size)
+    model = make_kinematic_model(ShelfPlacement())
+    views = load_views(model=model)
+    torch.manual_seed(seed)
+    push_model = (PushModel.load(push_model_path, grid) if push_model_path
+                  else PushModel.create(grid))
+    planner = PushPlanner(make_kinematic_model(ShelfPlacement()), grid=grid) if plan_pushes \
+        else None  # None: the policy gives the pushes straight-line sweeps, plans none.
+    config = PolicyConfig(k_pushes=k, lazy_planning=lazy_planning, ray_stride=stride)
+    resources = PolicyResources.build(views, grid, config, push_model=push_model,
+                                      push_planner=planner)
+    policy = make_policy("msdm", resources)
+    belief = _boxes_belief(grid, [([-0.25, 0.08, 0.0], [-0.12, 0.16, 0.2]),
+                                  ([0.05, 0.12, 0.0], [0.15, 0.2, 0.15])])
+    setup = time.perf_counter() - started
+    stages = ("view_ig", "push_sampling", "push_planning", "push_prediction", "push_ig",
+              "total")
+    times = {s: [] for s in stages}
+    cpu = []
+    counts = {"candidates": [], "planned": []}
+    actions = []
+    for r in range(repeats):
+        policy.reset(seed + r)
+        info = DecisionInfo()
+        cpu_started = time.process_time()
+        action = policy.decide(belief, views.q[0], 1, info)
+        cpu.append(time.process_time() - cpu_started)
+        for s in stages:
+            times[s].append(info.timings.get(s, 0.0))
+        counts["candidates"].append(info.values.get("push_candidates", 0.0))
+        counts["planned"].append(info.values.get("push_planned", 0.0))
+        actions.append("push" if isinstance(action, PushAction) else "view")
+    result = {"voxel_size": voxel_size, "stride": stride, "views": len(views), "k": k,
+              "threads": torch.get_num_threads(), "lazy_planning": lazy_planning,
+              "plan_pushes": plan_pushes, "setup_s": setup}
+    result.update({f"{s}_s": statistics.median(v) for s, v in times.items()})
+    result["cpu_s"] = statistics.median(cpu)
+    result.update({s: statistics.median(v) for s, v in counts.items()})
+    result["actions"] = actions
+    return result
+
+
+def _boxes_belief(grid: VoxelGrid, boxes, confidence: float = 0.9) -> Belief:
+    """Confident boxes ``[(min_S, max_S), ...]``, unknown behind them (seen from the opening),
+    free elsewhere: :func:`~msdm_drake.planning.push_sampler.box_scene_belief` of several
+    boxes."""
+    singles = [box_scene_belief(grid, lo, hi, confidence) for lo, hi in boxes]
+    occupied = np.any([b.alpha > 1 for b in singles], axis=0)
+    unknown = np.any([(b.alpha == 1) & (b.beta == 1) for b in singles], axis=0) & ~occupied
+    evidence = np.float32(confidence / (1.0 - confidence))
+    belief = Belief.prior(grid)
+    belief.alpha[occupied] = evidence
+    belief.beta[~occupied & ~unknown] = evidence
+    return belief
+
+
 def bench_episode(scene: str, budget: int, seed: int, models: Models, episode_yaml: str | None,
-                  device: str) -> dict:
-    """Wall time of one ``msdm`` episode of ``budget`` actions (no completion stop)."""
+                  device: str, kinematic_views: bool = False) -> dict:
+    """Wall time of one ``msdm`` episode of ``budget`` actions (no completion stop; view moves
+    at the planner's speed unless ``kinematic_views``)."""
     config = load_episode_config(episode_yaml)
     config.policy = dataclasses.replace(config.policy, stop_completion=1.0, device=device)
     with tempfile.TemporaryDirectory() as tmp:
@@ -482,7 +569,8 @@ def bench_episode(scene: str, budget: int, seed: int, models: Models, episode_ya
             models.completion.save(config.completion_weights, card)
             models.push.save(config.push_weights, card)
         started = time.perf_counter()
-        record = run_episode(locate(scene, "bench scene"), "msdm", budget, seed, config)
+        record = run_episode(locate(scene, "bench scene"), "msdm", budget, seed, config,
+                             kinematic_views=kinematic_views)
         wall = time.perf_counter() - started
     final = record["final"]
     decisions = [s["decision_s"] for s in record["steps"]]
@@ -490,7 +578,7 @@ def bench_episode(scene: str, budget: int, seed: int, models: Models, episode_ya
             "pushes": final["pushes"],
             "stop": final["stop"], "wall_s": wall, "sim_time": final["sim_time"],
             "decision_median_s": statistics.median(decisions) if decisions else None,
-            "kinematic_views": config.planner.kinematic_views, "weights": models.weights}
+            "kinematic_views": kinematic_views, "weights": models.weights}
 
 
 # The run.

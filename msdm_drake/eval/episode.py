@@ -43,9 +43,9 @@ from a saved file.
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from collections.abc import Callable
+from importlib.resources import files
 from pathlib import Path
 
 import numpy as np
@@ -63,7 +63,8 @@ from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.ground_truth import GroundTruth, ground_truth
 from msdm_drake.mapping.metrics import evaluate_belief
 from msdm_drake.planning.actions import Policy
-from msdm_drake.planning.policies import PolicyResources, make_policy
+from msdm_drake.planning.agents import make_policy
+from msdm_drake.planning.policies import PolicyResources
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene, save_scene
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
@@ -79,13 +80,15 @@ from msdm_drake.systems.planner_system import StepRecord
 #: The learned models each agent needs.
 MODELS_NEEDED = {"random": (), "rmc": ("completion",), "msm": ("completion",),
                  "msdm": ("completion", "push"), "vpp": ("completion", "push")}
-#: The source checkout (``models/``, ``experiments/`` live there).
-CHECKOUT = Path(__file__).resolve().parents[2]
+#: The package's data (``models/``: the shipped weights; ``scenarios/``: the scenario file and
+#: the demo scenes), where :func:`locate` looks after the working directory.
+PACKAGE_DATA = files("msdm_drake")
 #: The scene of ``msdm demo``: a corner scene where msdm takes two views, pushes, and ends
-#: above msm (README, "Commands").
-DEMO_SCENE = "experiments/scenes/handcrafted/hc_16_corner.yaml"
-#: A handcrafted scene of five objects before a wall: the scene of the bench's frames.
-WALL_SCENE = "experiments/scenes/handcrafted/hc_00_wall.yaml"
+#: above msm (one of the handcrafted scenes, ``hc_16_corner``).
+DEMO_SCENE = "scenarios/demo_corner.yaml"
+#: A handcrafted scene of five objects before a wall (``hc_00_wall``): the scene of the
+#: bench's frames.
+WALL_SCENE = "scenarios/demo_wall.yaml"
 #: An object whose origin is farther than this outside the shelf's box has left it, m.
 _OFF_SHELF_MARGIN = 0.02
 #: An object whose origin moved farther than this during a step has moved, m.
@@ -97,16 +100,18 @@ EpisodeObserver = Callable[[int | None, Belief, GroundTruth], None]
 
 def locate(path: str | Path, what: str) -> Path:
     """``path`` as given if it exists (absolute, or relative to the working directory), else
-    relative to the source checkout; :class:`MsdmError` naming ``what`` if neither exists."""
+    relative to the package's data (:data:`PACKAGE_DATA`, e.g. ``models/completion.pt``);
+    :class:`MsdmError` naming ``what`` if neither exists."""
     path = Path(path)
     if path.exists() or path.is_absolute():
         if not path.exists():
             raise MsdmError(f"{what} {path} does not exist")
         return path
-    in_checkout = CHECKOUT / path
-    if in_checkout.exists():
-        return in_checkout
-    raise MsdmError(f"{what} {path} does not exist (looked in {Path.cwd()} and {CHECKOUT})")
+    packaged = Path(str(PACKAGE_DATA / path.as_posix()))
+    if packaged.exists():
+        return packaged
+    raise MsdmError(f"{what} {path} does not exist (looked in {Path.cwd()} and in the "
+                    f"package's data, {PACKAGE_DATA})")
 
 
 def _train_hint(kind: str, path: str) -> str:
@@ -149,7 +154,7 @@ def make_agent(agent: str, config: EpisodeConfig) -> tuple[Policy, CompletionMod
     placement = config.station.placement
     views = load_views(placement, config.station.views)
     planner = None
-    if "push" in models and config.policy.plan_pushes:
+    if "push" in models:
         planner = PushPlanner(make_kinematic_model(placement), grid=config.grid)
     resources = PolicyResources.build(views, config.grid, config.policy,
                                       camera=config.station.camera,
@@ -249,7 +254,8 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
                 config: EpisodeConfig | None = None, meshcat=None,
                 save_belief: str | Path | None = None,
                 save_scene_to: str | Path | None = None,
-                observer: EpisodeObserver | None = None) -> dict:
+                observer: EpisodeObserver | None = None, *, kinematic_views: bool = False,
+                print_status: bool = False) -> dict:
     """Runs one episode and returns its record (module docstring).
 
     Args:
@@ -257,7 +263,7 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
         agent: an agent name (``random``, ``rmc``, ``msm``, ``msdm``, ``vpp``; its models
             are loaded from the config's weight paths) or a ready :class:`Policy` (which then
             gets no completion model: its ``uses_completion`` must be False).
-        budget: actions (views and pushes); replaces ``config.budget``.
+        budget: actions (views and pushes).
         seed: the episode's seed (``policy.reset(seed)``).
         config: the scenario (defaults: :class:`EpisodeConfig`).
         meshcat: show the episode there (real-time rate ``config.realtime_rate``).
@@ -270,13 +276,17 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
             (``msdm run --skip-geometry-check``).
         observer: called with each step's belief and ground truth, then with the final ones
             (module docstring).
+        kinematic_views: the batch speed-up: fast view moves (pushes stay simulated).
+        print_status: print each new planner status line to stdout.
     """
     started = time.perf_counter()
     if save_belief is not None:
         save_belief = check_output_file(save_belief, "belief file (save_belief)")
     if save_scene_to is not None:
         save_scene_to = check_output_file(save_scene_to, "scene file (save_scene_to)")
-    config = dataclasses.replace(config or EpisodeConfig(), budget=int(budget))
+    if budget < 0:
+        raise MsdmError(f"budget must be >= 0, got {budget}")
+    config = config or EpisodeConfig()
     config.validate()
     if isinstance(scene, Scene):
         scene_name = scene.name or "scene"
@@ -289,7 +299,8 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     else:
         policy, completion = agent, None
     policy.reset(seed)
-    episode = build_episode_diagram(scene, policy, config, meshcat, completion)
+    episode = build_episode_diagram(scene, policy, config, int(budget), meshcat, completion,
+                                    kinematic_views=kinematic_views, print_status=print_status)
     simulator = Simulator(episode.diagram, episode.create_context())
     if meshcat is not None:
         simulator.set_target_realtime_rate(config.realtime_rate)

@@ -35,6 +35,7 @@ from __future__ import annotations
 import json
 import math
 from collections import defaultdict
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -48,7 +49,7 @@ from msdm_drake.eval.results import (
     write_json_atomic,
 )
 from msdm_drake.mapping.metrics import LOWER_IS_BETTER, MAP_METRICS
-from msdm_drake.planning.policy_config import AGENTS
+from msdm_drake.planning.agents import AGENTS
 
 METRICS = MAP_METRICS
 LABELS = {"occ_iou": "Occ. IoU ↑", "sem_miou": "Sem. mIoU ↑", "occ_ece": "Occ. ECE ↓",
@@ -367,133 +368,141 @@ def _plt():
     return plt
 
 
+@contextmanager
+def _figure(path: Path, rows: int, cols: int, figsize: tuple[float, float],
+            title: str | None = None):
+    """A figure of ``rows`` x ``cols`` panels (size in inches): yields ``(plt, axes)``, axes
+    indexed ``[row][col]``, then writes the PNG to ``path`` (110 dpi, ``title`` above)."""
+    plt = _plt()
+    fig, axes = plt.subplots(rows, cols, figsize=figsize, squeeze=False)
+    try:
+        yield plt, axes
+        if title:
+            fig.suptitle(title, fontsize=10)
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+    finally:
+        plt.close(fig)
+
+
+def _panel(ax, title: str, *, legend: bool = True, grid_axis: str = "both",
+           xlabel: str | None = None, ylabel: str | None = None,
+           unit_x: bool = False, unit_y: bool = False) -> None:
+    """Title (font size 9), axis labels, [0, 1] limits, a light grid and a legend."""
+    if unit_x:
+        ax.set_xlim(0, 1)
+    if unit_y:
+        ax.set_ylim(0, 1)
+    if xlabel:
+        ax.set_xlabel(xlabel)
+    if ylabel:
+        ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=9)
+    ax.grid(axis=grid_axis, alpha=0.3)
+    if legend:
+        ax.legend(fontsize=7)
+
+
+def _mean_std(stat: dict) -> tuple[float, float]:
+    """A ``_stats`` entry's mean (NaN without one) and std (0 without one), for a bar."""
+    return (np.nan if stat.get("mean") is None else stat["mean"],
+            0.0 if stat.get("std") is None else stat["std"])
+
+
+def _agent_lines(per_agent: dict, agents: list[str], cmap):
+    """``(agent, entry, colour)`` for each of ``agents`` with an entry in ``per_agent``; the
+    colour is fixed by the agent's place in ``agents``."""
+    for k, a in enumerate(agents):
+        entry = per_agent.get(a)
+        if entry:
+            yield a, entry, cmap(k % 10)
+
+
 def _fig3(summary: dict, sets: list[str], agents: list[str], budgets: list[int],
           path: Path) -> None:
-    plt = _plt()
-    fig, axes = plt.subplots(len(sets), len(METRICS), figsize=(4.2 * len(METRICS),
-                                                               3.2 * len(sets)), squeeze=False)
-    width = 0.8 / max(1, len(budgets))
-    colors = plt.get_cmap("Blues")(np.linspace(0.45, 0.9, max(1, len(budgets))))
-    for i, s in enumerate(sets):
-        for j, m in enumerate(METRICS):
-            ax = axes[i][j]
-            for k, b in enumerate(budgets):
-                means, stds = [], []
-                for a in agents:
-                    st = summary.get(s, {}).get(a, {}).get(b, {}).get(m, {})
-                    means.append(np.nan if st.get("mean") is None else st["mean"])
-                    stds.append(0.0 if st.get("std") is None else st["std"])
-                x = np.arange(len(agents)) + (k - (len(budgets) - 1) / 2) * width
-                ax.bar(x, means, width, yerr=stds, capsize=2, color=colors[k],
-                       label=f"budget {b}")
-            if m == "occ_iou" and s == "random":
-                ax.axhline(PAPER_MSDM_IOU_AT_5, color="tab:red", ls="--", lw=1,
-                           label="paper: msdm > 0.90 at 5")
-            ax.set_xticks(np.arange(len(agents)), agents, rotation=30, fontsize=8)
-            ax.set_title(f"{s}: {LABELS[m]}", fontsize=9)
-            if m in ("occ_iou", "sem_miou"):
-                ax.set_ylim(0, 1)
-            ax.grid(axis="y", alpha=0.3)
-            if i == 0 and j == 0:
-                ax.legend(fontsize=7)
-    fig.suptitle("Fig. 3 analogue: mean ± std over episodes", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    with _figure(path, len(sets), len(METRICS), (4.2 * len(METRICS), 3.2 * len(sets)),
+                 "Fig. 3 analogue: mean ± std over episodes") as (plt, axes):
+        width = 0.8 / max(1, len(budgets))
+        colors = plt.get_cmap("Blues")(np.linspace(0.45, 0.9, max(1, len(budgets))))
+        for i, s in enumerate(sets):
+            for j, m in enumerate(METRICS):
+                ax = axes[i][j]
+                for k, b in enumerate(budgets):
+                    means, stds = zip(*(_mean_std(summary.get(s, {}).get(a, {}).get(b, {})
+                                                  .get(m, {})) for a in agents))
+                    x = np.arange(len(agents)) + (k - (len(budgets) - 1) / 2) * width
+                    ax.bar(x, list(means), width, yerr=list(stds), capsize=2, color=colors[k],
+                           label=f"budget {b}")
+                if m == "occ_iou" and s == "random":
+                    ax.axhline(PAPER_MSDM_IOU_AT_5, color="tab:red", ls="--", lw=1,
+                               label="paper: msdm > 0.90 at 5")
+                ax.set_xticks(np.arange(len(agents)), agents, rotation=30, fontsize=8)
+                _panel(ax, f"{s}: {LABELS[m]}", legend=i == 0 and j == 0, grid_axis="y",
+                       unit_y=m in ("occ_iou", "sem_miou"))
 
 
 def _table1_fig(t1: dict, path: Path) -> None:
-    plt = _plt()
     budgets = sorted({b for _, b in t1["rows"]} | {b for _, b in PAPER_TABLE1})
-    fig, axes = plt.subplots(1, len(METRICS), figsize=(3.6 * len(METRICS), 3.0), squeeze=False)
     series = [("ours evidential", "evidential", False, "tab:blue"),
               ("ours plain", "plain", False, "tab:orange"),
               ("paper evidential", "evidential", True, "tab:blue"),
               ("paper plain", "plain", True, "tab:orange")]
     width = 0.2
-    for j, m in enumerate(METRICS):
-        ax = axes[0][j]
-        for k, (label, kind, paper, color) in enumerate(series):
-            vals, errs = [], []
-            for b in budgets:
-                if paper:
-                    v = PAPER_TABLE1.get((kind, b))
-                    vals.append(np.nan if v is None else v[METRICS.index(m)])
-                    errs.append(0.0)
-                else:
-                    st = t1["rows"].get((kind, b), {}).get(m, {})
-                    vals.append(np.nan if st.get("mean") is None else st["mean"])
-                    errs.append(st.get("std") or 0.0)
-            x = np.arange(len(budgets)) + (k - 1.5) * width
-            ax.bar(x, vals, width, yerr=None if paper else errs, capsize=2, color=color,
-                   alpha=0.5 if paper
-                   else 0.95, hatch="//" if paper else None, label=label)
-        ax.set_xticks(np.arange(len(budgets)), [f"budget {b}" for b in budgets], fontsize=8)
-        ax.set_title(LABELS[m], fontsize=9)
-        ax.grid(axis="y", alpha=0.3)
-        if j == 0:
-            ax.legend(fontsize=7)
-    fig.suptitle("Table I analogue: msm with evidential vs plain completion", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    with _figure(path, 1, len(METRICS), (3.6 * len(METRICS), 3.0),
+                 "Table I analogue: msm with evidential vs plain completion") as (_, axes):
+        for j, m in enumerate(METRICS):
+            ax = axes[0][j]
+            for k, (label, kind, paper, color) in enumerate(series):
+                vals, errs = [], []
+                for b in budgets:
+                    if paper:
+                        v = PAPER_TABLE1.get((kind, b))
+                        vals.append(np.nan if v is None else v[METRICS.index(m)])
+                        errs.append(0.0)
+                    else:
+                        mean, std = _mean_std(t1["rows"].get((kind, b), {}).get(m, {}))
+                        vals.append(mean)
+                        errs.append(std)
+                x = np.arange(len(budgets)) + (k - 1.5) * width
+                ax.bar(x, vals, width, yerr=None if paper else errs, capsize=2, color=color,
+                       alpha=0.5 if paper
+                       else 0.95, hatch="//" if paper else None, label=label)
+            ax.set_xticks(np.arange(len(budgets)), [f"budget {b}" for b in budgets], fontsize=8)
+            _panel(ax, LABELS[m], legend=j == 0, grid_axis="y")
 
 
 def _reliability_fig(rel: dict, sets: list[str], agents: list[str], path: Path) -> None:
-    plt = _plt()
-    fig, axes = plt.subplots(len(sets), 2, figsize=(9, 3.8 * len(sets)), squeeze=False)
-    cmap = plt.get_cmap("tab10")
-    for i, s in enumerate(sets):
-        for j, (part, title) in enumerate((("occ", "occupancy"), ("sem", "semantics"))):
-            ax = axes[i][j]
-            ax.plot([0, 1], [0, 1], color="gray", ls=":", lw=1)
-            for k, a in enumerate(agents):
-                entry = rel.get(s, {}).get(a)
-                if not entry:
-                    continue
-                d = entry[part]
-                x = [np.nan if v is None else v for v in d["mean_p"]]
-                y = [np.nan if v is None else v for v in d["accuracy"]]
-                ece = "–" if d["ece"] is None else f"{d['ece']:.3f}"
-                ax.plot(x, y, "o-", ms=3, color=cmap(k % 10),
-                        label=f"{a} (b{entry['budget']}, ECE {ece})")
-            ax.set_xlim(0, 1)
-            ax.set_ylim(0, 1)
-            ax.set_xlabel("mean predicted probability")
-            ax.set_ylabel("fraction positive")
-            ax.set_title(f"{s}: {title}, final belief", fontsize=9)
-            ax.legend(fontsize=7)
-            ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    with _figure(path, len(sets), 2, (9, 3.8 * len(sets))) as (plt, axes):
+        cmap = plt.get_cmap("tab10")
+        for i, s in enumerate(sets):
+            for j, (part, title) in enumerate((("occ", "occupancy"), ("sem", "semantics"))):
+                ax = axes[i][j]
+                ax.plot([0, 1], [0, 1], color="gray", ls=":", lw=1)
+                for a, entry, color in _agent_lines(rel.get(s, {}), agents, cmap):
+                    d = entry[part]
+                    x = [np.nan if v is None else v for v in d["mean_p"]]
+                    y = [np.nan if v is None else v for v in d["accuracy"]]
+                    ece = "–" if d["ece"] is None else f"{d['ece']:.3f}"
+                    ax.plot(x, y, "o-", ms=3, color=color,
+                            label=f"{a} (b{entry['budget']}, ECE {ece})")
+                _panel(ax, f"{s}: {title}, final belief", xlabel="mean predicted probability",
+                       ylabel="fraction positive", unit_x=True, unit_y=True)
 
 
 def _steps_fig(curves: dict, sets: list[str], agents: list[str], path: Path) -> None:
-    plt = _plt()
-    fig, axes = plt.subplots(len(sets), 2, figsize=(10, 3.4 * len(sets)), squeeze=False)
-    cmap = plt.get_cmap("tab10")
-    for i, s in enumerate(sets):
-        for j, metric in enumerate(("occ_iou", "sem_miou")):
-            ax = axes[i][j]
-            for k, a in enumerate(agents):
-                c = curves[metric].get(s, {}).get(a)
-                if not c:
-                    continue
-                t = np.arange(1, len(c["mean"]) + 1)
-                mean, std = np.array(c["mean"]), np.array(c["std"])
-                ax.plot(t, mean, "o-", ms=3, color=cmap(k % 10), label=f"{a} (n={c['n']})")
-                ax.fill_between(t, mean - std, mean + std, color=cmap(k % 10), alpha=0.15)
-            if metric == "occ_iou" and s == "random":
-                ax.axhline(PAPER_MSDM_IOU_AT_5, color="tab:red", ls="--", lw=1)
-            ax.set_xlabel("step")
-            ax.set_ylim(0, 1)
-            ax.set_title(f"{s}: {LABELS[metric]} vs step", fontsize=9)
-            ax.grid(alpha=0.3)
-            ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    with _figure(path, len(sets), 2, (10, 3.4 * len(sets))) as (plt, axes):
+        cmap = plt.get_cmap("tab10")
+        for i, s in enumerate(sets):
+            for j, metric in enumerate(("occ_iou", "sem_miou")):
+                ax = axes[i][j]
+                for a, c, color in _agent_lines(curves[metric].get(s, {}), agents, cmap):
+                    t = np.arange(1, len(c["mean"]) + 1)
+                    mean, std = np.array(c["mean"]), np.array(c["std"])
+                    ax.plot(t, mean, "o-", ms=3, color=color, label=f"{a} (n={c['n']})")
+                    ax.fill_between(t, mean - std, mean + std, color=color, alpha=0.15)
+                if metric == "occ_iou" and s == "random":
+                    ax.axhline(PAPER_MSDM_IOU_AT_5, color="tab:red", ls="--", lw=1)
+                _panel(ax, f"{s}: {LABELS[metric]} vs step", xlabel="step", unit_y=True)
 
 
 # The report.

@@ -9,7 +9,7 @@ import numpy as np
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
 from msdm_drake.scene.scene_file import Scene, load_scene
-from msdm_drake.scene.station import ShelfStation, StationConfig
+from msdm_drake.scene.station import ShelfStation
 
 
 def visible_pixels(scene: Scene, station: ShelfStation | None = None) -> np.ndarray:
@@ -18,7 +18,7 @@ def visible_pixels(scene: Scene, station: ShelfStation | None = None) -> np.ndar
     ``station`` must have ``label_mode="object"``; by default one is built for ``scene``.
     """
     if station is None:
-        station = ShelfStation(scene, StationConfig(label_mode="object"))
+        station = ShelfStation(scene, label_mode="object")
     else:
         station.set_scene(scene)
     return station.object_visible_pixels().sum(axis=0)
@@ -33,7 +33,7 @@ def check_scene_file(path: str | Path, voxel_size: float = 0.01) -> dict:
     scene = load_scene(path)
     grid = VoxelGrid(voxel_size)
     gt = ground_truth(scene, grid)
-    station = ShelfStation(scene, StationConfig(label_mode="object"))
+    station = ShelfStation(scene, label_mode="object")
     pixels = visible_pixels(scene, station) if scene.objects else np.zeros(0, int)
     return {
         "file": str(path), "name": scene.name, "valid": True, "objects": len(scene.objects),

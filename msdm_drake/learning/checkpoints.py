@@ -4,8 +4,10 @@ A checkpoint (``save_checkpoint``, written atomically after every epoch) holds t
 optimiser states, the epochs done, the torch RNG state, the per-epoch history, the training
 seconds so far, the trainer (``"completion"``, ``"push"``) and the config fields a resume must
 match; ``resume_checkpoint`` refuses, with an ``MsdmError`` naming the file, any other.
-``start_from_weights`` copies a shipped weights file into a new network (``init_weights``);
-``training_time_fields`` gives the card the run's and the whole chain's training time.
+``resume_fields`` gives the config values a checkpoint records; ``start_from_weights`` copies
+a shipped weights file into a new network (``init_weights``); ``training_time_fields`` gives
+the card the run's and the whole chain's training time. The epoch loop that writes and
+resumes checkpoints is ``training_loop``.
 """
 
 import json
@@ -38,6 +40,14 @@ def save_checkpoint(path: Path, *, epoch: int, net: torch.nn.Module,
          "history": history, "train_time_s": train_time_s, "resume_fields": resume_fields},
         path,
     )
+
+
+def resume_fields(config: TrainingConfig, names: tuple[str, ...]) -> dict:
+    """The values of the config fields ``names`` that a resume must match, with
+    ``data_dir`` as an absolute path."""
+    fields = {name: getattr(config, name) for name in names}
+    fields["data_dir"] = str(Path(config.data_dir).resolve())
+    return fields
 
 
 def start_from_weights(net: torch.nn.Module, config: TrainingConfig, load,

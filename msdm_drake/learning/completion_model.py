@@ -32,7 +32,7 @@ from msdm_drake.learning.networks import (
     CompletionNetConfig,
     EvidenceTensors,
 )
-from msdm_drake.learning.weights import load_network, save_network
+from msdm_drake.learning.weights import NetworkModel, load_network, network_config
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief, scaled_evidence
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.naive_update import Evidence
@@ -43,7 +43,7 @@ MODEL_KIND = "completion"
 ARCHITECTURE = "unet2d-height-channels"
 
 
-class CompletionModel:
+class CompletionModel(NetworkModel):
     """v_o(belief_{t-1}, evidence_t) -> belief_t on one grid.
 
     Attributes:
@@ -82,23 +82,11 @@ class CompletionModel:
         """True for Beta/Dirichlet outputs, False for the plain (probability) twin."""
         return self.net.config.evidential
 
-    @property
-    def grid(self) -> VoxelGrid:
-        return VoxelGrid(self.voxel_size)
-
     def weights_config(self) -> dict:
-        """The config stored in the weights file (see ``weights``)."""
         cfg = self.net.config
-        return {"kind": MODEL_KIND, "voxel_size": self.voxel_size, "shape": list(cfg.shape),
-                "num_classes": cfg.num_classes, "evidential": cfg.evidential,
-                "architecture": {"name": ARCHITECTURE, "base_channels": cfg.base_channels,
-                                 "levels": cfg.levels,
-                                 "evidence_residual": cfg.evidence_residual},
+        return {**network_config(MODEL_KIND, self.voxel_size, cfg, cfg.evidential, ARCHITECTURE,
+                                 evidence_residual=cfg.evidence_residual),
                 "calibration": {"semantic_evidence_scale": self.semantic_evidence_scale}}
-
-    def save(self, path: str | os.PathLike, card: dict) -> dict:
-        """Write the weights file and its model card (``card`` adds the trainer's fields)."""
-        return save_network(path, self.net, self.weights_config(), card)
 
     @classmethod
     def load(cls, path: str | os.PathLike, grid: VoxelGrid | None = None,

@@ -28,8 +28,8 @@ flip of the x axis of every array) with probability 1/2. Scenes are split into t
 validation sets by a seeded permutation (``split_scenes``).
 
 The manifest functions take the dataset format, and the shard helpers (``save_npz_atomic``,
-``load_npz``, ``to_float16``, ``draw_sequence``) are shared with the push dataset
-(``push_dataset``, format ``msdm-pushes/1``).
+``load_npz``, ``to_float16``, ``draw_sequence``), ``SequenceDataset`` and the DataLoader's
+``collate`` are shared with the push dataset (``push_dataset``, format ``msdm-pushes/1``).
 """
 
 from __future__ import annotations
@@ -38,8 +38,9 @@ import json
 import os
 import zipfile
 import zlib
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -47,6 +48,7 @@ from torch.utils.data import Dataset
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.files import atomic_write, write_text_atomic
+from msdm_drake.learning.format_json import read_format_json
 
 MAPS_FORMAT = "msdm-maps/1"
 MANIFEST_NAME = "manifest.json"
@@ -195,14 +197,8 @@ def read_manifest(directory: str | os.PathLike,
     """Parse and check ``directory/manifest.json``; every shard it names must exist."""
     directory = Path(directory)
     path = directory / MANIFEST_NAME
-    if not path.is_file():
-        raise MsdmError(f"{dataset_format} dataset {directory} has no {MANIFEST_NAME}")
-    try:
-        m = json.loads(path.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise MsdmError(f"{path} is not valid JSON ({e})") from e
-    if not isinstance(m, dict) or m.get("format") != dataset_format:
-        raise MsdmError(f"{path} is not an {dataset_format} manifest")
+    m = read_format_json(path, dataset_format, "manifest",
+                         f"{dataset_format} dataset {directory} has no {MANIFEST_NAME}")
     try:
         manifest = MapManifest(
             directory=directory, voxel_size=float(m["voxel_size"]),
@@ -366,8 +362,16 @@ class MapDataset(SequenceDataset):
         return arrays
 
 
-def collate_sequences(items: list[MapSequence]) -> MapBatch:
-    """Stack ``MapSequence`` items into a ``MapBatch``, zero-padding shorter sequences."""
+#: Item fields that hold one row per view of the sequence (padded by :func:`collate`).
+SEQUENCE_FIELDS = ("hits", "free", "sem")
+
+
+def collate(items: list, batch_type: type) -> Any:
+    """Stack dataset items (``MapSequence``, ``push_dataset.PushSequence``) into a
+    ``batch_type`` (``MapBatch``, ``push_dataset.PushBatch``) field by field, batch first:
+    the ``SEQUENCE_FIELDS`` zero-padded to the longest sequence, ``valid`` (B, L) True for
+    the real views of each item, every other field stacked (None where the first item's is
+    None)."""
     longest = max(item.hits.shape[0] for item in items)
 
     def padded(name: str) -> torch.Tensor:
@@ -377,11 +381,20 @@ def collate_sequences(items: list[MapSequence]) -> MapBatch:
             out.append(torch.cat((a, a.new_zeros((longest - a.shape[0],) + a.shape[1:]))))
         return torch.stack(out)
 
+    def stacked(name: str) -> torch.Tensor | None:
+        if getattr(items[0], name) is None:
+            return None
+        return torch.stack([getattr(item, name) for item in items])
+
     valid = torch.zeros(len(items), longest, dtype=torch.bool)
     for b, item in enumerate(items):
         valid[b, : item.hits.shape[0]] = True
-    return MapBatch(
-        gt_occ=torch.stack([item.gt_occ for item in items]),
-        gt_sem=torch.stack([item.gt_sem for item in items]),
-        hits=padded("hits"), free=padded("free"), sem=padded("sem"), valid=valid,
-    )
+    return batch_type(**{
+        f.name: valid if f.name == "valid" else padded(f.name) if f.name in SEQUENCE_FIELDS
+        else stacked(f.name) for f in fields(batch_type)})
+
+
+def collate_sequences(items: list[MapSequence]) -> MapBatch:
+    """Stack ``MapSequence`` items into a ``MapBatch``, zero-padding shorter sequences
+    (:func:`collate`)."""
+    return collate(items, MapBatch)

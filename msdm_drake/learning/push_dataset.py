@@ -43,6 +43,7 @@ from msdm_drake.errors import MsdmError
 from msdm_drake.learning.map_dataset import (
     MapManifest,
     SequenceDataset,
+    collate,
     load_npz,
     read_manifest,
     save_npz_atomic,
@@ -201,12 +202,8 @@ class PushDataset(SequenceDataset):
                  min_views: int = 1, motion: bool = False):
         """
         Args:
-            directory: the dataset directory (holding ``manifest.json``).
+            directory, max_views, min_views, seed, augment: as ``map_dataset.MapDataset``.
             samples: manifest indices of the pushes to serve (all when None).
-            max_views: the longest sequence, ``l <= min(max_views, V)``.
-            min_views: the shortest sequence (where the sample has that many views).
-            seed: seeds the view sequences and mirroring together with epoch and sample.
-            augment: mirror x with probability 1/2.
             motion: also serve each push's true motion field, from the ``push_<i>.json``
                 record beside its shard (``object_motion.push_motion_field``).
         """
@@ -247,27 +244,7 @@ class PushDataset(SequenceDataset):
 
 
 def collate_pushes(items: list[PushSequence]) -> PushBatch:
-    """Stack ``PushSequence`` items into a ``PushBatch``, zero-padding shorter sequences."""
-    longest = max(item.hits.shape[0] for item in items)
-
-    def padded(name: str) -> torch.Tensor:
-        out = []
-        for item in items:
-            a = getattr(item, name)
-            out.append(torch.cat((a, a.new_zeros((longest - a.shape[0],) + a.shape[1:]))))
-        return torch.stack(out)
-
-    def stacked(name: str) -> torch.Tensor:
-        return torch.stack([getattr(item, name) for item in items])
-
-    valid = torch.zeros(len(items), longest, dtype=torch.bool)
-    for b, item in enumerate(items):
-        valid[b, : item.hits.shape[0]] = True
-    return PushBatch(
-        gt_occ_pre=stacked("gt_occ_pre"), gt_occ_post=stacked("gt_occ_post"),
-        gt_sem_pre=stacked("gt_sem_pre"), gt_sem_post=stacked("gt_sem_post"),
-        hits=padded("hits"), free=padded("free"), sem=padded("sem"), valid=valid,
-        swept=stacked("swept"), start=stacked("start"), end=stacked("end"),
-        motion=stacked("motion") if items[0].motion is not None else None,
-        motion_known=stacked("motion_known") if items[0].motion is not None else None,
-    )
+    """Stack ``PushSequence`` items into a ``PushBatch``, zero-padding shorter sequences
+    (``map_dataset.collate``; ``motion`` and ``motion_known`` None unless the items have
+    them)."""
+    return collate(items, PushBatch)

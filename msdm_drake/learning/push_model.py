@@ -23,7 +23,7 @@ from msdm_drake.errors import MsdmError
 from msdm_drake.learning.networks import BeliefTensors
 from msdm_drake.learning.object_motion import MotionField
 from msdm_drake.learning.push_net import PushNet, PushNetConfig, PushTensors
-from msdm_drake.learning.weights import load_network, save_network
+from msdm_drake.learning.weights import NetworkModel, load_network, network_config
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
 
@@ -52,7 +52,7 @@ class PushParams:
     prior_motion: MotionField | None = None
 
 
-class PushModel:
+class PushModel(NetworkModel):
     """v_a(belief, zeta) -> (post-push belief, change probability) on one grid.
 
     Attributes:
@@ -75,21 +75,9 @@ class PushModel:
         """The grid's voxel edge, metres."""
         return self.net.config.voxel_size
 
-    @property
-    def grid(self) -> VoxelGrid:
-        return VoxelGrid(self.voxel_size)
-
     def weights_config(self) -> dict:
-        """The config stored in the weights file (see ``weights``)."""
-        cfg = self.net.config
-        return {"kind": MODEL_KIND, "voxel_size": cfg.voxel_size, "shape": list(cfg.shape),
-                "num_classes": cfg.num_classes, "evidential": True,
-                "architecture": {"name": ARCHITECTURE, "base_channels": cfg.base_channels,
-                                 "levels": cfg.levels, "prior": cfg.prior}}
-
-    def save(self, path: str | os.PathLike, card: dict) -> dict:
-        """Write the weights file and its model card (``card`` adds the trainer's fields)."""
-        return save_network(path, self.net, self.weights_config(), card)
+        return network_config(MODEL_KIND, self.voxel_size, self.net.config, True, ARCHITECTURE,
+                              prior=self.net.config.prior)
 
     @classmethod
     def load(cls, path: str | os.PathLike, grid: VoxelGrid | None = None) -> PushModel:

@@ -26,29 +26,22 @@ all epochs are done, or ``max_minutes`` ran out (checked after each epoch), the 
 model card are written with ``weights.save_weights``. The same config and seed give the same
 weights.
 
-Checkpoints and ``init_weights`` go through ``checkpoints``, shared with the push trainer.
+The epoch loop (time limit, checkpoints, resume, history, progress bar) is
+``training_loop.run_training``, and checkpoints and ``init_weights`` go through
+``checkpoints``, both shared with the push trainer.
 """
 
 import logging
-import time
-from dataclasses import asdict, dataclass
-from pathlib import Path
+from dataclasses import dataclass
 
 import torch
 import torch.nn.functional as F
 from torch.utils.data import DataLoader
-from tqdm import tqdm
 
-from msdm_drake.errors import MsdmError
-from msdm_drake.learning.checkpoints import (
-    resume_checkpoint,
-    save_checkpoint,
-    start_from_weights,
-    training_time_fields,
-)
+from msdm_drake.learning import training_loop
+from msdm_drake.learning.checkpoints import resume_fields, start_from_weights
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.evidential_loss import (
-    annealing_coefficient,
     binary_cross_entropy_loss,
     cross_entropy_loss,
     evidential_beta_loss,
@@ -59,7 +52,6 @@ from msdm_drake.learning.map_dataset import (
     MapDataset,
     collate_sequences,
     read_manifest,
-    split_scenes,
 )
 from msdm_drake.learning.networks import (
     EVIDENCE_RESIDUALS,
@@ -69,9 +61,8 @@ from msdm_drake.learning.networks import (
     NetOutput,
     prior_belief,
 )
-from msdm_drake.learning.training_config import TrainingConfig
+from msdm_drake.learning.training_config import TrainingConfig, check_choice
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
-from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.metrics import evaluate_belief
 
 _LOG = logging.getLogger(__name__)
@@ -106,9 +97,8 @@ class CompletionTrainConfig(TrainingConfig):
     def validate(self) -> None:
         """``TrainingConfig.validate`` and a known ``evidence_residual``."""
         super().validate()
-        if self.evidence_residual not in EVIDENCE_RESIDUALS:
-            raise MsdmError(f"training config: evidence_residual must be one of "
-                            f"{list(EVIDENCE_RESIDUALS)}, got {self.evidence_residual!r}")
+        check_choice("evidence_residual", self.evidence_residual, EVIDENCE_RESIDUALS,
+                     str(list(EVIDENCE_RESIDUALS)))
 
 
 def train_completion(config: CompletionTrainConfig) -> dict:
@@ -121,78 +111,25 @@ def train_completion(config: CompletionTrainConfig) -> dict:
         (1-based).
     """
     config.validate()
-    manifest = read_manifest(config.data_dir)
-    grid = VoxelGrid(manifest.voxel_size)
-    if grid.shape != manifest.shape or manifest.num_classes != NUM_CLASSES:
-        raise MsdmError(f"map dataset {config.data_dir}: grid {manifest.shape} with "
-                        f"{manifest.num_classes} classes does not match voxel size "
-                        f"{manifest.voxel_size} m ({grid.shape}) and {NUM_CLASSES} classes")
-    train_ids, val_ids = split_scenes(len(manifest.shards), config.val_fraction, config.split_seed)
-    if not train_ids or not val_ids:
-        raise MsdmError(f"map dataset {config.data_dir}: {len(manifest.shards)} scenes cannot be "
-                        f"split into training and validation (val_fraction {config.val_fraction})")
-    train_set = MapDataset(config.data_dir, train_ids, max_views=config.max_views,
-                           seed=config.seed, augment=True, min_views=config.min_views)
-    val_set = MapDataset(config.data_dir, val_ids, max_views=config.max_views, seed=config.seed)
+    data = training_loop.training_data(config, read_manifest, MapDataset, "map", "scenes")
 
     torch.manual_seed(config.seed)
-    model = CompletionModel.create(grid, evidential=not config.plain,
+    model = CompletionModel.create(data.grid, evidential=not config.plain,
                                    base_channels=config.base_channels, levels=config.levels,
                                    evidence_residual=config.evidence_residual)
     initial = start_from_weights(model.net, config,
-                                 lambda path: CompletionModel.load(path, grid))
-    optimizer = torch.optim.Adam(model.net.parameters(), lr=config.lr)
-    start_epoch, history, train_time = resume_checkpoint(
-        config.checkpoint(), resume_fields=_resume_fields(config), net=model.net,
-        optimizer=optimizer, what="completion")
+                                 lambda path: CompletionModel.load(path, data.grid))
 
-    session_start = time.monotonic()
-    stopped_early = False
-    epochs_bar = tqdm(range(start_epoch, config.epochs), desc="epochs", initial=start_epoch,
-                      total=config.epochs, disable=not config.progress)
-    for epoch in epochs_bar:
-        epoch_start = time.monotonic()
-        kl_weight = annealing_coefficient(epoch, config.anneal_epochs, config.max_kl_weight)
-        train_set.set_epoch(epoch)
-        loader = DataLoader(train_set, batch_size=config.batch_size, shuffle=True,
-                            collate_fn=collate_sequences,
-                            generator=torch.Generator().manual_seed(config.seed * 100_003 + epoch))
-        model.net.train()
-        loss_sum = 0.0
-        for batch in tqdm(loader, desc=f"epoch {epoch + 1}", leave=False,
-                          disable=not config.progress):
-            optimizer.zero_grad(set_to_none=True)
-            batch_loss, _ = _run_sequences(model.net, batch, config, kl_weight, backward=True)
-            optimizer.step()
-            loss_sum += batch_loss
-        metrics = {"epoch": epoch + 1, "train_loss": loss_sum / len(train_set),
-                   **_validate(model.net, val_set, config, kl_weight)}
-        history.append(metrics)
-        train_time += time.monotonic() - epoch_start
-        save_checkpoint(config.checkpoint(), epoch=epoch + 1, net=model.net,
-                        optimizer=optimizer, history=history, train_time_s=train_time,
-                        resume_fields=_resume_fields(config), what="completion")
-        _LOG.info("epoch %d/%d: %s", epoch + 1, config.epochs,
-                  ", ".join(f"{k} {v:.4f}" for k, v in metrics.items() if k != "epoch"))
-        epochs_bar.set_postfix({k: round(v, 4) for k, v in metrics.items() if k != "epoch"})
-        if config.max_minutes > 0 and time.monotonic() - session_start > 60 * config.max_minutes:
-            stopped_early = epoch + 1 < config.epochs
-            break
-    epochs_bar.close()
+    def train_step(batch: MapBatch, kl_weight: float) -> float:
+        return _run_sequences(model.net, batch, config, kl_weight, backward=True)[0]
 
-    final = history[-1]
-    result = {"epochs_completed": final["epoch"], "stopped_early": stopped_early,
-              "train_time_s": train_time, **{k: v for k, v in final.items() if k != "epoch"},
-              "history": history}
-    model.save(config.out_file, _model_card(config, manifest, train_ids, val_ids, result,
-                                            initial))
+    result = training_loop.run_training(config, training_loop.TrainingTask(
+        what="completion", net=model.net, train_set=data.train_set, collate=collate_sequences,
+        train_step=train_step,
+        validate=lambda kl_weight: _validate(model.net, data.val_set, config, kl_weight),
+        resume_fields=resume_fields(config, _RESUME_FIELDS), log=_LOG))
+    model.save(config.out_file, _model_card(config, data, result, initial))
     return result
-
-
-def _resume_fields(config: CompletionTrainConfig) -> dict:
-    fields = {name: getattr(config, name) for name in _RESUME_FIELDS}
-    fields["data_dir"] = str(Path(config.data_dir).resolve())
-    return fields
 
 
 def _step_losses(out: NetOutput, gt_occ: torch.Tensor, gt_sem_onehot: torch.Tensor,
@@ -256,19 +193,11 @@ def _validate(net: CompletionNet, val_set: MapDataset, config: CompletionTrainCo
     return out
 
 
-def _model_card(config: CompletionTrainConfig, manifest, train_ids: list[int],
-                val_ids: list[int], result: dict, initial: dict) -> dict:
+def _model_card(config: CompletionTrainConfig, data: training_loop.TrainingData,
+                result: dict, initial: dict) -> dict:
     """The trainer's fields of the model card (``weights.save_weights`` adds the rest)."""
     return {
         "model": "map completion v_o (" + ("plain" if config.plain else "evidential") + ")",
-        "grid": {"voxel_size": manifest.voxel_size, "shape": list(manifest.shape)},
-        "data": {"dir": str(config.data_dir), "num_scenes": len(manifest.shards),
-                 "train_scenes": len(train_ids), "val_scenes": len(val_ids),
-                 "views_per_scene": manifest.num_views, "max_views": config.max_views},
-        "training": {**asdict(config), "epochs_completed": result["epochs_completed"],
-                     "stopped_early": result["stopped_early"],
-                     **training_time_fields(result["train_time_s"], initial),
-                     "recursion": "belief detached between steps"},
-        "metrics": {k: v for k, v in result.items()
-                    if k == "train_loss" or k.startswith("val_")},
+        **training_loop.card_fields(config, data, result, initial, "scene", "scenes",
+                      training={"recursion": "belief detached between steps"}),
     }

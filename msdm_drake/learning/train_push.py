@@ -24,10 +24,11 @@ and the "nothing moved" baseline ``val_baseline_occ_iou``, ``val_baseline_occ_ec
 ``val_baseline_sem_miou``: the pre-push belief itself against the post-push ground truth;
 and ``val_prior_occ_iou``, ``val_prior_occ_ece``, ``val_prior_sem_miou``: the network's push
 prior alone (``prior``: the corridor or the planar rollout; what an untrained v_a predicts).
-A checkpoint is written atomically after every epoch (``train_completion.save_checkpoint``)
-and a run resumes after its last epoch; the weights and model card are written when all
-epochs are done or ``max_minutes`` ran out (checked after each epoch). The same config and
-seed give the same weights.
+The epoch loop is ``training_loop.run_training``, shared with the completion trainer: a
+checkpoint is written atomically after every epoch (``checkpoints``) and a run resumes after
+its last epoch; the weights and model card are written when all epochs are done or
+``max_minutes`` ran out (checked after each epoch's training batches, so that the last epoch
+is always validated). The same config and seed give the same weights.
 
 Class balance: occupied and changed voxels are rare. On a synthetic set (one box per push,
 2 cm grid, naive beliefs) the unweighted losses settled on "everything free, nothing changes"
@@ -36,7 +37,6 @@ Class balance: occupied and changed voxels are rare. On a synthetic set (one box
 """
 
 import logging
-import time
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
@@ -44,22 +44,11 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 from torch.utils.data import DataLoader
-from tqdm import tqdm
 
-from msdm_drake.errors import MsdmError
-from msdm_drake.learning.checkpoints import (
-    resume_checkpoint,
-    save_checkpoint,
-    start_from_weights,
-    training_time_fields,
-)
+from msdm_drake.learning import training_loop
+from msdm_drake.learning.checkpoints import resume_fields, start_from_weights
 from msdm_drake.learning.completion_model import CompletionModel
-from msdm_drake.learning.evidential_loss import (
-    annealing_coefficient,
-    evidential_beta_loss,
-    evidential_dirichlet_loss,
-)
-from msdm_drake.learning.map_dataset import split_scenes
+from msdm_drake.learning.evidential_loss import evidential_beta_loss, evidential_dirichlet_loss
 from msdm_drake.learning.networks import (
     BeliefTensors,
     EvidenceTensors,
@@ -73,10 +62,9 @@ from msdm_drake.learning.push_dataset import (
 )
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.learning.push_net import PRIORS, PushNet, PushNetOutput, PushTensors
-from msdm_drake.learning.training_config import TrainingConfig
+from msdm_drake.learning.training_config import TrainingConfig, check_choice
 from msdm_drake.learning.weights import sha256_of
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
-from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.metrics import evaluate_belief, occupancy_iou
 from msdm_drake.mapping.naive_update import NaiveWeights
 
@@ -113,9 +101,7 @@ class PushTrainConfig(TrainingConfig):
     def validate(self) -> None:
         """``TrainingConfig.validate`` and ``prior`` one of ``push_net.PRIORS``."""
         super().validate()
-        if self.prior not in PRIORS:
-            raise MsdmError(f"training config: prior must be one of {', '.join(PRIORS)}, "
-                            f"got {self.prior!r}")
+        check_choice("prior", self.prior, PRIORS, ", ".join(PRIORS))
 
 
 def train_push(config: PushTrainConfig) -> dict:
@@ -130,81 +116,32 @@ def train_push(config: PushTrainConfig) -> dict:
         epochs validated (``validate_every``, and always the last), the validation metrics.
     """
     config.validate()
-    manifest = read_push_manifest(config.data_dir)
-    grid = VoxelGrid(manifest.voxel_size)
-    if grid.shape != manifest.shape or manifest.num_classes != NUM_CLASSES:
-        raise MsdmError(f"push dataset {config.data_dir}: grid {manifest.shape} with "
-                        f"{manifest.num_classes} classes does not match voxel size "
-                        f"{manifest.voxel_size} m ({grid.shape}) and {NUM_CLASSES} classes")
-    train_ids, val_ids = split_scenes(len(manifest.shards), config.val_fraction, config.split_seed)
-    if not train_ids or not val_ids:
-        raise MsdmError(f"push dataset {config.data_dir}: {len(manifest.shards)} pushes cannot "
-                        f"be split into training and validation (val_fraction "
-                        f"{config.val_fraction})")
-    train_set = PushDataset(config.data_dir, train_ids, max_views=config.max_views,
-                            seed=config.seed, augment=True, min_views=config.min_views)
-    val_set = PushDataset(config.data_dir, val_ids, max_views=config.max_views, seed=config.seed)
+    data = training_loop.training_data(config, read_push_manifest, PushDataset, "push", "pushes")
     v_o = None
     if config.completion_weights:
-        v_o = CompletionModel.load(config.completion_weights, grid)
+        v_o = CompletionModel.load(config.completion_weights, data.grid)
         v_o.net.eval()
 
     torch.manual_seed(config.seed)
-    model = PushModel.create(grid, base_channels=config.base_channels, levels=config.levels,
+    model = PushModel.create(data.grid, base_channels=config.base_channels, levels=config.levels,
                              prior=config.prior)
     initial = start_from_weights(
-        model.net, config, lambda path: PushModel.load(path, grid),
+        model.net, config, lambda path: PushModel.load(path, data.grid),
         same_weights=lambda source, net: replace(source, prior=net.prior) == net)
-    optimizer = torch.optim.Adam(model.net.parameters(), lr=config.lr)
-    start_epoch, history, train_time = resume_checkpoint(
-        config.checkpoint(), resume_fields=_resume_fields(config), net=model.net,
-        optimizer=optimizer, what="push")
 
-    session_start = time.monotonic()
-    stopped_early = False
-    epochs_bar = tqdm(range(start_epoch, config.epochs), desc="epochs", initial=start_epoch,
-                      total=config.epochs, disable=not config.progress)
-    for epoch in epochs_bar:
-        epoch_start = time.monotonic()
-        kl_weight = annealing_coefficient(epoch, config.anneal_epochs, config.max_kl_weight)
-        train_set.set_epoch(epoch)
-        loader = DataLoader(train_set, batch_size=config.batch_size, shuffle=True,
-                            collate_fn=collate_pushes,
-                            generator=torch.Generator().manual_seed(config.seed * 100_003 + epoch))
-        model.net.train()
-        loss_sum = 0.0
-        for batch in tqdm(loader, desc=f"epoch {epoch + 1}", leave=False,
-                          disable=not config.progress):
-            optimizer.zero_grad(set_to_none=True)
-            belief = pre_push_beliefs(v_o, batch)
-            loss = _push_losses(model.net(belief, _zeta(batch)), batch, config, kl_weight)
-            loss.mean().backward()
-            optimizer.step()
-            loss_sum += float(loss.detach().sum())
-        out_of_time = (config.max_minutes > 0
-                       and time.monotonic() - session_start > 60 * config.max_minutes)
-        metrics = {"epoch": epoch + 1, "train_loss": loss_sum / len(train_set)}
-        if out_of_time or epoch + 1 == config.epochs or (epoch + 1) % config.validate_every == 0:
-            metrics.update(_validate(model.net, v_o, val_set, config, kl_weight))
-        history.append(metrics)
-        train_time += time.monotonic() - epoch_start
-        save_checkpoint(config.checkpoint(), epoch=epoch + 1, net=model.net,
-                        optimizer=optimizer, history=history, train_time_s=train_time,
-                        resume_fields=_resume_fields(config), what="push")
-        _LOG.info("epoch %d/%d: %s", epoch + 1, config.epochs,
-                  ", ".join(f"{k} {v:.4f}" for k, v in metrics.items() if k != "epoch"))
-        epochs_bar.set_postfix({k: round(v, 4) for k, v in metrics.items() if k != "epoch"})
-        if out_of_time:
-            stopped_early = epoch + 1 < config.epochs
-            break
-    epochs_bar.close()
+    def train_step(batch: PushBatch, kl_weight: float) -> float:
+        belief = pre_push_beliefs(v_o, batch)
+        loss = _push_losses(model.net(belief, _zeta(batch)), batch, config, kl_weight)
+        loss.mean().backward()
+        return float(loss.detach().sum())
 
-    final = history[-1]
-    result = {"epochs_completed": final["epoch"], "stopped_early": stopped_early,
-              "train_time_s": train_time, **{k: v for k, v in final.items() if k != "epoch"},
-              "history": history}
-    model.save(config.out_file, _model_card(config, manifest, train_ids, val_ids, result,
-                                            initial))
+    result = training_loop.run_training(config, training_loop.TrainingTask(
+        what="push", net=model.net, train_set=data.train_set, collate=collate_pushes,
+        train_step=train_step,
+        validate=lambda kl_weight: _validate(model.net, v_o, data.val_set, config, kl_weight),
+        resume_fields=_resume_fields(config), log=_LOG, validate_every=config.validate_every,
+        time_checked_after_validation=False))
+    model.save(config.out_file, _model_card(config, data, result, initial))
     return result
 
 
@@ -302,15 +239,14 @@ def _validate(net: PushNet, v_o: CompletionModel | None, val_set: PushDataset,
 
 
 def _resume_fields(config: PushTrainConfig) -> dict:
-    fields = {name: getattr(config, name) for name in _RESUME_FIELDS}
-    fields["data_dir"] = str(Path(config.data_dir).resolve())
+    fields = resume_fields(config, _RESUME_FIELDS)
     if config.completion_weights:
         fields["completion_weights"] = str(Path(config.completion_weights).resolve())
         fields["completion_sha256"] = sha256_of(config.completion_weights)
     return fields
 
 
-def _model_card(config: PushTrainConfig, manifest, train_ids: list[int], val_ids: list[int],
+def _model_card(config: PushTrainConfig, data: training_loop.TrainingData,
                 result: dict, initial: dict) -> dict:
     """The trainer's fields of the model card (``weights.save_weights`` adds the rest)."""
     if config.completion_weights:
@@ -320,17 +256,9 @@ def _model_card(config: PushTrainConfig, manifest, train_ids: list[int], val_ids
         beliefs = {"source": "naive update", "weights": asdict(NaiveWeights())}
     return {
         "model": "push dynamics v_a (evidential)",
-        "grid": {"voxel_size": manifest.voxel_size, "shape": list(manifest.shape)},
-        "data": {"dir": str(config.data_dir), "num_pushes": len(manifest.shards),
-                 "train_pushes": len(train_ids), "val_pushes": len(val_ids),
-                 "views_per_push": manifest.num_views, "max_views": config.max_views},
         "pre_push_beliefs": beliefs,
         "zeta_encoding": "swept mask per z bin; start / end blobs, path direction field, "
                          "start / end heights (push_net)",
         "residual_base": PRIORS[config.prior],
-        "training": {**asdict(config), "epochs_completed": result["epochs_completed"],
-                     "stopped_early": result["stopped_early"],
-                     **training_time_fields(result["train_time_s"], initial)},
-        "metrics": {k: v for k, v in result.items()
-                    if k == "train_loss" or k.startswith("val_")},
+        **training_loop.card_fields(config, data, result, initial, "push", "pushes"),
     }

@@ -1,7 +1,8 @@
 """What the trainers of v_o and v_a share: their config fields, checks and checkpoint path.
 
 ``TrainingConfig`` is a base dataclass; ``train_completion.CompletionTrainConfig`` and
-``train_push.PushTrainConfig`` add their own fields and defaults. Load either with
+``train_push.PushTrainConfig`` add their own fields and defaults (and check their named
+choices with ``check_choice``). Load either with
 ``pydrake.common.yaml.yaml_load_typed`` (through ``config_files.load_config``).
 """
 
@@ -92,3 +93,10 @@ class TrainingConfig:
         if self.init_weights and not Path(self.init_weights).is_file():
             raise MsdmError(f"training config: init_weights {self.init_weights}: no such "
                             f"weights file")
+
+
+def check_choice(name: str, value: str, choices, shown: str) -> None:
+    """Raise :class:`MsdmError` when the config field ``name``'s ``value`` is not one of
+    ``choices`` (written ``shown`` in the message)."""
+    if value not in choices:
+        raise MsdmError(f"training config: {name} must be one of {shown}, got {value!r}")

@@ -16,6 +16,9 @@ trainer adds (data size, training time, validation metrics).
 weights file or card, a checksum mismatch (truncated or modified file), an unreadable or
 corrupt file, another format version, another model kind, another grid (voxel size or
 shape) or another number of classes than the caller expects.
+
+``network_config`` builds the ``config`` above; ``NetworkModel`` is the base of the model
+wrappers (``completion_model``, ``push_model``): their grid and ``save``.
 """
 
 from __future__ import annotations
@@ -32,6 +35,8 @@ import torch
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.files import atomic_write, write_text_atomic
+from msdm_drake.learning.format_json import read_format_json
+from msdm_drake.mapping.grid import VoxelGrid
 
 WEIGHTS_FORMAT = "msdm-weights"
 WEIGHTS_FORMAT_VERSION = 1
@@ -95,6 +100,37 @@ def safe_torch_load(path: str | os.PathLike, what: str, advice: str = SHIPPED_WE
     except Exception:  # torch raises many kinds for truncated, corrupt or unsafe files
         raise MsdmError(f"{what} {path} is not a {what} msdm_drake wrote (it is corrupt, "
                         f"truncated, or holds objects other than tensors); {advice}") from None
+
+
+class NetworkModel:
+    """The base of ``completion_model.CompletionModel`` and ``push_model.PushModel``: a torch
+    network ``net`` on the grid of edge ``voxel_size`` (metres), saved with its card."""
+
+    net: torch.nn.Module
+    voxel_size: float
+
+    @property
+    def grid(self) -> VoxelGrid:
+        return VoxelGrid(self.voxel_size)
+
+    def weights_config(self) -> dict:
+        """The config stored in the weights file (module docstring; ``network_config``)."""
+        raise NotImplementedError
+
+    def save(self, path: str | os.PathLike, card: dict) -> dict:
+        """Write the weights file and its model card (``card`` adds the trainer's fields)."""
+        return save_network(path, self.net, self.weights_config(), card)
+
+
+def network_config(kind: str, voxel_size: float, net_config, evidential: bool,
+                   architecture: str, **architecture_fields) -> dict:
+    """The ``config`` of a weights file (module docstring): ``kind``, the grid (voxel size in
+    metres, ``net_config.shape``), ``net_config.num_classes``, ``evidential`` and the
+    ``architecture`` by name, ``base_channels``, ``levels`` and ``architecture_fields``."""
+    return {"kind": kind, "voxel_size": voxel_size, "shape": list(net_config.shape),
+            "num_classes": net_config.num_classes, "evidential": evidential,
+            "architecture": {"name": architecture, "base_channels": net_config.base_channels,
+                             "levels": net_config.levels, **architecture_fields}}
 
 
 def save_weights(path: str | os.PathLike, state_dict: dict, config: dict, card: dict) -> dict:
@@ -206,12 +242,6 @@ def load_network(path: str | os.PathLike, *, kind: str, architecture: str,
 
 def _read_card(weights_path: Path) -> dict:
     cpath = card_path(weights_path)
-    if not cpath.is_file():
-        raise MsdmError(f"model card {cpath} of weights file {weights_path} does not exist")
-    try:
-        card = json.loads(cpath.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise MsdmError(f"model card {cpath} is not valid JSON ({e})") from e
-    if not isinstance(card, dict) or card.get("format") != CARD_FORMAT:
-        raise MsdmError(f"model card {cpath} is not an {CARD_FORMAT} card")
-    return card
+    return read_format_json(cpath, CARD_FORMAT, "card",
+                            f"model card {cpath} of weights file {weights_path} does not exist",
+                            label=f"model card {cpath}")

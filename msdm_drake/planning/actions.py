@@ -5,6 +5,11 @@ action. The systems (``PlannerSystem``, ``BeliefSystem``) carry it out: a
 :class:`ViewAction` moves the camera to candidate view ``view`` and integrates the new
 observation (naive update or v_o); a :class:`PushAction` executes its planned push in the
 simulated physics and replaces the belief by ``predicted`` (v_a's prediction, paper Eq. 3-4).
+
+What a policy remembers between decisions is a value, :class:`PolicyMemory`
+(:meth:`Policy.memory`, :meth:`Policy.restore`), so that a system can keep it in its Drake
+Context. This module is the bottom of the policy modules: ``policy_config`` < ``policies``
+< ``msdm_policy`` < ``vpp_policy`` < ``agents`` all import it.
 """
 
 from __future__ import annotations
@@ -72,6 +77,35 @@ class DecisionInfo:
     failed_pushes: list[str] = field(default_factory=list)
 
 
+@dataclass(frozen=True)
+class PolicyMemory:
+    """Everything a policy's next decision depends on besides the belief and the arm.
+
+    A snapshot: :meth:`Policy.memory` makes one, :meth:`Policy.restore` sets a policy of the
+    same kind (same agent, same resources) to it, after which it decides as the policy that
+    made the snapshot would have.
+
+    Attributes:
+        seed: the episode's seed (:meth:`Policy.reset`).
+        rng_state: the state of the policy's numpy random generator,
+            ``Generator.bit_generator.state`` (a deep copy).
+        spent: the views visited since the start or the last executed push (view indices).
+        current: the view the camera is at, None after an executed push or before any view.
+        pushes_in_a_row: pushes decided in a row (executed or not) up to the last decision.
+        pushes_executed: pushes executed in the episode.
+        extra: policy-specific values as ``(name, value)`` pairs, e.g.
+            ``(("reference_gain", 0.3),)`` for ``vpp`` (nats); empty for the other agents.
+    """
+
+    seed: int
+    rng_state: dict
+    spent: frozenset[int]
+    current: int | None
+    pushes_in_a_row: int
+    pushes_executed: int
+    extra: tuple = ()
+
+
 class Policy(Protocol):
     """An agent's decision rule.
 
@@ -101,3 +135,14 @@ class Policy(Protocol):
                   steps_left: int | None = None) -> PushAction | None:
         """A push to take instead of stopping on completion, or None (``PlannerSystem``
         asks only with ``PolicyConfig.push_before_stop``; see ``PolicyBase.last_push``)."""
+
+    def memory(self) -> PolicyMemory:
+        """A snapshot of what the policy remembers now (seed, random generator state, views
+        visited, pushes): everything its next decision depends on besides the belief, the
+        arm configuration and the arguments of :meth:`decide`."""
+
+    def restore(self, memory: PolicyMemory) -> None:
+        """Sets what the policy remembers to exactly ``memory`` (a snapshot of a policy of
+        the same kind): a later :meth:`decide` then gives the action the policy that made
+        the snapshot would have given. Raises ``MsdmError`` for a snapshot that does not fit
+        (a view the policy does not have, policy-specific values of another agent)."""

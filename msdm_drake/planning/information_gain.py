@@ -47,8 +47,6 @@ summation order of a gain differs from a dense ``visibility @ entropy`` (float64
 from __future__ import annotations
 
 import itertools
-import statistics
-import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -60,7 +58,6 @@ from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.scene.camera import WristCameraConfig
-from msdm_drake.scene.views import ViewSetConfig, view_specs
 
 #: Default ray stride, pixels: one ray per 8 x 8 pixel block, 80 x 60 = 4800 rays for 640 x 480.
 DEFAULT_RAY_STRIDE = 8
@@ -553,79 +550,3 @@ class ViewRays:
         if pairs[b, b] > pairs[a, a]:
             a, b = b, a
         return a, b, float(pairs[a, b])
-
-
-def _median_s(fn, repeats: int, sync) -> float:
-    fn()  # warm-up
-    sync()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        sync()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
-
-
-def benchmark_information_gain(voxel_size: float = 0.01, stride: int = DEFAULT_RAY_STRIDE,
-                               X_SC: Sequence[RigidTransform] | None = None,
-                               batch: int = 10, repeats: int = 5, device: str = "cpu",
-                               seed: int = 0, reference: bool = True,
-                               threads: int | None = None) -> dict:
-    """Median wall times of the OIG evaluators (warm-up run excluded), seconds.
-
-    Args:
-        voxel_size: grid voxel size, metres.
-        stride: ray stride, pixels.
-        X_SC: camera poses in S; default the 36 requested poses of the default view grid
-            (:func:`msdm_drake.scene.views.view_specs`, no IK needed).
-        batch: number of beliefs of the batched evaluation (K predicted pushes).
-        repeats: timed runs per figure (median reported).
-        device: torch device.
-        seed: seed of the random beliefs (Beta(0.5, 0.5) p_occ).
-        reference: also time the per-ray Python reference on view 0 (one run) and report its
-            relative difference from the fast OIG of that view.
-        threads: torch CPU threads during the benchmark (restored afterwards); default the
-            current setting.
-    Returns:
-        ``voxel_size``, ``stride``, ``views``, ``rays``, ``steps``, ``device``, ``threads`` and
-        the seconds ``precompute_s`` (one build, not repeated), ``views_s`` (all single
-        views), ``pairs_s`` (all pairs), ``batch_s`` (all views for ``batch`` beliefs); with
-        ``reference``, ``reference_view_s`` and ``reference_rel_diff``.
-    """
-    from msdm_drake.planning.reference_information_gain import (  # (it imports this module)
-        reference_information_gain,
-    )
-
-    previous_threads = torch.get_num_threads()
-    torch.set_num_threads(threads or previous_threads)
-    try:
-        grid = VoxelGrid(voxel_size)
-        poses = (list(X_SC) if X_SC is not None
-                 else [spec.X_SC for spec in view_specs(ViewSetConfig())])
-        start = time.perf_counter()
-        rays = ViewRays.build(grid, poses, stride=stride, device=device)
-        precompute = time.perf_counter() - start
-        rng = np.random.default_rng(seed)
-        p = torch.as_tensor(rng.beta(0.5, 0.5, (batch,) + grid.shape), dtype=torch.float32,
-                            device=device)
-        sync = torch.cuda.synchronize if rays.device.type == "cuda" else (lambda: None)
-        result = {
-            "voxel_size": voxel_size, "stride": stride, "views": rays.num_views,
-            "rays": int(rays.rays_per_view.sum()), "steps": rays.num_steps,
-            "device": str(rays.device), "threads": torch.get_num_threads(),
-            "precompute_s": precompute,
-            "views_s": _median_s(lambda: rays.information_gain(p[0]), repeats, sync),
-            "pairs_s": _median_s(lambda: rays.pair_information_gain(p[0]), repeats, sync),
-            "batch_s": _median_s(lambda: rays.information_gain_batch(p), repeats, sync),
-        }
-        if reference:
-            start = time.perf_counter()
-            slow = reference_information_gain(grid, poses[:1], p[0].cpu().numpy(),
-                                              stride=stride)
-            result["reference_view_s"] = time.perf_counter() - start
-            fast = float(rays.information_gain(p[0])[0])
-            result["reference_rel_diff"] = abs(fast - slow) / max(slow, 1e-12)
-        return result
-    finally:
-        torch.set_num_threads(previous_threads)

@@ -27,8 +27,11 @@ Each decision, on the current belief Φ_t:
 
 :meth:`~msdm_drake.planning.policies.PolicyBase.last_push` runs the same steps with γ = 0 when
 the completion stop comes and the planner asks (``push_before_stop``): the best push, if any,
-instead of stopping; with ``last_push_rank`` k > 0 (an analysis setting) the candidate ranked
-k by its push gain with straight-line sweeps instead (``info.values["push_rank"]``).
+instead of stopping.
+
+Without a push planner in the resources (tests, decision benchmarks) step 3 gives every
+candidate its straight-line sweep (below) instead of a plan, and such a push cannot be
+executed.
 
 With ``lazy_planning`` steps 3-5 are reordered to plan as little as possible: every
 candidate gets the swept volume of the gripper moved along its straight entry and push
@@ -157,9 +160,9 @@ class PushBranch:
     def plan(self, candidates: list[PushCandidate], indices: list[int], q: np.ndarray,
              info: DecisionInfo) -> list[bool]:
         """Motion-plans ``candidates`` (numbered ``indices`` in the sample) from ``q``;
-        records failures; returns which succeeded. Without planning every candidate gets
-        its straight-line sweep and counts as planned."""
-        if not self.config.plan_pushes:
+        records failures; returns which succeeded. Without a push planner every candidate
+        gets its straight-line sweep and counts as planned."""
+        if not self.resources.plans_pushes:
             missing = [c for c in candidates if c.swept is None]
             self.estimate_sweeps(missing, info)
             return [True] * len(candidates)
@@ -225,13 +228,12 @@ class MsdmPolicy(PolicyBase):
         return self._choose(belief, q, info, steps_left, self.config.gamma)
 
     def _last_push(self, belief, q, info, steps_left):
-        action = self._choose(belief, q, info, steps_left, 0.0, self.config.last_push_rank)
+        action = self._choose(belief, q, info, steps_left, 0.0)
         return action if isinstance(action, PushAction) else None
 
     def _choose(self, belief: Belief, q: np.ndarray, info: DecisionInfo,
-                steps_left: int | None, gamma: float, rank: int = 0) -> ViewAction | PushAction:
-        """Eq. (4) with the discount ``gamma`` (0: the best push, if any, over the view);
-        ``rank`` > 0 scores only the candidate of that rank (``last_push_rank``)."""
+                steps_left: int | None, gamma: float) -> ViewAction | PushAction:
+        """Eq. (4) with the discount ``gamma`` (0: the best push, if any, over the view)."""
         seed = int(self.rng.integers(2**63))
         for stage in PUSH_STAGES:
             info.timings.setdefault(stage, 0.0)
@@ -242,7 +244,7 @@ class MsdmPolicy(PolicyBase):
         view = ViewAction(a, float(gains.single[a]))
         if not self._may_push(steps_left):
             return view
-        push = self._best_push(belief, q, seed, view_value, info, rank)
+        push = self._best_push(belief, q, seed, view_value, info)
         if push is None:
             return view
         info.values.update(push_gain=push.gain, push_view=float(push.view))
@@ -251,27 +253,23 @@ class MsdmPolicy(PolicyBase):
         return self.branch.action(belief, push.candidate, push.predicted, a, push.gain)
 
     def _best_push(self, belief: Belief, q: np.ndarray, seed: int, view_value: float,
-                   info: DecisionInfo, rank: int = 0) -> ScoredPush | None:
+                   info: DecisionInfo) -> ScoredPush | None:
         branch = self.branch
         candidates = branch.sample(belief, seed, info)
         info.values["push_planned"] = 0.0
         if not candidates:
             return None
         indices = list(range(len(candidates)))
-        if not rank and not (self.config.lazy_planning and self.config.plan_pushes):
+        if not (self.config.lazy_planning and self.resources.plans_pushes):
             ok = branch.plan(candidates, indices, q, info)
             planned = [i for i in indices if ok[i]]
             info.values["push_planned"] = float(len(planned))
             return branch.best(belief, [candidates[i] for i in planned], planned, info)
-        # Lazy: score with estimated sweeps, plan best first while a push could still win; a
-        # rank plans only the candidate of that rank, with no fallback.
+        # Lazy: score with estimated sweeps, plan best first while a push could still win.
         branch.estimate_sweeps(candidates, info)
         gains = branch.gains(branch.predict(belief, candidates, info), info).max(axis=1)
         info.values["push_gain_estimate"] = float(gains.max())
         order = np.argsort(-gains, kind="stable")
-        if rank:
-            info.values["push_rank"] = float(rank)
-            order = order[rank:rank + 1]
         for i in order:
             if view_value > gains[i]:
                 break

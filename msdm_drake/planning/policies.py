@@ -1,5 +1,7 @@
-"""The agents of the paper's experiments (Sec. III-B): ``random``, ``rmc``, ``msm``, ``msdm``,
-``vpp``, built by :func:`make_policy` from one :class:`PolicyResources`.
+"""The agents' shared machinery and the view-only agents (Sec. III-B): the resources, the
+view memory and view gains, :class:`PolicyBase`, ``random`` / ``rmc`` and ``msm``. All five
+agents are built by :func:`~msdm_drake.planning.agents.make_policy` from one
+:class:`PolicyResources`; ``msdm`` and ``vpp`` live in their own modules, above this one.
 
 =========  ===============  =========================================================
 agent      belief update    decision
@@ -29,13 +31,16 @@ two views of the pair, the one with the larger single gain is taken first (Eq. 2
 unordered sets of views; ``v_t*`` is the one of the two that is worth more alone).
 
 All randomness of an episode comes from :meth:`reset`'s seed; with the same seed and the same
-beliefs a policy makes the same decisions. Stopping (budget or ``stop_completion``) is the
-episode runner's, with :func:`stop_reason`.
+beliefs a policy makes the same decisions. What a policy remembers between decisions (seed,
+random generator state, views visited, pushes, and ``vpp``'s reference gain) is a value,
+:class:`~msdm_drake.planning.actions.PolicyMemory`: :meth:`PolicyBase.memory` takes it,
+:meth:`PolicyBase.restore` sets it. Stopping (budget or ``stop_completion``) is the episode
+runner's, with :func:`stop_reason`.
 """
 
 from __future__ import annotations
 
-import statistics
+import copy
 import time
 from collections import OrderedDict
 from dataclasses import astuple, dataclass, field, replace
@@ -48,17 +53,16 @@ from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.planning.actions import DecisionInfo, Policy, PushAction, ViewAction
-from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE, ViewRays, binary_entropy
-from msdm_drake.planning.policy_config import AGENTS, PolicyConfig
+from msdm_drake.planning.actions import DecisionInfo, PolicyMemory, PushAction, ViewAction
+from msdm_drake.planning.information_gain import ViewRays, binary_entropy
+from msdm_drake.planning.policy_config import PolicyConfig
 from msdm_drake.planning.push_motion import PushPlanner
-from msdm_drake.planning.push_sampler import PushSamplerConfig, box_scene_belief
+from msdm_drake.planning.push_sampler import PushSamplerConfig
 from msdm_drake.scene.camera import WristCameraConfig
 from msdm_drake.scene.views import CandidateViews
 
-__all__ = ["AGENTS", "PolicyConfig", "PolicyResources", "make_policy", "stop_reason",
-           "view_rays_for", "ViewGains", "ViewMemory", "PolicyBase", "RandomPolicy",
-           "MsmPolicy", "benchmark_decision"]
+__all__ = ["PolicyConfig", "PolicyResources", "stop_reason", "view_rays_for", "ViewGains",
+           "ViewMemory", "PolicyBase", "RandomPolicy", "MsmPolicy"]
 
 #: Built ViewRays kept by :func:`view_rays_for` (a few grids / view sets per process).
 _RAYS_CACHE: OrderedDict[tuple, ViewRays] = OrderedDict()
@@ -95,8 +99,9 @@ class PolicyResources:
         completion_model: v_o; the belief system uses it for the agents whose
             ``uses_completion`` is True (the policies themselves never call it).
         push_model: v_a; required by ``msdm`` and ``vpp``.
-        push_planner: motion planner of the pushes; required by ``msdm`` and ``vpp`` unless
-            ``config.plan_pushes`` is False.
+        push_planner: motion planner of the pushes of ``msdm`` and ``vpp``. None (tests and
+            decision benchmarks only): pushes are not planned; each gets the straight-line
+            gripper swept volume and no plan, and a system cannot execute it.
     """
 
     grid: VoxelGrid
@@ -121,6 +126,11 @@ class PolicyResources:
         return cls(grid, views, rays, config, completion_model, push_model, push_planner)
 
     @property
+    def plans_pushes(self) -> bool:
+        """Whether pushes are motion-planned (a ``push_planner`` is given)."""
+        return self.push_planner is not None
+
+    @property
     def sampler(self) -> PushSamplerConfig:
         """The push sampler config: ``config.push_sampler`` with ``k = config.k_pushes``."""
         return replace(self.config.push_sampler, k=self.config.k_pushes)
@@ -143,34 +153,11 @@ class PolicyResources:
             if model is not None and abs(model.voxel_size - self.grid.voxel_size) > 1e-9:
                 raise MsdmError(f"policy: {name} model is for voxel size {model.voxel_size} m, "
                                 f"grid is {self.grid.voxel_size} m")
-        if agent in ("msdm", "vpp"):
-            if self.push_model is None:
-                raise MsdmError(f"agent {agent} needs a push model (v_a)")
-            if self.config.plan_pushes and self.push_planner is None:
-                raise MsdmError(f"agent {agent} needs a push planner (or plan_pushes: false)")
+        if agent in ("msdm", "vpp") and self.push_model is None:
+            raise MsdmError(f"agent {agent} needs a push model (v_a)")
         if self.push_planner is not None and self.push_planner.grid != self.grid:
             raise MsdmError(f"policy: push planner grid {self.push_planner.grid.voxel_size} m "
                             f"differs from {self.grid.voxel_size} m")
-
-
-def make_policy(name: str, resources: PolicyResources) -> Policy:
-    """The agent ``name`` (one of :data:`AGENTS`), reset with seed 0.
-
-    Raises:
-        MsdmError: unknown agent, or resources it cannot work with.
-    """
-    if name not in AGENTS:
-        raise MsdmError(f"unknown agent {name!r}; expected one of {', '.join(AGENTS)}")
-    resources.validate(name)
-    if name in ("random", "rmc"):
-        return RandomPolicy(resources, name=name, uses_completion=name == "rmc")
-    if name == "msm":
-        return MsmPolicy(resources)
-    if name == "msdm":
-        from msdm_drake.planning.msdm_policy import MsdmPolicy  # (it imports this module)
-        return MsdmPolicy(resources)
-    from msdm_drake.planning.vpp_policy import VppPolicy
-    return VppPolicy(resources)
 
 
 def stop_reason(belief: Belief, steps_taken: int, budget: int,
@@ -206,6 +193,24 @@ class ViewMemory:
         self.current: int | None = None
         self.pushes_in_a_row = 0
         self.pushes_executed = 0
+
+    def restore(self, spent, current: int | None, pushes_in_a_row: int,
+                pushes_executed: int) -> None:
+        """Sets the memory to the given values (those of a :class:`~msdm_drake.planning.
+        actions.PolicyMemory`); :class:`MsdmError` for a view that does not exist or a
+        negative count."""
+        spent = {int(v) for v in spent}
+        for v in sorted(spent) + ([] if current is None else [current]):
+            if not 0 <= v < self._num_views:
+                raise MsdmError(f"policy memory: view {v} does not exist "
+                                f"({self._num_views} views)")
+        if pushes_in_a_row < 0 or pushes_executed < 0:
+            raise MsdmError(f"policy memory: push counts must be >= 0, got {pushes_in_a_row} "
+                            f"and {pushes_executed}")
+        self.spent = spent
+        self.current = None if current is None else int(current)
+        self.pushes_in_a_row = int(pushes_in_a_row)
+        self.pushes_executed = int(pushes_executed)
 
     def observe(self, executed: ViewAction | PushAction) -> None:
         """Updates the memory with what the last step executed."""
@@ -300,7 +305,16 @@ class ViewGains:
 
 
 class PolicyBase:
-    """Seed, view memory and the choice of views shared by all agents."""
+    """Seed, view memory and the choice of views shared by all agents.
+
+    Attributes:
+        seed: the episode's seed.
+        rng: the numpy random generator seeded with it (all of the episode's randomness).
+        view_memory: the views visited and the pushes (:class:`ViewMemory`).
+
+    Their values (and a subclass's, through :meth:`_memory_extra` and
+    :meth:`_restore_extra`) are what :meth:`memory` takes and :meth:`restore` sets.
+    """
 
     name = "base"
     uses_completion = True
@@ -308,7 +322,7 @@ class PolicyBase:
     def __init__(self, resources: PolicyResources):
         self.resources = resources
         self.config = resources.config
-        self.memory = ViewMemory(len(resources.views))
+        self.view_memory = ViewMemory(len(resources.views))
         self.reset(0)
 
     def reset(self, seed: int) -> None:
@@ -316,7 +330,43 @@ class PolicyBase:
         ``seed``."""
         self.seed = int(seed)
         self.rng = np.random.default_rng(self.seed)
-        self.memory.reset()
+        self.view_memory.reset()
+
+    def memory(self) -> PolicyMemory:
+        """A snapshot of what the policy remembers now (see :class:`~msdm_drake.planning.
+        actions.PolicyMemory`)."""
+        m = self.view_memory
+        return PolicyMemory(seed=self.seed, rng_state=copy.deepcopy(self.rng.bit_generator.state),
+                            spent=frozenset(m.spent), current=m.current,
+                            pushes_in_a_row=m.pushes_in_a_row,
+                            pushes_executed=m.pushes_executed, extra=self._memory_extra())
+
+    def restore(self, memory: PolicyMemory) -> None:
+        """Sets what the policy remembers to exactly ``memory``: a later :meth:`decide` gives
+        the action that the policy that took the snapshot would have given. Raises
+        :class:`MsdmError` for a snapshot that does not fit this policy."""
+        extra = dict(memory.extra)
+        if len(extra) != len(memory.extra) or set(extra) != set(dict(self._memory_extra())):
+            raise MsdmError(f"policy memory: {self.name} keeps "
+                            f"{sorted(dict(self._memory_extra())) or 'no extra values'}, the "
+                            f"snapshot has {sorted(extra) or 'none'}")
+        state = copy.deepcopy(memory.rng_state)
+        rng = np.random.default_rng(int(memory.seed))
+        if state.get("bit_generator") != type(rng.bit_generator).__name__:
+            raise MsdmError(f"policy memory: random generator {state.get('bit_generator')!r}, "
+                            f"expected {type(rng.bit_generator).__name__!r}")
+        rng.bit_generator.state = state
+        self.view_memory.restore(memory.spent, memory.current, memory.pushes_in_a_row,
+                                 memory.pushes_executed)
+        self.seed, self.rng = int(memory.seed), rng
+        self._restore_extra(extra)
+
+    def _memory_extra(self) -> tuple:
+        """The policy-specific part of :meth:`memory`, ``(name, value)`` pairs."""
+        return ()
+
+    def _restore_extra(self, extra: dict) -> None:
+        """Sets the policy-specific part of the memory (names as :meth:`_memory_extra`'s)."""
 
     def decide(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
                steps_left: int | None = None) -> ViewAction | PushAction:
@@ -325,12 +375,12 @@ class PolicyBase:
         info.timings["total"] = time.perf_counter() - started
         if isinstance(action, ViewAction):
             info.values["view"] = float(action.view)
-        return self.memory.record(action)
+        return self.view_memory.record(action)
 
     def observe(self, executed: ViewAction | PushAction) -> None:
         """What the last step executed: the view taken (a push's fallback view where the
         push was not executed) or the push (executed, or aborted inside the shelf)."""
-        self.memory.observe(executed)
+        self.view_memory.observe(executed)
 
     def _decide(self, belief, q, step, info, steps_left):
         raise NotImplementedError
@@ -342,11 +392,11 @@ class PolicyBase:
         now. Arguments as :meth:`decide`'s. Whoever stops the episode decides whether to ask
         (``PlannerSystem`` asks with ``PolicyConfig.push_before_stop``)."""
         started = time.perf_counter()
-        if self.memory.pushes_executed:
+        if self.view_memory.pushes_executed:
             return None
         action = self._last_push(belief, np.asarray(q, float), info, steps_left)
         info.timings["total"] = time.perf_counter() - started
-        return None if action is None else self.memory.record(action)
+        return None if action is None else self.view_memory.record(action)
 
     def _last_push(self, belief, q, info, steps_left):
         return None
@@ -356,9 +406,10 @@ class PolicyBase:
         or the last executed push, ``views_after_push`` steps of the budget left after it,
         fewer than ``max_pushes`` pushes executed so far."""
         config = self.config
-        return (len(self.memory.spent) >= config.views_before_push
+        memory = self.view_memory
+        return (len(memory.spent) >= config.views_before_push
                 and (steps_left is None or steps_left > config.views_after_push)
-                and (config.max_pushes == 0 or self.memory.pushes_executed < config.max_pushes))
+                and (config.max_pushes == 0 or memory.pushes_executed < config.max_pushes))
 
     def _view_gains(self, belief: Belief, info: DecisionInfo) -> ViewGains:
         started = time.perf_counter()
@@ -368,7 +419,7 @@ class PolicyBase:
 
     def _pair_choice(self, gains: ViewGains, info: DecisionInfo) -> tuple[int, int, float]:
         started = time.perf_counter()
-        a, b, pair = gains.best_pair(self.memory.available())
+        a, b, pair = gains.best_pair(self.view_memory.available())
         info.timings["view_ig"] = info.timings.get("view_ig", 0.0) + time.perf_counter() - started
         info.values.update(best_view=float(a), view_gain=float(gains.single[a]),
                            view_pair_gain=pair, next_view=float(b))
@@ -384,7 +435,7 @@ class RandomPolicy(PolicyBase):
         super().__init__(resources)
 
     def _decide(self, belief, q, step, info, steps_left):
-        return ViewAction(int(self.rng.choice(np.flatnonzero(self.memory.available()))))
+        return ViewAction(int(self.rng.choice(np.flatnonzero(self.view_memory.available()))))
 
 
 class MsmPolicy(PolicyBase):
@@ -396,85 +447,3 @@ class MsmPolicy(PolicyBase):
     def _decide(self, belief, q, step, info, steps_left):
         a, _, _ = self._pair_choice(self._view_gains(belief, info), info)
         return ViewAction(a, float(info.values["view_gain"]))
-
-
-def benchmark_decision(voxel_size: float = 0.01, k: int = 10, repeats: int = 3,
-                       seed: int = 0, lazy_planning: bool = False, plan_pushes: bool = True,
-                       stride: int = DEFAULT_RAY_STRIDE,
-                       push_model_path: str | None = None) -> dict:
-    """Median wall time per stage of one ``msdm`` decision, seconds.
-
-    Setup (not timed in the stages): the default candidate views (``load_views``), their rays
-    at ``stride`` px, a push model (``push_model_path``, else an untrained
-    ``PushModel.create`` seeded with ``seed``: same cost), the push planner on the default
-    shelf placement. The belief is a two-box scene (two confident boxes, free around them,
-    unknown behind them: :func:`~msdm_drake.planning.push_sampler.box_scene_belief`), the arm
-    at view 0; each repeat is a fresh episode (``reset(seed + r)``) deciding at step 1.
-
-    Returns:
-        ``voxel_size``, ``views``, ``k``, ``threads``, ``lazy_planning``, ``setup_s`` and per
-        stage (``view_ig``, ``push_sampling``, ``push_planning``, ``push_prediction``,
-        ``push_ig``, ``total``) the median wall seconds (``<stage>_s``), ``cpu_s`` the median
-        process CPU seconds of a decision (all threads; steadier than wall time on a shared
-        machine), plus the median numbers of candidates, planned candidates and the actions
-        taken.
-    """
-    from msdm_drake.scene.shelf import ShelfPlacement
-    from msdm_drake.scene.views import load_views, make_kinematic_model
-
-    started = time.perf_counter()
-    grid = VoxelGrid(voxel_size)
-    model = make_kinematic_model(ShelfPlacement())
-    views = load_views(model=model)
-    torch.manual_seed(seed)
-    push_model = (PushModel.load(push_model_path, grid) if push_model_path
-                  else PushModel.create(grid))
-    planner = PushPlanner(make_kinematic_model(ShelfPlacement()), grid=grid) if plan_pushes \
-        else None
-    config = PolicyConfig(k_pushes=k, lazy_planning=lazy_planning, plan_pushes=plan_pushes,
-                          ray_stride=stride)
-    resources = PolicyResources.build(views, grid, config, push_model=push_model,
-                                      push_planner=planner)
-    policy = make_policy("msdm", resources)
-    belief = _boxes_belief(grid, [([-0.25, 0.08, 0.0], [-0.12, 0.16, 0.2]),
-                                  ([0.05, 0.12, 0.0], [0.15, 0.2, 0.15])])
-    setup = time.perf_counter() - started
-    stages = ("view_ig", "push_sampling", "push_planning", "push_prediction", "push_ig",
-              "total")
-    times = {s: [] for s in stages}
-    cpu = []
-    counts = {"candidates": [], "planned": []}
-    actions = []
-    for r in range(repeats):
-        policy.reset(seed + r)
-        info = DecisionInfo()
-        cpu_started = time.process_time()
-        action = policy.decide(belief, views.q[0], 1, info)
-        cpu.append(time.process_time() - cpu_started)
-        for s in stages:
-            times[s].append(info.timings.get(s, 0.0))
-        counts["candidates"].append(info.values.get("push_candidates", 0.0))
-        counts["planned"].append(info.values.get("push_planned", 0.0))
-        actions.append("push" if isinstance(action, PushAction) else "view")
-    result = {"voxel_size": voxel_size, "stride": stride, "views": len(views), "k": k,
-              "threads": torch.get_num_threads(), "lazy_planning": lazy_planning,
-              "plan_pushes": plan_pushes, "setup_s": setup}
-    result.update({f"{s}_s": statistics.median(v) for s, v in times.items()})
-    result["cpu_s"] = statistics.median(cpu)
-    result.update({s: statistics.median(v) for s, v in counts.items()})
-    result["actions"] = actions
-    return result
-
-
-def _boxes_belief(grid: VoxelGrid, boxes, confidence: float = 0.9) -> Belief:
-    """Confident boxes ``[(min_S, max_S), ...]``, unknown behind them (seen from the opening),
-    free elsewhere: :func:`~msdm_drake.planning.push_sampler.box_scene_belief` of several
-    boxes."""
-    singles = [box_scene_belief(grid, lo, hi, confidence) for lo, hi in boxes]
-    occupied = np.any([b.alpha > 1 for b in singles], axis=0)
-    unknown = np.any([(b.alpha == 1) & (b.beta == 1) for b in singles], axis=0) & ~occupied
-    evidence = np.float32(confidence / (1.0 - confidence))
-    belief = Belief.prior(grid)
-    belief.alpha[occupied] = evidence
-    belief.beta[~occupied & ~unknown] = evidence
-    return belief

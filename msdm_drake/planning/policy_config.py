@@ -19,13 +19,10 @@ from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE
 from msdm_drake.planning.push_reset import PushResetConfig
 from msdm_drake.planning.push_sampler import PushSamplerConfig
 
-#: Agent names, in the order of the paper's Fig. 3.
-AGENTS = ("random", "rmc", "msm", "msdm", "vpp")
-
 
 @dataclass
 class PolicyConfig:
-    """How the agents decide.
+    """How the agents decide (the agent names: :data:`~msdm_drake.planning.agents.AGENTS`).
 
     Attributes:
         gamma: the discount γ of equation (4): a view is taken when
@@ -42,10 +39,10 @@ class PolicyConfig:
             could still beat the view pair, stopping at the first plan found; that one is
             predicted again with its planned swept volume (usually 0 or 1 plans a decision:
             one decision 0.7 s instead of 2.4 s at 1 cm). False (the paper's order): plan all
-            K candidates, predict the planned ones with v_a, score them.
-        plan_pushes: motion-plan the pushes with the resources' ``PushPlanner``. False skips
-            planning (pushes get the straight-line gripper swept volume and no plan): for
-            tests and decision benchmarks only, a system cannot execute such a push.
+            K candidates, predict the planned ones with v_a, score them. Pushes are
+            motion-planned with the resources' ``push_planner``; without one (tests and
+            decision benchmarks only) they get the straight-line gripper swept volume and no
+            plan, and a system cannot execute them.
         vpp_threshold: the vpp agent pushes once the best view's gain falls below this
             fraction of the largest best view gain of the episode so far.
         vpp_max_consecutive_pushes: pushes the vpp agent makes in a row before it must
@@ -80,11 +77,6 @@ class PolicyConfig:
             (``_may_push``'s rules) and one is planned: its best push by Eq. (3), whatever the
             view pair's gain (:meth:`~msdm_drake.planning.policies.PolicyBase.last_push`);
             the episode then goes on and stops on completion again. False: the paper.
-        last_push_rank: an analysis setting for the push-choice bound of
-            ``experiments/pushes.md``: with k > 0 that last push is the candidate ranked k
-            (counting from 0) by its gain estimated with straight-line sweeps, and none if
-            fewer candidates survive the filters or its plan fails. 0: the best push (the
-            default, with the fallback to the next best of ``lazy_planning``).
     """
 
     gamma: float = 1.1
@@ -93,7 +85,6 @@ class PolicyConfig:
     ray_stride: int = DEFAULT_RAY_STRIDE
     device: str = "cpu"
     lazy_planning: bool = True
-    plan_pushes: bool = True
     vpp_threshold: float = 0.6
     vpp_max_consecutive_pushes: int = 1
     push_sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
@@ -104,7 +95,6 @@ class PolicyConfig:
     views_before_push: int = 0
     max_pushes: int = 0
     push_before_stop: bool = False
-    last_push_rank: int = 0
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
@@ -125,7 +115,7 @@ class PolicyConfig:
             raise MsdmError(f"policy: moved_object_margin must be in [0, 0.1] m, got "
                             f"{self.moved_object_margin}")
         for name in ("max_moved_objects", "views_before_push", "max_pushes",
-                     "vpp_max_consecutive_pushes", "last_push_rank"):
+                     "vpp_max_consecutive_pushes"):
             if getattr(self, name) < 0:
                 raise MsdmError(f"policy: {name} must be >= 0, got {getattr(self, name)}")
         self.push_sampler.validate()

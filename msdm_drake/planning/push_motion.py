@@ -53,20 +53,21 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.math import BsplineBasis, RigidTransform, RotationMatrix
-from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.multibody.inverse_kinematics import (
     MinimumDistanceLowerBoundConstraint,
     PositionConstraint,
 )
+from pydrake.multibody.tree import JacobianWrtVariable
 from pydrake.planning import KinematicTrajectoryOptimization
 from pydrake.solvers import IpoptSolver, SnoptSolver, Solve, SolverOptions
 from pydrake.trajectories import BsplineTrajectory, CompositeTrajectory
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.planning.push_sampler import (
+from msdm_drake.planning.push_sampler import (  # PushPlan: defined there, re-exported here.
     R_SF_PUSH,
     PushCandidate,
+    PushPlan,
     PushSamplerConfig,
     box_scene_belief,
     sample_pushes,
@@ -139,37 +140,6 @@ class PushMotionConfig:
 
 class PushPlanningError(Exception):
     """A push candidate has no motion plan; the message is the reason."""
-
-
-@dataclass(eq=False)
-class PushPlan:
-    """A planned push.
-
-    Attributes:
-        trajectory: arm configuration q(t) (6 rows, rad; joint order of ``UR5_JOINT_NAMES``),
-            a ``CompositeTrajectory`` of cubic B-splines starting at t = 0 s.
-        segments: time range (t0, t1) in seconds of each segment of :data:`SEGMENTS`.
-        q_pre_push: configuration with the fingertip at the pre-push point, rad.
-        q_start: configuration at the push start, rad.
-        q_end: configuration at the push end, rad.
-        approach_optimized: whether the approach needed trajectory optimization (False:
-            the joint-space cubic was collision-free).
-        max_line_deviation: largest fingertip distance from the entry and push lines at the
-            checked times, metres.
-        min_clearance: smallest robot–shelf / robot–robot signed distance at the checked
-            times of all segments, capped at ``min_distance``, metres.
-        planning_time: wall-clock seconds spent on the motion plan.
-    """
-
-    trajectory: CompositeTrajectory
-    segments: dict[str, tuple[float, float]]
-    q_pre_push: np.ndarray
-    q_start: np.ndarray
-    q_end: np.ndarray
-    approach_optimized: bool
-    max_line_deviation: float
-    min_clearance: float
-    planning_time: float
 
 
 def _shifted(spline: BsplineTrajectory, t0: float) -> BsplineTrajectory:

@@ -35,6 +35,10 @@ length is uniform in [``min_length``, ``max_length``] and clipped to
 is dropped.
 
 **ζ** (:func:`encode_push`): the swept-volume mask plus one-hot start and end voxels.
+
+**Plans.** :class:`PushPlan`, the motion plan a planned candidate carries, is defined here
+with :class:`PushCandidate`; :mod:`~msdm_drake.planning.push_motion` makes the plans (it
+imports this module, never the reverse) and re-exports the name.
 """
 
 import functools
@@ -46,6 +50,7 @@ import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
 from pydrake.systems.framework import DiagramBuilder
+from pydrake.trajectories import CompositeTrajectory
 from scipy.ndimage import binary_dilation
 
 from msdm_drake.errors import MsdmError
@@ -57,7 +62,6 @@ from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
 
 if TYPE_CHECKING:
     from msdm_drake.learning.object_motion import MotionField
-    from msdm_drake.planning.push_motion import PushPlan
 
 _log = logging.getLogger(__name__)
 
@@ -145,6 +149,38 @@ class PushSamplerConfig:
 
 
 @dataclass(eq=False)
+class PushPlan:
+    """A planned push (made by :class:`~msdm_drake.planning.push_motion.PushPlanner`).
+
+    Attributes:
+        trajectory: arm configuration q(t) (6 rows, rad; joint order of ``UR5_JOINT_NAMES``),
+            a ``CompositeTrajectory`` of cubic B-splines starting at t = 0 s.
+        segments: time range (t0, t1) in seconds of each segment of
+            :data:`~msdm_drake.planning.push_motion.SEGMENTS`.
+        q_pre_push: configuration with the fingertip at the pre-push point, rad.
+        q_start: configuration at the push start, rad.
+        q_end: configuration at the push end, rad.
+        approach_optimized: whether the approach needed trajectory optimization (False:
+            the joint-space cubic was collision-free).
+        max_line_deviation: largest fingertip distance from the entry and push lines at the
+            checked times, metres.
+        min_clearance: smallest robot–shelf / robot–robot signed distance at the checked
+            times of all segments, capped at ``min_distance``, metres.
+        planning_time: wall-clock seconds spent on the motion plan.
+    """
+
+    trajectory: CompositeTrajectory
+    segments: dict[str, tuple[float, float]]
+    q_pre_push: np.ndarray
+    q_start: np.ndarray
+    q_end: np.ndarray
+    approach_optimized: bool
+    max_line_deviation: float
+    min_clearance: float
+    planning_time: float
+
+
+@dataclass(eq=False)
 class PushCandidate:
     """One push θ: the fingertip moves from ``start_S`` to ``end_S`` at ``height``.
 
@@ -160,8 +196,7 @@ class PushCandidate:
         plan_ok: None until planned; then whether a motion plan was found.
         reason: why planning failed (empty when it succeeded or was not tried).
         planning_time: seconds spent planning this candidate (swept volume included).
-        plan: the motion plan (:class:`~msdm_drake.planning.push_motion.PushPlan`) when
-            ``plan_ok``.
+        plan: the motion plan (:class:`PushPlan`) when ``plan_ok``.
         swept: bool grid [x, y, z] of the voxels the robot sweeps, when ``plan_ok``.
         prior_motion: the motion field of v_a's planar prior for this push over the belief
             it was sampled on, when the ``max_moved_objects`` filter rolled it out

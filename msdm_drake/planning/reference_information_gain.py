@@ -1,25 +1,32 @@
-"""Reference OIG: a plain Python loop over views, rays and voxels (slow, for checking).
+"""Reference OIG: a plain Python loop over views, rays and voxels (slow, for checking), and
+the benchmark of the fast evaluators against it.
 
 It computes exactly the quantity of :mod:`msdm_drake.planning.information_gain` (same pixel
 rays, depth range, shelf-opening rule, :data:`MIN_SEGMENT` and per-voxel maximum over the
 rays of a set of views) by a different route, in float64: each ray is cut at every grid
 plane found by scanning all planes of the grid, the cuts are sorted, and each piece longer
 than :data:`MIN_SEGMENT` belongs to the voxel holding its midpoint. The tests compare the fast
-evaluators with it on coarse grids and large strides; :func:`benchmark_information_gain` of
-the fast module times it on one view.
+evaluators with it on coarse grids and large strides; :func:`benchmark_information_gain`
+times the fast evaluators (:class:`~msdm_drake.planning.information_gain.ViewRays`) and this
+reference on one view. This module sits above the fast one (it imports it, never the
+reverse).
 """
 
 from __future__ import annotations
 
 import math
+import statistics
+import time
 from collections.abc import Sequence
 
 import numpy as np
+import torch
 from pydrake.math import RigidTransform
 
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.planning.information_gain import MIN_SEGMENT
+from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE, MIN_SEGMENT, ViewRays
 from msdm_drake.scene.camera import WristCameraConfig
+from msdm_drake.scene.views import ViewSetConfig, view_specs
 
 
 def _ray_voxels(grid: VoxelGrid, o: list[float], d: list[float], depth_min: float,
@@ -104,3 +111,75 @@ def reference_information_gain(grid: VoxelGrid, views: Sequence[RigidTransform],
         h = -(q * math.log(q) if q > 0 else 0.0) - ((1 - q) * math.log(1 - q) if q < 1 else 0.0)
         gain += h * visible
     return gain
+
+
+def _median_s(fn, repeats: int, sync) -> float:
+    fn()  # warm-up
+    sync()
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        sync()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def benchmark_information_gain(voxel_size: float = 0.01, stride: int = DEFAULT_RAY_STRIDE,
+                               X_SC: Sequence[RigidTransform] | None = None,
+                               batch: int = 10, repeats: int = 5, device: str = "cpu",
+                               seed: int = 0, reference: bool = True,
+                               threads: int | None = None) -> dict:
+    """Median wall times of the OIG evaluators (warm-up run excluded), seconds.
+
+    Args:
+        voxel_size: grid voxel size, metres.
+        stride: ray stride, pixels.
+        X_SC: camera poses in S; default the 36 requested poses of the default view grid
+            (:func:`msdm_drake.scene.views.view_specs`, no IK needed).
+        batch: number of beliefs of the batched evaluation (K predicted pushes).
+        repeats: timed runs per figure (median reported).
+        device: torch device.
+        seed: seed of the random beliefs (Beta(0.5, 0.5) p_occ).
+        reference: also time the per-ray Python reference on view 0 (one run) and report its
+            relative difference from the fast OIG of that view.
+        threads: torch CPU threads during the benchmark (restored afterwards); default the
+            current setting.
+    Returns:
+        ``voxel_size``, ``stride``, ``views``, ``rays``, ``steps``, ``device``, ``threads`` and
+        the seconds ``precompute_s`` (one build, not repeated), ``views_s`` (all single
+        views), ``pairs_s`` (all pairs), ``batch_s`` (all views for ``batch`` beliefs); with
+        ``reference``, ``reference_view_s`` and ``reference_rel_diff``.
+    """
+    previous_threads = torch.get_num_threads()
+    torch.set_num_threads(threads or previous_threads)
+    try:
+        grid = VoxelGrid(voxel_size)
+        poses = (list(X_SC) if X_SC is not None
+                 else [spec.X_SC for spec in view_specs(ViewSetConfig())])
+        start = time.perf_counter()
+        rays = ViewRays.build(grid, poses, stride=stride, device=device)
+        precompute = time.perf_counter() - start
+        rng = np.random.default_rng(seed)
+        p = torch.as_tensor(rng.beta(0.5, 0.5, (batch,) + grid.shape), dtype=torch.float32,
+                            device=device)
+        sync = torch.cuda.synchronize if rays.device.type == "cuda" else (lambda: None)
+        result = {
+            "voxel_size": voxel_size, "stride": stride, "views": rays.num_views,
+            "rays": int(rays.rays_per_view.sum()), "steps": rays.num_steps,
+            "device": str(rays.device), "threads": torch.get_num_threads(),
+            "precompute_s": precompute,
+            "views_s": _median_s(lambda: rays.information_gain(p[0]), repeats, sync),
+            "pairs_s": _median_s(lambda: rays.pair_information_gain(p[0]), repeats, sync),
+            "batch_s": _median_s(lambda: rays.information_gain_batch(p), repeats, sync),
+        }
+        if reference:
+            start = time.perf_counter()
+            slow = reference_information_gain(grid, poses[:1], p[0].cpu().numpy(),
+                                              stride=stride)
+            result["reference_view_s"] = time.perf_counter() - start
+            fast = float(rays.information_gain(p[0])[0])
+            result["reference_rel_diff"] = abs(fast - slow) / max(slow, 1e-12)
+        return result
+    finally:
+        torch.set_num_threads(previous_threads)

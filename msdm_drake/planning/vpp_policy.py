@@ -87,17 +87,24 @@ class VppPolicy(PolicyBase):
         super().reset(seed)
         self.reference_gain = 0.0
 
+    def _memory_extra(self) -> tuple:
+        """``g_0``, the largest best-view gain of the episode so far (nats)."""
+        return (("reference_gain", float(self.reference_gain)),)
+
+    def _restore_extra(self, extra: dict) -> None:
+        self.reference_gain = float(extra["reference_gain"])
+
     def _decide(self, belief, q, step, info, steps_left):
         seed = int(self.rng.integers(2**63))
         c = self.config
         gains = self._view_gains(belief, info)
-        a, g = gains.best_single(self.memory.available())
+        a, g = gains.best_single(self.view_memory.available())
         self.reference_gain = max(g, self.reference_gain)
         info.values.update(best_view=float(a), view_gain=g, reference_gain=self.reference_gain,
                            vpp_threshold=c.vpp_threshold)
         view = ViewAction(a, g)
         if (g >= c.vpp_threshold * self.reference_gain
-                or self.memory.pushes_in_a_row >= c.vpp_max_consecutive_pushes
+                or self.view_memory.pushes_in_a_row >= c.vpp_max_consecutive_pushes
                 or not self._may_push(steps_left)):
             return view
         for stage in PUSH_STAGES:

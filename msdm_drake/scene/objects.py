@@ -1,4 +1,10 @@
-"""Adds a scene's objects to a MultibodyPlant as free rigid bodies.
+"""A scene's objects: the scene types, and adding the objects to a MultibodyPlant as free
+rigid bodies.
+
+:class:`SceneObject` (a catalog class, a pose in the shelf frame S, a scale) and
+:class:`Scene` (a name and its objects) are defined here, below every module that reads,
+checks or simulates scenes; :mod:`~msdm_drake.scene.scene_file` (reading and writing scene
+files) re-exports them, and most code imports them from there.
 
 Each object becomes one body whose body frame is the object frame O (origin at the centre of
 its bottom face). Its geometries carry: proximity properties with the class's friction,
@@ -7,6 +13,8 @@ illustration colour, and perception properties whose ``("label", "id")`` is
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.geometry import (
@@ -20,13 +28,46 @@ from pydrake.geometry import (
     RenderLabel,
     Rgba,
 )
-from pydrake.math import RigidTransform
+from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.math import SpatialVelocity
 from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
 from pydrake.multibody.tree import BodyIndex, SpatialInertia, UnitInertia
 
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog, ObjectClass, Part
-from msdm_drake.scene.scene_file import Scene
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One object of a scene.
+
+    Attributes:
+        class_name: catalog class name.
+        xyz: position of the object origin (centre of its bottom face) in S, metres.
+        rpy_deg: roll, pitch, yaw of the object frame O in S, degrees.
+        scale: uniform scale factor of the catalog geometry.
+    """
+
+    class_name: str
+    xyz: tuple[float, float, float]
+    rpy_deg: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    scale: float = 1.0
+
+    @property
+    def X_SO(self) -> RigidTransform:
+        """Pose of the object frame O in the shelf frame S."""
+        return RigidTransform(RollPitchYaw(np.deg2rad(self.rpy_deg)), np.array(self.xyz))
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A shelf scene: a name and its objects."""
+
+    objects: tuple[SceneObject, ...] = field(default_factory=tuple)
+    name: str = ""
+
+    def describe(self, i: int) -> str:
+        """How messages name object ``i``."""
+        return f"object {i} ({self.objects[i].class_name})"
 
 
 def _shape(part: Part):

@@ -13,63 +13,33 @@ A scene lists the objects on the shelf board with poses in the shelf frame S (DE
         scale: 1.0                       # optional, default 1.0
 
 Every problem is a :class:`MsdmError` whose one-line message names the file, the object
-(index and class) and the problem.
+(index and class) and the problem; :func:`load_scene` also checks the geometry
+(:mod:`~msdm_drake.scene.scene_geometry`).
+
+The scene types :class:`Scene` and :class:`SceneObject` are defined in
+:mod:`~msdm_drake.scene.objects` (the lowest of the scene modules) and re-exported here;
+the layers are ``objects`` < ``scene_geometry`` < ``scene_file``.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 import yaml
-from pydrake.math import RigidTransform, RollPitchYaw
 
 from msdm_drake.config_files import read_yaml_file
 from msdm_drake.errors import MsdmError
 from msdm_drake.files import write_text_atomic
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
+from msdm_drake.scene.objects import Scene, SceneObject  # defined there, re-exported
+from msdm_drake.scene.scene_geometry import check_scene_geometry
 
 SCENE_FORMAT = "msdm-scene/1"
 #: Allowed range of an object's scale factor.
 SCALE_RANGE = (0.5, 1.5)
 _OBJECT_KEYS = {"class", "xyz", "rpy_deg", "scale"}
 _SCENE_KEYS = {"format", "name", "objects"}
-
-
-@dataclass(frozen=True)
-class SceneObject:
-    """One object of a scene.
-
-    Attributes:
-        class_name: catalog class name.
-        xyz: position of the object origin (centre of its bottom face) in S, metres.
-        rpy_deg: roll, pitch, yaw of the object frame O in S, degrees.
-        scale: uniform scale factor of the catalog geometry.
-    """
-
-    class_name: str
-    xyz: tuple[float, float, float]
-    rpy_deg: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    scale: float = 1.0
-
-    @property
-    def X_SO(self) -> RigidTransform:
-        """Pose of the object frame O in the shelf frame S."""
-        return RigidTransform(RollPitchYaw(np.deg2rad(self.rpy_deg)), np.array(self.xyz))
-
-
-@dataclass(frozen=True)
-class Scene:
-    """A shelf scene: a name and its objects."""
-
-    objects: tuple[SceneObject, ...] = field(default_factory=tuple)
-    name: str = ""
-
-    def describe(self, i: int) -> str:
-        """How messages name object ``i``."""
-        return f"object {i} ({self.objects[i].class_name})"
 
 
 #: Largest roll, pitch or yaw a scene file may give, degrees (a larger one is a typo, and far
@@ -174,8 +144,6 @@ def load_scene(path: str | Path, catalog: Catalog = DEFAULT_CATALOG, check_geome
         raise MsdmError(f"{path}: empty scene file")
     scene = scene_from_dict(data, str(path), catalog)
     if check_geometry:
-        from msdm_drake.scene.scene_geometry import check_scene_geometry
-
         check_scene_geometry(scene, catalog, source=str(path))
     return scene
 

@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 from pydrake.math import RigidTransform
-from pydrake.systems.framework import DiagramBuilder
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
+from pydrake.systems.framework import DiagramBuilder
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog, ObjectClass
-from msdm_drake.scene.objects import add_scene_objects, set_object_poses
-from msdm_drake.scene.scene_file import Scene, SceneObject
+from msdm_drake.scene.objects import Scene, SceneObject, add_scene_objects, set_object_poses
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
 
 #: Slack on the shelf bounds, metres (objects may touch walls and board).

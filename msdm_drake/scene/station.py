@@ -41,6 +41,7 @@ in one reused context and renders, without simulating.
 
 # No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
@@ -94,7 +95,6 @@ class StationConfig:
         resolution_hint: hydroelastic mesh resolution of curved shapes, metres.
         arm_kp: PD stiffness per arm joint, N·m/rad (q order of ``UR5_JOINT_NAMES``).
         arm_kd: PD damping per arm joint, N·m·s/rad.
-        label_mode: ``"class"`` (label image = class ids) or ``"object"`` (object index + 1).
     """
 
     shelf_xyz: list[float] = field(default_factory=lambda: list(ShelfPlacement().xyz))
@@ -106,7 +106,20 @@ class StationConfig:
     arm_kp: list[float] = field(default_factory=lambda: [2000.0, 2000.0, 1000.0, 200.0,
                                                          200.0, 100.0])
     arm_kd: list[float] = field(default_factory=lambda: [150.0, 150.0, 80.0, 10.0, 10.0, 5.0])
-    label_mode: str = "class"
+
+    def validate(self) -> None:
+        """Raise :class:`MsdmError` unless the step, the contact parameters and the arm gains
+        are usable: positive, and six gains of each kind."""
+        for name in ("time_step", "hydroelastic_modulus", "resolution_hint"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise MsdmError(f"station config: {name} must be a finite number > 0, got "
+                                f"{value}")
+        for name in ("arm_kp", "arm_kd"):
+            gains = getattr(self, name)
+            if len(gains) != 6 or not all(math.isfinite(g) and g >= 0 for g in gains):
+                raise MsdmError(f"station config: {name} needs 6 finite values >= 0 (one per "
+                                f"arm joint), got {gains}")
 
     @property
     def placement(self) -> ShelfPlacement:
@@ -151,15 +164,17 @@ class ShelfStation:
     """
 
     def __init__(self, scene: Scene = Scene(), config: StationConfig | None = None,
-                 catalog: Catalog = DEFAULT_CATALOG):
+                 catalog: Catalog = DEFAULT_CATALOG, label_mode: str = "class"):
+        """
+        Args:
+            label_mode: ``"class"`` (label image = class ids, what the belief reads) or
+                ``"object"`` (object index + 1, for counting each object's pixels).
+        """
         self.config = config or StationConfig()
-        if self.config.label_mode not in LABEL_MODES:
-            raise MsdmError(f"station config: label_mode must be one of {LABEL_MODES}, "
-                            f"got {self.config.label_mode!r}")
-        for name in ("arm_kp", "arm_kd"):
-            if len(getattr(self.config, name)) != 6:
-                raise MsdmError(f"station config: {name} needs 6 values (one per arm joint), "
-                                f"got {getattr(self.config, name)}")
+        if label_mode not in LABEL_MODES:
+            raise MsdmError(f"label_mode must be one of {LABEL_MODES}, got {label_mode!r}")
+        self.label_mode = label_mode
+        self.config.validate()
         self.catalog = catalog
         self.X_WS = self.config.placement.X_WS
         self.K = self.config.camera.K()
@@ -185,7 +200,7 @@ class ShelfStation:
         add_shelf(plant, self.X_WS)
         handles = add_ur5_with_gripper(plant, scene_graph)
         bodies = add_scene_objects(plant, scene, self.catalog)
-        if config.label_mode == "object":
+        if self.label_mode == "object":
             for i, b in enumerate(bodies):
                 set_body_label(plant, scene_graph, plant.get_body(b), RenderLabel(i + 1))
         for name, kp, kd in zip(handles.joint_names, config.arm_kp, config.arm_kd):
@@ -294,7 +309,7 @@ class ShelfStation:
         index = self._arm_at(view)
         depth = self.diagram.GetOutputPort("depth_image").Eval(self.context).data[:, :, 0]
         label = self._labels()
-        if self.config.label_mode == "object":
+        if self.label_mode == "object":
             label = self._label_to_class[label]
         return Observation(depth=np.array(depth, dtype=np.float32), label=label, K=self.K.copy(),
                            X_WC=self.camera_pose(), X_WS=self.X_WS, view=index)
@@ -305,7 +320,7 @@ class ShelfStation:
         Needs ``label_mode="object"`` (class ids are shared by same-class objects). ``views``
         defaults to every candidate view. Leaves the arm at the last view.
         """
-        if self.config.label_mode != "object":
+        if self.label_mode != "object":
             raise MsdmError("object_visible_pixels needs a station with label_mode='object'")
         views = range(len(self.views)) if views is None else views
         n = len(self.scene.objects)

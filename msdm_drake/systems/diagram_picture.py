@@ -25,6 +25,8 @@ from msdm_drake.planning.actions import Policy
 from msdm_drake.scene.scene_file import Scene
 from msdm_drake.systems.episode_diagram import EpisodeConfig, build_episode_diagram
 
+#: The budget of the episode Diagram drawn (it changes no system or port).
+DIAGRAM_BUDGET = 10
 #: Output formats :func:`render_graphviz` writes, by file suffix (``.dot``: the DOT text).
 FORMATS = ("svg", "png", "pdf", "dot")
 #: Seconds ``dot`` may take.
@@ -63,7 +65,8 @@ def episode_graphviz(scene: Scene, policy: Policy, config: EpisodeConfig,
     """
     if max_depth < 1:
         raise MsdmError(f"diagram depth must be >= 1, got {max_depth}")
-    episode = build_episode_diagram(scene, policy, config, meshcat, completion_model)
+    episode = build_episode_diagram(scene, policy, config, DIAGRAM_BUDGET, meshcat,
+                                    completion_model)
     return episode.diagram.GetGraphvizString(max_depth=max_depth)
 
 

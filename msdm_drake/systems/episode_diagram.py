@@ -21,15 +21,20 @@ The planner's loop: it decides on ``belief`` and ``ur5.state``, drives the arm t
 prediction (a push) and reports it on ``action_count``, and the planner decides again.
 
 ``msdm run``, ``msdm demo`` and evaluation batches all build this Diagram
-(:func:`build_episode_diagram`); the batch speed-up ``planner.kinematic_views`` is an option
-of its planner, not another diagram. They simulate it with
+(:func:`build_episode_diagram`); the batch speed-up ``kinematic_views`` is an option of its
+planner, not another diagram. They simulate it with
 :func:`~msdm_drake.eval.episode.run_episode`, which advances the ``Simulator`` in steps of
 ``sleep.check_interval`` and lets the resting objects sleep in between
 (:mod:`~msdm_drake.scene.sleeping_objects`: 15 times cheaper view moves); a ``Simulator`` of
 your own runs the Diagram as well, every object awake.
 
-**Scenario file** ``diagrams/episode.yaml``: an :class:`EpisodeConfig`, loaded with
-:func:`load_episode_config` (``yaml_load_typed``; every key optional, defaults below).
+**Scenarios.** An episode's scenario is an :class:`EpisodeConfig`. The package ships one
+file of named scenarios, :data:`SCENARIO_FILE` (``msdm_drake/scenarios/episode.scenarios.yaml``:
+``default``, ``cautious_pushes``, ``paper_pushes``, ``v_o_pushed``), each a child that
+merges ``default`` and changes only what differs; :func:`load_episode_config` reads one by
+name (``yaml_load_typed(child_name=...)``; every key optional, defaults below). The budget,
+fast view moves, Meshcat and status printing are options of the command that runs the
+episode (arguments of :func:`build_episode_diagram`), not scenario settings.
 
 **Status display.** Meshcat 1.51 has no text element, so :class:`StatusHud` shows the
 planner's status line as the label of a (decorative) button in Meshcat's controls panel,
@@ -39,6 +44,7 @@ replaced whenever the line changes, and optionally prints each new line to stdou
 # No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
 
 from dataclasses import dataclass, field
+from importlib.resources import files
 from pathlib import Path
 
 from pydrake.common.value import AbstractValue
@@ -58,7 +64,12 @@ from msdm_drake.scene.station import ShelfStation, StationConfig
 from msdm_drake.scene.views import make_kinematic_model
 from msdm_drake.systems.belief_system import BeliefSystem
 from msdm_drake.systems.belief_visualizer import BeliefVisualizer
-from msdm_drake.systems.planner_system import PlannerConfig, PlannerStatus, PlannerSystem
+from msdm_drake.systems.planner_system import (
+    PlannerConfig,
+    PlannerOptions,
+    PlannerStatus,
+    PlannerSystem,
+)
 
 
 @dataclass
@@ -67,20 +78,16 @@ class EpisodeConfig:
 
     Attributes:
         voxel_size: edge of a map voxel, metres.
-        budget: actions (views and pushes) per episode (``msdm run --budget`` and
-            :func:`~msdm_drake.eval.episode.run_episode` override it).
         completion_weights: v_o weights file (for the agents that use map completion);
-            a relative path is looked up in the working directory, then in the source
-            checkout.
+            a relative path is looked up in the working directory, then among the package's
+            data (``models/`` holds the shipped weights).
         push_weights: v_a weights file (for ``msdm`` and ``vpp``), looked up likewise.
-        meshcat: show the episode in Meshcat (localhost).
         realtime_rate: target real-time rate of the simulation when Meshcat is on (0: as
             fast as possible).
-        print_status: print each new planner status line to stdout.
         max_sim_time: an episode still running at this simulated time is stopped with an
             error, seconds.
         max_wall_time: likewise for wall-clock time, seconds.
-        planner: how actions are carried out (``kinematic_views`` is the batch setting).
+        planner: how actions are carried out (arm motions, settling, push aborts).
         policy: how the agents decide (``gamma``, ``k_pushes`` = K, ``stop_completion``).
         station: the simulated world (shelf placement, camera, views, contact, arm gains).
         sleep: resting objects asleep while nothing comes near (``sleep.enabled: false``
@@ -88,12 +95,9 @@ class EpisodeConfig:
     """
 
     voxel_size: float = 0.01
-    budget: int = 10
     completion_weights: str = "models/completion.pt"
     push_weights: str = "models/push.pt"
-    meshcat: bool = False
     realtime_rate: float = 1.0
-    print_status: bool = False
     max_sim_time: float = 600.0
     max_wall_time: float = 3600.0
     planner: PlannerConfig = field(default_factory=PlannerConfig)
@@ -108,37 +112,37 @@ class EpisodeConfig:
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the values fit together."""
         VoxelGrid(self.voxel_size)  # Raises for a size that does not divide the workspace.
-        if self.budget < 0:
-            raise MsdmError(f"episode config: budget must be >= 0, got {self.budget}")
         if not (self.max_sim_time > 0 and self.max_wall_time > 0 and self.realtime_rate >= 0):
             raise MsdmError("episode config: max_sim_time and max_wall_time must be > 0 and "
                             "realtime_rate >= 0")
-        if self.station.label_mode != "class":
-            raise MsdmError("episode config: station.label_mode must be 'class' (the belief "
-                            "reads class ids)")
+        self.station.validate()
         self.planner.validate()
         self.policy.validate()
         self.sleep.validate()
 
 
-#: The default scenario file, in the source checkout.
-EPISODE_YAML = Path(__file__).resolve().parents[2] / "diagrams" / "episode.yaml"
+#: The package's file of named scenarios.
+SCENARIO_FILE = files("msdm_drake") / "scenarios" / "episode.scenarios.yaml"
+#: The scenario an episode runs when none is named.
+DEFAULT_SCENARIO = "default"
 
 
-def load_episode_config(path: str | Path | None = None) -> EpisodeConfig:
-    """Reads an :class:`EpisodeConfig` YAML file (keys left out keep their defaults).
+def load_episode_config(path: str | Path | None = None,
+                        name: str = DEFAULT_SCENARIO) -> EpisodeConfig:
+    """Reads the scenario ``name`` of the scenario file ``path`` (default:
+    :data:`SCENARIO_FILE`), a mapping of named :class:`EpisodeConfig` children; keys left out
+    keep their defaults.
 
-    Without ``path``: :data:`EPISODE_YAML` when the checkout has it, else the defaults.
+    Raises:
+        MsdmError: a missing file, an unknown name (the message lists the names), a bad key
+            or value (named), or values that do not fit together.
     """
-    if path is None:
-        if not EPISODE_YAML.is_file():
-            return EpisodeConfig()
-        path = EPISODE_YAML
-    config = load_config(path, EpisodeConfig, defaults=EpisodeConfig())
+    path = SCENARIO_FILE if path is None else path
+    config = load_config(path, EpisodeConfig, defaults=EpisodeConfig(), child_name=name)
     try:
         config.validate()
     except MsdmError as e:
-        raise MsdmError(f"{path}: {e}") from None
+        raise MsdmError(f"{path}: {name}: {e}") from None
     return config
 
 
@@ -205,16 +209,22 @@ class EpisodeDiagram:
         return context
 
 
-def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig,
+def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig, budget: int,
                           meshcat: Meshcat | None = None,
-                          completion_model: CompletionModel | None = None) -> EpisodeDiagram:
+                          completion_model: CompletionModel | None = None, *,
+                          kinematic_views: bool = False,
+                          print_status: bool = False) -> EpisodeDiagram:
     """The episode Diagram of ``scene`` for ``policy`` (see the module docstring).
 
     Args:
-        config: the scenario; the episode takes ``config.budget`` actions.
+        config: the scenario.
+        budget: actions (views and pushes) of the episode.
         meshcat: draw the station, the belief and the status there.
         completion_model: v_o, required when ``policy.uses_completion`` (the belief system
             then integrates views with it; else with the naive update).
+        kinematic_views: the batch speed-up: view moves at the joints' full velocity limits
+            (:class:`~msdm_drake.systems.planner_system.PlannerSystem`).
+        print_status: print each new planner status line to stdout.
     """
     config.validate()
     if policy.uses_completion and completion_model is None:
@@ -229,9 +239,10 @@ def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig,
                                             updater=updater, action_period=config.planner.period))
     belief.set_name("belief")
     planner = builder.AddSystem(PlannerSystem(
-        policy, station.views, make_kinematic_model(config.station.placement), config.budget,
-        config.planner, config.policy.stop_completion, station.handles.q_home, grid,
-        config.policy.push_before_stop))
+        policy, station.views, make_kinematic_model(config.station.placement),
+        PlannerOptions(budget, config.planner, config.policy.stop_completion,
+                       config.policy.push_before_stop, kinematic_views,
+                       station.handles.q_home, grid)))
     planner.set_name("planner")
     for port in ("depth_image", "label_image", "X_WC"):
         builder.Connect(station.diagram.GetOutputPort(port), belief.GetInputPort(port))
@@ -247,8 +258,8 @@ def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig,
         visualizer = builder.AddSystem(BeliefVisualizer(meshcat, station.X_WS))
         visualizer.set_name("belief_visualizer")
         builder.Connect(belief.GetOutputPort("belief"), visualizer.get_input_port())
-    if meshcat is not None or config.print_status:
-        hud = builder.AddSystem(StatusHud(meshcat, config.print_status))
+    if meshcat is not None or print_status:
+        hud = builder.AddSystem(StatusHud(meshcat, print_status))
         hud.set_name("status_hud")
         builder.Connect(planner.GetOutputPort("status"), hud.get_input_port())
     diagram = builder.Build()

@@ -1,8 +1,12 @@
 """PlannerSystem: an agent's policy driving the UR5 through an episode, as a LeafSystem.
 
-The policy (:class:`~msdm_drake.planning.actions.Policy`) is a plain member, never part of
-the state; the state is one immutable :class:`PlannerState`, replaced on every periodic
-unrestricted update (every ``period`` seconds) by a small state machine:
+The policy (:class:`~msdm_drake.planning.actions.Policy`) is a plain member; everything a
+decision depends on besides the belief and the arm state lives in the Context: the state is
+one immutable :class:`PlannerState` (the phase, the plans, the step records and the policy's
+memory, :class:`~msdm_drake.planning.actions.PolicyMemory`, restored into the policy before
+each of its calls), replaced on every periodic unrestricted update (every ``period``
+seconds) by a small state machine. A cloned Context therefore goes on exactly as the
+original would:
 
 ``decide``
     Stop (phase ``done``) when :func:`~msdm_drake.planning.policies.stop_reason` says so
@@ -70,7 +74,13 @@ from msdm_drake.errors import MsdmError
 from msdm_drake.lifetime import weak_callback
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.planning.actions import DecisionInfo, Policy, PushAction, ViewAction
+from msdm_drake.planning.actions import (
+    DecisionInfo,
+    Policy,
+    PolicyMemory,
+    PushAction,
+    ViewAction,
+)
 from msdm_drake.planning.policies import stop_reason
 from msdm_drake.planning.policy_config import PolicyConfig
 from msdm_drake.scene.robot import Q_HOME
@@ -90,8 +100,8 @@ class PlannerConfig:
 
     Attributes:
         period: seconds between state-machine updates.
-        kinematic_views: the batch setting: view moves at the full velocity limits.
-        kinematic_view_duration: shortest view move with ``kinematic_views``, seconds.
+        kinematic_view_duration: shortest view move with the batch speed-up
+            ``kinematic_views`` (a :class:`PlannerSystem` argument), seconds.
         motion: joint-space motions (speed, clearance).
         settle_position_tolerance: largest joint error of an arm at rest, rad.
         settle_velocity_tolerance: largest joint speed of an arm at rest, rad/s.
@@ -103,7 +113,6 @@ class PlannerConfig:
     """
 
     period: float = 0.05
-    kinematic_views: bool = False
     kinematic_view_duration: float = 0.2
     motion: ArmMotionConfig = field(default_factory=ArmMotionConfig)
     settle_position_tolerance: float = 0.01
@@ -120,6 +129,34 @@ class PlannerConfig:
             if not getattr(self, name) > 0:
                 raise MsdmError(f"planner config: {name} must be > 0, got {getattr(self, name)}")
         self.motion.validate()
+
+
+@dataclass
+class PlannerOptions:
+    """One episode's planner: everything :class:`PlannerSystem` needs besides the policy, the
+    candidate views and the arm model.
+
+    Attributes:
+        budget: actions (views and pushes) of the episode.
+        config: how actions are carried out (the scenario's ``planner`` section).
+        stop_completion: the episode stops once the belief's completion reaches this
+            (the scenario's ``policy.stop_completion``).
+        push_before_stop: before stopping on completion, ask the policy for a last push
+            (``policy.last_push``, the scenario's ``policy.push_before_stop``); stop if it
+            gives none.
+        kinematic_views: the batch speed-up: view moves at the joints' full velocity limits
+            (module docstring).
+        q_initial: the arm's configuration at time 0, rad.
+        grid: the grid of the ``belief`` input (its port's model value).
+    """
+
+    budget: int = 10
+    config: PlannerConfig = field(default_factory=PlannerConfig)
+    stop_completion: float = PolicyConfig().stop_completion
+    push_before_stop: bool = False
+    kinematic_views: bool = False
+    q_initial: np.ndarray = field(default_factory=lambda: Q_HOME.copy())
+    grid: VoxelGrid = field(default_factory=VoxelGrid)
 
 
 @dataclass(frozen=True)
@@ -189,6 +226,10 @@ class PlannerState:
         decision_s, info: wall time and info of the current action's decision.
         records: the steps taken.
         stop: why the episode ended (``budget``, ``completion``, ``error: ...``), or "".
+        memory: what the policy remembers (its seed, random generator state, views visited,
+            pushes): restored into the policy before each of its calls and taken from it
+            after, so that the policy's next decision is a function of the belief, the arm
+            state and this state alone.
     """
 
     phase: str
@@ -206,6 +247,7 @@ class PlannerState:
     info: DecisionInfo | None = None
     records: tuple = ()
     stop: str = ""
+    memory: PolicyMemory | None = None
 
     def __deepcopy__(self, memo) -> "PlannerState":
         # Immutable by contract (no member is ever modified in place), so Drake's copies of
@@ -242,40 +284,35 @@ class PlannerSystem(LeafSystem):
     """
 
     def __init__(self, policy: Policy, views: CandidateViews, model: KinematicModel,
-                 budget: int, config: PlannerConfig = PlannerConfig(),
-                 stop_completion: float = PolicyConfig().stop_completion,
-                 q_initial: np.ndarray = Q_HOME, grid: VoxelGrid = VoxelGrid(),
-                 push_before_stop: bool = False):
+                 options: PlannerOptions = PlannerOptions()):
         """
         Args:
-            policy: the agent (a plain member; ``reset`` it before an episode).
+            policy: the agent (a plain member; what it remembers lives in the Context:
+                :class:`PlannerState`. The default Context starts from the policy's memory
+                at construction: ``reset`` it before, or call :meth:`SetPolicySeed`).
             views: the candidate views (their ``q`` are the view moves' goals).
             model: arm + shelf model for the motions' clearance checks (its context is
                 changed by planning).
-            budget: number of actions (views and pushes) of the episode.
-            stop_completion: the episode stops once the belief's completion reaches this.
-            push_before_stop: before stopping on completion, ask the policy for a last push
-                (``policy.last_push``, ``PolicyConfig.push_before_stop``); stop if it gives
-                none.
-            q_initial: the arm's configuration at time 0, rad.
-            grid: the grid of the ``belief`` input (its port's model value).
+            options: the episode's budget, stop rule and motion settings.
         """
         super().__init__()
-        config.validate()
-        if budget < 0:
-            raise MsdmError(f"budget must be >= 0, got {budget}")
+        options.config.validate()
+        if options.budget < 0:
+            raise MsdmError(f"budget must be >= 0, got {options.budget}")
         self.policy = policy
         self._views = views
-        self._motion = ArmMotionPlanner(model, config.motion)
-        self._config = config
-        self._budget = int(budget)
-        self._stop_config = PolicyConfig(stop_completion=stop_completion)
-        self._push_before_stop = bool(push_before_stop)
+        self._motion = ArmMotionPlanner(model, options.config.motion)
+        self._config = options.config
+        self._kinematic_views = bool(options.kinematic_views)
+        self._budget = int(options.budget)
+        self._stop_config = PolicyConfig(stop_completion=options.stop_completion)
+        self._push_before_stop = bool(options.push_before_stop)
         self._belief_port = self.DeclareAbstractInputPort(
-            "belief", AbstractValue.Make(Belief.prior(grid)))
+            "belief", AbstractValue.Make(Belief.prior(options.grid)))
         self._state_port = self.DeclareVectorInputPort("ur5.state", 12)
         self._count_port = self.DeclareVectorInputPort("action_count", 1)
-        initial = PlannerState("decide", 0, np.array(q_initial, float))
+        initial = PlannerState("decide", 0, np.array(options.q_initial, float),
+                               memory=policy.memory())
         self._state_index = self.DeclareAbstractState(AbstractValue.Make(initial))
         state_ticket = {self.abstract_state_ticket(self._state_index)}
         self.DeclareVectorOutputPort("ur5.desired_state", 12, weak_callback(self._calc_desired),
@@ -286,8 +323,15 @@ class PlannerSystem(LeafSystem):
         self.DeclareAbstractOutputPort("status", lambda: AbstractValue.Make(PlannerStatus()),
                                        weak_callback(self._calc_status),
                                        prerequisites_of_calc=state_ticket)
-        self.DeclarePeriodicUnrestrictedUpdateEvent(config.period, 0.0,
+        self.DeclarePeriodicUnrestrictedUpdateEvent(options.config.period, 0.0,
                                                    weak_callback(self._on_update))
+
+    def SetPolicySeed(self, context: Context, seed: int) -> None:
+        """Starts the episode in ``context`` with the policy's memory of a fresh episode of
+        ``seed`` (``policy.reset(seed)``), whatever the policy remembered before."""
+        self.policy.reset(seed)
+        state = context.get_mutable_abstract_state(self._state_index)
+        state.set_value(dataclasses.replace(state.get_value(), memory=self.policy.memory()))
 
     def get_state(self, context: Context) -> PlannerState:
         """The :class:`PlannerState` in this system's ``context``."""
@@ -360,8 +404,10 @@ class PlannerSystem(LeafSystem):
             return dataclasses.replace(s, phase="done", stop=reason)
         info = DecisionInfo()
         started = time.perf_counter()
+        self.policy.restore(s.memory)
         decide = self.policy.last_push if last_chance else self.policy.decide
         action = decide(belief, q.copy(), s.step, info, steps_left=self._budget - s.step)
+        s = dataclasses.replace(s, memory=self.policy.memory())
         if action is None:
             return dataclasses.replace(s, phase="done", stop=reason)
         decision_s = time.perf_counter() - started
@@ -378,7 +424,7 @@ class PlannerSystem(LeafSystem):
         if not 0 <= view < len(self._views):
             raise ArmMotionError(f"view {view} does not exist ({len(self._views)} views)")
         c = self._config
-        if c.kinematic_views:
+        if self._kinematic_views:
             motion = self._motion.plan(q_from, self._views.q[view], speed_factor=1.0,
                                        min_duration=c.kinematic_view_duration)
         else:
@@ -449,7 +495,9 @@ class PlannerSystem(LeafSystem):
 
     def _record(self, s: PlannerState, t: float) -> PlannerState:
         action = s.action
+        self.policy.restore(s.memory)
         self.policy.observe(action)
+        s = dataclasses.replace(s, memory=self.policy.memory())
         push = None
         if isinstance(action, PushAction):
             c = action.candidate

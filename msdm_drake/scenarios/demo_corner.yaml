@@ -1,0 +1,1 @@
+../../experiments/scenes/handcrafted/hc_16_corner.yaml

@@ -1,0 +1,1 @@
+../../experiments/scenes/handcrafted/hc_00_wall.yaml

@@ -1,0 +1,81 @@
+# The named episode scenarios of `msdm run|demo|diagram|evaluate` (each an
+# msdm_drake.systems.episode_diagram.EpisodeConfig). Pick one with `--scenario-name NAME`
+# (default: `default`); pass a file of your own with `--scenario-file FILE`. A variant merges
+# `default` (YAML `<<:`) and changes only what differs; a key left out keeps its default.
+# The budget, fast view moves (`--kinematic-views`), Meshcat (`--meshcat`) and status
+# printing are options of the command that runs the episode, not scenario settings.
+
+default: &default
+  voxel_size: 0.01                        # m (1 cm: 80 x 40 x 40 voxels)
+  completion_weights: models/completion.pt  # v_o (rmc, msm, msdm, vpp)
+  push_weights: models/push.pt            # v_a (msdm, vpp)
+  realtime_rate: 1.0                      # with Meshcat; 0 = as fast as possible
+  max_sim_time: 600.0                     # s; an episode still running is stopped with an error
+  max_wall_time: 3600.0                   # s; likewise
+  planner:
+    period: 0.05                          # s between planner updates
+    kinematic_view_duration: 0.2          # s, shortest view move with --kinematic-views
+    motion:
+      speed_factor: 0.5                   # share of the joint velocity limits
+      acceleration_limit: 8.0             # rad/s², every joint (trapezoidal velocity profile)
+      min_clearance: 0.005                # m, robot vs shelf and robot vs itself
+  policy: &default_policy
+    gamma: 1.1                            # Eq. (4): a view pair's IG is weighed by gamma against a push's
+    k_pushes: 10                          # K push candidates per decision
+    lazy_planning: true                   # plan pushes best first, only while one could win
+    stop_completion: 0.95                 # stop once 95 % of the voxels are confident (p <= 0.1 or >= 0.9)
+    views_after_push: 3                   # push only while 3 more steps of the budget remain
+    max_moved_objects: 1                  # drop pushes whose planar rollout moves more objects (0: the paper, all)
+    moved_object_margin: 0.0              # m; objects this near a moved one count as moved too
+    views_before_push: 0                  # views since the start or the last push before a push (0: the paper)
+    max_pushes: 0                         # pushes per episode (0: no limit, the paper)
+    push_before_stop: false               # msdm: push once instead of a completion stop, if it has not pushed
+    push_reset:                           # what the map forgets after an executed push
+      region: map                         # map: all of it; corridor: the columns along the push
+      keep: 0.0                           # share of the evidence kept there (1: v_a's prediction as is)
+  sleep:                                  # resting objects asleep until the arm or a moving object comes near
+    enabled: true
+    wake_distance: 0.02                   # m
+
+# Cautious pushes (docs/research/pushes.md, "Cautious pushes"): one push per episode, after
+# two views, the neighbours of a moved object counted as moved, gamma 0.9, and msdm pushing
+# once instead of stopping on completion when it has not pushed.
+cautious_pushes:
+  <<: *default
+  policy:
+    <<: *default_policy
+    gamma: 0.9
+    moved_object_margin: 0.01
+    views_before_push: 2
+    max_pushes: 1
+    push_before_stop: true
+
+# Every sampled push candidate kept, as in the paper (the default drops the pushes whose
+# planar rollout moves more than one object).
+paper_pushes:
+  <<: *default
+  policy:
+    <<: *default_policy
+    max_moved_objects: 0
+
+# The candidate v_o trained on scenes after pushes as well (models/completion_pushed.pt), with
+# every push candidate kept, as when its results were made.
+v_o_pushed:
+  <<: *default
+  completion_weights: models/completion_pushed.pt
+  policy:
+    <<: *default_policy
+    max_moved_objects: 0
+
+# The cautious pushes with K = 20 candidates a decision (the seeds study,
+# docs/research/pushes.md, "Seeds").
+cautious_pushes_k20:
+  <<: *default
+  policy:
+    <<: *default_policy
+    gamma: 0.9
+    k_pushes: 20
+    moved_object_margin: 0.01
+    views_before_push: 2
+    max_pushes: 1
+    push_before_stop: true

@@ -1,0 +1,72 @@
+"""examples/own_policy.py: a policy of one's own runs through run_episode (README, "Writing
+your own policy"). 2 cm grid, fast view moves, budget 2."""
+
+import importlib.util
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from msdm_drake.planning.actions import DecisionInfo, ViewAction
+from msdm_drake.scene.robot import Q_HOME
+
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "own_policy.py"
+METRICS = ("occ_iou", "sem_miou", "occ_ece", "sem_mece", "completion")
+
+
+@pytest.fixture(scope="module")
+def example():
+    spec = importlib.util.spec_from_file_location("own_policy_example", EXAMPLE)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.fixture(scope="module")
+def views(example):
+    from msdm_drake.scene.views import load_views
+    config = example.quick_config()
+    return load_views(config.station.placement, config.station.views)
+
+
+def test_policy_takes_the_nearest_unvisited_view(example, views):
+    policy = example.NearestViewPolicy(views)
+    policy.reset(0)
+    distance = np.max(np.abs(views.q - Q_HOME), axis=1)
+    first = policy.decide(None, Q_HOME, 0, DecisionInfo())
+    assert isinstance(first, ViewAction) and first.view == int(np.argmin(distance))
+    policy.observe(first)
+    second = policy.decide(None, views.q[first.view], 1, DecisionInfo())
+    distance = np.max(np.abs(views.q - views.q[first.view]), axis=1)
+    distance[first.view] = np.inf
+    assert second.view == int(np.argmin(distance))
+    assert policy.last_push(None, Q_HOME, 2, DecisionInfo()) is None
+    # What it remembers survives a round trip through its memory (the planner's Context).
+    policy.observe(second)
+    other = example.NearestViewPolicy(views)
+    other.restore(policy.memory())
+    q = views.q[second.view]
+    assert other.decide(None, q, 2, DecisionInfo()).view == policy.decide(
+        None, q, 2, DecisionInfo()).view
+    assert other.memory().spent == {first.view, second.view}
+
+
+def test_example_episode_record(example, views, capsys):
+    record = example.main(["--budget", "2"])
+    out = capsys.readouterr().out
+    assert "final:" in out
+    assert record["agent"] == "nearest_view" and record["budget"] == 2
+    steps = record["steps"]
+    assert [s["t"] for s in steps] == [1, 2] and all(s["action"] == "view" for s in steps)
+    seen = [s["view"] for s in steps]
+    assert len(set(seen)) == 2 and all(0 <= v < len(views) for v in seen)
+    # The first view is the one nearest the arm's home configuration.
+    assert seen[0] == int(np.argmin(np.max(np.abs(views.q - Q_HOME), axis=1)))
+    final = record["final"]
+    assert (final["steps"], final["pushes"], final["stop"]) == (2, 0, "budget")
+    for key in METRICS:
+        assert all(math.isfinite(s[key]) for s in steps), key
+        assert math.isfinite(final[key]), key
+    assert 0.0 <= final["occ_iou"] <= 1.0 and 0.0 <= final["occ_ece"] <= 1.0
+    assert final["occ_iou"] > 0.0  # Two views of the demo scene see some of its objects.
