@@ -1,5 +1,5 @@
 """Episode records with the wall-clock timings taken out, for the "same seed, same record"
-checks (DESIGN.md: records agree "timings aside")."""
+checks (docs/design.md: records agree "timings aside")."""
 
 import json
 

@@ -25,7 +25,7 @@ def recording():
 
 
 def test_record_frames_and_views(recording):
-    assert len(recording.frames) == 2 and recording.scene == "hc_00_wall"
+    assert len(recording.frames) == 2 and recording.scene == "hc_00_wall"  # WALL_SCENE
     assert recording.frames[0].depth.shape == (480, 640)
     assert len(bench.view_poses(recording.views, 4, 0)) == 4
     extra = bench.view_poses(recording.views, len(recording.views) + 3, 0)
@@ -129,3 +129,15 @@ def test_random_weights_keep_the_shipped_architecture_prior_included():
     shipped_completion = CompletionModel.load(locate("models/completion.pt", "weights")).net.config
     assert models.push.net.config.prior == shipped_push.prior == "planar"
     assert models.completion.net.config.evidence_residual == shipped_completion.evidence_residual
+
+
+@pytest.mark.parametrize("plan_pushes", [False, True])
+def test_decision_benchmark_with_and_without_push_planning(plan_pushes):
+    """``plan_pushes`` is the benchmark's argument (not a policy setting): without it the
+    policy has no push planner and plans nothing."""
+    result = bench.benchmark_decision(voxel_size=0.04, k=2, repeats=1, stride=32,
+                                      lazy_planning=True, plan_pushes=plan_pushes)
+    assert result["plan_pushes"] is plan_pushes and result["total_s"] > 0
+    assert result["actions"][0] in ("view", "push")
+    if not plan_pushes:
+        assert result["push_planning_s"] < 0.5  # straight-line sweeps only, no plans

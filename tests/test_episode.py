@@ -203,7 +203,18 @@ def test_same_seed_same_record(random_records):
     assert untimed(random_records[0]) == untimed(random_records[1])
 
 
-class ScriptedViews:
+class Scripted:
+    """A scripted test policy: its decisions follow from the step alone, so it remembers
+    nothing the planner must keep (``memory()`` is None)."""
+
+    def memory(self):
+        return None
+
+    def restore(self, memory) -> None:
+        assert memory is None
+
+
+class ScriptedViews(Scripted):
     """A naive-update policy that takes the given views in order."""
 
     name, uses_completion = "scripted", False
@@ -319,7 +330,7 @@ def test_episode_stops_once_the_belief_is_complete_enough():
     assert record["steps"][3]["completion"] == 0.0 < record["steps"][-1]["completion"]
 
 
-class PushThenLook:
+class PushThenLook(Scripted):
     """A scripted agent: the push ``candidate`` (planned at decision time), then view 9."""
 
     name = "push_then_look"
@@ -574,7 +585,7 @@ def test_msdm_run_with_a_bad_scene_file_exits_2_with_one_line(tmp_path):
     assert "teapot" in line and str(bad) in line
 
 
-class LookAt:
+class LookAt(Scripted):
     """A scripted agent that always asks for one view."""
 
     name = "look_at"

@@ -40,7 +40,6 @@ def _alive(made) -> list[str]:
 
 
 def test_an_episode_frees_its_systems(instances):
-    import dataclasses
 
     config = EpisodeConfig(voxel_size=0.02)
     record = run_episode(SCENE, "random", 1, 0, config, kinematic_views=True, print_status=True)

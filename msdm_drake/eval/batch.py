@@ -9,7 +9,7 @@ or run on their own where the run pushed where a smaller budget would not (:func
 The records of a run are appended to the results file together, durably
 (:class:`~msdm_drake.eval.results.ResultsWriter`), as soon as the run ends.
 
-**Records.** The DESIGN.md episode record of :func:`~msdm_drake.eval.episode.run_episode`,
+**Records.** The docs/design.md episode record of :func:`~msdm_drake.eval.episode.run_episode`,
 with ``agent`` = the batch's agent name, plus:
 
 * ``status``: ``"ok"``, or ``"failed"`` for a run that raised; a failed record has

@@ -1,4 +1,4 @@
-"""One episode: an agent maps a scene in the simulated Diagram; the DESIGN.md episode record.
+"""One episode: an agent maps a scene in the simulated Diagram; the docs/design.md episode record.
 
 :func:`run_episode` builds the episode Diagram (:func:`~msdm_drake.systems.episode_diagram.
 build_episode_diagram`), simulates it with a Drake ``Simulator`` until the planner is done
@@ -85,10 +85,10 @@ MODELS_NEEDED = {"random": (), "rmc": ("completion",), "msm": ("completion",),
 PACKAGE_DATA = files("msdm_drake")
 #: The scene of ``msdm demo``: a corner scene where msdm takes two views, pushes, and ends
 #: above msm (one of the handcrafted scenes, ``hc_16_corner``).
-DEMO_SCENE = "scenarios/demo_corner.yaml"
+DEMO_SCENE = "scenarios/hc_16_corner.yaml"
 #: A handcrafted scene of five objects before a wall (``hc_00_wall``): the scene of the
 #: bench's frames.
-WALL_SCENE = "scenarios/demo_wall.yaml"
+WALL_SCENE = "scenarios/hc_00_wall.yaml"
 #: An object whose origin is farther than this outside the shelf's box has left it, m.
 _OFF_SHELF_MARGIN = 0.02
 #: An object whose origin moved farther than this during a step has moved, m.

@@ -1,6 +1,6 @@
 """Evaluation results files: JSON lines, appended atomically, read back with a resume index.
 
-One line per finished episode: the record of DESIGN.md (``scene``, ``agent``, ``budget``,
+One line per finished episode: the record of docs/design.md (``scene``, ``agent``, ``budget``,
 ``seed``, ``steps``, ``final``) plus the batch's keys (``status``, ``scene_set``, ``policy``,
 ``models``, ...; see :mod:`~msdm_drake.eval.batch`). An episode is identified by its key
 :func:`record_key` = (scene, agent name, budget, seed).

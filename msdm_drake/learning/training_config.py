@@ -39,7 +39,7 @@ class TrainingConfig:
         anneal_epochs: KL weight ``min(max_kl_weight, epoch / anneal_epochs)``, epoch 0-based.
         max_kl_weight: the KL weight the annealing stops at, in (0, 1]. At full weight the KL
             term holds occupancy evidence below what the 0.5 threshold of IoU rewards; the
-            shipped v_a's fine-tune ends at 1/3 (`experiments/pushes.md`, "Retraining v_a").
+            shipped v_a's fine-tune ends at 1/3 (`docs/research/pushes.md`, "Retraining v_a").
         max_minutes: stop after the epoch that passes this wall time (0: no limit).
         checkpoint_path: the checkpoint; empty means ``out_file`` with suffix ``.ckpt``.
         base_channels, levels: the U-Net's width and depth.

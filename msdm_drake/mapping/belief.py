@@ -4,7 +4,7 @@ Occupancy: every voxel ``[x, y, z]`` of the :class:`~msdm_drake.mapping.grid.Vox
 S) holds an independent Beta(alpha, beta) over "the voxel centre lies inside an object";
 p(occupied) is its mean ``alpha / (alpha + beta)``. Semantics: every column ``[x, y]`` of the
 top-down map holds an independent Dirichlet over the :data:`NUM_CLASSES` class ids of
-DESIGN.md (0 = background, 1..14 = objects); the class probabilities are its mean.
+docs/design.md (0 = background, 1..14 = objects); the class probabilities are its mean.
 The uniform prior is alpha = beta = 1 and all Dirichlet concentrations 1.
 
 The arrays are compact float32 numpy so that Drake can deep-copy a Belief held as abstract
@@ -20,7 +20,7 @@ import numpy as np
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.grid import VoxelGrid
 
-#: Number of semantic classes: background 0 plus the 14 object classes of DESIGN.md.
+#: Number of semantic classes: background 0 plus the 14 object classes of docs/design.md.
 NUM_CLASSES = 15
 
 #: A voxel is *confident* when at least CONFIDENT_BELIEF of its opinion is evidence for one

@@ -1,6 +1,6 @@
 """The voxel grid over the shelf workspace, in the shelf frame S.
 
-Frame S (see DESIGN.md): origin at the centre of the board's front edge on the board's top
+Frame S (see docs/design.md): origin at the centre of the board's front edge on the board's top
 surface; x to the right, y into the shelf, z up. The mapped box is
 x in [-0.4, 0.4] m, y in [0, 0.4] m, z in [0, 0.4] m. Arrays are indexed ``[x, y, z]`` in 3D
 and ``[x, y]`` for the top-down semantic map.

@@ -1,6 +1,6 @@
 """Map accuracy and calibration metrics of a :class:`~msdm_drake.mapping.belief.Belief`.
 
-Ground truth follows DESIGN.md: ``gt_occ`` is an (X, Y, Z) bool grid (voxel centre inside an
+Ground truth follows docs/design.md: ``gt_occ`` is an (X, Y, Z) bool grid (voxel centre inside an
 object), ``gt_sem`` an (X, Y) integer top-down map (class of the highest occupied voxel of the
 column, 0 where the column is empty). All voxels / columns of the grid count.
 

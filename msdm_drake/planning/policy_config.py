@@ -54,13 +54,13 @@ class PolicyConfig:
         views_after_push: the pushing agents push only while at least this many steps of
             the budget remain after the push (>= 1: a push is scored with the view after
             it, Eq. 3). After a push the map starts over, and v_o needs about 3 views to
-            rebuild it (README, "Pushes and the map").
+            rebuild it (docs/research/pushes_and_the_map.md).
         max_moved_objects: the pushing agents keep only the sampled candidates whose planar
             rollout over the belief's objects (v_a's prior, :func:`~msdm_drake.learning.
             planar_rollout.rollout_push`) moves at most this many objects; 0: every
             candidate (the paper). Default 1: a push that shoves a row leaves a scene v_o
             maps worse, one that moves a single object costs the map little
-            (``experiments/pushes.md``, "Pushes that move one object").
+            (``docs/research/pushes.md``, "Pushes that move one object").
         moved_object_margin: with ``max_moved_objects``, an object within this distance (m,
             rounded to whole voxels, counted in steps between edge-sharing columns) of a
             column that a moved object covers before or after the rollout counts as moved

@@ -11,7 +11,7 @@ unobserved space.
 
 Why: v_a cannot yet say where a pushed object went (on held-out pushes it finds about a
 quarter of the voxels a push newly fills, and its occupancy IoU is only 0.02-0.03 above
-"nothing moved"; `experiments/pushes.md`), and v_o, trained on static scenes, trusts a
+"nothing moved"; `docs/research/pushes.md`), and v_o, trained on static scenes, trusts a
 confident prior: evidence left where an object has gone misleads it, and the views
 after the push do not correct it.
 

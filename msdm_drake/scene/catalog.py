@@ -1,4 +1,4 @@
-"""The object catalog: the 14 YCB classes of DESIGN.md built from primitives.
+"""The object catalog: the 14 YCB classes of docs/design.md built from primitives.
 
 Each class is a rigid compound of boxes and cylinders whose outer dimensions, mass and
 friction follow the real YCB objects (Calli et al. 2015). Geometry is expressed in the object

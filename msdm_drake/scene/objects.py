@@ -9,7 +9,7 @@ files) re-exports them, and most code imports them from there.
 Each object becomes one body whose body frame is the object frame O (origin at the centre of
 its bottom face). Its geometries carry: proximity properties with the class's friction,
 illustration colour, and perception properties whose ``("label", "id")`` is
-``RenderLabel(class id)`` so that label images hold DESIGN.md class ids.
+``RenderLabel(class id)`` so that label images hold docs/design.md class ids.
 """
 
 from __future__ import annotations

@@ -16,7 +16,7 @@ class Observation:
         depth: (H, W) float32 depth along the camera's optical axis (Drake's camera frame C:
             x right, y down, z forward), metres. Pixels with no return are ``inf`` (too far),
             ``0`` (too near) or ``NaN`` (invalid); consumers must handle all three.
-        label: (H, W) int16 class ids (DESIGN.md ids, 1..14); 0 where the pixel shows no
+        label: (H, W) int16 class ids (docs/design.md ids, 1..14); 0 where the pixel shows no
             object (shelf, robot, background or nothing).
         K: (3, 3) pinhole intrinsics, pixels.
         X_WC: pose of the camera frame C in the world frame W.

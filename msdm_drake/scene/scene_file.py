@@ -1,6 +1,6 @@
 """Scene files (``msdm-scene/1``): read, write and validate.
 
-A scene lists the objects on the shelf board with poses in the shelf frame S (DESIGN.md):
+A scene lists the objects on the shelf board with poses in the shelf frame S (docs/design.md):
 
 .. code-block:: yaml
 

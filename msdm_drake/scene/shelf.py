@@ -1,6 +1,6 @@
 """The shelf: board, side walls, back wall and top, welded to the world.
 
-Frame S (DESIGN.md): origin at the centre of the board's front edge on the board's top
+Frame S (docs/design.md): origin at the centre of the board's front edge on the board's top
 surface; x to the right, y into the shelf, z up. The clear interior is
 x in [-0.4, 0.4] m, y in [0, 0.4] m, z in [0, 0.4] m; the boards are outside that box.
 

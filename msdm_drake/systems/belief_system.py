@@ -72,7 +72,7 @@ class BeliefSystem(LeafSystem):
         depth_image: ImageDepth32F, metres along the optical axis of the camera frame C
             (Drake: x right, y down, z forward); inf / 0 / NaN pixels are handled as described
             in :mod:`msdm_drake.mapping.naive_update`.
-        label_image: ImageLabel16I of class ids (DESIGN.md, RenderLabel = class id). Drake's
+        label_image: ImageLabel16I of class ids (docs/design.md, RenderLabel = class id). Drake's
             reserved labels (kEmpty, kDoNotRender, kDontCare, kUnspecified, i.e. values above
             RenderLabel.kMaxUnreserved) read as 0, "no object".
         X_WC: RigidTransform, pose of the camera frame C in the world frame W. A plain
