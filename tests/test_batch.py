@@ -531,3 +531,15 @@ def test_the_seed_batches_run_msdm_at_five_seeds_in_their_scenarios(monkeypatch)
         assert batch.episode_config.policy.k_pushes == k
     k20 = load_batch(REPO / "experiments" / "seeds" / "cautious_k20_hc.yaml").episode_config
     assert dataclasses.replace(k20.policy, k_pushes=10) == cautious.policy
+
+
+@pytest.mark.parametrize("config", ["fig3", "table1", "small", "cautious_pushes",
+                                    "hc_v_o_pushed", "seeds/default_hc", "seeds/cautious_hc",
+                                    "seeds/cautious_k20_hc"])
+def test_the_committed_batches_resume_with_nothing_left_to_run(monkeypatch, config):
+    """Their meta files name the scenario they ran (same settings, same weights): a resumed
+    batch would run nothing and refuse nothing."""
+    monkeypatch.chdir(REPO)
+    batch = load_batch(REPO / "experiments" / f"{config}.yaml")
+    summary = run_batch(batch, resume=True, dry_run=True, progress=False)
+    assert summary.planned_runs == 0 and summary.skipped_records == batch.episode_count()
