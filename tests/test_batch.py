@@ -31,6 +31,7 @@ from msdm_drake.eval.results import ResultsWriter, TailRepair, read_results, rec
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.planning.policy_config import PushRules
 from msdm_drake.scene.scene_file import Scene, SceneObject, save_scene
 from msdm_drake.systems.episode_diagram import EpisodeConfig, load_episode_config
 
@@ -153,7 +154,8 @@ def test_a_shorter_budget_is_the_first_steps_of_a_longer_episode(assets, agent, 
     config = _episode_config()
     config.completion_weights = str(assets / "completion.pt")
     config.push_weights = str(assets / "push.pt")
-    config.policy = dataclasses.replace(config.policy, k_pushes=2, views_after_push=1)
+    config.policy = dataclasses.replace(config.policy, k_pushes=2,
+                                        push_rules=PushRules(views_after_push=1))
     shorter = run_episode(SCENES["box"], agent, short, 1, config, kinematic_views=True)
     longer = run_episode(SCENES["box"], agent, short + 1, 1, config, kinematic_views=True)
     assert len(longer["steps"]) == short + 1 and len(shorter["steps"]) == short
@@ -396,7 +398,7 @@ def test_resume_refuses_another_named_scenario(tmp_path, assets):
     path = _config(tmp_path, assets, budgets="[1]", repeats=1,
                    scenes=f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n")
     run_batch(load_batch(path), progress=False)
-    with pytest.raises(MsdmError, match="differs in policy.max_moved_objects"):
+    with pytest.raises(MsdmError, match="differs in policy.push_rules.max_moved_objects"):
         run_batch(load_batch(path, scenario_name="paper_pushes"), resume=True, progress=False)
     assert main(["evaluate", "--config", str(path), "--resume", "--no-progress",
                  "--scenario-name", "default"]) == 0

@@ -39,7 +39,7 @@ def batch(tmp_path_factory):
     (root / "episode.yaml").write_text(
         f"tiny:\n  voxel_size: 0.02\n  completion_weights: {root / 'completion.pt'}\n"
         f"  push_weights: {root / 'push.pt'}\n  policy:\n    k_pushes: 2\n"
-        f"    views_after_push: 1\n")
+        f"    push_rules: {{views_after_push: 1}}\n")
     config = root / "batch.yaml"
     config.write_text(
         f"scenario_file: {root / 'episode.yaml'}\nscenario_name: tiny\nkinematic_views: true\n"

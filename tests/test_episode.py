@@ -20,6 +20,7 @@ from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.actions import PushAction, ViewAction
+from msdm_drake.planning.policy_config import PushRules
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_sampler import R_SF_PUSH, PushCandidate
 from msdm_drake.scene.robot import Q_HOME, ik_seeds, solve_frame_ik
@@ -274,7 +275,7 @@ def _views_reached(config, policy, budget, kinematic_views, until=20.0):
     each recorded step."""
     episode = build_episode_diagram(SCENE, policy, config, budget,
                                     kinematic_views=kinematic_views)
-    simulator = Simulator(episode.diagram, episode.create_context())
+    simulator = Simulator(episode.diagram)
     context = simulator.get_mutable_context()
     station_context = episode.station.diagram.GetMyContextFromRoot(context)
     planner_context = episode.planner.GetMyContextFromRoot(context)
@@ -397,12 +398,12 @@ def test_push_before_stop_pushes_once_instead_of_stopping_on_completion(push_age
     none."""
     config = _config()
     config.policy = dataclasses.replace(config.policy, stop_completion=0.01,
-                                        push_before_stop=True)
+                                        push_rules=PushRules(push_before_stop=True))
     agent = PushBeforeStopping(push_agent.planner, push_agent.candidate)
     record = _run(SCENE, agent, 10, 0, config)
     assert [step["action"] for step in record["steps"]] == ["view"] * 5 + ["push", "view"]
     assert agent.asked == [5, 7] and record["final"]["stop"] == "completion"
-    config.policy = dataclasses.replace(config.policy, push_before_stop=False)
+    config.policy = dataclasses.replace(config.policy, push_rules=PushRules())
     record = _run(SCENE, agent, 10, 0, config)
     assert [step["action"] for step in record["steps"]] == ["view"] * 5 and agent.asked == []
     assert record["final"]["stop"] == "completion"
@@ -619,13 +620,14 @@ def test_unknown_agent_is_refused():
 def test_the_shipped_scenarios_change_only_what_their_names_say():
     default = load_episode_config(None)
     paper = load_episode_config(None, "paper_pushes")
-    assert default.policy.max_moved_objects == 1 and paper.policy.max_moved_objects == 0
-    paper.policy.max_moved_objects = 1
+    assert default.policy.push_rules.max_moved_objects == 1
+    assert paper.policy.push_rules.max_moved_objects == 0
+    paper.policy.push_rules.max_moved_objects = 1
     assert dataclasses.asdict(paper) == dataclasses.asdict(default)
     cautious = load_episode_config(None, "cautious_pushes").policy
-    assert cautious.push_before_stop and cautious.max_pushes == 1
-    assert dataclasses.replace(cautious, gamma=1.1, moved_object_margin=0.0, views_before_push=0,
-                               max_pushes=0, push_before_stop=False) == default.policy
+    assert cautious.push_rules == PushRules(views_before_push=2, max_pushes=1,
+                                            moved_object_margin=0.01, push_before_stop=True)
+    assert dataclasses.replace(cautious, gamma=1.1, push_rules=PushRules()) == default.policy
     k20 = load_episode_config(None, "cautious_pushes_k20").policy
     assert dataclasses.replace(k20, k_pushes=10) == cautious
     pushed = load_episode_config(None, "v_o_pushed")
@@ -658,7 +660,7 @@ def test_a_cloned_context_goes_on_with_identical_decisions():
         simulator.AdvanceTo(120.0)
         return [r.view for r in episode.planner.get_state(planner_context).records]
 
-    context = episode.create_context()
+    context = episode.diagram.CreateDefaultContext()
     assert len(views_after(context, 2)) == 2
     clone = context.Clone()
     original = views_after(context, 6)

@@ -20,6 +20,7 @@ from msdm_drake.planning.policies import (
     ViewMemory,
     stop_reason,
 )
+from msdm_drake.planning.policy_config import PushRules
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_reset import PushResetConfig, disturbed_columns
 from msdm_drake.planning.push_sampler import PushCandidate
@@ -98,8 +99,11 @@ class FakePlanner:
 
 
 def resources(push_model=None, planner=None, **config) -> PolicyResources:
+    """Resources of a policy whose PolicyConfig (and PushRules) fields are ``config``."""
     config.setdefault("ray_stride", 16)
-    return PolicyResources.build(VIEWS, GRID, PolicyConfig(**config), push_model=push_model,
+    rules = {k: config.pop(k) for k in list(config) if k in PushRules.__dataclass_fields__}
+    policy = PolicyConfig(**config, push_rules=PushRules(**rules))
+    return PolicyResources.build(VIEWS, GRID, policy, push_model=push_model,
                                  push_planner=planner)
 
 
@@ -283,7 +287,7 @@ def test_max_pushes_limits_the_executed_pushes(agent, max_pushes, after_a_push):
     assert isinstance(then, after_a_push) and policy.view_memory.pushes_executed == 1
     assert ("push_candidates" in info.values) == (max_pushes == 0)
     with pytest.raises(MsdmError, match="max_pushes"):
-        PolicyConfig(max_pushes=-1).validate()
+        PushRules(max_pushes=-1).validate()
 
 
 @pytest.mark.parametrize("agent", ["msdm", "vpp"])
@@ -302,7 +306,7 @@ def test_views_before_push(agent):
         kinds.append(type(action))
     assert kinds == [ViewAction, ViewAction, PushAction, ViewAction, ViewAction, PushAction]
     with pytest.raises(MsdmError, match="views_before_push"):
-        PolicyConfig(views_before_push=-1).validate()
+        PushRules(views_before_push=-1).validate()
 
 
 def test_last_push_takes_the_best_push_whatever_the_views_gain():
@@ -326,7 +330,7 @@ def test_last_push_takes_the_best_push_whatever_the_views_gain():
 
 def test_views_after_push_must_be_positive():
     with pytest.raises(MsdmError, match="views_after_push"):
-        PolicyConfig(views_after_push=0).validate()
+        PushRules(views_after_push=0).validate()
 
 
 def test_max_moved_objects_drops_the_pushes_that_shove_a_row():
@@ -345,7 +349,7 @@ def test_max_moved_objects_drops_the_pushes_that_shove_a_row():
     assert not empty.prior_motion.displacement.any() and empty.prior_motion.known.all()
     assert len(few_moved(belief, [row, single, empty], 2, GRID)) == 3
     with pytest.raises(MsdmError, match="max_moved_objects"):
-        PolicyConfig(max_moved_objects=-1).validate()
+        PushRules(max_moved_objects=-1).validate()
 
 
 def test_moved_object_margin_counts_the_neighbours_of_a_moved_object():
@@ -361,7 +365,7 @@ def test_moved_object_margin_counts_the_neighbours_of_a_moved_object():
     assert few_moved(belief, [push], 1, GRID, margin=0.06) == []
     assert few_moved(belief, [push], 2, GRID, margin=0.06) == [push]
     with pytest.raises(MsdmError, match="moved_object_margin"):
-        PolicyConfig(moved_object_margin=-0.01).validate()
+        PushRules(moved_object_margin=-0.01).validate()
 
 
 def test_msdm_views_when_a_view_pays_more():

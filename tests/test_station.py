@@ -229,3 +229,23 @@ time_step: 0.001
         load_station_config(path)
     with pytest.raises(MsdmError, match="arm_kp"):
         ShelfStation(Scene(), StationConfig(arm_kp=[1.0]))
+
+
+def test_the_station_diagram_starts_in_its_scene():
+    """MakeShelfStation: the scene's object poses and the arm's home posture are the plant's
+    defaults, so a plain default context (and a plain Simulator) starts in the scene."""
+    from msdm_drake.systems.episode_diagram import EpisodeConfig, MakeShelfStation
+
+    diagram = MakeShelfStation(EpisodeConfig(), HIDDEN_SCENE)
+    context = diagram.CreateDefaultContext()
+    reference = ShelfStation(HIDDEN_SCENE)  # Its own context is set to the scene explicitly.
+    x = diagram.GetOutputPort("ur5.state").Eval(context)
+    np.testing.assert_array_equal(x, np.concatenate([reference.handles.q_home, np.zeros(6)]))
+    plant = diagram.GetSubsystemByName("plant")
+    poses = diagram.GetOutputPort("body_poses").Eval(context)
+    for index, X_SO in zip(reference.object_bodies, reference.object_poses()):
+        X_WO = poses[int(index)]
+        np.testing.assert_allclose(reference.X_WS.inverse().multiply(X_WO).GetAsMatrix4(),
+                                   X_SO.GetAsMatrix4(), atol=1e-12)
+    assert plant.num_bodies() == reference.plant.num_bodies()
+    Simulator(diagram).AdvanceTo(0.02)  # Runs as it is (no input: the arm holds still).

@@ -235,7 +235,7 @@ def main(argv: list[str] | None = None) -> int:
         meshcat = localhost_meshcat()
         X_WS = config.station.placement.X_WS
         episode = build_episode_diagram(scene, policy, config, meshcat, completion)
-        simulator = Simulator(episode.diagram, episode.create_context())
+        simulator = Simulator(episode.diagram)
         context = simulator.get_mutable_context()
         planner_context = episode.planner.GetMyContextFromRoot(context)
         simulator.Initialize()

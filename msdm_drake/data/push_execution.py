@@ -69,7 +69,7 @@ from msdm_drake.mapping.belief import Belief
 from msdm_drake.planning.push_motion import PushPlan
 from msdm_drake.planning.push_sampler import PushCandidate
 from msdm_drake.scene.scene_file import Scene, SceneObject
-from msdm_drake.scene.scene_geometry import object_bounds_S, penetrating_pairs
+from msdm_drake.scene.scene_geometry import drop_interpenetrating, object_bounds_S
 from msdm_drake.scene.settle import FALLEN_DEPTH, shelf_exit
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
 from msdm_drake.scene.sleeping_objects import SleepConfig, SleepingObjects
@@ -387,13 +387,9 @@ def valid_scene(outcome: PushOutcome, catalog=None) -> tuple[Scene, tuple[LostOb
     catalog = catalog or DEFAULT_CATALOG
     scene = outcome.scene
     gone: dict[int, str] = {}
-    for i, j, depth in sorted(penetrating_pairs(scene, catalog), key=lambda p: -p[2]):
-        if i in gone or j in gone:
-            continue
-        lower, higher = sorted((i, j), key=lambda k: scene.objects[k].xyz[2])
-        gone[higher] = (f"interpenetrates object {outcome.kept[lower]} "
-                        f"({scene.objects[lower].class_name}) by {depth * 1000:.1f} mm "
-                        f"after the push")
+    drop_interpenetrating(scene.objects, gone, lambda lower, depth: (
+        f"interpenetrates object {outcome.kept[lower]} ({scene.objects[lower].class_name}) "
+        f"by {depth * 1000:.1f} mm after the push"), catalog)
     removed = tuple(LostObject(outcome.kept[k], scene.objects[k].class_name, scene.objects[k].xyz,
                                reason) for k, reason in sorted(gone.items()))
     kept = tuple(o for k, o in enumerate(scene.objects) if k not in gone)

@@ -3,9 +3,10 @@
 v_o learns its shapes from the scenes it is trained on. Settled, sampled scenes show objects
 standing where the sampler put them; a push shoves a row together and tips bottles over, and
 v_o completes such a scene worse than the scene before the push (while the naive map of it is
-as good; the archived ``experiments/pushed_scene_maps.py``, git tag ``archive/research-log``). A ``pushed`` scene for seed ``s`` is the
-settled random (even ``s``) or structured (odd ``s``) scene of seed ``s`` after one push made
-as the push dataset makes its pushes (``generate_pushes``): candidates sampled from the naive
+as good; the archived ``experiments/pushed_scene_maps.py``, git tag
+``archive/research-log``). A ``pushed`` scene for seed ``s`` is the settled random (even
+``s``) or structured (odd ``s``) scene of seed ``s`` after one push made as the push dataset
+makes its pushes (``generate_pushes``): candidates sampled from the naive
 belief of 3 random views, planned in the sampler's order from the arm at the last of them,
 the first whose execution completes executed in the simulated station. Objects it pushes off
 the shelf are left out of the scene. A seed whose scene is empty or has no executable push

@@ -248,7 +248,7 @@ def derivable(record: dict, budget: int, views_after_push: int) -> bool:
     """Whether the record of ``budget`` is ``record``'s first steps: not when ``record``
     (of a larger budget) pushed within the last ``views_after_push`` steps up to step
     ``budget``, because with budget ``budget`` the agents look there instead (a push needs
-    ``views_after_push`` steps after it; ``PolicyConfig.views_after_push``)."""
+    ``views_after_push`` steps after it; ``PushRules.views_after_push``)."""
     if budget >= int(record["budget"]):
         return True
     first = max(budget - views_after_push, 0)  # Steps first + 1 .. budget, 0-based below.
@@ -289,7 +289,7 @@ def run_task(task: EpisodeTask) -> list[dict]:
     started = time.perf_counter()
     try:
         record = _run_record(task, task.run_budget)
-        n = task.episode_config.policy.views_after_push
+        n = task.episode_config.policy.push_rules.views_after_push
         return [derive_record(record, b) if derivable(record, b, n) else _run_record(task, b)
                 for b in task.budgets]
     except Exception as e:  # noqa: BLE001 - a failing episode must not stop the batch.

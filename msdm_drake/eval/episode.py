@@ -54,8 +54,8 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import EventStatus
 
 from msdm_drake.errors import MsdmError
-from msdm_drake.files import atomic_write, check_output_file
 from msdm_drake.eval.results import executed_pushes
+from msdm_drake.files import atomic_write, check_output_file
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.lifetime import release_diagram
@@ -301,7 +301,7 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     policy.reset(seed)
     episode = build_episode_diagram(scene, policy, config, int(budget), meshcat, completion,
                                     kinematic_views=kinematic_views, print_status=print_status)
-    simulator = Simulator(episode.diagram, episode.create_context())
+    simulator = Simulator(episode.diagram)  # The default context is the scene at time 0.
     if meshcat is not None:
         simulator.set_target_realtime_rate(config.realtime_rate)
     context = simulator.get_mutable_context()

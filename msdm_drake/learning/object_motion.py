@@ -4,8 +4,9 @@ For every (x, y) column of the grid after a push, the in-plane displacement ``d`
 point its content stood at before the push: the post-push column at ``c`` holds the pre-push
 content at ``c - d`` (a backward warp, as ``push_prior`` shoves its corridor, and
 ``push_prior.warp_belief`` applies any such field). This module computes the true ``d`` from
-the scene before and after a push: the archived ``experiments/push_ceiling.py`` (git tag ``archive/research-log``) warps the belief by it to
-measure what a v_a that knew where every object went would reach, and
+the scene before and after a push: the archived ``experiments/push_ceiling.py`` (git tag
+``archive/research-log``) warps the belief by it to measure what a v_a that knew where every
+object went would reach, and
 ``push_dataset.PushDataset(motion=True)`` serves it beside each push.
 
 * A column that an object occupies after the push (the object of its highest occupied voxel,

@@ -28,10 +28,11 @@ one): every column an object covers after the rollout takes the content of the c
 came from; a column an object left and no object covers is vacated (``known`` False).
 
 Constants were chosen on the first 160 validation pushes of ``data/pushes_v2`` with the
-shipped v_o's beliefs (the archived ``experiments/push_ceiling.py`` (git tag ``archive/research-log``); ``PUSHER_FORCE`` was also compared on
-the 200 new-seed pushes of ``data/pushes_test``, see ``docs/research/pushes.md``), the speeds
-are the executed push's; metres in S, arrays in the grid's ``[x, y]`` order, pymunk in
-centimetres and seconds. A belief's objects are cut once (``belief_objects``, about 3 ms) for
+shipped v_o's beliefs (the archived ``experiments/push_ceiling.py``, git tag
+``archive/research-log``; ``PUSHER_FORCE`` was also compared on the 200 new-seed pushes of
+``data/pushes_test``, see ``docs/research/pushes.md``), the speeds are the executed push's;
+metres in S, arrays in the grid's ``[x, y]`` order, pymunk in centimetres and seconds. A
+belief's objects are cut once (``belief_objects``, about 3 ms) for
 all its candidate pushes; a rollout then takes about 6 ms on one core of the 2-core CPU.
 """
 

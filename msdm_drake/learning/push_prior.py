@@ -24,7 +24,8 @@ The **planar prior** (``planar_push_prior``) moves the belief's objects as a pla
 rollout of the push moves them (``planar_rollout``), frees the swept voxels as above and the
 columns the objects left with all their evidence (``free_vacated``). On the 400 validation
 pushes of ``data/pushes_v2`` with the shipped v_o's beliefs its post-push occupancy IoU is
-0.674 against the corridor's 0.654 and nothing moved's 0.634 (the archived ``experiments/push_ceiling.py`` (git tag ``archive/research-log``)).
+0.674 against the corridor's 0.654 and nothing moved's 0.634 (the archived
+``experiments/push_ceiling.py``, git tag ``archive/research-log``).
 Points and lengths
 are metres in the shelf frame S; tensors are batch first in the grid's ``[x, y, z]`` order.
 """

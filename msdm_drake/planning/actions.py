@@ -134,7 +134,7 @@ class Policy(Protocol):
     def last_push(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
                   steps_left: int | None = None) -> PushAction | None:
         """A push to take instead of stopping on completion, or None (``PlannerSystem``
-        asks only with ``PolicyConfig.push_before_stop``; see ``PolicyBase.last_push``)."""
+        asks only with ``PushRules.push_before_stop``; see ``PolicyBase.last_push``)."""
 
     def memory(self) -> PolicyMemory:
         """A snapshot of what the policy remembers now (seed, random generator state, views

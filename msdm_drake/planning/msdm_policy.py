@@ -97,9 +97,9 @@ def push_params(candidate: PushCandidate) -> PushParams:
 def few_moved(belief: Belief, candidates: list[PushCandidate], limit: int,
               grid: VoxelGrid, margin: float = 0.0) -> list[PushCandidate]:
     """The candidates whose planar rollout over the belief's objects moves at most ``limit``
-    of them (``PolicyConfig.max_moved_objects``), in their order, each with its rollout's
+    of them (``PushRules.max_moved_objects``), in their order, each with its rollout's
     motion field as ``prior_motion`` (v_a's planar prior reuses it). With ``margin`` (m,
-    ``PolicyConfig.moved_object_margin``) an object with a column within that distance (in
+    ``PushRules.moved_object_margin``) an object with a column within that distance (in
     whole voxels, steps between edge-sharing columns) of a column a moved object covers
     before or after the push counts as moved too."""
     objects = belief_objects(belief.p_occupied(), belief.sem_probs(), grid)
@@ -140,11 +140,11 @@ class PushBranch:
     def sample(self, belief: Belief, seed: int, info: DecisionInfo) -> list[PushCandidate]:
         started = time.perf_counter()
         candidates = sample_pushes(belief, self.sampler, seed) if self.sampler.k > 0 else []
-        limit = self.config.max_moved_objects
+        limit = self.config.push_rules.max_moved_objects
         if limit and candidates:
             sampled = len(candidates)
             candidates = few_moved(belief, candidates, limit, self.resources.grid,
-                                   self.config.moved_object_margin)
+                                   self.config.push_rules.moved_object_margin)
             info.values["push_candidates_moving_too_many"] = float(sampled - len(candidates))
         info.timings["push_sampling"] += time.perf_counter() - started
         info.values["push_candidates"] = float(len(candidates))

@@ -390,7 +390,7 @@ class PolicyBase:
         """The push taken instead of stopping on completion, or None: a push was executed in
         the episode already, the agent does not push, or no push may be taken or planned
         now. Arguments as :meth:`decide`'s. Whoever stops the episode decides whether to ask
-        (``PlannerSystem`` asks with ``PolicyConfig.push_before_stop``)."""
+        (``PlannerSystem`` asks with ``PushRules.push_before_stop``)."""
         started = time.perf_counter()
         if self.view_memory.pushes_executed:
             return None
@@ -407,9 +407,10 @@ class PolicyBase:
         fewer than ``max_pushes`` pushes executed so far."""
         config = self.config
         memory = self.view_memory
-        return (len(memory.spent) >= config.views_before_push
-                and (steps_left is None or steps_left > config.views_after_push)
-                and (config.max_pushes == 0 or memory.pushes_executed < config.max_pushes))
+        rules = config.push_rules
+        return (len(memory.spent) >= rules.views_before_push
+                and (steps_left is None or steps_left > rules.views_after_push)
+                and (rules.max_pushes == 0 or memory.pushes_executed < rules.max_pushes))
 
     def _view_gains(self, belief: Belief, info: DecisionInfo) -> ViewGains:
         started = time.perf_counter()

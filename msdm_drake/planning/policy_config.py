@@ -21,6 +21,61 @@ from msdm_drake.planning.push_sampler import PushSamplerConfig
 
 
 @dataclass
+class PushRules:
+    """When the pushing agents (msdm, vpp) may push: the settings that gate a push, whatever
+    its information gain. The defaults are the paper's but for ``max_moved_objects``.
+
+    Attributes:
+        views_after_push: the pushing agents push only while at least this many steps of
+            the budget remain after the push (>= 1: a push is scored with the view after
+            it, Eq. 3). After a push the map starts over, and v_o needs about 3 views to
+            rebuild it (docs/research/pushes_and_the_map.md).
+        max_moved_objects: the pushing agents keep only the sampled candidates whose planar
+            rollout over the belief's objects (v_a's prior, :func:`~msdm_drake.learning.
+            planar_rollout.rollout_push`) moves at most this many objects; 0: every
+            candidate (the paper). Default 1: a push that shoves a row leaves a scene v_o
+            maps worse, one that moves a single object costs the map little
+            (``docs/research/pushes.md``, "Pushes that move one object").
+        moved_object_margin: with ``max_moved_objects``, an object within this distance (m,
+            rounded to whole voxels, counted in steps between edge-sharing columns) of a
+            column that a moved object covers before or after the rollout counts as moved
+            too: the plane keeps apart neighbours that the real push shoves. 0: only the
+            objects the rollout moves.
+        views_before_push: the pushing agents push only once this many distinct views have
+            been taken since the episode's start or the last executed push (0: the paper):
+            after one view the belief's objects, and so the rollout's count of the objects a
+            push moves, are too rough.
+        max_pushes: the pushing agents push only while fewer than this many pushes have been
+            executed in the episode; 0: no limit (the paper).
+        push_before_stop: when the ``stop_completion`` stop would end an episode in which no
+            push was executed, ``msdm`` pushes once instead, if a push may be taken
+            (``_may_push``'s rules) and one is planned: its best push by Eq. (3), whatever the
+            view pair's gain (:meth:`~msdm_drake.planning.policies.PolicyBase.last_push`);
+            the episode then goes on and stops on completion again. False: the paper.
+    """
+
+    views_before_push: int = 0
+    views_after_push: int = 3
+    max_pushes: int = 0
+    max_moved_objects: int = 1
+    moved_object_margin: float = 0.0
+    push_before_stop: bool = False
+
+    def validate(self) -> None:
+        """Raise :class:`MsdmError` unless every rule is in its range."""
+        if self.views_after_push < 1:
+            raise MsdmError(f"policy.push_rules: views_after_push must be >= 1, got "
+                            f"{self.views_after_push}")
+        if not 0.0 <= self.moved_object_margin <= 0.1:
+            raise MsdmError(f"policy.push_rules: moved_object_margin must be in [0, 0.1] m, "
+                            f"got {self.moved_object_margin}")
+        for name in ("max_moved_objects", "views_before_push", "max_pushes"):
+            if getattr(self, name) < 0:
+                raise MsdmError(f"policy.push_rules: {name} must be >= 0, got "
+                                f"{getattr(self, name)}")
+
+
+@dataclass
 class PolicyConfig:
     """How the agents decide (the agent names: :data:`~msdm_drake.planning.agents.AGENTS`).
 
@@ -51,32 +106,8 @@ class PolicyConfig:
         push_reset: what the map keeps of v_a's prediction in the region an executed push
             disturbed (:mod:`~msdm_drake.planning.push_reset`; default: nothing of the
             whole map).
-        views_after_push: the pushing agents push only while at least this many steps of
-            the budget remain after the push (>= 1: a push is scored with the view after
-            it, Eq. 3). After a push the map starts over, and v_o needs about 3 views to
-            rebuild it (docs/research/pushes_and_the_map.md).
-        max_moved_objects: the pushing agents keep only the sampled candidates whose planar
-            rollout over the belief's objects (v_a's prior, :func:`~msdm_drake.learning.
-            planar_rollout.rollout_push`) moves at most this many objects; 0: every
-            candidate (the paper). Default 1: a push that shoves a row leaves a scene v_o
-            maps worse, one that moves a single object costs the map little
-            (``docs/research/pushes.md``, "Pushes that move one object").
-        moved_object_margin: with ``max_moved_objects``, an object within this distance (m,
-            rounded to whole voxels, counted in steps between edge-sharing columns) of a
-            column that a moved object covers before or after the rollout counts as moved
-            too: the plane keeps apart neighbours that the real push shoves. 0: only the
-            objects the rollout moves.
-        views_before_push: the pushing agents push only once this many distinct views have
-            been taken since the episode's start or the last executed push (0: the paper):
-            after one view the belief's objects, and so the rollout's count of the objects a
-            push moves, are too rough.
-        max_pushes: the pushing agents push only while fewer than this many pushes have been
-            executed in the episode; 0: no limit (the paper).
-        push_before_stop: when the ``stop_completion`` stop would end an episode in which no
-            push was executed, ``msdm`` pushes once instead, if a push may be taken
-            (``_may_push``'s rules) and one is planned: its best push by Eq. (3), whatever the
-            view pair's gain (:meth:`~msdm_drake.planning.policies.PolicyBase.last_push`);
-            the episode then goes on and stops on completion again. False: the paper.
+        push_rules: when the pushing agents (msdm, vpp) may push at all
+            (:class:`PushRules`).
     """
 
     gamma: float = 1.1
@@ -89,12 +120,7 @@ class PolicyConfig:
     vpp_max_consecutive_pushes: int = 1
     push_sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
     push_reset: PushResetConfig = field(default_factory=PushResetConfig)
-    views_after_push: int = 3
-    max_moved_objects: int = 1
-    moved_object_margin: float = 0.0
-    views_before_push: int = 0
-    max_pushes: int = 0
-    push_before_stop: bool = False
+    push_rules: PushRules = field(default_factory=PushRules)
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
@@ -108,15 +134,9 @@ class PolicyConfig:
             raise MsdmError(f"policy: ray_stride must be >= 1 pixel, got {self.ray_stride}")
         if not 0.0 <= self.vpp_threshold <= 1.0:
             raise MsdmError(f"policy: vpp_threshold {self.vpp_threshold} is not in [0, 1]")
-        if self.views_after_push < 1:
-            raise MsdmError(f"policy: views_after_push must be >= 1, got "
-                            f"{self.views_after_push}")
-        if not 0.0 <= self.moved_object_margin <= 0.1:
-            raise MsdmError(f"policy: moved_object_margin must be in [0, 0.1] m, got "
-                            f"{self.moved_object_margin}")
-        for name in ("max_moved_objects", "views_before_push", "max_pushes",
-                     "vpp_max_consecutive_pushes"):
-            if getattr(self, name) < 0:
-                raise MsdmError(f"policy: {name} must be >= 0, got {getattr(self, name)}")
+        if self.vpp_max_consecutive_pushes < 0:
+            raise MsdmError(f"policy: vpp_max_consecutive_pushes must be >= 0, got "
+                            f"{self.vpp_max_consecutive_pushes}")
+        self.push_rules.validate()
         self.push_sampler.validate()
         self.push_reset.validate()

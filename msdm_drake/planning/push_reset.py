@@ -47,7 +47,6 @@ from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.belief import Belief, scaled_evidence
 from msdm_drake.mapping.grid import VoxelGrid
 
-
 #: Values of ``PushResetConfig.region``.
 REGIONS = ("map", "corridor")
 

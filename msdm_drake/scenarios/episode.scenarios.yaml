@@ -24,12 +24,13 @@ default: &default
     k_pushes: 10                          # K push candidates per decision
     lazy_planning: true                   # plan pushes best first, only while one could win
     stop_completion: 0.95                 # stop once 95 % of the voxels are confident (p <= 0.1 or >= 0.9)
-    views_after_push: 3                   # push only while 3 more steps of the budget remain
-    max_moved_objects: 1                  # drop pushes whose planar rollout moves more objects (0: the paper, all)
-    moved_object_margin: 0.0              # m; objects this near a moved one count as moved too
-    views_before_push: 0                  # views since the start or the last push before a push (0: the paper)
-    max_pushes: 0                         # pushes per episode (0: no limit, the paper)
-    push_before_stop: false               # msdm: push once instead of a completion stop, if it has not pushed
+    push_rules: &default_push_rules       # when msdm and vpp may push at all
+      views_before_push: 0                # views since the start or the last push before a push (0: the paper)
+      views_after_push: 3                 # push only while 3 more steps of the budget remain
+      max_pushes: 0                       # pushes per episode (0: no limit, the paper)
+      max_moved_objects: 1                # drop pushes whose planar rollout moves more objects (0: the paper, all)
+      moved_object_margin: 0.0            # m; objects this near a moved one count as moved too
+      push_before_stop: false             # msdm: push once instead of a completion stop, if it has not pushed
     push_reset:                           # what the map forgets after an executed push
       region: map                         # map: all of it; corridor: the columns along the push
       keep: 0.0                           # share of the evidence kept there (1: v_a's prediction as is)
@@ -42,13 +43,15 @@ default: &default
 # once instead of stopping on completion when it has not pushed.
 cautious_pushes:
   <<: *default
-  policy:
+  policy: &cautious_policy
     <<: *default_policy
     gamma: 0.9
-    moved_object_margin: 0.01
-    views_before_push: 2
-    max_pushes: 1
-    push_before_stop: true
+    push_rules: &cautious_push_rules
+      <<: *default_push_rules
+      views_before_push: 2
+      max_pushes: 1
+      moved_object_margin: 0.01
+      push_before_stop: true
 
 # Every sampled push candidate kept, as in the paper (the default drops the pushes whose
 # planar rollout moves more than one object).
@@ -56,7 +59,9 @@ paper_pushes:
   <<: *default
   policy:
     <<: *default_policy
-    max_moved_objects: 0
+    push_rules:
+      <<: *default_push_rules
+      max_moved_objects: 0
 
 # The candidate v_o trained on scenes after pushes as well (models/completion_pushed.pt), with
 # every push candidate kept, as when its results were made.
@@ -65,17 +70,14 @@ v_o_pushed:
   completion_weights: models/completion_pushed.pt
   policy:
     <<: *default_policy
-    max_moved_objects: 0
+    push_rules:
+      <<: *default_push_rules
+      max_moved_objects: 0
 
 # The cautious pushes with K = 20 candidates a decision (the seeds study,
 # docs/research/pushes.md, "Seeds").
 cautious_pushes_k20:
   <<: *default
   policy:
-    <<: *default_policy
-    gamma: 0.9
+    <<: *cautious_policy
     k_pushes: 20
-    moved_object_margin: 0.01
-    views_before_push: 2
-    max_pushes: 1
-    push_before_stop: true

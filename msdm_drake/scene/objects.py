@@ -21,10 +21,7 @@ from pydrake.geometry import (
     Box,
     Convex,
     Cylinder,
-    GeometryInstance,
-    IllustrationProperties,
     Mesh,
-    PerceptionProperties,
     RenderLabel,
     Rgba,
 )
@@ -33,6 +30,7 @@ from pydrake.multibody.math import SpatialVelocity
 from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
 from pydrake.multibody.tree import BodyIndex, SpatialInertia, UnitInertia
 
+from msdm_drake.scene.body_geometry import register_geometry
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog, ObjectClass, Part
 
 
@@ -122,18 +120,18 @@ def add_scene_objects(
             shapes = [(RigidTransform(p.xyz), _shape(p), _shape(p))
                       for p in cls.scaled_parts(obj.scale)]
         for k, (X_OG, visual, collision) in enumerate(shapes):
-            plant.RegisterCollisionGeometry(body, X_OG, collision, f"collision{k}", friction)
-            gi = GeometryInstance(X_OG, visual, f"visual{k}")
-            illustration = IllustrationProperties()
-            illustration.AddProperty("phong", "diffuse", rgba)
-            gi.set_illustration_properties(illustration)
-            perception = PerceptionProperties()
-            perception.AddProperty("phong", "diffuse", rgba)
-            perception.AddProperty("label", "id", RenderLabel(cls.id))
-            gi.set_perception_properties(perception)
-            plant.RegisterVisualGeometry(body, gi)
+            register_geometry(plant, body, X_OG, visual, collision,
+                              (f"collision{k}", f"visual{k}"), rgba, RenderLabel(cls.id),
+                              friction)
         bodies.append(body.index())
     return bodies
+
+
+def set_default_object_poses(plant, bodies, scene: Scene, X_WS: RigidTransform) -> None:
+    """Makes each object's scene pose (``X_WO = X_WS X_SO``) its default pose in ``plant``,
+    so that every new context starts with the objects there (at rest)."""
+    for index, obj in zip(bodies, scene.objects):
+        plant.SetDefaultFloatingBaseBodyPose(plant.get_body(index), X_WS.multiply(obj.X_SO))
 
 
 def set_object_poses(plant, plant_context, bodies, scene: Scene, X_WS: RigidTransform) -> None:

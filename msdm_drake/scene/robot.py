@@ -52,8 +52,6 @@ import numpy as np
 from pydrake.geometry import (
     Box,
     Cylinder,
-    GeometryInstance,
-    IllustrationProperties,
     PerceptionProperties,
     Rgba,
     Role,
@@ -73,6 +71,7 @@ from pydrake.multibody.tree import (
 from pydrake.solvers import Solve
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.scene.body_geometry import register_geometry
 from msdm_drake.scene.cache import cache_root
 from msdm_drake.scene.shelf import BACKGROUND_LABEL
 
@@ -256,16 +255,8 @@ def ur5_urdf_path() -> Path:
 
 
 def _register(plant, body, X_BG, shape, name, rgba: Rgba, friction) -> None:
-    plant.RegisterCollisionGeometry(body, X_BG, shape, name, friction)
-    gi = GeometryInstance(X_BG, shape, f"{name}_visual")
-    illustration = IllustrationProperties()
-    illustration.AddProperty("phong", "diffuse", rgba)
-    gi.set_illustration_properties(illustration)
-    perception = PerceptionProperties()
-    perception.AddProperty("phong", "diffuse", rgba)
-    perception.AddProperty("label", "id", BACKGROUND_LABEL)
-    gi.set_perception_properties(perception)
-    plant.RegisterVisualGeometry(body, gi)
+    register_geometry(plant, body, X_BG, shape, shape, (name, f"{name}_visual"), rgba,
+                      BACKGROUND_LABEL, friction)
 
 
 def _add_gripper(plant: MultibodyPlant, instance, tool0: Frame) -> RigidBody:

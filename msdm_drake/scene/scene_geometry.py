@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
+
 import numpy as np
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
@@ -85,6 +87,22 @@ def penetrating_pairs(scene: Scene, catalog: Catalog = DEFAULT_CATALOG):
             key = tuple(sorted((body_to_object[a], body_to_object[b])))
             worst[key] = max(worst.get(key, 0.0), pair.depth)
     return [(i, j, d) for (i, j), d in sorted(worst.items())]
+
+
+def drop_interpenetrating(objects: Sequence[SceneObject], gone: dict[int, str],
+                          reason: Callable[[int, float], str],
+                          catalog: Catalog = DEFAULT_CATALOG) -> None:
+    """Of every pair of ``objects`` (not already in ``gone``) that interpenetrate deeper than
+    the tolerance, deepest pair first, adds the higher one (larger z) to ``gone`` (index ->
+    ``reason(index of the lower one, depth in m)``), unless one of the two is gone already."""
+    staying = [k for k in range(len(objects)) if k not in gone]
+    pairs = penetrating_pairs(Scene(tuple(objects[k] for k in staying)), catalog)
+    for i, j, depth in sorted(pairs, key=lambda p: -p[2]):
+        a, b = staying[i], staying[j]
+        if a in gone or b in gone:
+            continue
+        lower, higher = sorted((a, b), key=lambda k: objects[k].xyz[2])
+        gone[higher] = reason(lower, depth)
 
 
 def check_scene_geometry(scene: Scene, catalog: Catalog = DEFAULT_CATALOG, source="scene"):

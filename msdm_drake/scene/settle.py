@@ -45,8 +45,8 @@ from msdm_drake.scene.sampler import SamplerConfig, sample_scene
 from msdm_drake.scene.scene_file import Scene, SceneObject
 from msdm_drake.scene.scene_geometry import (
     BOUNDS_TOLERANCE,
+    drop_interpenetrating,
     object_bounds_S,
-    penetrating_pairs,
 )
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN, add_shelf
 
@@ -207,16 +207,9 @@ def settle_scene(scene: Scene, config: SettleConfig | None = None,
             reason = _problem(obj, bool(moving[k]), catalog, config.max_time)
             if reason is not None:
                 gone[k] = reason
-        staying = [k for k in range(len(settled.objects)) if k not in gone]
-        pairs = penetrating_pairs(Scene(tuple(settled.objects[k] for k in staying)), catalog)
-        for i, j, depth in sorted(pairs, key=lambda p: -p[2]):
-            a, b = staying[i], staying[j]
-            if a in gone or b in gone:
-                continue
-            lower, higher = sorted((a, b), key=lambda k: settled.objects[k].xyz[2])
-            gone[higher] = (f"interpenetrated object {kept[lower]} "
-                            f"({settled.objects[lower].class_name}) by {depth * 1000:.1f} mm "
-                            f"after settling")
+        drop_interpenetrating(settled.objects, gone, lambda lower, depth: (
+            f"interpenetrated object {kept[lower]} ({settled.objects[lower].class_name}) by "
+            f"{depth * 1000:.1f} mm after settling"), catalog)
         for k in sorted(gone):
             removed.append(RemovedObject(kept[k], scene.objects[kept[k]], gone[k]))
         resettle = any(settled.objects[k].xyz[2] >= -FALLEN_DEPTH for k in gone)

@@ -16,14 +16,13 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.geometry import (
     Box,
-    GeometryInstance,
-    IllustrationProperties,
-    PerceptionProperties,
     RenderLabel,
     Rgba,
 )
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import CoulombFriction, MultibodyPlant
+
+from msdm_drake.scene.body_geometry import register_geometry
 
 #: Board and wall thickness, metres.
 THICKNESS = 0.02
@@ -77,13 +76,6 @@ def add_shelf(plant: MultibodyPlant, X_WS: RigidTransform):
     friction = CoulombFriction(SHELF_FRICTION, SHELF_FRICTION)
     for name, size, centre in shelf_boxes():
         X_WG = X_WS.multiply(RigidTransform(np.array(centre)))
-        plant.RegisterCollisionGeometry(world, X_WG, Box(*size), f"shelf_{name}", friction)
-        gi = GeometryInstance(X_WG, Box(*size), f"shelf_{name}_visual")
-        illustration = IllustrationProperties()
-        illustration.AddProperty("phong", "diffuse", _WOOD)
-        gi.set_illustration_properties(illustration)
-        perception = PerceptionProperties()
-        perception.AddProperty("phong", "diffuse", _WOOD)
-        perception.AddProperty("label", "id", BACKGROUND_LABEL)
-        gi.set_perception_properties(perception)
-        plant.RegisterVisualGeometry(world, gi)
+        register_geometry(plant, world, X_WG, Box(*size), Box(*size),
+                          (f"shelf_{name}", f"shelf_{name}_visual"), _WOOD, BACKGROUND_LABEL,
+                          friction)

@@ -38,7 +38,6 @@ from pydrake.systems.analysis import Simulator
 from msdm_drake.errors import MsdmError
 from msdm_drake.scene.station import ShelfStation
 
-
 #: Simulated time, seconds, over which an object must stay at rest to be put to sleep at the
 #: start (:meth:`SleepingObjects.fall_asleep`): an unsupported object is 0.1 m/s fast by then.
 PROBE_TIME = 0.01

@@ -48,7 +48,7 @@ from typing import Sequence
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.geometry import RenderLabel
+from pydrake.geometry import Meshcat, MeshcatVisualizer, RenderLabel
 from pydrake.math import RigidTransform
 from pydrake.multibody.tree import PdControllerGains
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
@@ -67,6 +67,7 @@ from msdm_drake.scene.contact import add_contact_plant
 from msdm_drake.scene.objects import (
     add_scene_objects,
     object_poses_in_shelf,
+    set_default_object_poses,
     set_object_poses,
 )
 from msdm_drake.scene.observation import Observation
@@ -164,12 +165,16 @@ class ShelfStation:
     """
 
     def __init__(self, scene: Scene = Scene(), config: StationConfig | None = None,
-                 catalog: Catalog = DEFAULT_CATALOG, label_mode: str = "class"):
+                 catalog: Catalog = DEFAULT_CATALOG, label_mode: str = "class",
+                 meshcat: Meshcat | None = None):
         """
         Args:
             label_mode: ``"class"`` (label image = class ids, what the belief reads) or
                 ``"object"`` (object index + 1, for counting each object's pixels).
+            meshcat: draw the station's illustration geometry there (a
+                ``MeshcatVisualizer`` inside the station's Diagram).
         """
+        self._meshcat = meshcat
         self.config = config or StationConfig()
         if label_mode not in LABEL_MODES:
             raise MsdmError(f"label_mode must be one of {LABEL_MODES}, got {label_mode!r}")
@@ -209,9 +214,15 @@ class ShelfStation:
                             if plant.get_joint_actuator(a).joint().index() == joint.index())
             actuator.set_controller_gains(PdControllerGains(p=kp, d=kd))
         plant.set_gravity_enabled(handles.model_instance, False)
+        # The scene is the plant's default state: every new context starts in it.
+        set_default_object_poses(plant, bodies, scene, self.X_WS)
+        for name, q in zip(handles.joint_names, handles.q_home):
+            plant.GetJointByName(name, handles.model_instance).set_default_angle(float(q))
         plant.Finalize()
         # Added last, so that the renderer loads each (relabelled) geometry once.
         add_renderer(scene_graph)
+        if self._meshcat is not None:  # Not ApplyVisualizationConfig: it also opens an LCM.
+            MeshcatVisualizer.AddToBuilder(builder, scene_graph, self._meshcat)
 
         gripper_frame_id = plant.GetBodyFrameIdOrThrow(handles.gripper_body.index())
         sensor = builder.AddSystem(make_wrist_sensor(config.camera, gripper_frame_id,

@@ -12,8 +12,10 @@ Systems (names in the Diagram) and connections, ``source.output → destination.
 ``shelf_station.ur5.state``            ``planner.ur5.state``
 ``planner.ur5.desired_state``          ``shelf_station.ur5.desired_state``
 ``planner.status``                     :class:`StatusHud` (Meshcat and/or stdout)
-``shelf_station.query_object``         ``MeshcatVisualizer`` (with Meshcat)
 =====================================  ===============================================
+
+With a Meshcat the station draws itself (a ``MeshcatVisualizer`` inside
+:func:`MakeShelfStation`'s Diagram).
 
 The planner's loop: it decides on ``belief`` and ``ur5.state``, drives the arm through
 ``ur5.desired_state`` (the station's joint PD controllers), emits the executed action on
@@ -48,7 +50,7 @@ from importlib.resources import files
 from pathlib import Path
 
 from pydrake.common.value import AbstractValue
-from pydrake.geometry import Meshcat, MeshcatVisualizer
+from pydrake.geometry import Meshcat
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, EventStatus, LeafSystem
 
 from msdm_drake.config_files import load_config
@@ -187,9 +189,11 @@ class EpisodeDiagram:
     """The built Diagram and handles on its parts.
 
     Attributes:
-        diagram: the Diagram.
-        station: the ShelfStation (its ``diagram`` is a subsystem; its ``context`` holds the
-            scene's initial state).
+        diagram: the Diagram. Its default context (``CreateDefaultContext()``, or a plain
+            ``Simulator(diagram)``) is the episode's start: the objects at their scene poses
+            and the arm at rest at ``q_home`` (the plant's defaults), the prior belief, the
+            policy's memory for the seed it was reset with, time 0.
+        station: the ShelfStation (its ``diagram`` is a subsystem).
         belief_system, planner: the subsystems.
         grid: the map grid.
     """
@@ -200,13 +204,19 @@ class EpisodeDiagram:
     planner: PlannerSystem
     grid: VoxelGrid
 
-    def create_context(self) -> Context:
-        """A context at the scene's initial state: objects at their scene poses, the arm at
-        rest at ``q_home``, the prior belief, time 0."""
-        context = self.diagram.CreateDefaultContext()
-        self.diagram.GetMutableSubsystemContext(self.station.diagram, context) \
-            .SetStateAndParametersFrom(self.station.context)
-        return context
+
+def MakeShelfStation(scenario: EpisodeConfig, scene: Scene,
+                     meshcat: Meshcat | None = None) -> Diagram:
+    """The simulated world of ``scenario`` holding ``scene``, as one Diagram to add to your
+    own: the plant, scene graph, UR5 and wrist camera of
+    :class:`~msdm_drake.scene.station.ShelfStation` with its exported ports
+    (``ur5.desired_state`` in; ``depth_image``, ``label_image``, ``color_image``, ``X_WC``,
+    ``ur5.state``, ``query_object``, ``body_poses`` out). The scene's object poses and the
+    arm's home posture are the plant's defaults, so its default context starts in the scene.
+    With ``meshcat`` the station draws itself there.
+    """
+    scenario.station.validate()
+    return ShelfStation(scene, scenario.station, meshcat=meshcat).diagram
 
 
 def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig, budget: int,
@@ -231,7 +241,7 @@ def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig, b
         raise MsdmError(f"agent {policy.name} integrates views with the completion model "
                         f"v_o; none was given")
     grid = config.grid
-    station = ShelfStation(scene, config.station)
+    station = ShelfStation(scene, config.station, meshcat=meshcat)
     builder = DiagramBuilder()
     builder.AddSystem(station.diagram)
     updater = completion_model if policy.uses_completion else None
@@ -241,7 +251,7 @@ def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig, b
     planner = builder.AddSystem(PlannerSystem(
         policy, station.views, make_kinematic_model(config.station.placement),
         PlannerOptions(budget, config.planner, config.policy.stop_completion,
-                       config.policy.push_before_stop, kinematic_views,
+                       config.policy.push_rules.push_before_stop, kinematic_views,
                        station.handles.q_home, grid)))
     planner.set_name("planner")
     for port in ("depth_image", "label_image", "X_WC"):
@@ -253,8 +263,6 @@ def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig, b
     builder.Connect(planner.GetOutputPort("ur5.desired_state"),
                     station.diagram.GetInputPort("ur5.desired_state"))
     if meshcat is not None:
-        MeshcatVisualizer.AddToBuilder(builder, station.diagram.GetOutputPort("query_object"),
-                                       meshcat)
         visualizer = builder.AddSystem(BeliefVisualizer(meshcat, station.X_WS))
         visualizer.set_name("belief_visualizer")
         builder.Connect(belief.GetOutputPort("belief"), visualizer.get_input_port())

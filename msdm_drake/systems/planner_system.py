@@ -142,8 +142,8 @@ class PlannerOptions:
         stop_completion: the episode stops once the belief's completion reaches this
             (the scenario's ``policy.stop_completion``).
         push_before_stop: before stopping on completion, ask the policy for a last push
-            (``policy.last_push``, the scenario's ``policy.push_before_stop``); stop if it
-            gives none.
+            (``policy.last_push``, the scenario's ``policy.push_rules.push_before_stop``);
+            stop if it gives none.
         kinematic_views: the batch speed-up: view moves at the joints' full velocity limits
             (module docstring).
         q_initial: the arm's configuration at time 0, rad.
