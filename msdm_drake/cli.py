@@ -405,10 +405,10 @@ def _report(args) -> None:
 
     check_output_folder(args.out, "report")
     result = make_report(args.results, args.out)
-    missed = [g for g in result["targets"] if g["status"] == "MISSED"]
+    missed = [g for g in result["paper_comparison"] if g["status"] == "MISSED"]
     print(f"{args.out}/report.md: {result['records']} records, {result['failed']} failed, "
           f"figures {', '.join(result['figures'].values()) or 'none'}; "
-          f"{len(missed)} targets missed")
+          f"{len(missed)} of the paper's figures missed")
 
 
 def _list_of(kind, low):

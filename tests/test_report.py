@@ -77,7 +77,7 @@ def test_report_writes_markdown_figures_and_the_papers_numbers(tmp_path, results
         data = (out / name).read_bytes()
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000, name
     md = (out / "report.md").read_text()
-    for heading in ("## Fig. 3 analogue", "## Table I analogue", "## Targets",
+    for heading in ("## Fig. 3 analogue", "## Table I analogue", "## Paper comparison",
                     "## Reliability diagrams", "## IoU versus step", "## Runs", "## Cost",
                     "## Failed episodes"):
         assert heading in md, heading
@@ -102,7 +102,7 @@ def test_summary_numbers_are_mean_and_std_over_episodes(tmp_path, results):
     rows = summary["table1"]["rows"]
     assert rows["evidential_10"]["occ_ece"]["mean"] < rows["plain_10"]["occ_ece"]["mean"]
     assert rows["evidential_5"]["episodes"] == 4  # Pooled over both scene sets.
-    assert {g["status"] for g in summary["targets"]} == {"met"}
+    assert {g["status"] for g in summary["paper_comparison"]} == {"met"}
     assert summary["failed"] == 1 and summary["records"] == 2 * 2 * 2 * 8
     curve = summary["steps"]["occ_iou"]["handcrafted"]["msdm"]
     assert curve["budget"] == 10 and len(curve["mean"]) == 10 and curve["n"] == 2
@@ -123,11 +123,11 @@ def test_a_missed_target_is_said_plainly(tmp_path, results):
         swapped.append(json.dumps(r))
     results.write_text("\n".join(swapped) + "\n")
     summary = make_report([results], tmp_path / "r")
-    missed = [g["target"] for g in summary["targets"] if g["status"] == "MISSED"]
+    missed = [g["target"] for g in summary["paper_comparison"] if g["status"] == "MISSED"]
     assert any("random, budget 10" in t for t in missed)
     assert any("budget 5: msdm occ IoU" in t for t in missed)
     md = (tmp_path / "r" / "report.md").read_text()
-    assert "**MISSED**" in md and "targets missed" in md
+    assert "**MISSED**" in md and "figures of the paper missed" in md
 
 
 def test_missing_results_file_is_one_line_exit_2(tmp_path, capsys):

@@ -599,7 +599,7 @@ def _machine(device: torch.device) -> dict:
 
 
 def targets(headline: dict) -> list[dict]:
-    """The issue's targets (at the headline voxel size, |V| and K) against the figures."""
+    """The timing targets (at the headline voxel size, |V| and K) against the figures."""
     def row(name, value, limit, kind):
         met = value is not None and (value >= limit if kind == ">=" else value <= limit)
         return {"target": name, "value": value, "limit": limit, "kind": kind, "met": bool(met)}

@@ -4,8 +4,8 @@ Reads one or more results files (:mod:`~msdm_drake.eval.results`; the last recor
 wins, failed records are listed, not averaged) and writes to ``DIR``:
 
 * ``report.md``: what was read (files, records, failures, sessions with command, wall time
-  and cores from each file's ``.meta.json``), the tables below, the issue's targets each
-  marked *met* or *MISSED* with the numbers, and the figures;
+  and cores from each file's ``.meta.json``), the tables below, the paper comparison (the paper's
+  figures each marked *met* or *MISSED* with ours), and the figures;
 * ``fig3.png``: the Fig. 3 analogue: occupancy IoU, semantic mIoU, occupancy ECE and
   semantic mECE per agent, one row per scene set, budgets side by side, mean ± std over
   the episodes (scenes x repeats);
@@ -183,11 +183,11 @@ def table1(records: list[dict]) -> dict:
     return {"agents": agents, "rows": rows}
 
 
-# Targets.
+# The paper comparison.
 
 
-def targets(summary: dict, t1: dict) -> list[dict]:
-    """The issue's targets: ``[{"target", "status": met|MISSED|n/a, "detail"}]``."""
+def paper_comparison(summary: dict, t1: dict) -> list[dict]:
+    """The paper's figures against ours: ``[{"target", "status": met|MISSED|n/a, "detail"}]``."""
     out = []
 
     def add(target, ok, detail):
@@ -533,7 +533,7 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
     budgets = sorted({int(r["budget"]) for r in ok})
     summary = aggregate(ok)
     t1 = table1(ok)
-    goals = targets(summary, t1)
+    goals = paper_comparison(summary, t1)
     pairs = paired(ok, t1)
     rel = reliability(ok)
     curves = {m: step_curves(ok, m) for m in ("occ_iou", "sem_miou")}
@@ -564,8 +564,8 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
                          "rows": {f"{k}_{b}": v for (k, b), v in t1["rows"].items()},
                          "paper": {f"{k}_{b}": dict(zip(METRICS, v))
                                    for (k, b), v in PAPER_TABLE1.items()}},
-              "targets": goals, "paired": pairs, "reliability": rel, "steps": curves, "cost": cost,
-              "figures": figures}
+              "paper_comparison": goals, "paired": pairs, "reliability": rel, "steps": curves,
+              "cost": cost, "figures": figures}
     write_json_atomic(out / "summary.json", result)
     return result
 
@@ -641,12 +641,13 @@ def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel
         lines += ["No msm episodes with both an evidential and a plain completion model "
                   "(run `experiments/table1.yaml`).", ""]
 
-    lines += ["## Targets", ""]
+    lines += ["## Paper comparison", ""]
     for g in goals:
         lines.append(f"- **{g['status']}**: {g['target']} ({g['detail']})")
     missed = [g for g in goals if g["status"] == "MISSED"]
-    lines += ["", f"{len(missed)} of {sum(g['status'] != 'n/a' for g in goals)} checked "
-              f"targets missed." if missed else "All checked targets met.", ""]
+    checked = sum(g["status"] != "n/a" for g in goals)
+    lines += ["", f"{len(missed)} of {checked} checked figures of the paper missed." if missed
+              else "Every checked figure of the paper met.", ""]
 
     lines += ["## Paired differences", ""]
     if pairs:
