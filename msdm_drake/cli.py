@@ -15,6 +15,7 @@ from msdm_drake.allocator import keep_freed_memory
 from msdm_drake.config_files import MAX_SEED
 from msdm_drake.errors import MsdmError
 from msdm_drake.files import check_output_file, check_output_folder, describe_os_error
+from msdm_drake.planning.agent_names import AGENTS
 
 
 class _Parser(argparse.ArgumentParser):
@@ -450,6 +451,11 @@ def _bench(args) -> None:
                                          if files else ""))
 
 
+def _switch(p: argparse.ArgumentParser, flag: str, help: str | None = None) -> None:
+    """An on/off option ``flag`` (``--dry-run`` sets ``args.dry_run``)."""
+    p.add_argument(flag, action="store_true", help=help)
+
+
 def _add_scenario(p: argparse.ArgumentParser, batch: bool = False) -> None:
     """``--scenario-file`` and ``--scenario-name`` (for a batch: overriding its config's)."""
     file_default, name_default = (("the batch config's", "the batch config's") if batch
@@ -483,18 +489,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_scene_sample)
     p = scene_sub.add_parser("check", help="validate a scene file and report what is visible")
     p.add_argument("file")
-    p.add_argument("--json", action="store_true")
+    _switch(p, "--json")
     p.set_defaults(func=_scene_check)
     p = scene_sub.add_parser("show", help="show a scene in Meshcat and print its URL")
     p.add_argument("file")
     p.add_argument("--voxel", type=_number(), default=0.01, help="ground-truth voxel size, m")
-    p.add_argument("--no-wait", action="store_true", help="exit after drawing (default: "
-                   "serve until Ctrl-C)")
+    _switch(p, "--no-wait", "exit after drawing (default: serve until Ctrl-C)")
     _add_meshcat_host(p)
     p.set_defaults(func=_scene_show)
 
     p = sub.add_parser("views", help="list the candidate views (camera poses in S, arm q)")
-    p.add_argument("--json", action="store_true")
+    _switch(p, "--json")
     p.set_defaults(func=_views)
     generate = sub.add_parser("generate", help="generate training data (resumable)")
     generate_sub = generate.add_subparsers(dest="generate_command", required=True,
@@ -529,7 +534,7 @@ def build_parser() -> argparse.ArgumentParser:
                              "checkpoint")
     p.add_argument("--data", required=True, help="msdm-maps/1 dataset directory")
     p.add_argument("--out", required=True, help="weights file to write (card: same stem .json)")
-    p.add_argument("--plain", action="store_true", help="train the non-evidential twin")
+    _switch(p, "--plain", "train the non-evidential twin")
     _add_training_args(p, "CompletionTrainConfig")
     p.set_defaults(func=_train_completion)
 
@@ -550,40 +555,39 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--seed", type=_SEED, required=True, help="seeds belief views and sampling")
         p.add_argument("--k", type=_POSITIVE, default=10, help="candidates to sample")
         p.add_argument("--views", type=_POSITIVE, default=3, help="random views in the belief")
-        p.add_argument("--json", action="store_true")
+        _switch(p, "--json")
     p = push_sub.choices["sample"]
     p.set_defaults(func=_push_sample)
     p = push_sub.choices["execute"]
     p.add_argument("--out", required=True, help="scene file to write after the push")
-    p.add_argument("--meshcat", action="store_true", help="show the motion in Meshcat "
-                   "(localhost; real time, then published as a recording)")
-    p.add_argument("--wait", action="store_true", help="with --meshcat: serve until Ctrl-C")
+    _switch(p, "--meshcat", "show the motion in Meshcat (localhost; real time, then "
+            "published as a recording)")
+    _switch(p, "--wait", "with --meshcat: serve until Ctrl-C")
     _add_meshcat_host(p)
     p.set_defaults(func=_push_execute)
 
     p = sub.add_parser("run", help="one episode of an agent on a scene (the episode Diagram)")
     p.add_argument("--scene", required=True, help="scene file (msdm-scene/1)")
-    p.add_argument("--agent", required=True, choices=["random", "rmc", "msm", "msdm", "vpp"])
+    p.add_argument("--agent", required=True, choices=AGENTS)
     p.add_argument("--budget", type=_integer(0), required=True, help="actions (views and pushes)")
     p.add_argument("--seed", type=_SEED, required=True)
-    p.add_argument("--meshcat", action="store_true", help="show it in Meshcat (localhost)")
-    p.add_argument("--json", action="store_true", help="print the episode record as JSON")
+    _switch(p, "--meshcat", "show it in Meshcat (localhost)")
+    _switch(p, "--json", "print the episode record as JSON")
     p.add_argument("--save-belief", dest="save_belief", metavar="FILE.npz",
                    help="write the final belief and ground truth")
     p.add_argument("--save-scene", dest="save_scene", metavar="FILE.yaml",
                    help="write the scene as the episode left it (objects where they rest)")
-    p.add_argument("--skip-geometry-check", dest="skip_geometry_check", action="store_true",
-                   help="run the scene without checking that its objects lie inside the shelf "
-                        "and apart (for a --save-scene file written after a push)")
-    p.add_argument("--kinematic-views", dest="kinematic_views", action="store_true",
-                   help="fast view-to-view moves, as the batches run (pushes stay simulated)")
+    _switch(p, "--skip-geometry-check", "run the scene without checking that its objects lie "
+            "inside the shelf and apart (for a --save-scene file written after a push)")
+    _switch(p, "--kinematic-views", "fast view-to-view moves, as the batches run (pushes stay "
+            "simulated)")
     _add_scenario(p)
     _add_meshcat_host(p)
     p.set_defaults(func=_run)
     p = sub.add_parser("demo", help="the full msdm agent on a built-in handcrafted scene")
-    p.add_argument("--meshcat", action="store_true", help="animate it in Meshcat (localhost)")
+    _switch(p, "--meshcat", "animate it in Meshcat (localhost)")
     p.add_argument("--scene", help="another scene file")
-    p.add_argument("--agent", default="msdm", choices=["random", "rmc", "msm", "msdm", "vpp"],
+    p.add_argument("--agent", default="msdm", choices=AGENTS,
                    help="another agent (default msdm; vpp pushes, e.g. on "
                         "experiments/scenes/handcrafted/hc_12_wall.yaml)")
     _add_scenario(p)
@@ -594,9 +598,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "(the Graphviz text; needs no Graphviz)")
     p.add_argument("--depth", type=_POSITIVE, default=1, help="levels of nested Diagrams to open "
                    "(default 1: the station as one box; 2: its plant, scene graph, camera)")
-    p.add_argument("--meshcat", action="store_true", help="include the Meshcat visualizers "
-                   "and status display (as in `msdm demo --meshcat`)")
-    p.add_argument("--agent", default="random", choices=["random", "rmc", "msm", "msdm", "vpp"],
+    _switch(p, "--meshcat", "include the Meshcat visualizers and status display (as in "
+            "`msdm demo --meshcat`)")
+    p.add_argument("--agent", default="random", choices=AGENTS,
                    help="the planner's agent (default random: needs no weights)")
     p.add_argument("--scene", help="scene file (default: the demo scene)")
     _add_scenario(p)
@@ -610,17 +614,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--backend", choices=["local", "ray"], default="local")
     p.add_argument("--address", help="ray: the cluster (auto, ray://host:10001; default: "
                    "start a local instance)")
-    p.add_argument("--resume", action="store_true", help="continue the results file, "
-                   "skipping the episodes it holds")
-    p.add_argument("--retry-failed", dest="retry_failed", action="store_true",
-                   help="with --resume: run the failed episodes again")
-    p.add_argument("--rerun-changed", dest="rerun_changed", action="store_true",
-                   help="with --resume: run again the episodes of agents whose weights "
-                        "changed (the new records supersede the old, which stay in the file)")
-    p.add_argument("--dry-run", dest="dry_run", action="store_true",
-                   help="print what the batch would run (JSON) and exit")
-    p.add_argument("--no-progress", dest="no_progress", action="store_true",
-                   help="no progress bar")
+    _switch(p, "--resume", "continue the results file, skipping the episodes it holds")
+    _switch(p, "--retry-failed", "with --resume: run the failed episodes again")
+    _switch(p, "--rerun-changed", "with --resume: run again the episodes of agents whose "
+            "weights changed (the new records supersede the old, which stay in the file)")
+    _switch(p, "--dry-run", "print what the batch would run (JSON) and exit")
+    _switch(p, "--no-progress", "no progress bar")
     _add_scenario(p, batch=True)
     p.set_defaults(func=_evaluate)
     p = sub.add_parser("report", help="Markdown + PNG report of evaluation results")
@@ -629,7 +628,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_report)
     p = sub.add_parser("bench", help="time the pipeline's parts side by side with OctoMap "
                        "(needs the bench extra: octomap-python)")
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    _switch(p, "--json", "print the result as JSON")
     p.add_argument("--device", choices=["cpu", "cuda"], default="cpu",
                    help="torch device of the information gain (default cpu)")
     p.add_argument("--voxel", type=_list_of(float, 0.0), default=[0.02, 0.01, 0.005],

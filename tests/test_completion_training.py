@@ -3,16 +3,18 @@
 import json
 from pathlib import Path
 
-from column_views import column_views
 import numpy as np
 import pytest
 import torch
 import torch.nn.functional as F
+from column_views import column_views
 from pydrake.common.yaml import yaml_load_typed
+from tiny_datasets import write_dataset
 
 from msdm_drake.config_files import load_config
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.completion_model import CompletionModel
+from msdm_drake.learning.evidential_loss import evidential_beta_loss, evidential_dirichlet_loss
 from msdm_drake.learning.map_dataset import (
     MapDataset,
     collate_sequences,
@@ -21,7 +23,6 @@ from msdm_drake.learning.map_dataset import (
     write_manifest,
     write_map_shard,
 )
-from msdm_drake.learning.evidential_loss import evidential_beta_loss, evidential_dirichlet_loss
 from msdm_drake.learning.networks import BeliefTensors, NetOutput
 from msdm_drake.learning.train_completion import (
     CompletionTrainConfig,
@@ -53,14 +54,9 @@ def _scene(rng):
 
 @pytest.fixture(scope="module")
 def dataset(tmp_path_factory):
-    root = tmp_path_factory.mktemp("maps")
     rng = np.random.default_rng(0)
-    names = [f"scene_{i:05d}.npz" for i in range(8)]
-    for name in names:
-        write_map_shard(root / name, **_scene(rng))
-    write_manifest(root, voxel_size=GRID.voxel_size, shape=GRID.shape, num_classes=NUM_CLASSES,
-                   num_views=NUM_VIEWS, shards=names)
-    return root
+    return write_dataset(tmp_path_factory.mktemp("maps"), "scene", lambda: _scene(rng),
+                         write_map_shard, write_manifest, GRID, NUM_VIEWS)
 
 
 def _config(dataset, out, **kw):

@@ -3,10 +3,11 @@ and the push dataset serving it."""
 
 import json
 
-from column_views import column_views
 import numpy as np
 import pytest
 import torch
+from column_views import column_views
+from tiny_datasets import write_dataset
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.object_motion import motion_field, push_motion_field
@@ -119,16 +120,9 @@ def _sample(rng):
 
 @pytest.fixture(scope="module")
 def dataset(tmp_path_factory):
-    root = tmp_path_factory.mktemp("motion_pushes")
     rng = np.random.default_rng(1)
-    names = [f"push_{i:05d}.npz" for i in range(8)]
-    for name in names:
-        arrays, record = _sample(rng)
-        write_push_shard(root / name, **arrays)
-        (root / name.replace(".npz", ".json")).write_text(json.dumps(record))
-    write_push_manifest(root, voxel_size=GRID.voxel_size, shape=GRID.shape,
-                        num_classes=NUM_CLASSES, num_views=NUM_VIEWS, shards=names)
-    return root
+    return write_dataset(tmp_path_factory.mktemp("motion_pushes"), "push", lambda: _sample(rng),
+                         write_push_shard, write_push_manifest, GRID, NUM_VIEWS)
 
 
 def test_the_dataset_serves_the_motion_field_mirrored_with_the_push(dataset):

@@ -3,11 +3,12 @@
 import json
 from pathlib import Path
 
-from column_views import column_views
 import numpy as np
 import pytest
 import torch
+from column_views import column_views
 from pydrake.common.yaml import yaml_load_typed
+from tiny_datasets import write_dataset
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning import train_push as train_push_module
@@ -15,6 +16,7 @@ from msdm_drake.learning.checkpoints import resume_checkpoint
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.map_dataset import read_manifest
 from msdm_drake.learning.networks import BeliefTensors, residual_concentration
+from msdm_drake.learning.object_motion import MotionField
 from msdm_drake.learning.push_dataset import (
     PushDataset,
     collate_pushes,
@@ -23,9 +25,7 @@ from msdm_drake.learning.push_dataset import (
     write_push_shard,
 )
 from msdm_drake.learning.push_model import PushModel, PushParams
-from msdm_drake.learning.object_motion import MotionField
-from msdm_drake.learning.push_net import ZETA_SIGMA, PushTensors, encode_push
-from msdm_drake.learning.push_net import PushNetConfig
+from msdm_drake.learning.push_net import ZETA_SIGMA, PushNetConfig, PushTensors, encode_push
 from msdm_drake.learning.push_prior import planar_push_prior, push_prior
 from msdm_drake.learning.train_push import PushTrainConfig, train_push
 from msdm_drake.learning.weights import card_path
@@ -66,14 +66,9 @@ def _push_sample(rng, grid=GRID):
 
 @pytest.fixture(scope="module")
 def dataset(tmp_path_factory):
-    root = tmp_path_factory.mktemp("pushes")
     rng = np.random.default_rng(0)
-    names = [f"push_{i:05d}.npz" for i in range(8)]
-    for name in names:
-        write_push_shard(root / name, **_push_sample(rng))
-    write_push_manifest(root, voxel_size=GRID.voxel_size, shape=GRID.shape,
-                        num_classes=NUM_CLASSES, num_views=NUM_VIEWS, shards=names)
-    return root
+    return write_dataset(tmp_path_factory.mktemp("pushes"), "push", lambda: _push_sample(rng),
+                         write_push_shard, write_push_manifest, GRID, NUM_VIEWS)
 
 
 def _config(dataset, out, **kw):

@@ -125,9 +125,9 @@ FILE_ERRORS = {
 }
 
 
-@pytest.mark.parametrize("case", sorted(OBJECT_ERRORS))
-def test_object_errors_name_the_file_and_the_object(tmp_path, case):
-    text, expected = OBJECT_ERRORS[case]
+@pytest.mark.parametrize("case", sorted(OBJECT_ERRORS) + sorted(FILE_ERRORS))
+def test_errors_are_one_line_naming_the_file_and_the_problem(tmp_path, case):
+    text, expected = {**OBJECT_ERRORS, **FILE_ERRORS}[case]
     path = _write(tmp_path, text)
     with pytest.raises(MsdmError) as e:
         load_scene(path)
@@ -135,16 +135,6 @@ def test_object_errors_name_the_file_and_the_object(tmp_path, case):
     assert message.startswith(f"{path}: ")
     assert expected in message
     assert "\n" not in message
-
-
-@pytest.mark.parametrize("case", sorted(FILE_ERRORS))
-def test_file_errors_name_the_file(tmp_path, case):
-    text, expected = FILE_ERRORS[case]
-    path = _write(tmp_path, text)
-    with pytest.raises(MsdmError) as e:
-        load_scene(path)
-    assert str(e.value).startswith(f"{path}: ")
-    assert expected in str(e.value)
 
 
 def test_missing_file_and_directory(tmp_path):

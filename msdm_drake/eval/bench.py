@@ -98,6 +98,7 @@ from msdm_drake.scene.shelf import ShelfPlacement
 from msdm_drake.scene.station import ShelfStation
 from msdm_drake.scene.views import CandidateViews, load_views, make_kinematic_model
 from msdm_drake.systems.episode_diagram import load_episode_config
+from msdm_drake.timing import median_time
 
 #: Result format tag.
 FORMAT = "msdm-bench/1"
@@ -171,20 +172,6 @@ def check_device(device: str) -> torch.device:
 
 
 # Measuring.
-
-
-def median_time(fn: Callable[[], object], repeats: int, sync: Callable[[], None] = lambda: None
-                ) -> float:
-    """Median wall seconds of ``repeats`` calls of ``fn`` after one untimed warm-up call."""
-    fn()
-    sync()
-    times = []
-    for _ in range(repeats):
-        started = time.perf_counter()
-        fn()
-        sync()
-        times.append(time.perf_counter() - started)
-    return statistics.median(times)
 
 
 def peak_memory_mb() -> float:

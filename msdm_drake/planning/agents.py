@@ -21,15 +21,12 @@ from __future__ import annotations
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.planning.actions import Policy
+from msdm_drake.planning.agent_names import AGENTS
 from msdm_drake.planning.msdm_policy import MsdmPolicy
 from msdm_drake.planning.policies import MsmPolicy, PolicyResources, RandomPolicy
 from msdm_drake.planning.vpp_policy import VppPolicy
 
 __all__ = ["AGENTS", "make_policy"]
-
-#: Agent names, in the order of the paper's Fig. 3.
-AGENTS = ("random", "rmc", "msm", "msdm", "vpp")
-
 
 def make_policy(name: str, resources: PolicyResources) -> Policy:
     """The agent ``name`` (one of :data:`AGENTS`), reset with seed 0.

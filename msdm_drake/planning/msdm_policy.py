@@ -214,15 +214,21 @@ class PushBranch:
         return ScoredPush(indices[k], candidates[k], predicted[k], float(gains[k, v]), int(v))
 
 
-class MsdmPolicy(PolicyBase):
-    """``msdm``: Eqs. (2)-(4) with v_o, v_a and the push planner (module docstring)."""
+class PushingPolicy(PolicyBase):
+    """An agent that pushes: the view choice of :class:`PolicyBase` and a
+    :class:`PushBranch` (sample, plan, predict and score pushes) on v_o's maps."""
 
-    name = "msdm"
     uses_completion = True
 
     def __init__(self, resources: PolicyResources):
         self.branch = PushBranch(resources)
         super().__init__(resources)
+
+
+class MsdmPolicy(PushingPolicy):
+    """``msdm``: Eqs. (2)-(4) with v_o, v_a and the push planner (module docstring)."""
+
+    name = "msdm"
 
     def _decide(self, belief, q, step, info, steps_left):
         return self._choose(belief, q, info, steps_left, self.config.gamma)

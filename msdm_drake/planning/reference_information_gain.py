@@ -15,7 +15,6 @@ reverse).
 from __future__ import annotations
 
 import math
-import statistics
 import time
 from collections.abc import Sequence
 
@@ -27,6 +26,7 @@ from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE, MIN_SEGMENT, ViewRays
 from msdm_drake.scene.camera import WristCameraConfig
 from msdm_drake.scene.views import ViewSetConfig, view_specs
+from msdm_drake.timing import median_time
 
 
 def _ray_voxels(grid: VoxelGrid, o: list[float], d: list[float], depth_min: float,
@@ -113,18 +113,6 @@ def reference_information_gain(grid: VoxelGrid, views: Sequence[RigidTransform],
     return gain
 
 
-def _median_s(fn, repeats: int, sync) -> float:
-    fn()  # warm-up
-    sync()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        sync()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
-
-
 def benchmark_information_gain(voxel_size: float = 0.01, stride: int = DEFAULT_RAY_STRIDE,
                                X_SC: Sequence[RigidTransform] | None = None,
                                batch: int = 10, repeats: int = 5, device: str = "cpu",
@@ -169,9 +157,9 @@ def benchmark_information_gain(voxel_size: float = 0.01, stride: int = DEFAULT_R
             "rays": int(rays.rays_per_view.sum()), "steps": rays.num_steps,
             "device": str(rays.device), "threads": torch.get_num_threads(),
             "precompute_s": precompute,
-            "views_s": _median_s(lambda: rays.information_gain(p[0]), repeats, sync),
-            "pairs_s": _median_s(lambda: rays.pair_information_gain(p[0]), repeats, sync),
-            "batch_s": _median_s(lambda: rays.information_gain_batch(p), repeats, sync),
+            "views_s": median_time(lambda: rays.information_gain(p[0]), repeats, sync),
+            "pairs_s": median_time(lambda: rays.pair_information_gain(p[0]), repeats, sync),
+            "batch_s": median_time(lambda: rays.information_gain_batch(p), repeats, sync),
         }
         if reference:
             start = time.perf_counter()

@@ -41,8 +41,7 @@ import numpy as np
 from scipy.ndimage import binary_dilation
 
 from msdm_drake.planning.actions import ViewAction
-from msdm_drake.planning.msdm_policy import PUSH_STAGES, PushBranch
-from msdm_drake.planning.policies import PolicyBase, PolicyResources
+from msdm_drake.planning.msdm_policy import PUSH_STAGES, PushingPolicy
 from msdm_drake.planning.push_sampler import PushSamplerConfig
 
 
@@ -73,15 +72,10 @@ def occlusion_score(p_occ: np.ndarray, swept: np.ndarray, occluded: np.ndarray,
     return int(np.count_nonzero(shadow & occluded))
 
 
-class VppPolicy(PolicyBase):
+class VppPolicy(PushingPolicy):
     """``vpp``: IG views, heuristic pushes once view gains have dropped (module docstring)."""
 
     name = "vpp"
-    uses_completion = True
-
-    def __init__(self, resources: PolicyResources):
-        self.branch = PushBranch(resources)
-        super().__init__(resources)
 
     def reset(self, seed: int) -> None:
         super().reset(seed)
