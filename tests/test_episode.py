@@ -37,6 +37,7 @@ from msdm_drake.systems.episode_diagram import (
     EpisodeConfig,
     build_episode_diagram,
     load_episode_config,
+    scenario_to_dict,
 )
 from msdm_drake.systems.scene_viewer import localhost_meshcat
 
@@ -503,8 +504,8 @@ def test_completion_agent_integrates_with_v_o(tmp_path):
 
 
 def test_the_default_scenario_holds_the_defaults():
-    assert dataclasses.asdict(load_episode_config(SCENARIO_FILE, "default")) == \
-        dataclasses.asdict(EpisodeConfig())
+    assert scenario_to_dict(load_episode_config(SCENARIO_FILE, "default")) == \
+        scenario_to_dict(EpisodeConfig())
 
 
 def test_an_unknown_scenario_name_lists_the_names(capsys):
@@ -623,7 +624,7 @@ def test_the_shipped_scenarios_change_only_what_their_names_say():
     assert default.policy.push_rules.max_moved_objects == 1
     assert paper.policy.push_rules.max_moved_objects == 0
     paper.policy.push_rules.max_moved_objects = 1
-    assert dataclasses.asdict(paper) == dataclasses.asdict(default)
+    assert scenario_to_dict(paper) == scenario_to_dict(default)
     cautious = load_episode_config(None, "cautious_pushes").policy
     assert cautious.push_rules == PushRules(views_before_push=2, max_pushes=1,
                                             moved_object_margin=0.01, push_before_stop=True)
@@ -633,7 +634,7 @@ def test_the_shipped_scenarios_change_only_what_their_names_say():
     pushed = load_episode_config(None, "v_o_pushed")
     assert pushed.completion_weights == "models/completion_pushed.pt"
     pushed.completion_weights = default.completion_weights
-    assert dataclasses.asdict(pushed) == dataclasses.asdict(load_episode_config(None,
+    assert scenario_to_dict(pushed) == scenario_to_dict(load_episode_config(None,
                                                                                 "paper_pushes"))
 
 

@@ -339,7 +339,7 @@ EPISODE_RANGES = st.sampled_from([
     (("planner", "motion", "acceleration_limit"), 0.0), (("sleep", "wake_distance"), 0.0),
     (("policy", "gamma"), 0.0), (("policy", "k_pushes"), -1), (("policy", "k_pushes"), 10**6),
     (("policy", "stop_completion"), 1.5), (("policy", "ray_stride"), 0),
-    (("policy", "vpp_threshold"), 2.0), (("station", "time_step"), 0.0),
+    (("policy", "vpp_threshold"), 2.0), (("station", "plant", "time_step"), 0.0),
 ])
 
 

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from pydrake.multibody.plant import MultibodyPlantConfig
 
 from msdm_drake.cli import main
 from msdm_drake.data import generate_pushes as gp
@@ -25,8 +26,8 @@ from msdm_drake.learning.push_dataset import (
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_sampler import PushCandidate, PushSamplerConfig
-from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene, save_scene
 from msdm_drake.scene.catalog import DEFAULT_CATALOG
+from msdm_drake.scene.scene_file import Scene, SceneObject, load_scene, save_scene
 from msdm_drake.scene.scene_geometry import object_bounds_S
 from msdm_drake.scene.shelf import WORKSPACE_MAX
 from msdm_drake.scene.sleeping_objects import SleepConfig
@@ -152,7 +153,8 @@ def test_a_rerun_with_another_seed_or_plant_step_is_refused(tmp_path, monkeypatc
     with pytest.raises(MsdmError, match="seed 3 there, 4 asked"):
         gp.generate_pushes(gp.PushGenerationJob(out=str(tmp_path), scenes=2, seed=4),
                            progress=False)
-    monkeypatch.setattr(gp, "StationConfig", lambda: StationConfig(time_step=0.002))
+    monkeypatch.setattr(gp, "StationConfig",
+                        lambda: StationConfig(plant=MultibodyPlantConfig(time_step=0.002)))
     with pytest.raises(MsdmError, match="time_step 0.004 there, 0.002 asked"):
         gp.generate_pushes(job, progress=False)
 

@@ -215,12 +215,12 @@ def test_config_loads_from_yaml(tmp_path):
 shelf_xyz: [0.0, 0.62, 0.01]
 camera: {width: 320, height: 240}
 views: {y_S: [-0.3]}
-time_step: 0.001
+plant: {time_step: 0.001}
 """)
     assert config.placement.xyz == (0.0, 0.62, 0.01)
     assert config.camera.width == 320 and config.camera.fov_x_deg == 58.0
     assert config.views.y_S == [-0.3]
-    assert config.time_step == 0.001
+    assert config.plant.time_step == 0.001 and config.plant.discrete_contact_approximation == "sap"
     with pytest.raises(MsdmError, match="label_mode"):
         ShelfStation(Scene(), label_mode="instance")
     path = tmp_path / "station.yaml"
@@ -249,3 +249,16 @@ def test_the_station_diagram_starts_in_its_scene():
                                    X_SO.GetAsMatrix4(), atol=1e-12)
     assert plant.num_bodies() == reference.plant.num_bodies()
     Simulator(diagram).AdvanceTo(0.02)  # Runs as it is (no input: the arm holds still).
+
+
+def test_a_station_config_pickles_with_its_drake_config_types():
+    """Batch workers get their scenario pickled; Drake's config types travel as YAML."""
+    import pickle
+
+    config = StationConfig()
+    config.plant.time_step = 0.003
+    config.scene_graph.default_proximity_properties.hydroelastic_modulus = 2e7
+    copy = pickle.loads(pickle.dumps(config))
+    assert copy.plant.time_step == 0.003 and copy.plant.discrete_contact_approximation == "sap"
+    assert copy.scene_graph.default_proximity_properties.hydroelastic_modulus == 2e7
+    assert copy.arm_kp == config.arm_kp and copy.camera == config.camera

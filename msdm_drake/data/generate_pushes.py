@@ -293,7 +293,7 @@ def generation_record(job: PushGenerationJob) -> dict:
     return {"seed": job.seed, "retry_seed_stride": RETRY_SEED_STRIDE,
             "kinds": list(DEFAULT_KINDS), "views_before": job.views_before,
             "max_attempts": job.max_attempts, "objects": job.objects,
-            "time_step": StationConfig().time_step, "sampler": asdict(job.sampler),
+            "time_step": StationConfig().plant.time_step, "sampler": asdict(job.sampler),
             "execution": {k: v for k, v in asdict(job.execution).items()
                           if k != "realtime_rate"}}
 

@@ -44,7 +44,7 @@ def pushed_generation() -> dict:
     retry stride, attempts, belief views, the station's plant step and the sampling and
     execution settings (as ``generate_pushes.generation_record`` records them)."""
     return {"retry_seed_stride": RETRY_SEED_STRIDE, "attempts": ATTEMPTS,
-            "views_before": VIEWS_BEFORE, "time_step": StationConfig().time_step,
+            "views_before": VIEWS_BEFORE, "time_step": StationConfig().plant.time_step,
             "sampler": asdict(PushSamplerConfig()),
             "execution": {k: v for k, v in asdict(ExecutionConfig()).items()
                           if k != "realtime_rate"}}

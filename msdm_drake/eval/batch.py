@@ -87,7 +87,7 @@ from msdm_drake.eval.results import (
     write_json_atomic,
 )
 from msdm_drake.mapping.metrics import MAP_METRICS, N_BINS
-from msdm_drake.systems.episode_diagram import EpisodeConfig
+from msdm_drake.systems.episode_diagram import EpisodeConfig, scenario_to_dict
 
 METRICS = (*MAP_METRICS, "completion")
 #: Seconds between rewrites of the meta file while a batch runs.
@@ -619,7 +619,7 @@ def _episode_config_dict(batch: Batch) -> dict:
     """The batch's episode scenario as plain JSON values, with the batch's
     ``kinematic_views`` (how views are run), as the meta file holds it: what a resumed batch
     must run the same."""
-    return {**json.loads(json.dumps(dataclasses.asdict(batch.episode_config))),
+    return {**scenario_to_dict(batch.episode_config),
             "kinematic_views": bool(batch.config.kinematic_views)}
 
 

@@ -35,7 +35,11 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
-from msdm_drake.scene.contact import add_contact_plant
+from msdm_drake.scene.contact import (
+    add_contact_plant,
+    compliant_scene_graph_config,
+    sap_plant_config,
+)
 from msdm_drake.scene.objects import (
     add_scene_objects,
     object_poses_in_shelf,
@@ -124,8 +128,9 @@ def _to_scene_object(obj: SceneObject, X_SO: RigidTransform) -> SceneObject:
 def _simulate(scene: Scene, config: SettleConfig, catalog: Catalog):
     """Drops and simulates the objects; returns (settled scene, moving flags, sim time)."""
     builder = DiagramBuilder()
-    plant, _ = add_contact_plant(builder, config.time_step, config.hydroelastic_modulus,
-                                 config.resolution_hint)
+    plant, _ = add_contact_plant(builder, sap_plant_config(config.time_step),
+                                 compliant_scene_graph_config(config.hydroelastic_modulus,
+                                                              config.resolution_hint))
     add_shelf(plant, RigidTransform())
     bodies = add_scene_objects(plant, scene, catalog)
     plant.Finalize()

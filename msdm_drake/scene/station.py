@@ -48,8 +48,9 @@ from typing import Sequence
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.geometry import Meshcat, MeshcatVisualizer, RenderLabel
+from pydrake.geometry import Meshcat, MeshcatVisualizer, RenderLabel, SceneGraphConfig
 from pydrake.math import RigidTransform
+from pydrake.multibody.plant import MultibodyPlantConfig
 from pydrake.multibody.tree import PdControllerGains
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
@@ -63,7 +64,11 @@ from msdm_drake.scene.camera import (
     set_body_label,
 )
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
-from msdm_drake.scene.contact import add_contact_plant
+from msdm_drake.scene.contact import (
+    add_contact_plant,
+    compliant_scene_graph_config,
+    sap_plant_config,
+)
 from msdm_drake.scene.objects import (
     add_scene_objects,
     object_poses_in_shelf,
@@ -87,13 +92,15 @@ class StationConfig:
         shelf_xyz: position of the shelf frame S in W, metres (:class:`ShelfPlacement`).
         camera: the wrist camera.
         views: the candidate view grid.
-        time_step: discrete plant step, seconds. 4 ms: a push's outcome is chaotic at any
-            step (the bench pushes of hc_00_wall moved an object 1.8 cm at 1 ms, 4.4 cm
-            at 2 ms, 0.9 cm at 3 ms and 1.8 cm at 4 ms), so a smaller step buys no
-            accuracy, and 4 ms halves the cost of a push (slowest bench push 5.0 s at
-            2 ms, 2.6 s at 4 ms). ``settle`` keeps its own 2 ms step.
-        hydroelastic_modulus: of every (compliant) geometry, Pa.
-        resolution_hint: hydroelastic mesh resolution of curved shapes, metres.
+        plant: Drake's ``MultibodyPlantConfig``: a discrete plant with the SAP solver,
+            ``time_step`` 4 ms: a push's outcome is chaotic at any step (the bench pushes of
+            hc_00_wall moved an object 1.8 cm at 1 ms, 4.4 cm at 2 ms, 0.9 cm at 3 ms and
+            1.8 cm at 4 ms), so a smaller step buys no accuracy, and 4 ms halves the cost
+            of a push (slowest bench push 5.0 s at 2 ms, 2.6 s at 4 ms). ``settle`` keeps
+            its own 2 ms step.
+        scene_graph: Drake's ``SceneGraphConfig``: every geometry compliant-hydroelastic,
+            ``hydroelastic_modulus`` 1e7 Pa, curved shapes meshed at ``resolution_hint``
+            1 cm (:mod:`~msdm_drake.scene.contact`).
         arm_kp: PD stiffness per arm joint, N·m/rad (q order of ``UR5_JOINT_NAMES``).
         arm_kd: PD damping per arm joint, N·m·s/rad.
     """
@@ -101,19 +108,40 @@ class StationConfig:
     shelf_xyz: list[float] = field(default_factory=lambda: list(ShelfPlacement().xyz))
     camera: WristCameraConfig = field(default_factory=WristCameraConfig)
     views: ViewSetConfig = field(default_factory=ViewSetConfig)
-    time_step: float = 0.004
-    hydroelastic_modulus: float = 1e7
-    resolution_hint: float = 0.01
+    plant: MultibodyPlantConfig = field(default_factory=lambda: sap_plant_config(0.004))
+    scene_graph: SceneGraphConfig = field(default_factory=compliant_scene_graph_config)
     arm_kp: list[float] = field(default_factory=lambda: [2000.0, 2000.0, 1000.0, 200.0,
                                                          200.0, 100.0])
     arm_kd: list[float] = field(default_factory=lambda: [150.0, 150.0, 80.0, 10.0, 10.0, 5.0])
 
+    # Drake's config types do not pickle; worker processes get them as their YAML.
+    _DRAKE_FIELDS = {"plant": MultibodyPlantConfig, "scene_graph": SceneGraphConfig}
+
+    def __getstate__(self) -> dict:
+        from pydrake.common.yaml import yaml_dump_typed
+
+        state = dict(self.__dict__)
+        for name in self._DRAKE_FIELDS:
+            state[name] = yaml_dump_typed(state[name])
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        from pydrake.common.yaml import yaml_load_typed
+
+        state = dict(state)
+        for name, schema in self._DRAKE_FIELDS.items():
+            state[name] = yaml_load_typed(schema=schema, data=state[name])
+        self.__dict__.update(state)
+
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the step, the contact parameters and the arm gains
         are usable: positive, and six gains of each kind."""
-        for name in ("time_step", "hydroelastic_modulus", "resolution_hint"):
-            value = getattr(self, name)
-            if not (math.isfinite(value) and value > 0):
+        proximity = self.scene_graph.default_proximity_properties
+        where = "scene_graph.default_proximity_properties"
+        for name, value in (("plant.time_step", self.plant.time_step),
+                            (f"{where}.hydroelastic_modulus", proximity.hydroelastic_modulus),
+                            (f"{where}.resolution_hint", proximity.resolution_hint)):
+            if value is None or not (math.isfinite(value) and value > 0):
                 raise MsdmError(f"station config: {name} must be a finite number > 0, got "
                                 f"{value}")
         for name in ("arm_kp", "arm_kd"):
@@ -199,9 +227,7 @@ class ShelfStation:
             release_diagram(self.diagram)
         config = self.config
         builder = DiagramBuilder()
-        plant, scene_graph = add_contact_plant(builder, config.time_step,
-                                               config.hydroelastic_modulus,
-                                               config.resolution_hint)
+        plant, scene_graph = add_contact_plant(builder, config.plant, config.scene_graph)
         add_shelf(plant, self.X_WS)
         handles = add_ur5_with_gripper(plant, scene_graph)
         bodies = add_scene_objects(plant, scene, self.catalog)

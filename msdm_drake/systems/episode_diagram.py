@@ -49,6 +49,7 @@ from dataclasses import dataclass, field
 from importlib.resources import files
 from pathlib import Path
 
+import yaml
 from pydrake.common.value import AbstractValue
 from pydrake.geometry import Meshcat
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, EventStatus, LeafSystem
@@ -121,6 +122,14 @@ class EpisodeConfig:
         self.planner.validate()
         self.policy.validate()
         self.sleep.validate()
+
+
+def scenario_to_dict(config: EpisodeConfig) -> dict:
+    """The scenario as plain YAML/JSON values, Drake's config types included (the form a
+    batch's meta file keeps)."""
+    from pydrake.common.yaml import yaml_dump_typed
+
+    return yaml.safe_load(yaml_dump_typed(config))
 
 
 #: The package's file of named scenarios.
