@@ -13,8 +13,8 @@ from synthetic_depth import observation
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.mapping.naive_update import NaiveWeights, integrate
 from msdm_drake.mapping.metrics import evaluate_belief
+from msdm_drake.mapping.naive_update import NaiveWeights, integrate
 from msdm_drake.planning.actions import PushAction, ViewAction
 from msdm_drake.planning.push_sampler import PushCandidate
 from msdm_drake.systems.belief_system import ActionMessage, BeliefSystem

@@ -36,7 +36,7 @@ def test_user_meshes_replace_primitives(tmp_path):
     gt = ground_truth(scene, VoxelGrid(0.005), catalog)
     assert gt.occupancy.sum() * 0.005**3 == pytest.approx(0.05 * 0.08 * 0.12, rel=0.1)
     station = ShelfStation(scene, catalog=catalog)
-    label = station.observe(14).label
+    label = station.renderer.observe(14).label
     assert set(np.unique(label)) <= {0, 3}
 
 

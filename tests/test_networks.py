@@ -108,8 +108,13 @@ def test_completion_model_refuses_mismatched_inputs():
 def test_untrained_completion_net_is_the_naive_update(residual):
     """The residual head starts at zero: v_o before training = naive occupancy-grid mapping
     (wherever the naive evidence is above the 0.5 floor of the residual's base)."""
-    from msdm_drake.learning.networks import (BeliefTensors, CompletionNet, CompletionNetConfig,
-                                              EvidenceTensors, naive_posterior)
+    from msdm_drake.learning.networks import (
+        BeliefTensors,
+        CompletionNet,
+        CompletionNetConfig,
+        EvidenceTensors,
+        naive_posterior,
+    )
 
     shape = (8, 4, 4)
     g = torch.Generator().manual_seed(0)

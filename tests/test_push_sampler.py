@@ -5,6 +5,7 @@ import logging
 import numpy as np
 import pytest
 from pydrake.common.yaml import yaml_load_typed
+from pydrake.math import RigidTransform
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.belief import Belief
@@ -23,7 +24,6 @@ from msdm_drake.planning.push_sampler import (
     sample_pushes,
 )
 from msdm_drake.planning.swept_volume import voxelize
-from pydrake.math import RigidTransform
 
 BOX_MIN, BOX_MAX = np.array([-0.05, 0.1, 0.0]), np.array([0.05, 0.2, 0.12])
 

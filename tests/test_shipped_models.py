@@ -53,7 +53,7 @@ def test_shipped_v_o_keeps_an_occluder_rows_shadow_open_over_ten_views(name):
     model = CompletionModel.load(MODELS / f"{name}.pt", grid)
     belief, ious = Belief.prior(grid), []
     for view in (16, 12, 14, 3, 17, 15, 30, 32, 4, 1):
-        belief = model.update(belief, observation_evidence(grid, station.observe(view)))
+        belief = model.update(belief, observation_evidence(grid, station.renderer.observe(view)))
         ious.append(occupancy_iou(belief.p_occupied(), truth))
     wrongly_occupied = (belief.p_occupied() > 0.5) & ~truth
     assert wrongly_occupied.sum() <= 0.15 * truth.sum()

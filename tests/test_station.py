@@ -62,7 +62,7 @@ def test_exported_ports(station):
 
 def test_observation_fields_and_frames(station):
     k = station.views.names.index(CENTRE_VIEW)
-    obs = station.observe(k)
+    obs = station.renderer.observe(k)
     h, w = station.config.camera.height, station.config.camera.width
     assert obs.depth.shape == (h, w) and obs.depth.dtype == np.float32
     assert obs.label.shape == (h, w) and obs.label.dtype == np.int16
@@ -81,7 +81,7 @@ def test_observation_fields_and_frames(station):
     p = X_SC.translation() + z_C_in_S * (0.2 - X_SC.translation()[1]) / z_C_in_S[1]
     assert np.all(p > WORKSPACE_MIN) and np.all(p < WORKSPACE_MAX)
     assert np.allclose(station.arm_positions(), station.views.q[k])
-    other = station.observe(station.views.q[0])
+    other = station.renderer.observe(station.views.q[0])
     assert other.view == -1
     # Observations own their data: the next render does not change an earlier one.
     assert np.allclose(obs.X_WC.GetAsMatrix4(), X_WC.GetAsMatrix4())
@@ -90,7 +90,7 @@ def test_observation_fields_and_frames(station):
 
 def test_gripper_stays_out_of_the_image(station):
     for k in range(len(station.views)):
-        depth = station.observe(k).depth
+        depth = station.renderer.observe(k).depth
         assert not (depth == 0).any(), station.views.names[k]  # Nothing nearer than 7 cm.
         assert np.nanmin(depth) > 0.15, station.views.names[k]
 
@@ -98,10 +98,10 @@ def test_gripper_stays_out_of_the_image(station):
 def test_label_classes_match_the_scene(station):
     ids = {DEFAULT_CATALOG.by_name(o.class_name).id for o in SCENE.objects}
     for name in (CENTRE_VIEW, "x-30_y-15_z+25", "x+30_y-30_z+40"):
-        labels = set(np.unique(station.observe(station.views.names.index(name)).label))
+        labels = set(np.unique(station.renderer.observe(station.views.names.index(name)).label))
         assert labels <= ids | {0}, name
         assert 0 in labels
-    centre = station.observe(station.views.names.index(CENTRE_VIEW)).label
+    centre = station.renderer.observe(station.views.names.index(CENTRE_VIEW)).label
     assert set(np.unique(centre)) == ids | {0}
 
 
@@ -145,7 +145,7 @@ def test_depth_agrees_with_the_geometry(station):
     gt = ground_truth(SCENE, grid)
     near_object = binary_dilation(gt.occupancy, np.ones((3, 3, 3), bool))
     for name in (CENTRE_VIEW, "x-18_y-15_z+10", "x+30_y-15_z+40"):
-        p_S, labels = _points_S(station.observe(station.views.names.index(name)))
+        p_S, labels = _points_S(station.renderer.observe(station.views.names.index(name)))
         inside = np.all((p_S >= WORKSPACE_MIN) & (p_S <= WORKSPACE_MAX), axis=1)
         p = p_S[inside]
         assert len(p) > 50_000, name
@@ -164,21 +164,21 @@ def test_depth_agrees_with_the_geometry(station):
 def test_object_mode_counts_pixels_per_object(object_station):
     st = object_station
     low = st.views.names.index(LOW_VIEW)
-    counts = st.object_visible_pixels()
+    counts = st.renderer.object_visible_pixels()
     assert counts.shape == (len(st.views), len(HIDDEN_SCENE.objects))
     assert counts[low, 0] > 100 and counts[low, 1] > 100  # Same class, counted apart.
     assert counts[low, 2] > 1000
     assert counts[low, 3] == 0  # Hidden behind the box ...
     assert counts[:, 3].max() > 0  # ... but seen from some (higher) view.
     # The observation still carries class ids.
-    obs = st.observe(low)
+    obs = st.renderer.observe(low)
     assert set(np.unique(obs.label)) == {0, 2, 4}
     assert (obs.label == 4).sum() == counts[low, 0] + counts[low, 1]
 
 
 def test_object_pixels_need_object_labels(station):
     with pytest.raises(MsdmError, match="label_mode"):
-        station.object_visible_pixels([0])
+        station.renderer.object_visible_pixels([0])
 
 
 def test_arm_tracks_desired_state():
@@ -205,7 +205,7 @@ def test_set_scene_rebuilds_quickly_and_poses_follow(object_station):
     assert elapsed < 2.0
     for X_SO, obj in zip(object_station.object_poses(), SCENE.objects):
         assert np.allclose(X_SO.GetAsMatrix4(), obj.X_SO.GetAsMatrix4(), atol=1e-9)
-    obs = object_station.observe(object_station.views.names.index(CENTRE_VIEW))
+    obs = object_station.renderer.observe(object_station.views.names.index(CENTRE_VIEW))
     assert set(np.unique(obs.label)) == {0, 1, 2, 5}
     object_station.set_scene(HIDDEN_SCENE)
 
@@ -262,3 +262,15 @@ def test_a_station_config_pickles_with_its_drake_config_types():
     assert copy.plant.time_step == 0.003 and copy.plant.discrete_contact_approximation == "sap"
     assert copy.scene_graph.default_proximity_properties.hydroelastic_modulus == 2e7
     assert copy.arm_kp == config.arm_kp and copy.camera == config.camera
+
+
+def test_the_kinematic_renderer_is_the_station_seen_through_its_own_ports(station):
+    """KinematicRenderer: the arm set kinematically, the images those of the station
+    Diagram's ports for that context (no second renderer, no simulation)."""
+    k = 3
+    obs = station.renderer.observe(k)
+    depth = station.diagram.GetOutputPort("depth_image").Eval(station.context).data[:, :, 0]
+    np.testing.assert_array_equal(obs.depth, depth)
+    assert np.allclose(station.arm_positions(), station.views.q[k]) and obs.view == k
+    with pytest.raises(MsdmError, match="candidate views"):
+        station.renderer.observe(len(station.views))

@@ -45,12 +45,12 @@ def main() -> None:
     result = {
         "cores": os.cpu_count(), "load_average": os.getloadavg()[0],
         "objects": len(scene.objects), "views": len(station.views),
-        "render_640x480_s": _median(lambda: station.observe(next(views) % len(station.views)),
-                                    args.repeats),
+        "render_640x480_s": _median(
+            lambda: station.renderer.observe(next(views) % len(station.views)), args.repeats),
         "ground_truth_1cm_s": _median(lambda: ground_truth(scene, VoxelGrid(0.01)), args.repeats),
         "ground_truth_5mm_s": _median(lambda: ground_truth(scene, VoxelGrid(0.005)), args.repeats),
     }
-    obs = station.observe(0)
+    obs = station.renderer.observe(0)
     for voxel in (0.01, 0.005):
         grid = VoxelGrid(voxel)
         result[f"naive_integration_{voxel * 1000:g}mm_s"] = _median(

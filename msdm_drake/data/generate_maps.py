@@ -113,7 +113,7 @@ def _generate_one(args: tuple[int, int, float, str, tuple[str, ...]]) -> str:
     station.set_scene(scene)
     gt = ground_truth(scene, grid)
     views = np.arange(len(station.views))
-    evidence = [observation_evidence(grid, station.observe(int(k))) for k in views]
+    evidence = [observation_evidence(grid, station.renderer.observe(int(k))) for k in views]
     write_map_shard(Path(out) / shard_name(i), gt_occ=gt.occupancy, gt_sem=gt.semantic,
                     hits=np.stack([e.hits for e in evidence]),
                     free=np.stack([e.free for e in evidence]),

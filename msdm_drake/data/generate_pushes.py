@@ -149,7 +149,7 @@ def prepare_pushes(station: ShelfStation, grid: VoxelGrid, rng: np.random.Genera
     chosen = [int(k) for k in rng.choice(len(views), size=min(views_before, len(views)),
                                          replace=False)]
     if evidence is None:
-        used = [observation_evidence(grid, station.observe(k)) for k in chosen]
+        used = [observation_evidence(grid, station.renderer.observe(k)) for k in chosen]
     else:
         used = [evidence[k] for k in chosen]
     belief = belief_from_evidence(grid, used)
@@ -213,7 +213,7 @@ class PushWorker:
         station, grid = self.station, self.grid
         station.set_scene(scene)
         views = np.arange(len(station.views))
-        evidence = [observation_evidence(grid, station.observe(int(k))) for k in views]
+        evidence = [observation_evidence(grid, station.renderer.observe(int(k))) for k in views]
         observed = time.perf_counter()
         rng = np.random.default_rng([job.seed, i, attempt])
         _, belief_views, candidates = prepare_pushes(station, grid, rng, job.views_before,

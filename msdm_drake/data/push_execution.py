@@ -27,7 +27,7 @@ every ``sleep.check_interval``). ``max_wall_s`` caps the wall-clock time; a simu
 short returns ``completed = False``.
 
 **Afterwards** the final state of the station diagram is copied back into the station's
-context, so ``station.observe`` renders the new configuration. The station keeps every
+context, so ``station.renderer.observe`` renders the new configuration. The station keeps every
 object, also those that left; the outcome's :attr:`PushOutcome.scene` holds the objects that
 stayed, and :attr:`PushOutcome.lost` every other one, with its index, class, where it went
 and why (never silently dropped). An object is *lost* when, in this order, its origin is more

@@ -197,7 +197,7 @@ def record_frames(scene: str, frames: int) -> Recording:
     station = ShelfStation(load_scene(path))
     views = station.views
     chosen = np.unique(np.linspace(0, len(views) - 1, frames).round().astype(int))
-    return Recording([station.observe(int(k)) for k in chosen], views, path.stem)
+    return Recording([station.renderer.observe(int(k)) for k in chosen], views, path.stem)
 
 
 def view_poses(views: CandidateViews, count: int, seed: int) -> list[np.ndarray]:

@@ -21,7 +21,7 @@ def visible_pixels(scene: Scene, station: ShelfStation | None = None) -> np.ndar
         station = ShelfStation(scene, label_mode="object")
     else:
         station.set_scene(scene)
-    return station.object_visible_pixels().sum(axis=0)
+    return station.renderer.object_visible_pixels().sum(axis=0)
 
 
 def check_scene_file(path: str | Path, voxel_size: float = 0.01) -> dict:

@@ -35,8 +35,10 @@ the input disconnected the controllers are disarmed and the arm holds still (no 
 - ``ur5.state``: ``[q, v]`` of the six arm joints, rad and rad/s.
 - ``ur5.desired_state``: ``[q_d, v_d]``, same layout.
 
-:meth:`ShelfStation.observe` is the batch path: it sets the arm configuration kinematically
-in one reused context and renders, without simulating.
+``ShelfStation.renderer`` (:class:`~msdm_drake.scene.kinematic_renderer.KinematicRenderer`)
+is the batch path: it sets the arm configuration kinematically in the station's one reused
+context and renders, without simulating. ``MakeShelfStation`` (in
+:mod:`~msdm_drake.systems.episode_diagram`) gives the station's Diagram alone.
 """
 
 # No "from __future__ import annotations": yaml_load_typed needs evaluated field types.
@@ -44,7 +46,6 @@ in one reused context and renders, without simulating.
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
 
 import numpy as np
 from pydrake.common.value import AbstractValue
@@ -59,7 +60,6 @@ from msdm_drake.lifetime import release_diagram, weak_callback
 from msdm_drake.scene.camera import (
     WristCameraConfig,
     add_renderer,
-    clean_labels,
     make_wrist_sensor,
     set_body_label,
 )
@@ -69,13 +69,13 @@ from msdm_drake.scene.contact import (
     compliant_scene_graph_config,
     sap_plant_config,
 )
+from msdm_drake.scene.kinematic_renderer import KinematicRenderer
 from msdm_drake.scene.objects import (
     add_scene_objects,
     object_poses_in_shelf,
     set_default_object_poses,
     set_object_poses,
 )
-from msdm_drake.scene.observation import Observation
 from msdm_drake.scene.robot import X_TOOL0_CAMERA, add_ur5_with_gripper
 from msdm_drake.scene.scene_file import Scene
 from msdm_drake.scene.shelf import ShelfPlacement, add_shelf
@@ -187,8 +187,9 @@ class FramePoseSystem(LeafSystem):
 class ShelfStation:
     """The shelf, the UR5 with its wrist camera and a scene's objects (module docstring).
 
-    ``diagram`` is the Drake Diagram (rebuilt by :meth:`set_scene`); the station keeps one
-    context of it for :meth:`observe` and friends. To use the diagram inside a larger one,
+    ``diagram`` is the Drake Diagram (rebuilt by :meth:`set_scene`; the scene and the arm's
+    home are its plant's defaults); the station keeps one context of it, ``context``, for
+    kinematic changes and its ``renderer``. To use the diagram inside a larger one,
     add ``station.diagram`` to that builder and work with that diagram's context.
     """
 
@@ -212,6 +213,7 @@ class ShelfStation:
         self.X_WS = self.config.placement.X_WS
         self.K = self.config.camera.K()
         self._views: CandidateViews | None = None
+        self.renderer = KinematicRenderer(self)
         self.set_scene(scene)
 
     # -- building ------------------------------------------------------------------------
@@ -274,7 +276,7 @@ class ShelfStation:
         self.plant, self.scene_graph, self.handles = plant, scene_graph, handles
         self.scene = scene
         self.object_bodies = bodies
-        self._label_to_class = np.array([0] + [self.catalog.by_name(o.class_name).id
+        self.label_to_class = np.array([0] + [self.catalog.by_name(o.class_name).id
                                                for o in scene.objects], dtype=np.int16)
         self.context = self.diagram.CreateDefaultContext()
         self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
@@ -314,56 +316,6 @@ class ShelfStation:
     def camera_pose(self) -> RigidTransform:
         """Current camera pose X_WC (a copy, not a view of the context's cache)."""
         return RigidTransform(self.diagram.GetOutputPort("X_WC").Eval(self.context))
-
-    # -- observing -----------------------------------------------------------------------
-
-    def _arm_at(self, view: int | np.ndarray) -> int:
-        """Moves the arm to a view index or a configuration; returns the view index or -1."""
-        if isinstance(view, (int, np.integer)):
-            if not 0 <= view < len(self.views):
-                raise MsdmError(f"view {view}: there are {len(self.views)} candidate views")
-            self.set_arm_positions(self.views.q[view])
-            return int(view)
-        self.set_arm_positions(view)
-        return -1
-
-    def _labels(self) -> np.ndarray:
-        image = self.diagram.GetOutputPort("label_image").Eval(self.context)
-        return clean_labels(image.data[:, :, 0])
-
-    def render_labels(self, view: int | np.ndarray) -> np.ndarray:
-        """(H, W) int16 label image from a view index or arm q (rad) in the station's label
-        mode, Drake's reserved values mapped to 0. Leaves the arm there."""
-        self._arm_at(view)
-        return self._labels()
-
-    def observe(self, view: int | np.ndarray) -> Observation:
-        """Renders depth and class labels from a candidate view index or an arm q (rad).
-
-        Sets the arm kinematically (objects stay where they are) and leaves it there.
-        ``label`` holds class ids in either label mode.
-        """
-        index = self._arm_at(view)
-        depth = self.diagram.GetOutputPort("depth_image").Eval(self.context).data[:, :, 0]
-        label = self._labels()
-        if self.label_mode == "object":
-            label = self._label_to_class[label]
-        return Observation(depth=np.array(depth, dtype=np.float32), label=label, K=self.K.copy(),
-                           X_WC=self.camera_pose(), X_WS=self.X_WS, view=index)
-
-    def object_visible_pixels(self, views: Sequence[int] | None = None) -> np.ndarray:
-        """[len(views), num objects] int counts of pixels showing each object per view.
-
-        Needs ``label_mode="object"`` (class ids are shared by same-class objects). ``views``
-        defaults to every candidate view. Leaves the arm at the last view.
-        """
-        if self.label_mode != "object":
-            raise MsdmError("object_visible_pixels needs a station with label_mode='object'")
-        views = range(len(self.views)) if views is None else views
-        n = len(self.scene.objects)
-        counts = [np.bincount(self.render_labels(int(k)).ravel(), minlength=n + 1)[1:]
-                  for k in views]
-        return np.array(counts, dtype=np.int64).reshape(-1, n)
 
 
 def load_station_config(path: str | Path) -> StationConfig:
