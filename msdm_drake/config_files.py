@@ -166,3 +166,31 @@ def _show(value) -> str:
     except ValueError:  # an integer with more digits than Python converts
         text = "(too many digits)"
     return f"{type(value).__name__} {text if len(text) <= 40 else text[:37] + '...'}"
+
+
+class PicklesDrakeConfigs:
+    """Mixin for a config dataclass with fields of Drake's own config types
+    (``MultibodyPlantConfig``, ``SimulatorConfig``, ...), which do not pickle: those fields
+    travel as their YAML (``yaml_dump_typed``), so that the config reaches worker processes."""
+
+    def _drake_fields(self) -> dict:
+        hints = typing.get_type_hints(type(self))
+        return {f.name: hints[f.name] for f in dataclasses.fields(self)
+                if hasattr(hints[f.name], "__fields__")
+                and not dataclasses.is_dataclass(hints[f.name])}
+
+    def __getstate__(self) -> dict:
+        from pydrake.common.yaml import yaml_dump_typed
+
+        state = dict(self.__dict__)
+        for name in self._drake_fields():
+            state[name] = yaml_dump_typed(state[name])
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        from pydrake.common.yaml import yaml_load_typed
+
+        state = dict(state)
+        self.__dict__.update(state)
+        for name, schema in self._drake_fields().items():
+            self.__dict__[name] = yaml_load_typed(schema=schema, data=state[name])

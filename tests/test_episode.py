@@ -483,7 +483,7 @@ def test_push_blocked_in_the_shelf_is_a_push_step_with_its_aborted_belief(push_a
 def test_meshcat_shows_the_station_the_belief_and_the_status_line():
     meshcat = localhost_meshcat()
     config = _config()
-    config.realtime_rate = 0.0
+    config.simulator.target_realtime_rate = 0.0
     record = _run(SCENE, "random", 1, 0, config, meshcat=meshcat)
     assert record["final"]["steps"] == 1
     assert meshcat.HasPath("/drake/visualizer") and meshcat.HasPath("/belief")

@@ -323,7 +323,7 @@ def test_binary_junk_evaluate_configs(tmp_path, tally, junk):
 
 EPISODE_FIELDS = {
     ("voxel_size",): float, ("completion_weights",): str,
-    ("realtime_rate",): float, ("max_sim_time",): float, ("max_wall_time",): float,
+    ("max_sim_time",): float, ("max_wall_time",): float,
     ("planner", "period"): float, ("planner", "kinematic_view_duration"): float,
     ("planner", "motion", "speed_factor"): float,
     ("planner", "motion", "acceleration_limit"): float, ("policy", "gamma"): float,
@@ -333,7 +333,7 @@ EPISODE_FIELDS = {
 }
 EPISODE_RANGES = st.sampled_from([
     (("voxel_size",), 0.0), (("voxel_size",), 0.013), (("voxel_size",), 5.0),
-    (("realtime_rate",), -1.0), (("max_sim_time",), 0.0),
+    (("simulator", "target_realtime_rate"), -1.0), (("max_sim_time",), 0.0),
     (("planner", "period"), 0.0), (("planner", "settle_timeout"), -2.0),
     (("planner", "motion", "speed_factor"), 1.5),
     (("planner", "motion", "acceleration_limit"), 0.0), (("sleep", "wake_distance"), 0.0),
@@ -360,7 +360,7 @@ BAD_EPISODES = st.one_of(
     _truncated({"default": {"voxel_size": 0.02, "planner": {"period": 0.05}}}),
 )
 _EPISODE_KEYS = {
-    (): {"voxel_size", "completion_weights", "push_weights", "realtime_rate", "max_sim_time",
+    (): {"voxel_size", "completion_weights", "push_weights", "simulator", "max_sim_time",
          "max_wall_time", "planner", "policy", "station", "sleep"},
     ("planner",): {"period", "kinematic_view_duration", "motion",
                    "settle_position_tolerance", "settle_velocity_tolerance", "settle_timeout",

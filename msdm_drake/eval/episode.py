@@ -43,6 +43,7 @@ from a saved file.
 
 from __future__ import annotations
 
+import copy
 import time
 from collections.abc import Callable
 from importlib.resources import files
@@ -50,7 +51,7 @@ from pathlib import Path
 
 import numpy as np
 from pydrake.math import RollPitchYaw
-from pydrake.systems.analysis import Simulator
+from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 from pydrake.systems.framework import EventStatus
 
 from msdm_drake.errors import MsdmError
@@ -266,7 +267,8 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
         budget: actions (views and pushes).
         seed: the episode's seed (``policy.reset(seed)``).
         config: the scenario (defaults: :class:`EpisodeConfig`).
-        meshcat: show the episode there (real-time rate ``config.realtime_rate``).
+        meshcat: show the episode there (at ``config.simulator``'s real-time rate; without
+            Meshcat the episode runs as fast as it can).
         save_belief: write the final belief and ground truth to this ``.npz`` file
             (``occ_alpha``, ``occ_beta``, ``sem_alpha``, ``gt_occ``, ``gt_sem``).
         save_scene_to: write the scene as the episode left it (``msdm-scene/1``: the objects
@@ -302,8 +304,10 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     episode = build_episode_diagram(scene, policy, config, int(budget), meshcat, completion,
                                     kinematic_views=kinematic_views, print_status=print_status)
     simulator = Simulator(episode.diagram)  # The default context is the scene at time 0.
-    if meshcat is not None:
-        simulator.set_target_realtime_rate(config.realtime_rate)
+    settings = copy.copy(config.simulator)
+    if meshcat is None:
+        settings.target_realtime_rate = 0.0
+    ApplySimulatorConfig(settings, simulator)
     context = simulator.get_mutable_context()
     planner_context = episode.planner.GetMyContextFromRoot(context)
     belief_context = episode.belief_system.GetMyContextFromRoot(context)

@@ -9,7 +9,8 @@ default: &default
   voxel_size: 0.01                        # m (1 cm: 80 x 40 x 40 voxels)
   completion_weights: models/completion.pt  # v_o (rmc, msm, msdm, vpp)
   push_weights: models/push.pt            # v_a (msdm, vpp)
-  realtime_rate: 1.0                      # with Meshcat; 0 = as fast as possible
+  simulator:                              # Drake's SimulatorConfig
+    target_realtime_rate: 1.0             # with Meshcat (without, as fast as possible)
   max_sim_time: 600.0                     # s; an episode still running is stopped with an error
   max_wall_time: 3600.0                   # s; likewise
   planner:

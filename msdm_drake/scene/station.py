@@ -55,6 +55,7 @@ from pydrake.multibody.plant import MultibodyPlantConfig
 from pydrake.multibody.tree import PdControllerGains
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 
+from msdm_drake.config_files import PicklesDrakeConfigs
 from msdm_drake.errors import MsdmError
 from msdm_drake.lifetime import release_diagram, weak_callback
 from msdm_drake.scene.camera import (
@@ -85,7 +86,7 @@ LABEL_MODES = ("class", "object")
 
 
 @dataclass
-class StationConfig:
+class StationConfig(PicklesDrakeConfigs):
     """Everything a :class:`ShelfStation` is built from (load with ``yaml_load_typed``).
 
     Attributes:
@@ -113,25 +114,6 @@ class StationConfig:
     arm_kp: list[float] = field(default_factory=lambda: [2000.0, 2000.0, 1000.0, 200.0,
                                                          200.0, 100.0])
     arm_kd: list[float] = field(default_factory=lambda: [150.0, 150.0, 80.0, 10.0, 10.0, 5.0])
-
-    # Drake's config types do not pickle; worker processes get them as their YAML.
-    _DRAKE_FIELDS = {"plant": MultibodyPlantConfig, "scene_graph": SceneGraphConfig}
-
-    def __getstate__(self) -> dict:
-        from pydrake.common.yaml import yaml_dump_typed
-
-        state = dict(self.__dict__)
-        for name in self._DRAKE_FIELDS:
-            state[name] = yaml_dump_typed(state[name])
-        return state
-
-    def __setstate__(self, state: dict) -> None:
-        from pydrake.common.yaml import yaml_load_typed
-
-        state = dict(state)
-        for name, schema in self._DRAKE_FIELDS.items():
-            state[name] = yaml_load_typed(schema=schema, data=state[name])
-        self.__dict__.update(state)
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the step, the contact parameters and the arm gains

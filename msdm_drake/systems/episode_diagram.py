@@ -52,9 +52,10 @@ from pathlib import Path
 import yaml
 from pydrake.common.value import AbstractValue
 from pydrake.geometry import Meshcat
+from pydrake.systems.analysis import SimulatorConfig
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, EventStatus, LeafSystem
 
-from msdm_drake.config_files import load_config
+from msdm_drake.config_files import PicklesDrakeConfigs, load_config
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.lifetime import weak_callback
@@ -76,7 +77,7 @@ from msdm_drake.systems.planner_system import (
 
 
 @dataclass
-class EpisodeConfig:
+class EpisodeConfig(PicklesDrakeConfigs):
     """One episode's scenario (load with :func:`load_episode_config`).
 
     Attributes:
@@ -85,8 +86,9 @@ class EpisodeConfig:
             a relative path is looked up in the working directory, then among the package's
             data (``models/`` holds the shipped weights).
         push_weights: v_a weights file (for ``msdm`` and ``vpp``), looked up likewise.
-        realtime_rate: target real-time rate of the simulation when Meshcat is on (0: as
-            fast as possible).
+        simulator: Drake's ``SimulatorConfig`` of the episode's ``Simulator``; its
+            ``target_realtime_rate`` (default 1: real time) applies when Meshcat is on, else
+            the episode runs as fast as it can.
         max_sim_time: an episode still running at this simulated time is stopped with an
             error, seconds.
         max_wall_time: likewise for wall-clock time, seconds.
@@ -100,7 +102,8 @@ class EpisodeConfig:
     voxel_size: float = 0.01
     completion_weights: str = "models/completion.pt"
     push_weights: str = "models/push.pt"
-    realtime_rate: float = 1.0
+    simulator: SimulatorConfig = field(
+        default_factory=lambda: SimulatorConfig(target_realtime_rate=1.0))
     max_sim_time: float = 600.0
     max_wall_time: float = 3600.0
     planner: PlannerConfig = field(default_factory=PlannerConfig)
@@ -115,9 +118,10 @@ class EpisodeConfig:
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the values fit together."""
         VoxelGrid(self.voxel_size)  # Raises for a size that does not divide the workspace.
-        if not (self.max_sim_time > 0 and self.max_wall_time > 0 and self.realtime_rate >= 0):
+        if not (self.max_sim_time > 0 and self.max_wall_time > 0
+                and self.simulator.target_realtime_rate >= 0):
             raise MsdmError("episode config: max_sim_time and max_wall_time must be > 0 and "
-                            "realtime_rate >= 0")
+                            "simulator.target_realtime_rate >= 0")
         self.station.validate()
         self.planner.validate()
         self.policy.validate()
