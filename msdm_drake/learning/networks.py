@@ -98,8 +98,18 @@ class NetOutput(NamedTuple):
     sem_logits: Tensor | None
 
 
+class NetConfigDict:
+    """``to_dict`` of a network config dataclass with a ``shape`` tuple: plain JSON values, as
+    a weights file's config stores them."""
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["shape"] = list(self.shape)
+        return d
+
+
 @dataclass(frozen=True)
-class CompletionNetConfig:
+class CompletionNetConfig(NetConfigDict):
     """Architecture of v_o; channel counts follow from the grid.
 
     Attributes:
@@ -132,11 +142,6 @@ class CompletionNetConfig:
     @property
     def out_channels(self) -> int:
         return (2 if self.evidential else 1) * self.shape[2] + self.num_classes
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["shape"] = list(self.shape)
-        return d
 
     @staticmethod
     def from_dict(d: dict) -> CompletionNetConfig:

@@ -50,7 +50,7 @@ Size: the planner scores K = 10 candidate pushes per decision in one batch. With
 from __future__ import annotations
 
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import torch
@@ -59,6 +59,7 @@ from torch import Tensor
 
 from msdm_drake.learning.networks import (
     BeliefTensors,
+    NetConfigDict,
     UNet2d,
     encode_belief,
     residual_concentration,
@@ -109,7 +110,7 @@ class PushNetOutput(NamedTuple):
 
 
 @dataclass(frozen=True)
-class PushNetConfig:
+class PushNetConfig(NetConfigDict):
     """Architecture of v_a; channel counts follow from the grid.
 
     Attributes:
@@ -141,11 +142,6 @@ class PushNetConfig:
     @property
     def out_channels(self) -> int:
         return 4 * self.shape[2] + _SEMANTIC_CHANNELS
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["shape"] = list(self.shape)
-        return d
 
     @staticmethod
     def from_dict(d: dict) -> PushNetConfig:
