@@ -183,7 +183,7 @@ def test_start_against_the_wall_is_in_collision(planner):
 
 def test_sampled_candidates_are_planned(planner):
     belief = box_scene_belief(GRID, [-0.05, 0.1, 0.0], [0.05, 0.2, 0.12])
-    candidates = sample_pushes(belief, PushSamplerConfig(k=3), 0)
+    candidates = sample_pushes(belief, PushSamplerConfig(), 0, k=3)
     planned = planner.plan_candidates(candidates, Q_HOME)
     assert len(planned) >= 2
     for c in candidates:

@@ -11,6 +11,7 @@ from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.push_sampler import (
+    DEFAULT_PUSH_CANDIDATES,
     R_SF_PUSH,
     PushCandidate,
     PushSamplerConfig,
@@ -40,12 +41,11 @@ def belief(grid):
 
 def test_config_loads_typed_from_yaml():
     config = yaml_load_typed(schema=PushSamplerConfig, data="""
-k: 4
 max_length: 0.12
 push_height: 0.06
 frontier_radius: 0.05
 """)
-    assert (config.k, config.max_length, config.push_height) == (4, 0.12, 0.06)
+    assert (config.max_length, config.push_height) == (0.12, 0.06)
     assert config.min_length == 0.05
     config.validate()
 
@@ -64,7 +64,7 @@ def test_invalid_config_is_an_error(belief, change, message):
 def test_candidates_on_a_box_belief(grid, belief):
     config = PushSamplerConfig()
     candidates = sample_pushes(belief, config, seed=3)
-    assert len(candidates) == config.k
+    assert len(candidates) == DEFAULT_PUSH_CANDIDATES
     p = belief.p_occupied()
     layers = band_layers(grid, config)
     xs, ys, _ = grid.axis_centres()
@@ -98,8 +98,8 @@ def test_candidates_on_a_box_belief(grid, belief):
 
 def test_min_push_angle_keeps_only_oblique_pushes(grid):
     thin = box_scene_belief(grid, BOX_MIN, [0.05, 0.14, 0.12])  # deep targets in reach
-    every = sample_pushes(thin, PushSamplerConfig(k=30), seed=3)
-    oblique = sample_pushes(thin, PushSamplerConfig(k=30, min_push_angle_deg=45.0), seed=3)
+    every = sample_pushes(thin, PushSamplerConfig(), seed=3, k=30)
+    oblique = sample_pushes(thin, PushSamplerConfig(min_push_angle_deg=45.0), seed=3, k=30)
     def angle(c):  # between the push direction and +y_S, degrees
         return np.degrees(np.arccos(np.clip(c.direction[1], -1.0, 1.0)))
 
@@ -108,9 +108,9 @@ def test_min_push_angle_keeps_only_oblique_pushes(grid):
 
 
 def test_same_seed_same_candidates(belief):
-    config = PushSamplerConfig(k=5)
-    a, b = sample_pushes(belief, config, 7), sample_pushes(belief, config, 7)
-    c = sample_pushes(belief, config, np.random.default_rng(8))
+    config = PushSamplerConfig()
+    a, b = sample_pushes(belief, config, 7, k=5), sample_pushes(belief, config, 7, k=5)
+    c = sample_pushes(belief, config, np.random.default_rng(8), k=5)
     assert [x.start_S.tolist() + x.end_S.tolist() for x in a] == \
         [x.start_S.tolist() + x.end_S.tolist() for x in b]
     assert [x.end_S.tolist() for x in a] != [x.end_S.tolist() for x in c]

@@ -65,7 +65,12 @@ from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
 from msdm_drake.mapping.naive_update import NaiveWeights, apply_evidence, observation_evidence
 from msdm_drake.planning.push_motion import PushPlanner
-from msdm_drake.planning.push_sampler import PushCandidate, PushSamplerConfig, sample_pushes
+from msdm_drake.planning.push_sampler import (
+    DEFAULT_PUSH_CANDIDATES,
+    PushCandidate,
+    PushSamplerConfig,
+    sample_pushes,
+)
 from msdm_drake.scene.scene_file import scene_to_dict
 from msdm_drake.scene.settle import sample_settled_scene
 from msdm_drake.scene.station import ShelfStation, StationConfig
@@ -138,8 +143,9 @@ def belief_from_evidence(grid: VoxelGrid, evidence, weights: NaiveWeights | None
 
 def prepare_pushes(station: ShelfStation, grid: VoxelGrid, rng: np.random.Generator,
                    views_before: int, sampler: PushSamplerConfig,
-                   evidence: list | None = None):
-    """Belief from ``views_before`` random views, arm at the last one, and push candidates.
+                   evidence: list | None = None, k: int = DEFAULT_PUSH_CANDIDATES):
+    """Belief from ``views_before`` random views, arm at the last one, and ``k`` push
+    candidates.
 
     ``evidence``: every view's evidence when already computed (else the drawn views are
     observed now). Returns ``(belief, belief_views, candidates)``; the candidates are not
@@ -154,7 +160,7 @@ def prepare_pushes(station: ShelfStation, grid: VoxelGrid, rng: np.random.Genera
         used = [evidence[k] for k in chosen]
     belief = belief_from_evidence(grid, used)
     station.set_arm_positions(views.q[chosen[-1]])
-    return belief, chosen, sample_pushes(belief, sampler, rng)
+    return belief, chosen, sample_pushes(belief, sampler, rng, k)
 
 
 def candidate_record(c: PushCandidate) -> dict:
@@ -293,7 +299,8 @@ def generation_record(job: PushGenerationJob) -> dict:
     return {"seed": job.seed, "retry_seed_stride": RETRY_SEED_STRIDE,
             "kinds": list(DEFAULT_KINDS), "views_before": job.views_before,
             "max_attempts": job.max_attempts, "objects": job.objects,
-            "time_step": StationConfig().plant.time_step, "sampler": asdict(job.sampler),
+            "time_step": StationConfig().plant.time_step,
+            "sampler": {**asdict(job.sampler), "k": DEFAULT_PUSH_CANDIDATES},
             "execution": {k: v for k, v in asdict(job.execution).items()
                           if k != "realtime_rate"}}
 
@@ -381,11 +388,10 @@ def plan_scene_pushes(scene, seed: int, k: int = 10, views_before: int = 3,
         raise MsdmError(f"push sampling: need k >= 1, views_before >= 1 and seed >= 0, got "
                         f"{k}, {views_before}, {seed}")
     sampler = sampler or PushSamplerConfig()
-    sampler = PushSamplerConfig(**{**sampler.__dict__, "k": k})
     grid = VoxelGrid(voxel_size)
     station = ShelfStation(scene)
     rng = np.random.default_rng(seed)
-    belief, views, candidates = prepare_pushes(station, grid, rng, views_before, sampler)
+    belief, views, candidates = prepare_pushes(station, grid, rng, views_before, sampler, k=k)
     q_start = station.arm_positions()
     planner = PushPlanner(make_kinematic_model(station.config.placement), grid=grid)
     planner.plan_candidates(candidates, q_start)

@@ -27,7 +27,7 @@ from msdm_drake.data.generate_pushes import (
 )
 from msdm_drake.data.push_execution import ExecutionConfig
 from msdm_drake.errors import MsdmError
-from msdm_drake.planning.push_sampler import PushSamplerConfig
+from msdm_drake.planning.push_sampler import DEFAULT_PUSH_CANDIDATES, PushSamplerConfig
 from msdm_drake.scene.sampler import SCENE_KINDS
 from msdm_drake.scene.scene_file import Scene
 from msdm_drake.scene.settle import sample_settled_scene
@@ -45,7 +45,7 @@ def pushed_generation() -> dict:
     execution settings (as ``generate_pushes.generation_record`` records them)."""
     return {"retry_seed_stride": RETRY_SEED_STRIDE, "attempts": ATTEMPTS,
             "views_before": VIEWS_BEFORE, "time_step": StationConfig().plant.time_step,
-            "sampler": asdict(PushSamplerConfig()),
+            "sampler": {**asdict(PushSamplerConfig()), "k": DEFAULT_PUSH_CANDIDATES},
             "execution": {k: v for k, v in asdict(ExecutionConfig()).items()
                           if k != "realtime_rate"}}
 

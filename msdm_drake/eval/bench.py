@@ -368,7 +368,7 @@ def _zetas(grid: VoxelGrid, belief: Belief, k: int, seed: int) -> list:
     repeated when fewer are sampled, a fixed push when none is."""
     from msdm_drake.planning.push_sampler import PushCandidate
 
-    candidates = sample_pushes(belief, PushSamplerConfig(k=k), seed) or [
+    candidates = sample_pushes(belief, PushSamplerConfig(), seed, k) or [
         PushCandidate.between([0.0, 0.05, 0.05], [0.0, 0.15, 0.05])]
     out = []
     for i in range(k):
@@ -396,7 +396,7 @@ def bench_pushes(grid: VoxelGrid, belief: Belief, planner: PushPlanner, q: np.nd
     sampling, planning, counts, planned = [], [], [], []
     for r in range(repeats + 1):  # run 0: warm-up
         started = time.perf_counter()
-        candidates = sample_pushes(belief, PushSamplerConfig(k=k), seed + r)
+        candidates = sample_pushes(belief, PushSamplerConfig(), seed + r, k)
         sampled = time.perf_counter()
         ok = planner.plan_candidates(candidates, q)
         if r:
@@ -417,7 +417,7 @@ def bench_push_execution(scene: str, grid: VoxelGrid, belief: Belief, q: np.ndar
     (``PushOutcome.wall_time``); ``max_wall_s`` is the slowest push."""
     station = ShelfStation(load_scene(locate(scene, "bench scene")))
     planner = PushPlanner(make_kinematic_model(), grid=grid)
-    planned = planner.plan_candidates(sample_pushes(belief, PushSamplerConfig(k=k), seed), q)
+    planned = planner.plan_candidates(sample_pushes(belief, PushSamplerConfig(), seed, k), q)
     ranked = rank_pushes(belief, planned)[:count]
     start = station.context.Clone()
     runs = []

@@ -139,7 +139,8 @@ class PushBranch:
 
     def sample(self, belief: Belief, seed: int, info: DecisionInfo) -> list[PushCandidate]:
         started = time.perf_counter()
-        candidates = sample_pushes(belief, self.sampler, seed) if self.sampler.k > 0 else []
+        k = self.config.k_pushes
+        candidates = sample_pushes(belief, self.sampler, seed, k) if k > 0 else []
         limit = self.config.push_rules.max_moved_objects
         if limit and candidates:
             sampled = len(candidates)

@@ -43,7 +43,7 @@ from __future__ import annotations
 import copy
 import time
 from collections import OrderedDict
-from dataclasses import astuple, dataclass, field, replace
+from dataclasses import astuple, dataclass, field
 
 import numpy as np
 import torch
@@ -132,8 +132,8 @@ class PolicyResources:
 
     @property
     def sampler(self) -> PushSamplerConfig:
-        """The push sampler config: ``config.push_sampler`` with ``k = config.k_pushes``."""
-        return replace(self.config.push_sampler, k=self.config.k_pushes)
+        """The push sampler config (``config.push_sampler``; K is ``config.k_pushes``)."""
+        return self.config.push_sampler
 
     def validate(self, agent: str) -> None:
         """Raise :class:`MsdmError` unless the resources fit each other and ``agent``."""

@@ -83,7 +83,6 @@ class PolicyConfig:
         gamma: the discount γ of equation (4): a view is taken when
             ``gamma * IG(v_t*, v_t+1*) > IG(v_θ* | predicted belief)`` (paper: 1.1).
         k_pushes: K, the number of push candidates sampled per decision (paper Sec. II-G).
-            It replaces ``push_sampler.k``.
         stop_completion: an episode stops once the belief's completion (share of confident
             voxels) reaches this (paper: 95 %); see :func:`~msdm_drake.planning.policies.
             stop_reason`.
@@ -102,7 +101,7 @@ class PolicyConfig:
             fraction of the largest best view gain of the episode so far.
         vpp_max_consecutive_pushes: pushes the vpp agent makes in a row before it must
             look again.
-        push_sampler: push sampling parameters (paper Sec. II-F); ``k`` is ignored.
+        push_sampler: push sampling parameters (paper Sec. II-F).
         push_reset: what the map keeps of v_a's prediction in the region an executed push
             disturbed (:mod:`~msdm_drake.planning.push_reset`; default: nothing of the
             whole map).

@@ -466,11 +466,11 @@ def benchmark_push_planning(k: int = 10, repeats: int = 3, seed: int = 0) -> dic
     planner = PushPlanner(make_kinematic_model(ShelfPlacement()), grid=grid)
     setup = time.perf_counter() - started
     belief = box_scene_belief(grid, [-0.05, 0.1, 0.0], [0.05, 0.2, 0.12])
-    config = PushSamplerConfig(k=k)
+    config = PushSamplerConfig()
     sampling, totals, motion, swept, counts, planned = [], [], [], [], [], []
     for r in range(repeats):
         started = time.perf_counter()
-        candidates = sample_pushes(belief, config, seed + r)
+        candidates = sample_pushes(belief, config, seed + r, k)
         sampling.append(time.perf_counter() - started)
         ok = planner.plan_candidates(candidates, Q_HOME)
         totals.append(time.perf_counter() - started)

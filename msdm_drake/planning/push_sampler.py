@@ -71,12 +71,18 @@ _log = logging.getLogger(__name__)
 R_SF_PUSH = RotationMatrix(np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]]))
 
 
+#: Push candidates a sampling call draws unless told otherwise (the agents: ``k_pushes``).
+DEFAULT_PUSH_CANDIDATES = 10
+
+
 @dataclass
 class PushSamplerConfig:
     """Push sampling parameters (metres, in S unless stated).
 
+    How many candidates are sampled is the caller's (``sample_pushes``' ``k``; the agents'
+    ``policy.k_pushes``).
+
     Attributes:
-        k: number of candidates wanted.
         min_length: shortest push, metres (paper: 50 mm).
         max_length: longest push, metres (paper: 150 mm).
         push_height: fingertip height above the board top (z_S) during the push, metres.
@@ -103,7 +109,6 @@ class PushSamplerConfig:
             the start and end of a push, metres.
     """
 
-    k: int = 10
     min_length: float = 0.05
     max_length: float = 0.15
     push_height: float = 0.05
@@ -319,9 +324,9 @@ def _length_in_area(start: np.ndarray, direction: np.ndarray, lower, upper) -> f
     return float(t)
 
 
-def sample_pushes(belief: Belief, config: PushSamplerConfig,
-                  seed: int | np.random.Generator) -> list[PushCandidate]:
-    """Up to ``config.k`` push candidates from ``belief`` (see the module docstring).
+def sample_pushes(belief: Belief, config: PushSamplerConfig, seed: int | np.random.Generator,
+                  k: int = DEFAULT_PUSH_CANDIDATES) -> list[PushCandidate]:
+    """Up to ``k`` push candidates from ``belief`` (see the module docstring).
 
     Returns an empty list, and logs why at INFO level, when no frontier point yields a
     candidate. The same seed gives the same candidates.
@@ -346,7 +351,7 @@ def sample_pushes(belief: Belief, config: PushSamplerConfig,
                 "too short after clipping to the shelf": 0}
     candidates = []
     for n in rng.permutation(len(fi)):
-        if len(candidates) == config.k:
+        if len(candidates) == k:
             break
         start = np.array([xs[fi[n]], ys[fj[n]], config.push_height])
         if np.any(blocked[tuple(gripper_footprint(grid, (fi[n], fj[n]), start[2]).T)]):
