@@ -9,7 +9,7 @@ import torch
 import torch.nn.functional as F
 from column_views import column_views
 from pydrake.common.yaml import yaml_load_typed
-from tiny_datasets import write_dataset
+from tiny_datasets import dataset_fixture, epoch_pairs
 
 from msdm_drake.config_files import load_config
 from msdm_drake.errors import MsdmError
@@ -52,11 +52,8 @@ def _scene(rng):
                 views=np.arange(NUM_VIEWS))
 
 
-@pytest.fixture(scope="module")
-def dataset(tmp_path_factory):
-    rng = np.random.default_rng(0)
-    return write_dataset(tmp_path_factory.mktemp("maps"), "scene", lambda: _scene(rng),
-                         write_map_shard, write_manifest, GRID, NUM_VIEWS)
+dataset = dataset_fixture("scene", _scene, write_map_shard, write_manifest, GRID, NUM_VIEWS,
+                          seed=0)
 
 
 def _config(dataset, out, **kw):
@@ -100,20 +97,16 @@ def test_sequences_are_seeded_without_replacement_and_mirrored(dataset):
     assert len(rows) == item.hits.shape[0]
     mirrored = MapDataset(dataset, max_views=10, seed=3, augment=True)
     flips = 0
-    for epoch in range(4):
-        plain.set_epoch(epoch)
-        mirrored.set_epoch(epoch)
-        for i in range(len(plain)):
-            a, b = plain[i], mirrored[i]
-            if torch.equal(a.gt_occ, b.gt_occ):
-                torch.testing.assert_close(a.hits, b.hits)
-                continue
-            flips += 1
-            torch.testing.assert_close(b.gt_occ, a.gt_occ.flip(0))
-            torch.testing.assert_close(b.gt_sem, a.gt_sem.flip(0))
-            torch.testing.assert_close(b.hits, a.hits.flip(1))
-            torch.testing.assert_close(b.free, a.free.flip(1))
-            torch.testing.assert_close(b.sem, a.sem.flip(1))
+    for a, b in epoch_pairs(plain, mirrored, 4):
+        if torch.equal(a.gt_occ, b.gt_occ):
+            torch.testing.assert_close(a.hits, b.hits)
+            continue
+        flips += 1
+        torch.testing.assert_close(b.gt_occ, a.gt_occ.flip(0))
+        torch.testing.assert_close(b.gt_sem, a.gt_sem.flip(0))
+        torch.testing.assert_close(b.hits, a.hits.flip(1))
+        torch.testing.assert_close(b.free, a.free.flip(1))
+        torch.testing.assert_close(b.sem, a.sem.flip(1))
     assert flips > 0
     batch = collate_sequences([plain[0], plain[1]])
     assert batch.valid.sum(1).tolist() == [plain[0].hits.shape[0], plain[1].hits.shape[0]]

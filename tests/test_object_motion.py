@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import torch
 from column_views import column_views
-from tiny_datasets import write_dataset
+from tiny_datasets import dataset_fixture
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.object_motion import motion_field, push_motion_field
@@ -118,11 +118,8 @@ def _sample(rng):
     return arrays, record
 
 
-@pytest.fixture(scope="module")
-def dataset(tmp_path_factory):
-    rng = np.random.default_rng(1)
-    return write_dataset(tmp_path_factory.mktemp("motion_pushes"), "push", lambda: _sample(rng),
-                         write_push_shard, write_push_manifest, GRID, NUM_VIEWS)
+dataset = dataset_fixture("push", _sample, write_push_shard, write_push_manifest, GRID,
+                          NUM_VIEWS, seed=1)
 
 
 def test_the_dataset_serves_the_motion_field_mirrored_with_the_push(dataset):

@@ -8,7 +8,7 @@ import pytest
 import torch
 from column_views import column_views
 from pydrake.common.yaml import yaml_load_typed
-from tiny_datasets import write_dataset
+from tiny_datasets import dataset_fixture, epoch_pairs
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning import train_push as train_push_module
@@ -64,11 +64,8 @@ def _push_sample(rng, grid=GRID):
                 end=_centre(grid, xc, y0 + shift - 1, 1), push_height=_centre(grid, 0, 0, 1)[2])
 
 
-@pytest.fixture(scope="module")
-def dataset(tmp_path_factory):
-    rng = np.random.default_rng(0)
-    return write_dataset(tmp_path_factory.mktemp("pushes"), "push", lambda: _push_sample(rng),
-                         write_push_shard, write_push_manifest, GRID, NUM_VIEWS)
+dataset = dataset_fixture("push", _push_sample, write_push_shard, write_push_manifest, GRID,
+                          NUM_VIEWS, seed=0)
 
 
 def _config(dataset, out, **kw):
@@ -211,25 +208,21 @@ def test_sequences_are_seeded_and_mirroring_negates_x(dataset):
     mirrored = PushDataset(dataset, max_views=10, seed=3, augment=True)
     nx = GRID.shape[0]
     flips = 0
-    for epoch in range(2):
-        plain.set_epoch(epoch)
-        mirrored.set_epoch(epoch)
-        for i in range(len(plain)):
-            a, b = plain[i], mirrored[i]
-            assert 1 <= a.hits.shape[0] <= NUM_VIEWS
-            if torch.equal(a.start, b.start):
-                torch.testing.assert_close(a.gt_occ_post, b.gt_occ_post)
-                continue
-            flips += 1
-            for name in ("gt_occ_pre", "gt_occ_post", "gt_sem_pre", "gt_sem_post", "swept"):
-                torch.testing.assert_close(getattr(b, name), getattr(a, name).flip(0))
-            for name in ("hits", "free", "sem"):
-                torch.testing.assert_close(getattr(b, name), getattr(a, name).flip(1))
-            torch.testing.assert_close(b.start, a.start * torch.tensor([-1.0, 1.0, 1.0]))
-            # The mirrored point lies in the mirrored voxel.
-            i_a, _ = GRID.index_of(a.end.numpy())
-            i_b, _ = GRID.index_of(b.end.numpy())
-            assert i_b[0] == nx - 1 - i_a[0] and (i_b[1:] == i_a[1:]).all()
+    for a, b in epoch_pairs(plain, mirrored, 2):
+        assert 1 <= a.hits.shape[0] <= NUM_VIEWS
+        if torch.equal(a.start, b.start):
+            torch.testing.assert_close(a.gt_occ_post, b.gt_occ_post)
+            continue
+        flips += 1
+        for name in ("gt_occ_pre", "gt_occ_post", "gt_sem_pre", "gt_sem_post", "swept"):
+            torch.testing.assert_close(getattr(b, name), getattr(a, name).flip(0))
+        for name in ("hits", "free", "sem"):
+            torch.testing.assert_close(getattr(b, name), getattr(a, name).flip(1))
+        torch.testing.assert_close(b.start, a.start * torch.tensor([-1.0, 1.0, 1.0]))
+        # The mirrored point lies in the mirrored voxel.
+        i_a, _ = GRID.index_of(a.end.numpy())
+        i_b, _ = GRID.index_of(b.end.numpy())
+        assert i_b[0] == nx - 1 - i_a[0] and (i_b[1:] == i_a[1:]).all()
     assert flips > 0
     again = PushDataset(dataset, max_views=10, seed=3)
     again.set_epoch(1)

@@ -5,6 +5,9 @@ import json
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
+import pytest
+
 from msdm_drake.mapping.belief import NUM_CLASSES
 
 
@@ -25,3 +28,26 @@ def write_dataset(root: Path, prefix: str, sample: Callable[[], object], write_s
     write_manifest(root, voxel_size=grid.voxel_size, shape=grid.shape, num_classes=NUM_CLASSES,
                    num_views=num_views, shards=names)
     return root
+
+
+def dataset_fixture(prefix: str, sample, write_shard, write_manifest, grid, num_views: int,
+                    seed: int):
+    """A module-scoped pytest fixture: the :func:`write_dataset` of ``sample(rng)`` (a
+    generator seeded with ``seed``) in a fresh folder."""
+
+    @pytest.fixture(scope="module")
+    def dataset(tmp_path_factory):
+        rng = np.random.default_rng(seed)
+        return write_dataset(tmp_path_factory.mktemp(prefix), prefix, lambda: sample(rng),
+                             write_shard, write_manifest, grid, num_views)
+
+    return dataset
+
+
+def epoch_pairs(plain, mirrored, epochs: int):
+    """``(plain[i], mirrored[i])`` for every item of every epoch, both datasets set to it."""
+    for epoch in range(epochs):
+        plain.set_epoch(epoch)
+        mirrored.set_epoch(epoch)
+        for i in range(len(plain)):
+            yield plain[i], mirrored[i]
