@@ -101,17 +101,6 @@ def check_output_folder(path: str | os.PathLike, what: str) -> Path:
     return path
 
 
-def make_folder(path: str | os.PathLike, what: str) -> Path:
-    """Makes the folder ``path`` (and its parents) for the ``what``; ``MsdmError`` if a file
-    stands in the way or it cannot be made."""
-    path = check_output_folder(path, what)
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        raise MsdmError(f"cannot make the folder for the {what}: {describe_os_error(e)}") from None
-    return path
-
-
 @contextlib.contextmanager
 def atomic_write(path: str | os.PathLike, mode: str = "w") -> Iterator[IO]:
     """Opens a temporary file beside ``path`` for writing (``mode`` ``"w"`` or ``"wb"``);
@@ -155,6 +144,5 @@ __all__ = [
     "check_output_file",
     "check_output_folder",
     "describe_os_error",
-    "make_folder",
     "write_text_atomic",
 ]

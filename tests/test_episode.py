@@ -668,3 +668,18 @@ def test_a_cloned_context_goes_on_with_identical_decisions():
     cloned = views_after(clone, 6)
     assert len(original) == 6 and cloned == original
     assert len(set(original)) == 6  # no view taken twice: the view memory went on too
+
+
+def test_set_policy_seed_starts_a_context_at_that_seed():
+    """PlannerSystem.SetPolicySeed: the context's policy memory is that of a fresh episode of
+    the seed, whatever the policy remembered when the Diagram was built."""
+    config = _config()
+    policy, _ = make_agent("random", config)
+    policy.reset(3)
+    episode = build_episode_diagram(SCENE, policy, config, 2, kinematic_views=True)
+    context = episode.diagram.CreateDefaultContext()
+    planner_context = episode.planner.GetMyMutableContextFromRoot(context)
+    episode.planner.SetPolicySeed(planner_context, 7)
+    memory = episode.planner.get_state(planner_context).memory
+    policy.reset(7)
+    assert memory == policy.memory() and memory.seed == 7

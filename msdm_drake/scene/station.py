@@ -75,7 +75,6 @@ from msdm_drake.scene.objects import (
     add_scene_objects,
     object_poses_in_shelf,
     set_default_object_poses,
-    set_object_poses,
 )
 from msdm_drake.scene.robot import X_TOOL0_CAMERA, add_ur5_with_gripper
 from msdm_drake.scene.scene_file import Scene
@@ -261,15 +260,8 @@ class ShelfStation:
         self.label_to_class = np.array([0] + [self.catalog.by_name(o.class_name).id
                                                for o in scene.objects], dtype=np.int16)
         self.context = self.diagram.CreateDefaultContext()
+        # The plant's defaults are the scene: objects at their poses, the arm at q_home, at rest.
         self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
-        self.reset()
-
-    def reset(self) -> None:
-        """Arm to ``q_home`` at rest, objects to their scene poses at rest, time to 0."""
-        self.context.SetTime(0.0)
-        self.set_arm_positions(self.handles.q_home)
-        set_object_poses(self.plant, self.plant_context, self.object_bodies, self.scene,
-                         self.X_WS)
 
     # -- state ---------------------------------------------------------------------------
 
