@@ -133,8 +133,7 @@ def test_config_from_yaml_and_stop_reason(tmp_path):
     path.write_text("gamma: 1.3\nk_pushes: 4\npush_sampler: {max_length: 0.1}\n")
     config = load_config(path, PolicyConfig)
     assert (config.gamma, config.k_pushes, config.push_sampler.max_length) == (1.3, 4, 0.1)
-    assert not hasattr(PolicyResources(GRID, VIEWS, resources().rays,
-                                       PolicyConfig(ray_stride=16, k_pushes=4)).sampler, "k")
+    assert not hasattr(PolicyConfig(k_pushes=4).push_sampler, "k")  # K is k_pushes alone
     with pytest.raises(MsdmError, match="gamma"):
         PolicyConfig(gamma=0.0).validate()
     belief = wall_belief()

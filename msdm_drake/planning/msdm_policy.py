@@ -135,7 +135,7 @@ class PushBranch:
     def __init__(self, resources: PolicyResources):
         self.resources = resources
         self.config = resources.config
-        self.sampler = resources.sampler
+        self.sampler = resources.config.push_sampler
 
     def sample(self, belief: Belief, seed: int, info: DecisionInfo) -> list[PushCandidate]:
         started = time.perf_counter()

@@ -57,7 +57,6 @@ from msdm_drake.planning.actions import DecisionInfo, PolicyMemory, PushAction, 
 from msdm_drake.planning.information_gain import ViewRays, binary_entropy
 from msdm_drake.planning.policy_config import PolicyConfig
 from msdm_drake.planning.push_motion import PushPlanner
-from msdm_drake.planning.push_sampler import PushSamplerConfig
 from msdm_drake.scene.camera import WristCameraConfig
 from msdm_drake.scene.views import CandidateViews
 
@@ -129,11 +128,6 @@ class PolicyResources:
     def plans_pushes(self) -> bool:
         """Whether pushes are motion-planned (a ``push_planner`` is given)."""
         return self.push_planner is not None
-
-    @property
-    def sampler(self) -> PushSamplerConfig:
-        """The push sampler config (``config.push_sampler``; K is ``config.k_pushes``)."""
-        return self.config.push_sampler
 
     def validate(self, agent: str) -> None:
         """Raise :class:`MsdmError` unless the resources fit each other and ``agent``."""
