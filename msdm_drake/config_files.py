@@ -22,6 +22,23 @@ _INT_LIMIT = 2**63
 MAX_SEED = 2**32 - 1
 
 
+class _DrakeYamlLoader(yaml.SafeLoader):
+    """PyYAML's safe loader that also reads the tags of Drake's variant types
+    (``focal: !FovDegrees {x: 58}``) as the plain value they tag; ``yaml_load_typed`` reads
+    the tags itself."""
+
+
+def _tagged_value(loader, _suffix, node):
+    if isinstance(node, yaml.MappingNode):
+        return loader.construct_mapping(node, deep=True)
+    if isinstance(node, yaml.SequenceNode):
+        return loader.construct_sequence(node, deep=True)
+    return loader.construct_scalar(node)
+
+
+_DrakeYamlLoader.add_multi_constructor("!", _tagged_value)
+
+
 def read_yaml_file(path, what: str):
     """``(text, parsed data)`` of a YAML file; :class:`MsdmError` naming the file (a ``what``
     file) and the problem: missing, unreadable, not YAML (with its line), a scalar PyYAML cannot
@@ -34,7 +51,7 @@ def read_yaml_file(path, what: str):
     except (OSError, UnicodeDecodeError) as e:
         raise MsdmError(f"{path}: cannot read {what} file ({e.__class__.__name__})") from None
     try:
-        return text, yaml.safe_load(text)
+        return text, yaml.load(text, Loader=_DrakeYamlLoader)  # noqa: S506 - a safe loader
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         at = f" at line {mark.line + 1}" if mark is not None else ""

@@ -35,7 +35,7 @@ def test_dot_names_the_systems_and_ports(dot_sources):
     for port in ("depth_image", "label_image", "X_WC", "action_count", "ur5.desired_state"):
         assert port in source
     assert "name=plant" not in source  # Depth 1 keeps the station closed.
-    for name in ("plant", "scene_graph", "wrist_camera"):
+    for name in ("plant", "scene_graph", "rgbd_sensor_wrist_camera"):
         assert f"name={name}" in dot_sources[2]
 
 

@@ -368,8 +368,8 @@ _EPISODE_KEYS = {
     ("policy",): {"gamma", "k_pushes", "stop_completion", "ray_stride", "device",
                   "lazy_planning", "plan_pushes", "vpp_threshold",
                   "vpp_max_consecutive_pushes", "push_sampler"},
-    ("station", "camera"): {"width", "height", "fov_x_deg", "depth_min", "depth_max",
-                            "clipping_near", "clipping_far"},
+    ("station", "camera"): {"width", "height", "z_near", "z_far", "clipping_near",
+                            "clipping_far"},
 }
 
 

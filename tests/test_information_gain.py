@@ -14,10 +14,10 @@ from msdm_drake.planning.reference_information_gain import (
     reference_information_gain,
     reference_visibility,
 )
-from msdm_drake.scene.camera import WristCameraConfig
+from msdm_drake.scene.camera import wrist_camera_config
 from msdm_drake.scene.views import look_at
 
-CAMERA = WristCameraConfig()
+CAMERA = wrist_camera_config()
 
 #: Camera poses in S: three in front of the opening, one inside the box, one above the shelf (its
 #: rays pass through the top board) and one beside it (through the side wall).

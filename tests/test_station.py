@@ -5,17 +5,18 @@ import time
 
 import numpy as np
 import pytest
-from pydrake.common.yaml import yaml_load_typed
+from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 from pydrake.geometry import RenderLabel
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
+from pydrake.systems.sensors import CameraConfig
 from scipy.ndimage import binary_dilation
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
-from msdm_drake.scene.camera import clean_labels
+from msdm_drake.scene.camera import camera_K, clean_labels
 from msdm_drake.scene.catalog import DEFAULT_CATALOG
 from msdm_drake.scene.scene_file import Scene, SceneObject
 from msdm_drake.scene.scene_geometry import check_scene_geometry
@@ -67,7 +68,7 @@ def test_observation_fields_and_frames(station):
     assert obs.depth.shape == (h, w) and obs.depth.dtype == np.float32
     assert obs.label.shape == (h, w) and obs.label.dtype == np.int16
     assert obs.view == k
-    assert np.allclose(obs.K, station.config.camera.K())
+    assert np.allclose(obs.K, camera_K(station.config.camera))
     assert obs.K[0, 0] == pytest.approx(w / 2 / np.tan(np.radians(58.0) / 2))
     X_WC = station.handles.camera.CalcPoseInWorld(station.plant_context)
     assert np.allclose(obs.X_WC.GetAsMatrix4(), X_WC.GetAsMatrix4())
@@ -213,12 +214,15 @@ def test_set_scene_rebuilds_quickly_and_poses_follow(object_station):
 def test_config_loads_from_yaml(tmp_path):
     config = yaml_load_typed(schema=StationConfig, data="""
 shelf_xyz: [0.0, 0.62, 0.01]
-camera: {width: 320, height: 240}
+camera: {width: 320, height: 240, focal: !FovDegrees {y: 45.0}}
+
 views: {y_S: [-0.3]}
 plant: {time_step: 0.001}
 """)
     assert config.placement.xyz == (0.0, 0.62, 0.01)
-    assert config.camera.width == 320 and config.camera.fov_x_deg == 58.0
+    assert config.camera.width == 320 and config.camera.focal.y == 45.0
+    assert config.camera.focal.x is None  # A new field of view: square pixels, no merged x.
+    assert config.camera.z_near == 0.07  # The wrist camera's, not CameraConfig's own default.
     assert config.views.y_S == [-0.3]
     assert config.plant.time_step == 0.001 and config.plant.discrete_contact_approximation == "sap"
     with pytest.raises(MsdmError, match="label_mode"):
@@ -229,6 +233,43 @@ plant: {time_step: 0.001}
         load_station_config(path)
     with pytest.raises(MsdmError, match="arm_kp"):
         ShelfStation(Scene(), StationConfig(arm_kp=[1.0]))
+
+
+def test_the_wrist_camera_is_a_drake_camera_config():
+    """The camera is Drake's CameraConfig added by ApplyCameraConfig: its intrinsics are the
+    sensor's, nothing publishes images, and a mounting the views do not fit is refused."""
+    station = ShelfStation(Scene(), StationConfig(camera=_camera(
+        width=320, height=240, focal=CameraConfig.FovDegrees(x=58.0))))
+    sensor = station.diagram.GetSubsystemByName("rgbd_sensor_wrist_camera")
+    assert station.renderer.observe(0).depth.shape == (240, 320)
+    np.testing.assert_allclose(station.K, camera_K(station.config.camera))
+    assert station.K[0, 2] == 159.5
+    assert station.K[0, 0] == station.K[1, 1] == pytest.approx(160 / np.tan(np.radians(29)))
+    assert not any("Publisher" in type(s).__name__ for s in station.diagram.GetSystems())
+    assert sensor.depth_image_32F_output_port() is not None
+    for changes, problem in (({"output_delay": 0.1}, "output_delay"),
+                             ({"renderer_name": "other"}, "renderer"),
+                             ({"width": -4}, "station.camera"),
+                             ({"focal": CameraConfig.FocalLength(x=500.0, y=600.0)}, "square")):
+        with pytest.raises(MsdmError, match=problem):
+            ShelfStation(Scene(), StationConfig(camera=_camera(**changes)))
+    offset = _camera()
+    offset.X_PB.translation = [0.0, 0.0, 0.01]
+    with pytest.raises(MsdmError, match="X_PB"):
+        ShelfStation(Scene(), StationConfig(camera=offset))
+    other_frame = _camera()
+    other_frame.X_PB.base_frame = "ur5::tool0"
+    with pytest.raises(MsdmError, match="base_frame"):
+        ShelfStation(Scene(), StationConfig(camera=other_frame))
+
+
+def _camera(**changes):
+    from msdm_drake.scene.camera import wrist_camera_config
+
+    camera = wrist_camera_config()
+    for name, value in changes.items():
+        setattr(camera, name, value)
+    return camera
 
 
 def test_the_station_diagram_starts_in_its_scene():
@@ -261,7 +302,10 @@ def test_a_station_config_pickles_with_its_drake_config_types():
     copy = pickle.loads(pickle.dumps(config))
     assert copy.plant.time_step == 0.003 and copy.plant.discrete_contact_approximation == "sap"
     assert copy.scene_graph.default_proximity_properties.hydroelastic_modulus == 2e7
-    assert copy.arm_kp == config.arm_kp and copy.camera == config.camera
+    assert copy.arm_kp == config.arm_kp
+    for name in ("camera", "visualization"):  # Drake's config types compare by identity.
+        assert yaml_dump_typed(getattr(copy, name)) == yaml_dump_typed(getattr(config, name))
+    assert copy.camera.X_PB.base_frame == "ur5::camera"
 
 
 def test_the_kinematic_renderer_is_the_station_seen_through_its_own_ports(station):

@@ -6,7 +6,7 @@ import warnings
 import numpy as np
 import pytest
 
-from msdm_drake.scene.camera import WristCameraConfig
+from msdm_drake.scene.camera import camera_K, wrist_camera_config
 from msdm_drake.scene.robot import ik_seeds, solve_frame_ik
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN, ShelfPlacement
 from msdm_drake.scene.views import (
@@ -77,8 +77,8 @@ def test_views_look_into_the_shelf_upright(views):
 
 
 def test_views_cover_the_interior(views):
-    camera = WristCameraConfig()
-    K = camera.K()
+    camera = wrist_camera_config()
+    K = camera_K(camera)
     axes = [np.arange(lo + 0.01, hi, 0.02) for lo, hi in zip(WORKSPACE_MIN, WORKSPACE_MAX)]
     p_S = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
     seen = np.zeros(len(p_S), dtype=int)
@@ -87,7 +87,7 @@ def test_views_cover_the_interior(views):
         p_C = p_S @ X_CS.rotation().matrix().T + X_CS.translation()
         uvw = p_C @ K.T
         u, v = uvw[:, 0] / uvw[:, 2], uvw[:, 1] / uvw[:, 2]
-        seen += ((p_C[:, 2] > camera.depth_min) & (p_C[:, 2] < camera.depth_max)
+        seen += ((p_C[:, 2] > camera.z_near) & (p_C[:, 2] < camera.z_far)
                  & (u > -0.5) & (u < camera.width - 0.5) & (v > -0.5) & (v < camera.height - 0.5))
     assert (seen >= 1).mean() > 0.97
     assert (seen >= 3).mean() > 0.95

@@ -53,11 +53,12 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 from pydrake.math import RigidTransform
+from pydrake.systems.sensors import CameraConfig
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.scene.camera import WristCameraConfig
+from msdm_drake.scene.camera import camera_K, wrist_camera_config
 
 #: Default ray stride, pixels: one ray per 8 x 8 pixel block, 80 x 60 = 4800 rays for 640 x 480.
 DEFAULT_RAY_STRIDE = 8
@@ -374,24 +375,26 @@ class ViewRays:
 
     @classmethod
     def build(cls, grid: VoxelGrid, X_SC: Sequence[RigidTransform | np.ndarray],
-              camera: WristCameraConfig = WristCameraConfig(),
+              camera: CameraConfig | None = None,
               stride: int = DEFAULT_RAY_STRIDE, device: str | torch.device = "cpu") -> ViewRays:
         """Casts and traverses the rays of every view.
 
         Args:
             grid: the voxel grid.
             X_SC: camera poses in S (RigidTransform or 4x4), Drake camera axes; index = view.
-            camera: intrinsics (``K()``), image size and depth range of the camera.
+            camera: Drake's ``CameraConfig`` (intrinsics, image size, depth range
+                ``[z_near, z_far]``); default the wrist camera.
             stride: one ray per ``stride`` x ``stride`` pixel block.
             device: torch device of the index tensors and of every evaluation.
         """
         poses = _poses(X_SC)
-        dirs_C = pixel_directions(camera.K(), camera.width, camera.height, stride)
+        camera = wrist_camera_config() if camera is None else camera
+        dirs_C = pixel_directions(camera_K(camera), camera.width, camera.height, stride)
         origin = np.concatenate([np.broadcast_to(T[:3, 3], dirs_C.shape) for T in poses])
         direction = np.concatenate([dirs_C @ T[:3, :3].T for T in poses])
         view = np.repeat(np.arange(len(poses)), len(dirs_C))
         t_start, t_end, valid = clip_rays(grid, origin, direction,
-                                          camera.depth_min, camera.depth_max)
+                                          camera.z_near, camera.z_far)
         n = int(np.prod(grid.shape))
         voxels, counts = traverse(grid, origin[valid], direction[valid],
                                   t_start[valid], t_end[valid], pad=n)

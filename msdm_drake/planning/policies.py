@@ -43,10 +43,11 @@ from __future__ import annotations
 import copy
 import time
 from collections import OrderedDict
-from dataclasses import astuple, dataclass, field
+from dataclasses import dataclass, field
 
 import numpy as np
 import torch
+from pydrake.systems.sensors import CameraConfig
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.completion_model import CompletionModel
@@ -57,7 +58,7 @@ from msdm_drake.planning.actions import DecisionInfo, PolicyMemory, PushAction, 
 from msdm_drake.planning.information_gain import ViewRays, binary_entropy
 from msdm_drake.planning.policy_config import PolicyConfig
 from msdm_drake.planning.push_motion import PushPlanner
-from msdm_drake.scene.camera import WristCameraConfig
+from msdm_drake.scene.camera import camera_K, wrist_camera_config
 from msdm_drake.scene.views import CandidateViews
 
 __all__ = ["PolicyConfig", "PolicyResources", "stop_reason", "view_rays_for", "ViewGains",
@@ -69,12 +70,16 @@ _RAYS_CACHE_SIZE = 4
 
 
 def view_rays_for(grid: VoxelGrid, views: CandidateViews, stride: int,
-                  camera: WristCameraConfig = WristCameraConfig(),
+                  camera: CameraConfig | None = None,
                   device: str = "cpu") -> ViewRays:
     """The :class:`ViewRays` of ``views`` over ``grid``, built once per process and reused
-    (keyed by voxel size, stride, camera, device and the views' poses in S)."""
+    (keyed by voxel size, stride, camera, device and the views' poses in S; ``camera``
+    default: the wrist camera)."""
+    camera = wrist_camera_config() if camera is None else camera
     poses = [views.X_SC(k).GetAsMatrix4() for k in range(len(views))]
-    key = (float(grid.voxel_size), int(stride), astuple(camera), str(device),
+    intrinsics = (camera.width, camera.height, camera_K(camera).tobytes(), camera.z_near,
+                  camera.z_far)
+    key = (float(grid.voxel_size), int(stride), intrinsics, str(device),
            np.round(np.array(poses), 9).tobytes())
     rays = _RAYS_CACHE.get(key)
     if rays is None:
@@ -114,7 +119,7 @@ class PolicyResources:
     @classmethod
     def build(cls, views: CandidateViews, grid: VoxelGrid = VoxelGrid(),
               config: PolicyConfig | None = None, *,
-              camera: WristCameraConfig = WristCameraConfig(),
+              camera: CameraConfig | None = None,
               completion_model: CompletionModel | None = None,
               push_model: PushModel | None = None,
               push_planner: PushPlanner | None = None) -> PolicyResources:

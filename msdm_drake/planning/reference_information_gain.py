@@ -21,10 +21,11 @@ from collections.abc import Sequence
 import numpy as np
 import torch
 from pydrake.math import RigidTransform
+from pydrake.systems.sensors import CameraConfig
 
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE, MIN_SEGMENT, ViewRays
-from msdm_drake.scene.camera import WristCameraConfig
+from msdm_drake.scene.camera import camera_K, wrist_camera_config
 from msdm_drake.scene.views import ViewSetConfig, view_specs
 from msdm_drake.timing import median_time
 
@@ -68,14 +69,15 @@ def _ray_voxels(grid: VoxelGrid, o: list[float], d: list[float], depth_min: floa
 
 
 def reference_visibility(grid: VoxelGrid, X_SC: RigidTransform, p_occ: np.ndarray,
-                         camera: WristCameraConfig = WristCameraConfig(),
+                         camera: CameraConfig | None = None,
                          stride: int = 8) -> dict[int, float]:
     """Flat voxel index -> visibility from one view (max over its rays), for crossed voxels.
 
     ``p_occ``: (X, Y, Z) occupancy probabilities in S. ``X_SC``: camera pose in S.
     """
     p = np.asarray(p_occ, float).ravel().tolist()
-    K = camera.K()
+    camera = wrist_camera_config() if camera is None else camera
+    K = camera_K(camera)
     fx, fy, cx, cy = K[0, 0], K[1, 1], K[0, 2], K[1, 2]
     R = X_SC.rotation().matrix().tolist()
     o = X_SC.translation().tolist()
@@ -88,7 +90,7 @@ def reference_visibility(grid: VoxelGrid, X_SC: RigidTransform, p_occ: np.ndarra
             ray_C = [(u - cx) / fx, (v - cy) / fy, 1.0]
             d = [sum(R[r][c] * ray_C[c] for c in range(3)) for r in range(3)]
             visible = 1.0
-            for k in _ray_voxels(grid, o, d, camera.depth_min, camera.depth_max):
+            for k in _ray_voxels(grid, o, d, camera.z_near, camera.z_far):
                 if visible > best.get(k, 0.0):
                     best[k] = visible
                 visible *= 1.0 - p[k]
@@ -97,7 +99,7 @@ def reference_visibility(grid: VoxelGrid, X_SC: RigidTransform, p_occ: np.ndarra
 
 def reference_information_gain(grid: VoxelGrid, views: Sequence[RigidTransform],
                                p_occ: np.ndarray,
-                               camera: WristCameraConfig = WristCameraConfig(),
+                               camera: CameraConfig | None = None,
                                stride: int = 8) -> float:
     """OIG of the set of views ``views`` (camera poses in S), nats, with non-redundant rays."""
     p = np.asarray(p_occ, float).ravel().tolist()

@@ -4,8 +4,11 @@ The diagram holds a discrete MultibodyPlant (SAP solver, hydroelastic contact wi
 geometry compliant — the contact used by ``settle``, so pushed boxes slide instead of
 rocking on single points), its SceneGraph with a headless RenderEngineVtk, the shelf (at
 ``X_WS``), the UR5 + gripper (:mod:`~msdm_drake.scene.robot`), the scene's objects and the
-wrist RgbdSensor (:mod:`~msdm_drake.scene.camera`) fixed to the gripper body at the
-``camera`` frame.
+wrist camera: Drake's ``CameraConfig`` added with ``ApplyCameraConfig``
+(:mod:`~msdm_drake.scene.camera`), an RgbdSensor at the UR5's ``camera`` frame. Its LCM bus is
+a null one (``memq://null``): no image is published and no socket opened. With a Meshcat,
+``ApplyVisualizationConfig`` adds Drake's visualizers (illustration, proximity, inertia,
+contact forces) on that bus and Meshcat.
 
 Arm control: every arm joint has a PD-controlled ``JointActuator`` (the plant's implicit PD,
 stable at any gain with SAP), driven by the ``ur5.desired_state`` input ``[q_d, v_d]``, and
@@ -26,8 +29,8 @@ the input disconnected the controllers are disarmed and the arm holds still (no 
     - query_object
     - body_poses
 
-- ``depth_image``: ImageDepth32F, metres along z_C; ``inf`` beyond ``depth_max``, 0 nearer
-  than ``depth_min``.
+- ``depth_image``: ImageDepth32F, metres along z_C; ``inf`` beyond the camera's ``z_far``, 0
+  nearer than its ``z_near``.
 - ``label_image``: ImageLabel16I, ``RenderLabel`` = class id (``label_mode="class"``) or
   object index + 1 (``"object"``); 0 for shelf and robot; Drake's reserved values (kEmpty, ...)
   where no geometry is hit.
@@ -49,20 +52,24 @@ from pathlib import Path
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.geometry import Meshcat, MeshcatVisualizer, RenderLabel, SceneGraphConfig
+from pydrake.geometry import Meshcat, RenderLabel, SceneGraphConfig
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlantConfig
 from pydrake.multibody.tree import PdControllerGains
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
+from pydrake.systems.lcm import ApplyLcmBusConfig
+from pydrake.systems.sensors import CameraConfig
+from pydrake.visualization import ApplyVisualizationConfig, VisualizationConfig
 
 from msdm_drake.config_files import PicklesDrakeConfigs
 from msdm_drake.errors import MsdmError
 from msdm_drake.lifetime import release_diagram, weak_callback
 from msdm_drake.scene.camera import (
-    WristCameraConfig,
-    add_renderer,
-    make_wrist_sensor,
+    add_wrist_camera,
+    camera_info,
+    check_wrist_camera,
     set_body_label,
+    wrist_camera_config,
 )
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
 from msdm_drake.scene.contact import (
@@ -76,7 +83,7 @@ from msdm_drake.scene.objects import (
     object_poses_in_shelf,
     set_default_object_poses,
 )
-from msdm_drake.scene.robot import X_TOOL0_CAMERA, add_ur5_with_gripper
+from msdm_drake.scene.robot import add_ur5_with_gripper
 from msdm_drake.scene.scene_file import Scene
 from msdm_drake.scene.shelf import ShelfPlacement, add_shelf
 from msdm_drake.scene.views import CandidateViews, ViewSetConfig, load_views
@@ -90,7 +97,9 @@ class StationConfig(PicklesDrakeConfigs):
 
     Attributes:
         shelf_xyz: position of the shelf frame S in W, metres (:class:`ShelfPlacement`).
-        camera: the wrist camera.
+        camera: the wrist camera, Drake's ``CameraConfig``
+            (:func:`~msdm_drake.scene.camera.wrist_camera_config`; what may change:
+            :func:`~msdm_drake.scene.camera.check_wrist_camera`).
         views: the candidate view grid.
         plant: Drake's ``MultibodyPlantConfig``: a discrete plant with the SAP solver,
             ``time_step`` 4 ms: a push's outcome is chaotic at any step (the bench pushes of
@@ -101,22 +110,27 @@ class StationConfig(PicklesDrakeConfigs):
         scene_graph: Drake's ``SceneGraphConfig``: every geometry compliant-hydroelastic,
             ``hydroelastic_modulus`` 1e7 Pa, curved shapes meshed at ``resolution_hint``
             1 cm (:mod:`~msdm_drake.scene.contact`).
+        visualization: Drake's ``VisualizationConfig``, applied when the station is given a
+            Meshcat (illustration, proximity and inertia geometry, contact forces).
         arm_kp: PD stiffness per arm joint, N·m/rad (q order of ``UR5_JOINT_NAMES``).
         arm_kd: PD damping per arm joint, N·m·s/rad.
     """
 
     shelf_xyz: list[float] = field(default_factory=lambda: list(ShelfPlacement().xyz))
-    camera: WristCameraConfig = field(default_factory=WristCameraConfig)
+    camera: CameraConfig = field(default_factory=wrist_camera_config)
     views: ViewSetConfig = field(default_factory=ViewSetConfig)
     plant: MultibodyPlantConfig = field(default_factory=lambda: sap_plant_config(0.004))
     scene_graph: SceneGraphConfig = field(default_factory=compliant_scene_graph_config)
+    visualization: VisualizationConfig = field(default_factory=VisualizationConfig)
     arm_kp: list[float] = field(default_factory=lambda: [2000.0, 2000.0, 1000.0, 200.0,
                                                          200.0, 100.0])
     arm_kd: list[float] = field(default_factory=lambda: [150.0, 150.0, 80.0, 10.0, 10.0, 5.0])
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the step, the contact parameters and the arm gains
-        are usable: positive, and six gains of each kind."""
+        are usable (positive, and six gains of each kind) and the camera is one the station
+        can mount (:func:`~msdm_drake.scene.camera.check_wrist_camera`)."""
+        check_wrist_camera(self.camera)
         proximity = self.scene_graph.default_proximity_properties
         where = "scene_graph.default_proximity_properties"
         for name, value in (("plant.time_step", self.plant.time_step),
@@ -181,8 +195,8 @@ class ShelfStation:
         Args:
             label_mode: ``"class"`` (label image = class ids, what the belief reads) or
                 ``"object"`` (object index + 1, for counting each object's pixels).
-            meshcat: draw the station's illustration geometry there (a
-                ``MeshcatVisualizer`` inside the station's Diagram).
+            meshcat: draw the station there (``ApplyVisualizationConfig`` with
+                ``config.visualization``, inside the station's Diagram).
         """
         self._meshcat = meshcat
         self.config = config or StationConfig()
@@ -192,7 +206,7 @@ class ShelfStation:
         self.config.validate()
         self.catalog = catalog
         self.X_WS = self.config.placement.X_WS
-        self.K = self.config.camera.K()
+        self.K = np.array(camera_info(self.config.camera).intrinsic_matrix())
         self._views: CandidateViews | None = None
         self.renderer = KinematicRenderer(self)
         self.set_scene(scene)
@@ -228,16 +242,15 @@ class ShelfStation:
         for name, q in zip(handles.joint_names, handles.q_home):
             plant.GetJointByName(name, handles.model_instance).set_default_angle(float(q))
         plant.Finalize()
-        # Added last, so that the renderer loads each (relabelled) geometry once.
-        add_renderer(scene_graph)
-        if self._meshcat is not None:  # Not ApplyVisualizationConfig: it also opens an LCM.
-            MeshcatVisualizer.AddToBuilder(builder, scene_graph, self._meshcat)
-
-        gripper_frame_id = plant.GetBodyFrameIdOrThrow(handles.gripper_body.index())
-        sensor = builder.AddSystem(make_wrist_sensor(config.camera, gripper_frame_id,
-                                                     X_TOOL0_CAMERA))
-        sensor.set_name("wrist_camera")
-        builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
+        # A null LCM bus: the camera and the visualizer publish nothing and open no socket.
+        lcm_buses = ApplyLcmBusConfig({"default": None}, builder)
+        # Added after Finalize, so that the renderer loads each (relabelled) geometry once.
+        sensor = add_wrist_camera(builder, config.camera, plant, scene_graph, lcm_buses)
+        if self._meshcat is not None:
+            ApplyVisualizationConfig(config.visualization, builder, lcm_buses=lcm_buses,
+                                     plant=plant, scene_graph=scene_graph,
+                                     meshcat=self._meshcat)
+        # RgbdSensor's body_pose_in_world is the gripper body's pose X_WB, not X_WC.
         camera_pose = builder.AddSystem(FramePoseSystem(handles.camera))
         camera_pose.set_name("camera_pose")
         builder.Connect(plant.get_body_poses_output_port(), camera_pose.get_input_port())

@@ -60,8 +60,8 @@ def episode_graphviz(scene: Scene, policy: Policy, config: EpisodeConfig,
     Args:
         config, completion_model, meshcat: as for
             :func:`~msdm_drake.systems.episode_diagram.build_episode_diagram` (with a Meshcat
-            the graph includes ``BeliefVisualizer`` and ``StatusHud``, and the station its
-            ``MeshcatVisualizer``).
+            the graph includes ``BeliefVisualizer`` and ``StatusHud``, and the station Drake's
+            visualizers).
         max_depth: levels of nested Diagrams to open (1: the station is one box).
     """
     if max_depth < 1:

@@ -14,7 +14,7 @@ Systems (names in the Diagram) and connections, ``source.output → destination.
 ``planner.status``                     :class:`StatusHud` (Meshcat and/or stdout)
 =====================================  ===============================================
 
-With a Meshcat the station draws itself (a ``MeshcatVisualizer`` inside
+With a Meshcat the station draws itself (Drake's ``ApplyVisualizationConfig`` inside
 :func:`MakeShelfStation`'s Diagram).
 
 The planner's loop: it decides on ``belief`` and ``ur5.state``, drives the arm through
@@ -62,6 +62,7 @@ from msdm_drake.lifetime import weak_callback
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.actions import Policy
 from msdm_drake.planning.policy_config import PolicyConfig
+from msdm_drake.scene.camera import camera_info
 from msdm_drake.scene.scene_file import Scene
 from msdm_drake.scene.sleeping_objects import SleepConfig
 from msdm_drake.scene.station import ShelfStation, StationConfig
@@ -258,7 +259,7 @@ def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig, b
     builder = DiagramBuilder()
     builder.AddSystem(station.diagram)
     updater = completion_model if policy.uses_completion else None
-    belief = builder.AddSystem(BeliefSystem(grid, station.X_WS, config.station.camera.camera_info(),
+    belief = builder.AddSystem(BeliefSystem(grid, station.X_WS, camera_info(config.station.camera),
                                             updater=updater, action_period=config.planner.period))
     belief.set_name("belief")
     planner = builder.AddSystem(PlannerSystem(

@@ -1,6 +1,6 @@
 """``msdm scene show``: a scene in Drake's Meshcat with its views and ground truth.
 
-Draws the station (shelf, UR5 + gripper at home, objects) with a MeshcatVisualizer, every
+Draws the station (shelf, UR5 + gripper at home, objects) with Drake's visualizers, every
 candidate view as a camera frustum at its pose X_WC, and the ground-truth voxels coloured by
 class under ``/ground_truth`` (hide or show it, and the views, in Meshcat's scene tree).
 Meshcat listens on localhost unless the caller names another host.
