@@ -9,7 +9,7 @@
 # is run at budget 5 as well, see msdm_drake/eval/batch_config.py). That is 126 scenes x (4 + 4 + 1 + 1 + 1) seeds = 1386
 # episodes, 2772 records.
 results: experiments/results/fig3.jsonl
-scenario_name: default
+scenario_name: tall_compartment
 kinematic_views: true          # batch setting: fast view-to-view moves (pushes simulated)
 budgets: [5, 10]
 derive_budgets: true

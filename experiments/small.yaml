@@ -7,7 +7,7 @@
 #   msdm evaluate --config experiments/small.yaml --workers 2     # add --resume to continue
 #   msdm report experiments/results/small.jsonl --out experiments/reports/small
 results: experiments/results/small.jsonl
-scenario_name: default
+scenario_name: tall_compartment
 kinematic_views: true
 budgets: [5, 10]
 derive_budgets: true

@@ -8,7 +8,7 @@
 # (msdm report takes several results files: `msdm report experiments/results/fig3.jsonl
 # experiments/results/table1.jsonl --out DIR` puts Fig. 3 and Table I in one report.)
 results: experiments/results/table1.jsonl
-scenario_name: default
+scenario_name: tall_compartment
 kinematic_views: true
 budgets: [5, 10]
 derive_budgets: true

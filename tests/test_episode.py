@@ -19,6 +19,7 @@ from msdm_drake.eval.episode import WALL_SCENE, locate, make_agent, run_episode
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.map_completion import StopRule
 from msdm_drake.planning.actions import PushAction, ViewAction
 from msdm_drake.planning.policy_config import PushRules
 from msdm_drake.planning.push_motion import PushPlanner
@@ -325,7 +326,7 @@ def test_kinematic_view_moves_are_tracked_to_the_view():
 
 def test_episode_stops_once_the_belief_is_complete_enough():
     config = _config()
-    config.policy.stop_completion = 0.001
+    config.policy.stop = StopRule("voxels", 0.001)
     record = _run(SCENE, "random", 9, 0, config)
     # A naive voxel is confident after five agreeing views, so no earlier stop is possible.
     assert 5 <= record["final"]["steps"] < 9 and record["final"]["stop"] == "completion"
@@ -398,7 +399,7 @@ def test_push_before_stop_pushes_once_instead_of_stopping_on_completion(push_age
     completion stop comes (the naive map of 5 views passes 1 %), and stops once it gives
     none."""
     config = _config()
-    config.policy = dataclasses.replace(config.policy, stop_completion=0.01,
+    config.policy = dataclasses.replace(config.policy, stop=StopRule("voxels", 0.01),
                                         push_rules=PushRules(push_before_stop=True))
     agent = PushBeforeStopping(push_agent.planner, push_agent.candidate)
     record = _run(SCENE, agent, 10, 0, config)
@@ -451,7 +452,7 @@ def test_a_predicted_belief_never_ends_the_episode_on_completion(push_agent):
     agent = PushThenLook(push_agent.planner, push_agent.candidate)
     agent.predicted = confident
     config = _config()
-    config.policy.stop_completion = 0.5
+    config.policy.stop = StopRule("voxels", 0.5)
     record = _run(SCENE, agent, 3, 0, config)
     assert [s["action"] for s in record["steps"]] == ["push", "view"]
     assert record["steps"][0]["completion"] == 1.0  # complete, yet the view was taken
@@ -486,7 +487,7 @@ def test_meshcat_shows_the_station_the_belief_and_the_status_line():
     config.simulator.target_realtime_rate = 0.0
     record = _run(SCENE, "random", 1, 0, config, meshcat=meshcat)
     assert record["final"]["steps"] == 1
-    assert meshcat.HasPath("/drake/visualizer") and meshcat.HasPath("/belief")
+    assert meshcat.HasPath("/drake/illustration") and meshcat.HasPath("/belief")
     status = [b for b in meshcat.GetButtonNames() if b.startswith("done")]
     assert status == ["done after 1 step (budget)"]
 
@@ -513,7 +514,7 @@ def test_an_unknown_scenario_name_lists_the_names(capsys):
                  "0", "--scenario-name", "fast"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "no scenario named 'fast'" in err
-    assert "default, cautious_pushes, paper_pushes, v_o_pushed" in err
+    assert "default, tall_compartment, cautious_pushes, paper_pushes, v_o_pushed" in err
 
 
 def _scene_file(tmp_path):
@@ -560,7 +561,7 @@ def test_msdm_run_prints_the_record_and_saves_the_belief(tmp_path, capsys):
 
 def test_demo_takes_another_agent_and_scene_and_exits(tmp_path, capsys):
     scene, config = _scene_file(tmp_path)
-    config.write_text(config.read_text() + "  policy: {stop_completion: 0.000001}\n")
+    config.write_text(config.read_text() + "  policy: {stop: {measure: voxels, threshold: 0.000001}}\n")
     assert main(["demo", "--agent", "random", "--scene", str(scene), "--scenario-file",
                  str(config)]) == 0
     out = capsys.readouterr().out
@@ -620,20 +621,25 @@ def test_unknown_agent_is_refused():
 
 def test_the_shipped_scenarios_change_only_what_their_names_say():
     default = load_episode_config(None)
+    tall = load_episode_config(None, "tall_compartment")
+    assert (default.policy.stop.measure, tall.policy.stop.measure) == ("columns", "voxels")
+    tall.policy.stop.measure = "columns"
+    assert scenario_to_dict(tall) == scenario_to_dict(default)
+    tall = load_episode_config(None, "tall_compartment")
     paper = load_episode_config(None, "paper_pushes")
-    assert default.policy.push_rules.max_moved_objects == 1
+    assert tall.policy.push_rules.max_moved_objects == 1
     assert paper.policy.push_rules.max_moved_objects == 0
     paper.policy.push_rules.max_moved_objects = 1
-    assert scenario_to_dict(paper) == scenario_to_dict(default)
+    assert scenario_to_dict(paper) == scenario_to_dict(tall)
     cautious = load_episode_config(None, "cautious_pushes").policy
     assert cautious.push_rules == PushRules(views_before_push=2, max_pushes=1,
                                             moved_object_margin=0.01, push_before_stop=True)
-    assert dataclasses.replace(cautious, gamma=1.1, push_rules=PushRules()) == default.policy
+    assert dataclasses.replace(cautious, gamma=1.1, push_rules=PushRules()) == tall.policy
     k20 = load_episode_config(None, "cautious_pushes_k20").policy
     assert dataclasses.replace(k20, k_pushes=10) == cautious
     pushed = load_episode_config(None, "v_o_pushed")
     assert pushed.completion_weights == "models/completion_pushed.pt"
-    pushed.completion_weights = default.completion_weights
+    pushed.completion_weights = tall.completion_weights
     assert scenario_to_dict(pushed) == scenario_to_dict(load_episode_config(None,
                                                                                 "paper_pushes"))
 

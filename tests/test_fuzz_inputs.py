@@ -327,7 +327,7 @@ EPISODE_FIELDS = {
     ("planner", "period"): float, ("planner", "kinematic_view_duration"): float,
     ("planner", "motion", "speed_factor"): float,
     ("planner", "motion", "acceleration_limit"): float, ("policy", "gamma"): float,
-    ("policy", "k_pushes"): int, ("policy", "stop_completion"): float,
+    ("policy", "k_pushes"): int, ("policy", "stop", "threshold"): float,
     ("policy", "push_sampler", "min_length"): float, ("station", "camera", "width"): int,
     ("station", "shelf_xyz"): list,
 }
@@ -338,7 +338,8 @@ EPISODE_RANGES = st.sampled_from([
     (("planner", "motion", "speed_factor"), 1.5),
     (("planner", "motion", "acceleration_limit"), 0.0), (("sleep", "wake_distance"), 0.0),
     (("policy", "gamma"), 0.0), (("policy", "k_pushes"), -1), (("policy", "k_pushes"), 10**6),
-    (("policy", "stop_completion"), 1.5), (("policy", "ray_stride"), 0),
+    (("policy", "stop", "threshold"), 1.5), (("policy", "stop", "median_filter"), 4),
+    (("policy", "stop", "measure"), "pixels"), (("policy", "ray_stride"), 0),
     (("policy", "vpp_threshold"), 2.0), (("station", "plant", "time_step"), 0.0),
 ])
 
@@ -365,7 +366,7 @@ _EPISODE_KEYS = {
     ("planner",): {"period", "kinematic_view_duration", "motion",
                    "settle_position_tolerance", "settle_velocity_tolerance", "settle_timeout",
                    "push_start_tolerance", "max_tracking_error"},
-    ("policy",): {"gamma", "k_pushes", "stop_completion", "ray_stride", "device",
+    ("policy",): {"gamma", "k_pushes", "stop", "ray_stride", "device",
                   "lazy_planning", "plan_pushes", "vpp_threshold",
                   "vpp_max_consecutive_pushes", "push_sampler"},
     ("station", "camera"): {"width", "height", "z_near", "z_far", "clipping_near",

@@ -10,6 +10,7 @@ from msdm_drake.errors import MsdmError
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.map_completion import StopRule
 from msdm_drake.planning.actions import DecisionInfo, PolicyMemory, PushAction, ViewAction
 from msdm_drake.planning.agents import AGENTS, make_policy
 from msdm_drake.planning.msdm_policy import few_moved, straight_line_sweep
@@ -139,9 +140,10 @@ def test_config_from_yaml_and_stop_reason(tmp_path):
     belief = wall_belief()
     assert stop_reason(belief, 5, 5) == "budget"
     assert stop_reason(belief, 1, 5) is None  # ~47 % of the voxels are unknown.
-    assert stop_reason(belief, 1, 5, PolicyConfig(stop_completion=0.5)) == "completion"
+    voxels = PolicyConfig(stop=StopRule("voxels", 0.5))
+    assert stop_reason(belief, 1, 5, voxels) == "completion"
     # A predicted (post-push) belief is never complete; the budget still ends the episode.
-    assert stop_reason(belief, 1, 5, PolicyConfig(stop_completion=0.5), after_push=True) is None
+    assert stop_reason(belief, 1, 5, voxels, after_push=True) is None
     assert stop_reason(belief, 5, 5, after_push=True) == "budget"
 
 

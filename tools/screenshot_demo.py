@@ -194,7 +194,7 @@ def style(meshcat, episode, object_opacity: float) -> None:
     plant = episode.station.plant
     for body in episode.station.object_bodies:
         name = plant.GetModelInstanceName(plant.get_body(body).model_instance())
-        meshcat.SetProperty(f"/drake/visualizer/{name}", "modulated_opacity", object_opacity)
+        meshcat.SetProperty(f"/drake/illustration/{name}", "modulated_opacity", object_opacity)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -2,7 +2,7 @@
 # 10), against msm (docs/research/pushes.md, "Seeds"); about 6 min:
 #   OMP_NUM_THREADS=1 msdm evaluate --config experiments/seeds/default_hc.yaml --workers 2
 results: experiments/results/seeds_default_hc.jsonl
-scenario_name: default
+scenario_name: tall_compartment
 kinematic_views: true
 budgets: [10]
 repeats: 5

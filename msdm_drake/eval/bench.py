@@ -78,6 +78,7 @@ from msdm_drake.learning.push_model import PushModel
 from msdm_drake.learning.push_net import PushNet
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.map_completion import StopRule
 from msdm_drake.mapping.naive_update import (
     NaiveWeights,
     SensorModel,
@@ -547,7 +548,8 @@ def bench_episode(scene: str, budget: int, seed: int, models: Models, episode_ya
     """Wall time of one ``msdm`` episode of ``budget`` actions (no completion stop; view moves
     at the planner's speed unless ``kinematic_views``)."""
     config = load_episode_config(episode_yaml)
-    config.policy = dataclasses.replace(config.policy, stop_completion=1.0, device=device)
+    config.policy = dataclasses.replace(config.policy, stop=StopRule("voxels", 1.0),
+                                        device=device)
     with tempfile.TemporaryDirectory() as tmp:
         if models.weights != "shipped":  # The episode loads weights from files.
             card = {"note": "random weights written by msdm bench"}

@@ -34,7 +34,7 @@ All randomness of an episode comes from :meth:`reset`'s seed; with the same seed
 beliefs a policy makes the same decisions. What a policy remembers between decisions (seed,
 random generator state, views visited, pushes, and ``vpp``'s reference gain) is a value,
 :class:`~msdm_drake.planning.actions.PolicyMemory`: :meth:`PolicyBase.memory` takes it,
-:meth:`PolicyBase.restore` sets it. Stopping (budget or ``stop_completion``) is the episode
+:meth:`PolicyBase.restore` sets it. Stopping (budget or ``policy.stop``) is the episode
 runner's, with :func:`stop_reason`.
 """
 
@@ -162,8 +162,8 @@ class PolicyResources:
 def stop_reason(belief: Belief, steps_taken: int, budget: int,
                 config: PolicyConfig = PolicyConfig(), after_push: bool = False) -> str | None:
     """Why an episode stops before its next action: ``"budget"`` once ``budget`` actions
-    were taken, ``"completion"`` once ``belief.completion() >= config.stop_completion``
-    (paper Sec. II-G), else None.
+    were taken, ``"completion"`` once ``config.stop`` says the map is complete (paper
+    Sec. II-G; :class:`~msdm_drake.mapping.map_completion.StopRule`), else None.
 
     ``after_push``: the last action was a push, so ``belief`` is v_a's prediction, not an
     observed map; it never counts as complete. A push is chosen for the view that follows it
@@ -171,7 +171,7 @@ def stop_reason(belief: Belief, steps_taken: int, budget: int,
     would end the episode before anything confirmed what the push did."""
     if steps_taken >= budget:
         return "budget"
-    if not after_push and belief.completion() >= config.stop_completion:
+    if not after_push and config.stop.complete(belief):
         return "completion"
     return None
 

@@ -15,6 +15,7 @@ Load with ``msdm_drake.config_files.load_config(path, PolicyConfig)`` (i.e.
 from dataclasses import dataclass, field
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.mapping.map_completion import StopRule
 from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE
 from msdm_drake.planning.push_reset import PushResetConfig
 from msdm_drake.planning.push_sampler import PushSamplerConfig
@@ -47,7 +48,7 @@ class PushRules:
             push moves, are too rough.
         max_pushes: the pushing agents push only while fewer than this many pushes have been
             executed in the episode; 0: no limit (the paper).
-        push_before_stop: when the ``stop_completion`` stop would end an episode in which no
+        push_before_stop: when the map-completion stop (``policy.stop``) would end an episode in which no
             push was executed, ``msdm`` pushes once instead, if a push may be taken
             (``_may_push``'s rules) and one is planned: its best push by Eq. (3), whatever the
             view pair's gain (:meth:`~msdm_drake.planning.policies.PolicyBase.last_push`);
@@ -83,9 +84,9 @@ class PolicyConfig:
         gamma: the discount γ of equation (4): a view is taken when
             ``gamma * IG(v_t*, v_t+1*) > IG(v_θ* | predicted belief)`` (paper: 1.1).
         k_pushes: K, the number of push candidates sampled per decision (paper Sec. II-G).
-        stop_completion: an episode stops once the belief's completion (share of confident
-            voxels) reaches this (paper: 95 %); see :func:`~msdm_drake.planning.policies.
-            stop_reason`.
+        stop: when an episode stops on map completion (:class:`~msdm_drake.mapping.
+            map_completion.StopRule`: semantic columns or confident voxels, threshold 95 %);
+            see :func:`~msdm_drake.planning.policies.stop_reason`.
         ray_stride: information-gain ray stride, pixels (one ray per stride x stride block).
         device: torch device of the information-gain evaluations.
         lazy_planning: True (default): predict all K candidates with a straight-line
@@ -111,7 +112,7 @@ class PolicyConfig:
 
     gamma: float = 1.1
     k_pushes: int = 10
-    stop_completion: float = 0.95
+    stop: StopRule = field(default_factory=StopRule)
     ray_stride: int = DEFAULT_RAY_STRIDE
     device: str = "cpu"
     lazy_planning: bool = True
@@ -127,8 +128,7 @@ class PolicyConfig:
             raise MsdmError(f"policy: gamma must be positive, got {self.gamma}")
         if not 0 <= self.k_pushes <= 1000:
             raise MsdmError(f"policy: k_pushes must be in 0..1000, got {self.k_pushes}")
-        if not 0.0 < self.stop_completion <= 1.0:
-            raise MsdmError(f"policy: stop_completion {self.stop_completion} is not in (0, 1]")
+        self.stop.validate()
         if self.ray_stride < 1:
             raise MsdmError(f"policy: ray_stride must be >= 1 pixel, got {self.ray_stride}")
         if not 0.0 <= self.vpp_threshold <= 1.0:

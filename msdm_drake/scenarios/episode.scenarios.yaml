@@ -1,7 +1,10 @@
 # The named episode scenarios of `msdm run|demo|diagram|evaluate` (each an
 # msdm_drake.systems.episode_diagram.EpisodeConfig). Pick one with `--scenario-name NAME`
 # (default: `default`); pass a file of your own with `--scenario-file FILE`. A variant merges
-# `default` (YAML `<<:`) and changes only what differs; a key left out keeps its default.
+# another (YAML `<<:`) and changes only what differs; a key left out keeps its default.
+# `default` is moving to the authors' benchmark conditions (so far: their stop rule);
+# `tall_compartment` is the world of the committed results, and the research variants below
+# build on it.
 # The budget, fast view moves (`--kinematic-views`), Meshcat (`--meshcat`) and status
 # printing are options of the command that runs the episode, not scenario settings.
 
@@ -24,7 +27,11 @@ default: &default
     gamma: 1.1                            # Eq. (4): a view pair's IG is weighed by gamma against a push's
     k_pushes: 10                          # K push candidates per decision
     lazy_planning: true                   # plan pushes best first, only while one could win
-    stop_completion: 0.95                 # stop once 95 % of the voxels are confident (p <= 0.1 or >= 0.9)
+    stop:                                 # map completion (paper Sec. II-G): stop once it reaches the threshold
+      measure: columns                    # semantic columns mapped (the authors'); voxels: confident 3D voxels
+      threshold: 0.95                     # share (paper: 95 %)
+      column_confidence: 0.85             # a column is mapped once its top class probability exceeds this
+      median_filter: 5                    # columns; over the top class probabilities first
     push_rules: &default_push_rules       # when msdm and vpp may push at all
       views_before_push: 0                # views since the start or the last push before a push (0: the paper)
       views_after_push: 3                 # push only while 3 more steps of the budget remain
@@ -39,13 +46,22 @@ default: &default
     enabled: true
     wake_distance: 0.02                   # m
 
+# The benchmark world the committed results were made in (experiments/): the 0.40 m
+# compartment with its 36 views, stopping on the share of confident 3D voxels.
+tall_compartment: &tall_compartment
+  <<: *default
+  policy: &tall_policy
+    <<: *default_policy
+    stop:
+      measure: voxels
+
 # Cautious pushes (docs/research/pushes.md, "Cautious pushes"): one push per episode, after
 # two views, the neighbours of a moved object counted as moved, gamma 0.9, and msdm pushing
 # once instead of stopping on completion when it has not pushed.
 cautious_pushes:
-  <<: *default
+  <<: *tall_compartment
   policy: &cautious_policy
-    <<: *default_policy
+    <<: *tall_policy
     gamma: 0.9
     push_rules: &cautious_push_rules
       <<: *default_push_rules
@@ -57,9 +73,9 @@ cautious_pushes:
 # Every sampled push candidate kept, as in the paper (the default drops the pushes whose
 # planar rollout moves more than one object).
 paper_pushes:
-  <<: *default
+  <<: *tall_compartment
   policy:
-    <<: *default_policy
+    <<: *tall_policy
     push_rules:
       <<: *default_push_rules
       max_moved_objects: 0
@@ -67,10 +83,10 @@ paper_pushes:
 # The candidate v_o trained on scenes after pushes as well (models/completion_pushed.pt), with
 # every push candidate kept, as when its results were made.
 v_o_pushed:
-  <<: *default
+  <<: *tall_compartment
   completion_weights: models/completion_pushed.pt
   policy:
-    <<: *default_policy
+    <<: *tall_policy
     push_rules:
       <<: *default_push_rules
       max_moved_objects: 0
@@ -78,7 +94,7 @@ v_o_pushed:
 # The cautious pushes with K = 20 candidates a decision (the seeds study,
 # docs/research/pushes.md, "Seeds").
 cautious_pushes_k20:
-  <<: *default
+  <<: *tall_compartment
   policy:
     <<: *cautious_policy
     k_pushes: 20

@@ -94,7 +94,7 @@ class EpisodeConfig(PicklesDrakeConfigs):
             error, seconds.
         max_wall_time: likewise for wall-clock time, seconds.
         planner: how actions are carried out (arm motions, settling, push aborts).
-        policy: how the agents decide (``gamma``, ``k_pushes`` = K, ``stop_completion``).
+        policy: how the agents decide (``gamma``, ``k_pushes`` = K, the completion ``stop``).
         station: the simulated world (shelf placement, camera, views, contact, arm gains).
         sleep: resting objects asleep while nothing comes near (``sleep.enabled: false``
             simulates every object throughout).
@@ -264,7 +264,7 @@ def build_episode_diagram(scene: Scene, policy: Policy, config: EpisodeConfig, b
     belief.set_name("belief")
     planner = builder.AddSystem(PlannerSystem(
         policy, station.views, make_kinematic_model(config.station.placement),
-        PlannerOptions(budget, config.planner, config.policy.stop_completion,
+        PlannerOptions(budget, config.planner, config.policy.stop,
                        config.policy.push_rules.push_before_stop, kinematic_views,
                        station.handles.q_home, grid)))
     planner.set_name("planner")

@@ -10,7 +10,7 @@ original would:
 
 ``decide``
     Stop (phase ``done``) when :func:`~msdm_drake.planning.policies.stop_reason` says so
-    (``budget`` actions taken, or the belief's completion reached ``stop_completion``; with
+    (``budget`` actions taken, or the belief's completion reached ``policy.stop``'s threshold; with
     ``push_before_stop`` a completion stop first asks ``policy.last_push`` for a push, and
     stops only if it gives none). Otherwise call ``policy.decide(belief, q, step, info,
     steps_left)`` (``steps_left`` = budget - step; wall time = the step's ``decision_s``) and
@@ -74,6 +74,7 @@ from msdm_drake.errors import MsdmError
 from msdm_drake.lifetime import weak_callback
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.map_completion import StopRule
 from msdm_drake.planning.actions import (
     DecisionInfo,
     Policy,
@@ -139,8 +140,7 @@ class PlannerOptions:
     Attributes:
         budget: actions (views and pushes) of the episode.
         config: how actions are carried out (the scenario's ``planner`` section).
-        stop_completion: the episode stops once the belief's completion reaches this
-            (the scenario's ``policy.stop_completion``).
+        stop: when the episode stops on map completion (the scenario's ``policy.stop``).
         push_before_stop: before stopping on completion, ask the policy for a last push
             (``policy.last_push``, the scenario's ``policy.push_rules.push_before_stop``);
             stop if it gives none.
@@ -152,7 +152,7 @@ class PlannerOptions:
 
     budget: int = 10
     config: PlannerConfig = field(default_factory=PlannerConfig)
-    stop_completion: float = PolicyConfig().stop_completion
+    stop: StopRule = field(default_factory=StopRule)
     push_before_stop: bool = False
     kinematic_views: bool = False
     q_initial: np.ndarray = field(default_factory=lambda: Q_HOME.copy())
@@ -305,7 +305,7 @@ class PlannerSystem(LeafSystem):
         self._config = options.config
         self._kinematic_views = bool(options.kinematic_views)
         self._budget = int(options.budget)
-        self._stop_config = PolicyConfig(stop_completion=options.stop_completion)
+        self._stop_config = PolicyConfig(stop=options.stop)
         self._push_before_stop = bool(options.push_before_stop)
         self._belief_port = self.DeclareAbstractInputPort(
             "belief", AbstractValue.Make(Belief.prior(options.grid)))
