@@ -16,6 +16,7 @@ from msdm_drake.config_files import MAX_SEED
 from msdm_drake.errors import MsdmError
 from msdm_drake.files import check_output_file, check_output_folder, describe_os_error
 from msdm_drake.planning.agent_names import AGENTS
+from msdm_drake.scene.sampled_kinds import SCENE_KINDS
 
 
 class _Parser(argparse.ArgumentParser):
@@ -481,7 +482,7 @@ def build_parser() -> argparse.ArgumentParser:
     scene = sub.add_parser("scene", help="sample, validate or visualise scene files")
     scene_sub = scene.add_subparsers(dest="scene_command", required=True, parser_class=_Parser)
     p = scene_sub.add_parser("sample", help="sample and settle a scene, write it to --out")
-    p.add_argument("--kind", choices=["random", "structured"], default="random")
+    p.add_argument("--kind", choices=SCENE_KINDS, default="random")
     p.add_argument("--seed", type=_SEED, required=True)
     p.add_argument("--objects", type=_POSITIVE, default=None,
                    help="number of objects (default: random)")

@@ -9,6 +9,8 @@ from msdm_drake.scene.catalog import DEFAULT_CATALOG
 from msdm_drake.scene.sampler import (
     CLASS_FAMILIES,
     SamplerConfig,
+    board_area,
+    footprint_cover,
     load_sampler_config,
     sample_scene,
 )
@@ -219,3 +221,51 @@ def test_interpenetrating_objects_lose_the_higher_one(monkeypatch):
     assert [r.index for r in result.removed] == [0]
     assert "interpenetrated object 1 (wood_block)" in result.removed[0].reason
     assert result.kept == (1, 2)
+
+
+# Dense and hard scenes: the authors' density rule.
+
+
+@pytest.mark.parametrize("kind", ("dense", "hard"))
+def test_dense_scenes_cover_the_drawn_share_of_the_board(kind):
+    config = SamplerConfig()
+    for seed in range(4):
+        scene = sample_scene(kind, seed)
+        again = sample_scene(kind, seed)
+        assert scene == again and scene.name == f"{kind}_{seed}"
+        assert not find_geometry_problems(scene)
+        assert all(o.rpy_deg[:2] == (0.0, 0.0) for o in scene.objects)  # Upright.
+        cover = footprint_cover(scene)
+        full = len(scene.objects) == config.dense_max_objects
+        assert cover >= config.dense_cover[0] or full, (seed, cover, len(scene.objects))
+        # The last object placed may overshoot the drawn share by its own footprint only.
+        assert cover < config.dense_cover[1] + 0.03
+    assert board_area() == pytest.approx(0.8 * 0.4)
+    assert len(sample_scene("dense", 0, n_objects=3).objects) > 3  # The cover decides.
+
+
+def test_hard_scenes_stand_the_tall_objects_in_front():
+    config = SamplerConfig()
+    for seed in range(4):
+        for obj in sample_scene("hard", seed).objects:
+            lo, hi = object_bounds_S(obj)
+            if _height(obj) >= config.hard_tall_height:
+                assert hi[1] <= 0.2 + 1e-9, obj
+            else:
+                assert lo[1] >= 0.2 - 1e-9, obj
+
+
+def test_a_dense_scene_settles_valid():
+    result = sample_settled_scene("hard", 1)
+    assert len(result.scene.objects) >= 15
+    assert not find_geometry_problems(result.scene)
+
+
+@pytest.mark.parametrize("changes, problem", [
+    ({"dense_cover": [0.4, 0.3]}, "dense_cover"), ({"dense_cover": [0.3]}, "dense_cover"),
+    ({"dense_cover": [0.0, 0.3]}, "dense_cover"), ({"dense_max_objects": 0}, "dense_max_objects"),
+    ({"hard_tall_height": 0.0}, "hard_tall_height"),
+])
+def test_bad_dense_settings_are_refused(changes, problem):
+    with pytest.raises(MsdmError, match=problem):
+        sample_scene("dense", 0, config=SamplerConfig(**changes))

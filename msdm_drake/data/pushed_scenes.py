@@ -28,7 +28,6 @@ from msdm_drake.data.generate_pushes import (
 from msdm_drake.data.push_execution import ExecutionConfig
 from msdm_drake.errors import MsdmError
 from msdm_drake.planning.push_sampler import DEFAULT_PUSH_CANDIDATES, PushSamplerConfig
-from msdm_drake.scene.sampler import SCENE_KINDS
 from msdm_drake.scene.scene_file import Scene
 from msdm_drake.scene.settle import sample_settled_scene
 from msdm_drake.scene.station import StationConfig
@@ -73,7 +72,7 @@ class PushedScenes:
         raise MsdmError(f"pushed scene {seed}: no push could be executed ({'; '.join(reasons)})")
 
     def _try(self, seed: int) -> tuple[Scene | None, str]:
-        scene = sample_settled_scene(SCENE_KINDS[seed % 2], seed).scene
+        scene = sample_settled_scene(("random", "structured")[seed % 2], seed).scene
         if not scene.objects:
             return None, "the settled scene is empty"
         worker = self.worker

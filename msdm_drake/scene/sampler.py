@@ -40,6 +40,17 @@ Sections follow each other along x, :attr:`SamplerConfig.section_gap` apart, fro
 offset; a section that no longer fits in the remaining width is narrowed to fewer facings, or
 ends the scene. The scene holds at most the requested number of objects and at least one.
 Both kinds hide objects behind others as seen from the front (the robot's side, -y of S).
+
+``dense`` scenes follow the authors' density rule (``shelf_gym``'s ``object_utils.py``): a
+share of the board is drawn uniformly from :attr:`SamplerConfig.dense_cover` (their
+[0.35, 0.40]) and upright objects (classes by ``class_weights``, scale variants, uniform yaw)
+are placed at uniform positions until their footprints (outline areas) cover that share,
+at most :attr:`SamplerConfig.dense_max_objects` (their 25); a draw that finds no free place
+in ``placement_tries`` positions counts as a miss, and ``placement_tries`` misses in a row
+end the scene. ``hard`` scenes are dense scenes whose tall objects (at least
+:attr:`SamplerConfig.hard_tall_height`) stand in the front half of the board and the
+others in the back half: "large classes in front, small ones behind". The object count
+(``n_objects``) does not apply to either.
 """
 
 import dataclasses
@@ -53,11 +64,11 @@ from scipy.spatial import ConvexHull
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog, ObjectClass
+from msdm_drake.scene.sampled_kinds import DENSE_KINDS, SCENE_KINDS
 from msdm_drake.scene.scene_file import SCALE_RANGE, Scene, SceneObject
 from msdm_drake.scene.scene_geometry import hull_points_O
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
 
-SCENE_KINDS = ("random", "structured")
 #: Most objects a caller may ask for (a shelf holds a few dozen at most; more only slows the
 #: placement loop down).
 MAX_REQUESTED_OBJECTS = 100
@@ -109,6 +120,11 @@ class SamplerConfig:
         gap_probability: chance that an item (not the first of its block) is left out.
         jitter_xy: largest position jitter of a structured item along x and y, metres.
         jitter_yaw_deg: largest yaw jitter of a structured item, degrees.
+        dense_cover: ``[low, high]``: a dense or hard scene's footprints cover a share of the
+            board drawn uniformly from this range.
+        dense_max_objects: most objects in a dense or hard scene.
+        hard_tall_height: in a hard scene, objects at least this tall (m, upright) stand in
+            the front half of the board, the others in the back half.
     """
 
     kind: str = "random"
@@ -132,6 +148,9 @@ class SamplerConfig:
     gap_probability: float = 0.1
     jitter_xy: float = 0.003
     jitter_yaw_deg: float = 2.0
+    dense_cover: list[float] = dataclasses.field(default_factory=lambda: [0.35, 0.40])
+    dense_max_objects: int = 25
+    hard_tall_height: float = 0.15
 
     def validate(self, catalog: Catalog = DEFAULT_CATALOG) -> None:
         """Raises :class:`MsdmError` naming the first bad setting."""
@@ -160,7 +179,15 @@ class SamplerConfig:
             if not (np.isfinite(value) and value >= 0):
                 raise MsdmError(f"sampler config: {name} must be a finite number >= 0, "
                                 f"got {value}")
-        for name in ("placement_tries", "max_facings", "max_groups", "max_depth"):
+        if not (len(self.dense_cover) == 2
+                and 0.0 < self.dense_cover[0] <= self.dense_cover[1] < 1.0):
+            raise MsdmError(f"sampler config: dense_cover must be [low, high] with "
+                            f"0 < low <= high < 1, got {self.dense_cover}")
+        if not np.isfinite(self.hard_tall_height) or self.hard_tall_height <= 0:
+            raise MsdmError(f"sampler config: hard_tall_height must be a finite number > 0, "
+                            f"got {self.hard_tall_height}")
+        for name in ("placement_tries", "max_facings", "max_groups", "max_depth",
+                     "dense_max_objects"):
             if getattr(self, name) < 1:
                 raise MsdmError(f"sampler config: {name} must be >= 1, got {getattr(self, name)}")
 
@@ -188,6 +215,12 @@ class _Footprint:
     @property
     def centre(self) -> np.ndarray:
         return self.polygon.mean(axis=0)
+
+    @property
+    def area(self) -> float:
+        """Area of the outline, m² (shoelace formula)."""
+        x, y = self.polygon[:, 0], self.polygon[:, 1]
+        return float(0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
 
     @property
     def radius(self) -> float:
@@ -298,6 +331,51 @@ def _sample_random(rng, n: int, config: SamplerConfig, catalog: Catalog) -> list
                 continue
             if layout.try_add(*posed.at(rng.uniform(lo, hi))):
                 break
+    return layout.objects
+
+
+def board_area() -> float:
+    """Area of the board inside the walls, m²."""
+    return float(np.prod(WORKSPACE_MAX[:2] - WORKSPACE_MIN[:2]))
+
+
+def footprint_cover(scene: Scene, catalog: Catalog = DEFAULT_CATALOG) -> float:
+    """Share of the board that the objects' footprints (outline areas, overlaps counted
+    twice) cover."""
+    area = sum(_Posed.make(catalog.by_name(o.class_name), o.scale, o.rpy_deg).footprint.area
+               for o in scene.objects)
+    return area / board_area()
+
+
+def _sample_dense(rng, config: SamplerConfig, catalog: Catalog,
+                  hard: bool) -> list[SceneObject]:
+    weights = _class_weights(catalog, config)
+    layout = _Layout(config.margin)
+    target = rng.uniform(*config.dense_cover) * board_area()
+    middle = (WORKSPACE_MIN[1] + WORKSPACE_MAX[1]) / 2
+    covered, misses = 0.0, 0
+    while (covered < target and len(layout.objects) < config.dense_max_objects
+           and misses < config.placement_tries):
+        cls = catalog.classes[rng.choice(len(weights), p=weights / weights.sum())]
+        scale = _draw_scale(rng, cls, config)
+        posed = _Posed.make(cls, scale, (0.0, 0.0, rng.uniform(-180.0, 180.0)))
+        lo, hi = posed.xy_range(config.wall_margin)
+        if hard:  # Tall in the front half, the rest behind: footprints within their half.
+            tall = cls.height(scale) >= config.hard_tall_height
+            poly = posed.footprint.polygon
+            if tall:
+                hi[1] = min(hi[1], middle - poly[:, 1].max())
+            else:
+                lo[1] = max(lo[1], middle - poly[:, 1].min())
+        placed = False
+        if np.all(lo <= hi):
+            for _ in range(config.placement_tries):
+                obj, footprint = posed.at(rng.uniform(lo, hi))
+                if layout.try_add(obj, footprint):
+                    covered += footprint.area
+                    placed = True
+                    break
+        misses = 0 if placed else misses + 1
     return layout.objects
 
 
@@ -455,14 +533,15 @@ def _place_section(rng, blocks: list[_Block], x0: float, layout: _Layout,
 def sample_scene(kind: str | None, seed: int, n_objects: int | None = None,
                  config: SamplerConfig | None = None,
                  catalog: Catalog = DEFAULT_CATALOG) -> Scene:
-    """Samples a scene of ``kind`` (``"random"`` or ``"structured"``; None: ``config.kind``).
+    """Samples a scene of ``kind`` (one of :data:`SCENE_KINDS`; None: ``config.kind``).
 
     Args:
         seed: the scene's seed; the same seed, kind, count and config give the same scene.
         config: sampling settings (default: ``SamplerConfig()``).
         n_objects: objects to place (default: uniform in ``[config.min_objects,
             config.max_objects]``); the scene may hold fewer (dropped placements, gaps) but
-            always at least one.
+            always at least one. Dense and hard scenes take their count from the cover rule
+            and ignore it.
     Returns:
         The scene, poses in S, named ``"<kind>_<seed>"``; objects rest on the board at their
         exact resting height, in no particular order.
@@ -473,6 +552,9 @@ def sample_scene(kind: str | None, seed: int, n_objects: int | None = None,
     if kind not in SCENE_KINDS:
         raise MsdmError(f"unknown scene kind {kind!r} (known: {', '.join(SCENE_KINDS)})")
     rng = np.random.default_rng(seed)
+    if kind in DENSE_KINDS:
+        objects = _sample_dense(rng, config, catalog, hard=kind == "hard")
+        return Scene(tuple(objects), f"{kind}_{seed}")
     if n_objects is None:
         n_objects = int(rng.integers(config.min_objects, config.max_objects + 1))
     if not 1 <= n_objects <= MAX_REQUESTED_OBJECTS:
