@@ -75,7 +75,7 @@ def _scene_sample(args) -> None:
 def _scene_check(args) -> None:
     from msdm_drake.eval.scene_check import check_scene_file
 
-    report = check_scene_file(args.file)
+    report = check_scene_file(args.file, config=_episode_config(args).station)
     if args.json:
         print(json.dumps(report))
         return
@@ -84,6 +84,9 @@ def _scene_check(args) -> None:
     for o in report["visible_pixels"]:
         print(f"  object {o['index']:2d} {o['class']:<18s} {o['pixels']:8d} visible pixels "
               f"over {report['views']} views")
+    print(f"  hidden from every view: {len(report['hidden_objects'])} objects "
+          f"{report['hidden_objects']}, {report['hidden_voxel_share']:.1%} of the occupied "
+          f"voxels")
 
 
 def _scene_show(args) -> None:
@@ -490,6 +493,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_scene_sample)
     p = scene_sub.add_parser("check", help="validate a scene file and report what is visible")
     p.add_argument("file")
+    _add_scenario(p)
     _switch(p, "--json")
     p.set_defaults(func=_scene_check)
     p = scene_sub.add_parser("show", help="show a scene in Meshcat and print its URL")

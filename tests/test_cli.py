@@ -5,6 +5,7 @@ import json
 import os
 import pickle
 import subprocess
+from pathlib import Path
 
 import pytest
 from console import console_script
@@ -27,6 +28,17 @@ def test_sample_then_check_json(tmp_path, capsys):
     assert report["occupied_voxels"] > 0 and report["views"] >= 30
     assert len(report["visible_pixels"]) == report["objects"]
     assert any(o["pixels"] > 0 for o in report["visible_pixels"])
+    hidden = [o["index"] for o in report["visible_pixels"] if o["pixels"] == 0]
+    assert report["hidden_objects"] == hidden and 0.0 <= report["hidden_voxel_share"] <= 1.0
+
+
+def test_scene_check_names_the_hidden_objects(capsys):
+    wall = str(Path(__file__).parents[1] / "experiments" / "scenes" / "handcrafted"
+               / "hc_00_wall.yaml")
+    assert main(["scene", "check", wall]) == 0
+    out = capsys.readouterr().out
+    assert "hidden from every view: 1 objects [0]" in out
+    assert main(["scene", "check", wall, "--json", "--scenario-name", "nope"]) == 2
 
 
 def test_views_json(capsys):

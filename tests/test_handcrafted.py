@@ -23,7 +23,7 @@ def test_there_are_26_handcrafted_scenes():
 @pytest.mark.parametrize("path", FILES, ids=lambda p: p.stem)
 def test_some_object_is_invisible_from_every_view(path, station):
     scene = load_scene(path)
-    pixels = visible_pixels(scene, station)
+    pixels = visible_pixels(scene, station=station)
     assert len(station.views) >= 30
     assert pixels.min() == 0, f"every object of {path.name} is seen: {pixels.tolist()}"
     assert pixels.max() > 0  # the occluders themselves are seen

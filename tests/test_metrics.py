@@ -111,3 +111,35 @@ def test_evaluate_rejects_mismatched_ground_truth():
         evaluate_belief(b, np.zeros(grid.shape, np.uint8), gt_sem)
     with pytest.raises(MsdmError, match="semantics"):
         evaluate_belief(b, np.zeros(grid.shape, bool), gt_sem + 20)
+
+
+def test_occupancy_confusion_and_the_authors_pooled_figure():
+    from msdm_drake.mapping.metrics import occupancy_confusion, pooled_occupancy_iou
+
+    gt = np.array([True, True, False, False, False, False])
+    p = np.array([0.9, 0.2, 0.7, 0.1, 0.1, 0.5])  # 0.5 is not > 0.5: free.
+    assert occupancy_confusion(p, gt) == [1, 1, 1, 3]
+    # Occupied IoU 1 / 3, free IoU 3 / 5.
+    assert pooled_occupancy_iou([[1, 1, 1, 3]]) == pytest.approx((1 / 3 + 3 / 5) / 2)
+    # Pooled: the counts add up before the ratios, unlike a mean of per-map IoUs.
+    pooled = pooled_occupancy_iou([[1, 1, 1, 3], [10, 0, 0, 90]])
+    assert pooled == pytest.approx((11 / 13 + 93 / 95) / 2)
+
+
+def test_hidden_object_recall_counts_voxels_and_top_columns():
+    from msdm_drake.mapping.metrics import hidden_object_recall
+
+    grid = VoxelGrid(0.1)  # 8 x 4 x 4
+    objects = np.full(grid.shape, -1, np.int16)
+    objects[1, 1, 0:2] = 0  # Hidden object 0: two voxels, on top of its column.
+    objects[5, 2, 0] = 1    # Object 1, under object 2: never on top.
+    objects[5, 2, 1] = 2
+    semantic = np.zeros(grid.shape[:2], np.uint8)
+    semantic[1, 1], semantic[5, 2] = 3, 4
+    belief = Belief.prior(grid)
+    belief.alpha[1, 1, 0] = 20.0  # One of object 0's two voxels found.
+    belief.sem[1, 1, 3] = 50.0    # Its column labelled with its class.
+    assert hidden_object_recall(belief, objects, semantic, [0]) == (0.5, 1.0)
+    assert hidden_object_recall(belief, objects, semantic, []) == (None, None)
+    occ, sem = hidden_object_recall(belief, objects, semantic, [1])
+    assert occ == 0.0 and sem is None  # Object 1 is on top nowhere.

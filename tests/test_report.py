@@ -153,3 +153,30 @@ def test_paired_differences_pair_scenes_and_average_repeats(tmp_path, results):
     assert ece["n"] == 4 and ece["mean"] < 0 and ece["better"] == 4
     md = (tmp_path / "r" / "report.md").read_text()
     assert "## Paired differences" in md and "| random | 10 | msdm − msm | 2 |" in md
+
+
+def test_the_report_pools_the_authors_figures(tmp_path):
+    """Records with ``occ_confusion`` and the hidden-object recall get the authors' table;
+    the figure pools the voxel counts over the scene set."""
+    records = []
+    for scene, (confusion, recall) in {"hard_1": ([10, 2, 3, 85], 0.5),
+                                       "hard_2": ([30, 0, 10, 60], None)}.items():
+        final = {"occ_iou": 0.5, "sem_miou": 0.5, "occ_ece": 0.01, "sem_mece": 0.01,
+                 "completion": 0.9, "occ_confusion": confusion, "hidden_occ_recall": recall,
+                 "hidden_sem_recall": recall, "hidden_objects": [0, 3] if recall else [],
+                 "pushes": 0, "steps": 1, "failed_pushes": 0, "stop": "budget",
+                 "wall_s": 1.0}
+        records.append({"scene": scene, "agent": "msm", "budget": 1, "seed": 0, "steps": [],
+                        "final": final, "status": "ok", "scene_set": "hard",
+                        "policy": "msm", "models": {}})
+    path = tmp_path / "hard.jsonl"
+    with ResultsWriter(path) as w:
+        w.append(records)
+    summary = make_report([path], tmp_path / "report")
+    row = summary["authors_metrics"]["hard"]["msm"]["1"] if "1" in summary[
+        "authors_metrics"]["hard"]["msm"] else summary["authors_metrics"]["hard"]["msm"][1]
+    assert row["occ_iou_pooled"] == pytest.approx((40 / 55 + 145 / 160) / 2)
+    assert row["hidden_occ_recall"]["mean"] == 0.5 and row["hidden_occ_recall"]["n"] == 1
+    assert row["hidden_objects"] == 1.0
+    text = (tmp_path / "report" / "report.md").read_text()
+    assert "## The authors' figures" in text and "| hard | msm | 1 | 2 | 0.817 |" in text

@@ -124,3 +124,52 @@ def test_fingertip_reaches_the_front_half_at_board_level(model, x_S):
     X = model.handles.fingertip.CalcPoseInWorld(model.plant_context)
     assert np.linalg.norm(X.translation() - X_WF.translation()) < 2e-3
     assert model.clearance(q) > 0.004
+
+
+# The authors' camera arrays.
+
+ARRAYS = ViewSetConfig(layout="arrays")
+
+
+def test_the_arrays_follow_the_authors_geometry():
+    specs = view_specs(ARRAYS)
+    assert len(specs) == 300 and len({s.name for s in specs}) == 300
+    p = np.array([s.X_SC.translation() for s in specs])
+    assert p[:, 2].min() > 0.045 and p[:, 2].max() < 0.255  # 5-25 cm above the board.
+    assert p[:, 1].min() > -0.31 and p[:, 1].max() <= -0.2 + 1e-9  # In front of the opening.
+    assert np.abs(p[:, 0]).max() == pytest.approx(0.3375, abs=1e-3)
+    axes = np.array([s.X_SC.rotation().matrix()[:, 2] for s in specs])  # z_C, the view axis.
+    pitch = np.degrees(np.arcsin(axes[:, 2]))
+    yaw = np.degrees(np.arctan2(axes[:, 0], axes[:, 1]))
+    assert np.abs(pitch).max() < 15.0 and 50.0 < np.abs(yaw).max() < 56.0
+    for spec, axis in zip(specs, axes):  # Each sheet looks at its aim point.
+        sheet = int(spec.name[1])
+        target = np.array([ARRAYS.array_target_x[sheet], 0.25, 0.15])
+        direction = target - spec.X_SC.translation()
+        np.testing.assert_allclose(axis, direction / np.linalg.norm(direction), atol=1e-9)
+
+
+def test_the_array_views_come_from_the_package_file(tmp_path, monkeypatch, model):
+    monkeypatch.setenv("MSDM_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr("msdm_drake.scene.views.compute_views",
+                        lambda *a, **k: pytest.fail("the shipped array views were solved again"))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # The unreachable ones are named in a warning.
+        views = load_views(ShelfPlacement(), ARRAYS, model)
+    assert len(views) >= 90
+    for k in range(0, len(views), 17):
+        assert view_is_reached(model, next(s for s in view_specs(ARRAYS)
+                                           if s.name == views.names[k]), views.q[k], ARRAYS)
+
+
+def test_a_grid_keeps_its_cache_key_and_bad_layouts_are_refused():
+    with np.load(DEFAULT_VIEWS_FILE) as data:
+        assert str(data["key"]) == views_key(ShelfPlacement(), ViewSetConfig())
+    assert views_key(ShelfPlacement(), ARRAYS) != views_key(ShelfPlacement(), ViewSetConfig())
+    from msdm_drake.errors import MsdmError
+    for config, problem in ((ViewSetConfig(layout="ring"), "layout"),
+                            (ViewSetConfig(layout="arrays", array_grid=[1, 10]), "array_grid"),
+                            (ViewSetConfig(layout="arrays", array_target_x=[]), "array_target_x"),
+                            (ViewSetConfig(z_S=[]), "z_S")):
+        with pytest.raises(MsdmError, match=problem):
+            config.validate()

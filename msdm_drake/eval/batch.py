@@ -90,6 +90,8 @@ from msdm_drake.mapping.metrics import MAP_METRICS, N_BINS
 from msdm_drake.systems.episode_diagram import EpisodeConfig, scenario_to_dict
 
 METRICS = (*MAP_METRICS, "completion")
+#: The step metrics of the records made since the authors' metrics were added.
+RECALL_METRICS = ("occ_confusion", "hidden_occ_recall", "hidden_sem_recall")
 #: Seconds between rewrites of the meta file while a batch runs.
 _META_PERIOD = 30.0
 #: Times a run lost with a dead worker process is started again before it counts as failed.
@@ -218,7 +220,9 @@ def derive_record(record: dict, budget: int) -> dict:
         if len(steps) > budget:
             last = steps[budget - 1]
             kept = steps[:budget]
-            final = {k: last[k] for k in METRICS}
+            final = {k: last[k] for k in (*METRICS, *RECALL_METRICS) if k in last}
+            if "hidden_objects" in record["final"]:
+                final["hidden_objects"] = record["final"]["hidden_objects"]
             final.update({
                 "pushes": sum(s["action"] == "push" for s in kept),
                 "steps": budget,

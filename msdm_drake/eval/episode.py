@@ -20,6 +20,13 @@ objects whose origin the push displaced by more than :data:`MOVED_DISTANCE`) ins
 reason`` and is its fallback view, or, for a push aborted inside the shelf, a push step
 whose belief forgot the push's region (:mod:`~msdm_drake.systems.planner_system`).
 ``final["pushes"]`` counts the pushes carried out, ``final["failed_pushes"]`` the others.
+
+Every step and ``final`` also carry ``occ_confusion`` (``[tp, fp, fn, tn]`` voxels of
+p(occupied) > 0.5 against the ground truth: a report pools them into the authors' occupancy
+figure) and ``hidden_occ_recall`` / ``hidden_sem_recall``
+(:func:`~msdm_drake.mapping.metrics.hidden_object_recall`; null without hidden objects);
+``final["hidden_objects"]`` lists the objects no candidate view saw at the start
+(:mod:`~msdm_drake.eval.hidden_objects`).
 ``final`` has an ``"error"`` when the episode ended on an error (no motion to a view, or the
 simulated- or wall-time limit).
 
@@ -55,6 +62,7 @@ from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 from pydrake.systems.framework import EventStatus
 
 from msdm_drake.errors import MsdmError
+from msdm_drake.eval.hidden_objects import hidden_objects
 from msdm_drake.eval.results import executed_pushes
 from msdm_drake.files import atomic_write, check_output_file
 from msdm_drake.learning.completion_model import CompletionModel
@@ -62,7 +70,11 @@ from msdm_drake.learning.push_model import PushModel
 from msdm_drake.lifetime import release_diagram
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.ground_truth import GroundTruth, ground_truth
-from msdm_drake.mapping.metrics import evaluate_belief
+from msdm_drake.mapping.metrics import (
+    evaluate_belief,
+    hidden_object_recall,
+    occupancy_confusion,
+)
 from msdm_drake.planning.actions import Policy
 from msdm_drake.planning.agents import make_policy
 from msdm_drake.planning.policies import PolicyResources
@@ -199,6 +211,8 @@ class _SceneTracker:
         self._key: bytes | None = None
         self.truth: GroundTruth | None = None
         self.off_shelf: list[int] = []
+        #: The scene index of each object of ``scene`` (those off the shelf left out).
+        self.kept: list[int] = list(range(len(episode.station.scene.objects)))
         scene = episode.station.scene
         self.scene: Scene = scene
         self.positions = np.array([o.xyz for o in scene.objects], float).reshape(-1, 3)
@@ -222,12 +236,25 @@ class _SceneTracker:
         if key != self._key:
             self.truth = ground_truth(scene, episode.grid, episode.station.catalog)
             self._key, self.off_shelf = key, off
+            self.kept = [i for i in range(len(objects)) if i not in set(off)]
         return self.truth, moved
 
+    def now_indices(self, indices) -> list[int]:
+        """The given scene indices as indices into the current ``scene`` (off-shelf objects
+        dropped)."""
+        wanted = set(indices)
+        return [c for c, i in enumerate(self.kept) if i in wanted]
 
-def _metrics(belief: Belief, truth: GroundTruth) -> dict:
-    return {k: float(v) for k, v in evaluate_belief(belief, truth.occupancy,
-                                                    truth.semantic).items()}
+
+def _metrics(belief: Belief, truth: GroundTruth, hidden: list[int]) -> dict:
+    """The map metrics, the occupancy confusion counts and the hidden-object recall
+    (``hidden``: indices into ``truth``'s objects)."""
+    metrics = {k: float(v) for k, v in evaluate_belief(belief, truth.occupancy,
+                                                       truth.semantic).items()}
+    metrics["occ_confusion"] = occupancy_confusion(belief.p_occupied(), truth.occupancy)
+    occ, sem = hidden_object_recall(belief, truth.objects, truth.semantic, hidden)
+    metrics["hidden_occ_recall"], metrics["hidden_sem_recall"] = occ, sem
+    return metrics
 
 
 def _step_entry(record: StepRecord, metrics: dict, moved: list[dict]) -> dict:
@@ -301,6 +328,7 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     else:
         policy, completion = agent, None
     policy.reset(seed)
+    hidden = hidden_objects(scene, config.station)
     episode = build_episode_diagram(scene, policy, config, int(budget), meshcat, completion,
                                     kinematic_views=kinematic_views, print_status=print_status)
     simulator = Simulator(episode.diagram)  # The default context is the scene at time 0.
@@ -321,7 +349,8 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
             belief = episode.belief_system.get_belief(belief_context)
             if observer is not None:
                 observer(len(steps), belief, truth)
-            steps.append(_step_entry(record, _metrics(belief, truth), moved))
+            steps.append(_step_entry(record, _metrics(belief, truth,
+                                                      tracker.now_indices(hidden)), moved))
         if state.phase == "done":
             return EventStatus.ReachedTermination(episode.planner, "episode done")
         return EventStatus.Succeeded()
@@ -351,8 +380,9 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     truth, _ = tracker.update(context)
     if observer is not None:
         observer(None, belief, truth)
-    final = _metrics(belief, truth)
+    final = _metrics(belief, truth, tracker.now_indices(hidden))
     final.update({
+        "hidden_objects": list(hidden),
         "pushes": len(executed_pushes(steps)),
         "steps": len(steps),
         "failed_pushes": sum("failed_push" in s for s in steps),

@@ -48,7 +48,7 @@ from msdm_drake.eval.results import (
     read_results,
     write_json_atomic,
 )
-from msdm_drake.mapping.metrics import LOWER_IS_BETTER, MAP_METRICS
+from msdm_drake.mapping.metrics import LOWER_IS_BETTER, MAP_METRICS, pooled_occupancy_iou
 from msdm_drake.planning.agents import AGENTS
 
 METRICS = MAP_METRICS
@@ -128,6 +128,28 @@ def aggregate(records: list[dict]) -> dict:
             m: _stats([r["final"].get(m) for r in rs]) for m in METRICS}
         out[s][a][b]["episodes"] = len(rs)
         out[s][a][b]["ended_on_error"] = sum(bool(r["final"].get("error")) for r in rs)
+    return out
+
+
+def authors_metrics(records: list[dict]) -> dict:
+    """``{scene_set: {agent: {budget: {...}}}}`` of the authors' figures, from the records
+    that carry them: ``occ_iou_pooled`` (:func:`~msdm_drake.mapping.metrics.
+    pooled_occupancy_iou` over the finals' ``occ_confusion``, with ``n``), and the mean
+    hidden-object recalls (``hidden_occ_recall``, ``hidden_sem_recall``: mean, std, n over the
+    episodes that had hidden objects; ``hidden_objects``: mean count per episode)."""
+    groups = defaultdict(list)
+    for r in records:
+        if "occ_confusion" in r["final"]:
+            groups[(r.get("scene_set", "all"), r["agent"], int(r["budget"]))].append(r)
+    out: dict = {}
+    for (s, a, b), rs in sorted(groups.items()):
+        out.setdefault(s, {}).setdefault(a, {})[b] = {
+            "occ_iou_pooled": pooled_occupancy_iou([r["final"]["occ_confusion"] for r in rs]),
+            "n": len(rs),
+            "hidden_objects": float(np.mean([len(r["final"].get("hidden_objects", []))
+                                             for r in rs])),
+            **{m: _stats([r["final"].get(m) for r in rs])
+               for m in ("hidden_occ_recall", "hidden_sem_recall")}}
     return out
 
 
@@ -532,6 +554,7 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
     agents = _order_agents(r["agent"] for r in ok)
     budgets = sorted({int(r["budget"]) for r in ok})
     summary = aggregate(ok)
+    authors = authors_metrics(ok)
     t1 = table1(ok)
     goals = paper_comparison(summary, t1)
     pairs = paired(ok, t1)
@@ -555,11 +578,11 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
             figures["steps"] = "steps.png"
 
     md = _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel, cost,
-                   figures)
+                   figures, authors)
     (out / "report.md").write_text(md, encoding="utf-8")
     result = {"results": [str(p) for p in paths], "records": len(ok),
               "failed": len(data["failed"]), "scene_sets": sets, "agents": agents,
-              "budgets": budgets, "fig3": summary,
+              "budgets": budgets, "fig3": summary, "authors_metrics": authors,
               "table1": {"agents": t1["agents"],
                          "rows": {f"{k}_{b}": v for (k, b), v in t1["rows"].items()},
                          "paper": {f"{k}_{b}": dict(zip(METRICS, v))
@@ -571,7 +594,7 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
 
 
 def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel, cost,
-              figures) -> str:
+              figures, authors) -> str:
     ok, bad = data["ok"], data["failed"]
     lines = ["# Evaluation report", ""]
     lines.append(f"Results: {', '.join(f'`{p}`' for p in paths)}: {len(ok)} episode records "
@@ -615,6 +638,31 @@ def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel
                 lines.append(f"| {a} | {b} | {row['episodes']} | " + " | ".join(
                     _fmt(row[m], 3) for m in METRICS) + " |")
         lines.append("")
+
+    lines += ["## The authors' figures", ""]
+    if authors:
+        lines += ["The authors' occupancy figure (the mean of the occupied and the free class "
+                  "IoU, each pooled over every voxel of the scene set's final maps) and the "
+                  "hidden-object recall: of the objects no candidate view saw at the start, "
+                  "the share of their voxels mapped occupied and of their top-down columns "
+                  "labelled with their class (mean ± std over the episodes that had hidden "
+                  "objects).", "",
+                  "| scene set | agent | budget | n | occ. IoU (pooled) | hidden objects | "
+                  "hidden occ. recall | hidden sem. recall |", "|---|---|---|---|---|---|---|---|"]
+        for s in sets:
+            for a in agents:
+                for b in budgets:
+                    row = authors.get(s, {}).get(a, {}).get(b)
+                    if row:
+                        lines.append(f"| {s} | {a} | {b} | {row['n']} | "
+                                     f"{row['occ_iou_pooled']:.3f} | "
+                                     f"{row['hidden_objects']:.1f} | "
+                                     f"{_fmt(row['hidden_occ_recall'])} | "
+                                     f"{_fmt(row['hidden_sem_recall'])} |")
+        lines.append("")
+    else:
+        lines += ["No records with the authors' figures (records made before they were "
+                  "added).", ""]
 
     lines += ["## Table I analogue", ""]
     if t1["rows"]:

@@ -6,39 +6,38 @@ from pathlib import Path
 
 import numpy as np
 
+from msdm_drake.eval.hidden_objects import visible_pixels
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
-from msdm_drake.scene.scene_file import Scene, load_scene
-from msdm_drake.scene.station import ShelfStation
+from msdm_drake.scene.scene_file import load_scene
+from msdm_drake.scene.station import ShelfStation, StationConfig
 
 
-def visible_pixels(scene: Scene, station: ShelfStation | None = None) -> np.ndarray:
-    """[num objects] pixels showing each object, summed over all candidate views.
-
-    ``station`` must have ``label_mode="object"``; by default one is built for ``scene``.
-    """
-    if station is None:
-        station = ShelfStation(scene, label_mode="object")
-    else:
-        station.set_scene(scene)
-    return station.renderer.object_visible_pixels().sum(axis=0)
-
-
-def check_scene_file(path: str | Path, voxel_size: float = 0.01) -> dict:
-    """Loads and validates ``path`` (MsdmError on any problem) and reports on it.
+def check_scene_file(path: str | Path, voxel_size: float = 0.01,
+                     config: StationConfig | None = None) -> dict:
+    """Loads and validates ``path`` (MsdmError on any problem) and reports on it, with the
+    candidate views of ``config`` (default: the default station's).
 
     Returns ``{"file", "name", "valid", "objects", "voxel_size", "occupied_voxels", "views",
-    "visible_pixels": [{"index", "class", "pixels"}]}``.
+    "visible_pixels": [{"index", "class", "pixels"}], "hidden_objects": [index, ...],
+    "hidden_voxel_share"}``: the objects no view shows in any pixel, and the share of the
+    ground-truth occupied voxels that belong to them.
     """
     scene = load_scene(path)
+    config = config or StationConfig()
     grid = VoxelGrid(voxel_size)
     gt = ground_truth(scene, grid)
-    station = ShelfStation(scene, label_mode="object")
-    pixels = visible_pixels(scene, station) if scene.objects else np.zeros(0, int)
+    station = ShelfStation(scene, config, label_mode="object")
+    pixels = visible_pixels(scene, config, station=station)
+    hidden = [int(i) for i in np.flatnonzero(pixels == 0)]
+    occupied = int(gt.occupancy.sum())
+    in_hidden = int(np.isin(gt.objects, hidden).sum()) if hidden else 0
     return {
         "file": str(path), "name": scene.name, "valid": True, "objects": len(scene.objects),
-        "voxel_size": voxel_size, "occupied_voxels": int(gt.occupancy.sum()),
+        "voxel_size": voxel_size, "occupied_voxels": occupied,
         "views": len(station.views),
         "visible_pixels": [{"index": i, "class": o.class_name, "pixels": int(p)}
                            for i, (o, p) in enumerate(zip(scene.objects, pixels))],
+        "hidden_objects": hidden,
+        "hidden_voxel_share": in_hidden / occupied if occupied else 0.0,
     }

@@ -15,6 +15,11 @@ Formulas (N = number of voxels or columns):
 * occupancy ECE: the ECE of p(occupied) against gt_occ.
 * semantic mECE: for each class c present in the ground truth, the ECE of the one-vs-rest
   probability p_c against (gt_sem == c); averaged over those classes.
+* the authors' occupancy figure (:func:`pooled_occupancy_iou`): the mean of the occupied and
+  the free class IoU, each pooled over all voxels of a set of maps.
+* hidden-object recall (:func:`hidden_object_recall`): of the objects no candidate view saw
+  at the start, the share of their voxels mapped occupied and of their columns labelled with
+  their class.
 """
 
 from __future__ import annotations
@@ -25,6 +30,7 @@ import numpy as np
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
+from msdm_drake.mapping.ground_truth import top_label, top_occupied
 
 #: Number of equal-width probability bins of the calibration metrics.
 N_BINS = 10
@@ -150,3 +156,50 @@ def evaluate_belief(belief: Belief, gt_occ: np.ndarray, gt_sem: np.ndarray) -> d
         "sem_mece": semantic_mece(belief.sem_probs(), gt_sem),
         "completion": belief.completion(),
     }
+
+
+def occupancy_confusion(p_occ: np.ndarray, gt_occ: np.ndarray) -> list[int]:
+    """``[tp, fp, fn, tn]`` voxel counts of the prediction p(occupied) > 0.5 against
+    ``gt_occ``: the counts :func:`pooled_occupancy_iou` sums over a scene set."""
+    pred, gt = np.asarray(p_occ) > 0.5, np.asarray(gt_occ, dtype=bool)
+    tp = int(np.count_nonzero(pred & gt))
+    fp = int(np.count_nonzero(pred & ~gt))
+    fn = int(np.count_nonzero(~pred & gt))
+    return [tp, fp, fn, int(gt.size) - tp - fp - fn]
+
+
+def pooled_occupancy_iou(confusions) -> float:
+    """The authors' occupancy figure: the mean of the occupied-class and the free-class IoU,
+    each pooled over every voxel of every map in ``confusions`` (``[tp, fp, fn, tn]`` each,
+    :func:`occupancy_confusion`). The mapped grid is the shelf's clear interior, their crop."""
+    tp, fp, fn, tn = (int(v) for v in np.sum(np.asarray(confusions, dtype=np.int64), axis=0))
+    occupied = tp / (tp + fp + fn) if tp + fp + fn else 1.0
+    free = tn / (tn + fp + fn) if tn + fp + fn else 1.0
+    return (occupied + free) / 2
+
+
+def hidden_object_recall(belief: Belief, objects: np.ndarray, semantic: np.ndarray,
+                         hidden) -> tuple[float | None, float | None]:
+    """How much of the hidden objects the map found: ``(occupancy, semantics)``.
+
+    Args:
+        objects: (X, Y, Z) int, the ground truth's object index per voxel (-1: none).
+        semantic: (X, Y) the ground truth's top-down class map.
+        hidden: indices (into ``objects``) of the objects no candidate view saw at the start.
+
+    Returns:
+        The share of the hidden objects' voxels at p(occupied) > 0.5, and the share of their
+        columns (those where a hidden object is the top object) whose most probable class is
+        the ground truth's; None for a share of nothing (no hidden object, or none on top
+        anywhere).
+    """
+    hidden = np.asarray(list(hidden), dtype=np.int64)
+    mask = np.isin(objects, hidden) if hidden.size else np.zeros(objects.shape, bool)
+    if not mask.any():
+        return None, None
+    occ = float(np.mean(belief.p_occupied()[mask] > 0.5))
+    top = top_label(objects, top_occupied(objects >= 0), -1)
+    columns = np.isin(top, hidden)
+    if not columns.any():
+        return occ, None
+    return occ, float(np.mean(belief.sem_argmax()[columns] == np.asarray(semantic)[columns]))

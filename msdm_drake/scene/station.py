@@ -131,6 +131,7 @@ class StationConfig(PicklesDrakeConfigs):
         are usable (positive, and six gains of each kind) and the camera is one the station
         can mount (:func:`~msdm_drake.scene.camera.check_wrist_camera`)."""
         check_wrist_camera(self.camera)
+        self.views.validate()
         proximity = self.scene_graph.default_proximity_properties
         where = "scene_graph.default_proximity_properties"
         for name, value in (("plant.time_step", self.plant.time_step),

@@ -1,0 +1,72 @@
+"""The objects of a scene that no candidate view sees, found by rendering every view.
+
+An object is *hidden* when it shows in no pixel of any candidate view's label image, with the
+arm at each view and every object where the scene has it (the episode's start). Rendering
+every view costs ~0.02 s a view, so the per-object pixel counts are cached on disk under
+``$MSDM_CACHE_DIR/visibility/<key>.json``, the key a hash of the scene and of the station
+config (shelf placement, camera, views, ...).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+import numpy as np
+
+from msdm_drake.files import write_text_atomic
+from msdm_drake.scene.cache import cache_root
+from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
+from msdm_drake.scene.scene_file import Scene, scene_to_dict
+from msdm_drake.scene.station import ShelfStation, StationConfig
+
+_FORMAT = 1
+
+
+def visibility_key(scene: Scene, config: StationConfig) -> str:
+    """Hash of everything the rendered pixel counts depend on."""
+    from pydrake.common.yaml import yaml_dump_typed
+
+    blob = json.dumps({"format": _FORMAT, "scene": scene_to_dict(scene),
+                       "station": yaml_dump_typed(config)}, sort_keys=True)
+    return hashlib.sha256(blob.encode()).hexdigest()[:20]
+
+
+def _cache_file(key: str) -> Path:
+    return cache_root() / "visibility" / f"{key}.json"
+
+
+def visible_pixels(scene: Scene, config: StationConfig | None = None,
+                   catalog: Catalog = DEFAULT_CATALOG,
+                   station: ShelfStation | None = None) -> np.ndarray:
+    """[num objects] int, pixels showing each object summed over every candidate view.
+
+    Read from the cache when there; else rendered (on ``station`` if given: it must have
+    ``label_mode="object"`` and ``config``; its scene is replaced) and cached.
+    """
+    config = config or (station.config if station is not None else StationConfig())
+    if not scene.objects:
+        return np.zeros(0, dtype=np.int64)
+    key = visibility_key(scene, config)
+    path = _cache_file(key)
+    try:
+        counts = json.loads(path.read_text())["pixels"]
+        if len(counts) == len(scene.objects):
+            return np.array(counts, dtype=np.int64)
+    except (OSError, ValueError, KeyError, TypeError):
+        pass
+    if station is None:
+        station = ShelfStation(scene, config, catalog, label_mode="object")
+    else:
+        station.set_scene(scene)
+    counts = station.renderer.object_visible_pixels().sum(axis=0)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_text_atomic(path, json.dumps({"pixels": [int(c) for c in counts]}))
+    return counts
+
+
+def hidden_objects(scene: Scene, config: StationConfig | None = None,
+                   catalog: Catalog = DEFAULT_CATALOG) -> tuple[int, ...]:
+    """Indices of the objects no candidate view sees (:func:`visible_pixels` == 0)."""
+    return tuple(int(i) for i in np.flatnonzero(visible_pixels(scene, config, catalog) == 0))
