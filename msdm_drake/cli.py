@@ -64,7 +64,8 @@ def _scene_sample(args) -> None:
     from msdm_drake.scene.settle import sample_settled_scene
 
     check_output_file(args.out, "scene file")
-    result = sample_settled_scene(args.kind, args.seed, args.objects)
+    result = sample_settled_scene(args.kind, args.seed, args.objects,
+                                  clear_height=_episode_config(args).station.clear_height)
     save_scene(result.scene, args.out)
     for removed in result.removed:
         print(f"removed object {removed.index} ({removed.object.class_name}): {removed.reason}",
@@ -488,8 +489,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--kind", choices=SCENE_KINDS, default="random")
     p.add_argument("--seed", type=_SEED, required=True)
     p.add_argument("--objects", type=_POSITIVE, default=None,
-                   help="number of objects (default: random)")
+                   help="number of objects (default: random; dense and hard scenes: from "
+                        "their cover)")
     p.add_argument("--out", required=True)
+    _add_scenario(p)
     p.set_defaults(func=_scene_sample)
     p = scene_sub.add_parser("check", help="validate a scene file and report what is visible")
     p.add_argument("file")

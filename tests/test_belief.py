@@ -80,5 +80,9 @@ def test_validate_rejects_wrong_shape_and_dtype():
         Belief(b.alpha, b.beta, b.sem.astype(np.float64), 0.01).validate()
     with pytest.raises(MsdmError, match="beta"):
         Belief(b.alpha, b.beta[..., :-1], b.sem, 0.01).validate()
-    with pytest.raises(MsdmError, match=r"alpha: expected float32 \(160, 80, 80\)"):
-        Belief(b.alpha, b.beta, b.sem, 0.005).validate()  # arrays of another voxel size
+    # Arrays of another voxel size: x and y give it away (z is the compartment's height).
+    with pytest.raises(MsdmError, match=r"alpha: expected float32 \(160, 80, 40\)"):
+        Belief(b.alpha, b.beta, b.sem, 0.005).validate()
+    low = Belief.prior(VoxelGrid(0.01, 0.31))
+    low.validate()
+    assert low.grid == VoxelGrid(0.01, 0.31)

@@ -514,7 +514,7 @@ def test_an_unknown_scenario_name_lists_the_names(capsys):
                  "0", "--scenario-name", "fast"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "no scenario named 'fast'" in err
-    assert "default, tall_compartment, cautious_pushes, paper_pushes, v_o_pushed" in err
+    assert "default, authors, tall_compartment, cautious_pushes, paper_pushes" in err
 
 
 def _scene_file(tmp_path):

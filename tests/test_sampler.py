@@ -210,7 +210,7 @@ def test_object_still_moving_at_the_end_is_removed():
 
 
 def test_interpenetrating_objects_lose_the_higher_one(monkeypatch):
-    def no_physics(scene, config, catalog):
+    def no_physics(scene, config, catalog, clear_height):
         return scene, np.zeros(len(scene.objects), dtype=bool), 0.0
 
     monkeypatch.setattr(settle, "_simulate", no_physics)

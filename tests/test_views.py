@@ -9,7 +9,9 @@ import pytest
 from msdm_drake.scene.camera import camera_K, wrist_camera_config
 from msdm_drake.scene.robot import ik_seeds, solve_frame_ik
 from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN, ShelfPlacement
+from msdm_drake.scene.sampler import lowest_clear_height
 from msdm_drake.scene.views import (
+    ARRAY_VIEWS_FILE,
     DEFAULT_VIEWS_FILE,
     ViewSetConfig,
     compute_views,
@@ -149,24 +151,33 @@ def test_the_arrays_follow_the_authors_geometry():
         np.testing.assert_allclose(axis, direction / np.linalg.norm(direction), atol=1e-9)
 
 
-def test_the_array_views_come_from_the_package_file(tmp_path, monkeypatch, model):
+def test_the_array_views_come_from_the_package_file(tmp_path, monkeypatch):
+    """The shipped array views are those of the lowest compartment (the authors' world)."""
     monkeypatch.setenv("MSDM_CACHE_DIR", str(tmp_path))
     monkeypatch.setattr("msdm_drake.scene.views.compute_views",
                         lambda *a, **k: pytest.fail("the shipped array views were solved again"))
+    placement = ShelfPlacement(clear_height=lowest_clear_height())
+    model = make_kinematic_model(placement)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # The unreachable ones are named in a warning.
-        views = load_views(ShelfPlacement(), ARRAYS, model)
+        views = load_views(placement, ARRAYS, model)
     assert len(views) >= 90
+    specs = {s.name: s for s in view_specs(ARRAYS)}
     for k in range(0, len(views), 17):
-        assert view_is_reached(model, next(s for s in view_specs(ARRAYS)
-                                           if s.name == views.names[k]), views.q[k], ARRAYS)
+        assert view_is_reached(model, specs[views.names[k]], views.q[k], ARRAYS)
 
 
-def test_a_grid_keeps_its_cache_key_and_bad_layouts_are_refused():
+def test_the_shipped_keys_match_and_bad_layouts_are_refused():
+    from msdm_drake.errors import MsdmError
+
     with np.load(DEFAULT_VIEWS_FILE) as data:
         assert str(data["key"]) == views_key(ShelfPlacement(), ViewSetConfig())
+    with np.load(ARRAY_VIEWS_FILE) as data:
+        assert str(data["key"]) == views_key(
+            ShelfPlacement(clear_height=lowest_clear_height()), ARRAYS)
     assert views_key(ShelfPlacement(), ARRAYS) != views_key(ShelfPlacement(), ViewSetConfig())
-    from msdm_drake.errors import MsdmError
+    assert views_key(ShelfPlacement(clear_height=0.3), ViewSetConfig()) != views_key(
+        ShelfPlacement(), ViewSetConfig())  # The top board is in the collision checks.
     for config, problem in ((ViewSetConfig(layout="ring"), "layout"),
                             (ViewSetConfig(layout="arrays", array_grid=[1, 10]), "array_grid"),
                             (ViewSetConfig(layout="arrays", array_target_x=[]), "array_target_x"),

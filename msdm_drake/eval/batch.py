@@ -154,9 +154,10 @@ def plan_tasks(batch: Batch, done: set[tuple] = frozenset()) -> list[EpisodeTask
 # Running one run (in whatever process).
 
 
-def load_task_scene(ref: SceneRef, scene_cache: str | Path):
+def load_task_scene(ref: SceneRef, scene_cache: str | Path, clear_height: float):
     """The :class:`~msdm_drake.scene.scene_file.Scene` of ``ref``, named ``ref.name``: the
-    scene file, or the cached settled sample (sampled, settled and cached if new)."""
+    scene file, or the cached settled sample (sampled and settled in a compartment
+    ``clear_height`` tall, and cached, if new)."""
     from msdm_drake.scene.scene_file import load_scene, save_scene
 
     if ref.file is not None:
@@ -165,7 +166,8 @@ def load_task_scene(ref: SceneRef, scene_cache: str | Path):
     if not cache.exists():
         from msdm_drake.scene.settle import sample_settled_scene
 
-        result = sample_settled_scene(ref.kind, ref.seed, ref.objects)
+        result = sample_settled_scene(ref.kind, ref.seed, ref.objects,
+                                      clear_height=clear_height)
         save_scene(dataclasses.replace(result.scene, name=ref.name), cache)
     # Always the cached (rounded) file, so that every run sees the same scene; it passed the
     # geometry checks when it was settled.
@@ -263,7 +265,8 @@ def _run_record(task: EpisodeTask, budget: int) -> dict:
     """One episode of the task at ``budget``, its final reliability bins added."""
     from msdm_drake.eval.episode import run_episode
 
-    scene = load_task_scene(task.scene, task.scene_cache)
+    scene = load_task_scene(task.scene, task.scene_cache,
+                            task.episode_config.station.clear_height)
     belief_path = None
     if task.belief_dir is not None:
         Path(task.belief_dir).mkdir(parents=True, exist_ok=True)

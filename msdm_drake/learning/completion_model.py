@@ -54,7 +54,7 @@ class CompletionModel(NetworkModel):
 
     def __init__(self, net: CompletionNet, voxel_size: float,
                  semantic_evidence_scale: float = 1.0):
-        grid = VoxelGrid(voxel_size)
+        grid = VoxelGrid(voxel_size, net.config.shape[2] * voxel_size)
         if grid.shape != net.config.shape:
             raise MsdmError(f"network grid {net.config.shape} does not match voxel size "
                             f"{voxel_size} m (grid {grid.shape})")

@@ -204,7 +204,7 @@ class PushNet(UNet2d):
     def __init__(self, config: PushNetConfig):
         super().__init__(config.in_channels, config.out_channels, config.base_channels,
                          config.levels)
-        grid = VoxelGrid(config.voxel_size)
+        grid = VoxelGrid(config.voxel_size, config.shape[2] * config.voxel_size)
         if grid.shape != tuple(config.shape):
             raise ValueError(f"push net shape {config.shape} is not the grid of voxel size "
                              f"{config.voxel_size} m ({grid.shape})")

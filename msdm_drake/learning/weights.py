@@ -111,7 +111,8 @@ class NetworkModel:
 
     @property
     def grid(self) -> VoxelGrid:
-        return VoxelGrid(self.voxel_size)
+        """The grid of the network's input (its height from the network's shape)."""
+        return VoxelGrid(self.voxel_size, self.net.config.shape[2] * self.voxel_size)
 
     def weights_config(self) -> dict:
         """The config stored in the weights file (module docstring; ``network_config``)."""

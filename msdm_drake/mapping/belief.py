@@ -63,7 +63,8 @@ class Belief:
         alpha: (X, Y, Z) float32 Beta "occupied" concentrations, indexed ``[x, y, z]`` in S.
         beta: (X, Y, Z) float32 Beta "free" concentrations.
         sem: (X, Y, NUM_CLASSES) float32 Dirichlet concentrations of the top-down map ``[x, y]``.
-        voxel_size: edge of a voxel, metres; fixes the grid and hence the array shapes.
+        voxel_size: edge of a voxel, metres; with the arrays' z count (the compartment's
+            height) it fixes the grid.
         dogmatic: True when the concentrations are pseudo-counts that carry a probability but
             no evidence (the plain twin's output); confidence then rests on the mean alone
             (see :data:`CONFIDENT_BELIEF`).
@@ -88,8 +89,8 @@ class Belief:
 
     @property
     def grid(self) -> VoxelGrid:
-        """The grid this belief lives on."""
-        return VoxelGrid(self.voxel_size)
+        """The grid this belief lives on (its height from the arrays' z count)."""
+        return VoxelGrid(self.voxel_size, self.alpha.shape[2] * self.voxel_size)
 
     def p_occupied(self) -> np.ndarray:
         """(X, Y, Z) float32 mean occupancy probability ``alpha / (alpha + beta)``."""
@@ -140,7 +141,10 @@ class Belief:
         Checks: the shapes match the grid of ``voxel_size``, the arrays are float32 and every
         parameter is finite and at least :data:`MIN_CONCENTRATION`.
         """
-        shape = VoxelGrid(self.voxel_size).shape
+        alpha = getattr(self.alpha, "shape", ())
+        if len(alpha) != 3 or alpha[2] < 1:
+            raise MsdmError(f"belief alpha: expected a 3D (X, Y, Z) array, got shape {alpha}")
+        shape = self.grid.shape
         expected = {"alpha": shape, "beta": shape, "sem": shape[:2] + (NUM_CLASSES,)}
         for name, want in expected.items():
             a = getattr(self, name)

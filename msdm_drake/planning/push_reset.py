@@ -107,7 +107,7 @@ def reset_disturbed(belief: Belief, start_S: np.ndarray, end_S: np.ndarray,
                     config: PushResetConfig) -> Belief:
     """A copy of ``belief`` with the disturbed region of the push discounted to ``keep``
     (module docstring); the belief outside the region is unchanged."""
-    columns = disturbed_columns(VoxelGrid(belief.voxel_size), start_S, end_S, config)
+    columns = disturbed_columns(belief.grid, start_S, end_S, config)
     out = belief.copy()
     keep = np.float32(config.keep)
     for field in (out.alpha, out.beta, out.sem):

@@ -58,7 +58,7 @@ from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.swept_volume import Primitive, RobotGeometry, voxelize
 from msdm_drake.scene.robot import X_TOOL0_FINGERTIP, add_ur5_with_gripper
-from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
+from msdm_drake.scene.shelf import TALL_CLEAR_HEIGHT, WORKSPACE_MAX, WORKSPACE_MIN
 
 if TYPE_CHECKING:
     from msdm_drake.learning.object_motion import MotionField
@@ -122,8 +122,9 @@ class PushSamplerConfig:
     standoff: float = 0.05
     wall_clearance: float = 0.01
 
-    def validate(self) -> None:
-        """Raise :class:`MsdmError` unless the parameters are consistent."""
+    def validate(self, clear_height: float = TALL_CLEAR_HEIGHT) -> None:
+        """Raise :class:`MsdmError` unless the parameters are consistent, the gripper fitting
+        under the top of a compartment ``clear_height`` tall (m)."""
         if not 0 < self.min_length <= self.max_length:
             raise MsdmError(f"push sampler: need 0 < min_length <= max_length, got "
                             f"{self.min_length} and {self.max_length}")
@@ -138,9 +139,9 @@ class PushSamplerConfig:
             raise MsdmError(f"push sampler: push_height {self.push_height} m leaves the gripper "
                             f"{self.push_height + lower[2]:.4f} m above the board; it needs "
                             f"wall_clearance {self.wall_clearance} m")
-        if self.push_height + upper[2] > WORKSPACE_MAX[2] - self.wall_clearance:
+        if self.push_height + upper[2] > clear_height - self.wall_clearance:
             raise MsdmError(f"push sampler: push_height {self.push_height} m puts the gripper "
-                            f"into the shelf's top")
+                            f"into the shelf's top (clear height {clear_height:g} m)")
 
     def push_area(self) -> tuple[np.ndarray, np.ndarray]:
         """Lower and upper (x, y) corners the fingertip stays within, metres.

@@ -2,9 +2,9 @@
 # msdm_drake.systems.episode_diagram.EpisodeConfig). Pick one with `--scenario-name NAME`
 # (default: `default`); pass a file of your own with `--scenario-file FILE`. A variant merges
 # another (YAML `<<:`) and changes only what differs; a key left out keeps its default.
-# `default` is moving to the authors' benchmark conditions (so far: their stop rule);
-# `tall_compartment` is the world of the committed results, and the research variants below
-# build on it.
+# `default` is moving to the authors' benchmark conditions (so far: their stop rule; `authors`
+# is the whole of them); `tall_compartment` is the world of the committed results, and the
+# research variants below build on it.
 # The budget, fast view moves (`--kinematic-views`), Meshcat (`--meshcat`) and status
 # printing are options of the command that runs the episode, not scenario settings.
 
@@ -45,6 +45,21 @@ default: &default
   sleep:                                  # resting objects asleep until the arm or a moving object comes near
     enabled: true
     wake_distance: 0.02                   # m
+
+# The authors' benchmark world (shelf_gym): a compartment 0.31 m tall (the lowest every
+# catalog object stands upright in with 1 cm to spare; theirs is ~0.265 m), their three
+# curved camera arrays (234 of the 300 views reachable), their semantic-column stop rule. Its
+# models are trained in this world (`msdm generate maps|pushes --scenario-name authors`, then
+# `msdm train`); until they are, the agents that need them refuse to start with the command
+# that makes them.
+authors:
+  <<: *default
+  completion_weights: models/authors/completion.pt
+  push_weights: models/authors/push.pt
+  station:
+    clear_height: 0.31
+    views:
+      layout: arrays
 
 # The benchmark world the committed results were made in (experiments/): the 0.40 m
 # compartment with its 36 views, stopping on the share of confident 3D voxels.

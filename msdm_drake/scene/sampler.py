@@ -67,7 +67,7 @@ from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog, ObjectClass
 from msdm_drake.scene.sampled_kinds import DENSE_KINDS, SCENE_KINDS
 from msdm_drake.scene.scene_file import SCALE_RANGE, Scene, SceneObject
 from msdm_drake.scene.scene_geometry import hull_points_O
-from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
+from msdm_drake.scene.shelf import TALL_CLEAR_HEIGHT, WORKSPACE_MAX, WORKSPACE_MIN
 
 #: Most objects a caller may ask for (a shelf holds a few dozen at most; more only slows the
 #: placement loop down).
@@ -312,12 +312,36 @@ def _lying_rpy(cls: ObjectClass, scale: float) -> tuple[float, float] | None:
     return (0.0, 90.0) if dx <= dy else (90.0, 0.0)
 
 
-def _class_weights(catalog: Catalog, config: SamplerConfig) -> np.ndarray:
-    return np.array([config.class_weights.get(c.name, 1.0) for c in catalog.classes])
+#: Headroom an object keeps below the top board, metres.
+HEADROOM = 0.01
 
 
-def _sample_random(rng, n: int, config: SamplerConfig, catalog: Catalog) -> list[SceneObject]:
-    weights = _class_weights(catalog, config)
+def fits_upright(cls: ObjectClass, clear_height: float) -> bool:
+    """Whether every scale variant of ``cls`` stands upright in a compartment of
+    ``clear_height`` with :data:`HEADROOM` to spare."""
+    return max(cls.height(s) for s in cls.scales) + HEADROOM <= clear_height + 1e-9
+
+
+def lowest_clear_height(catalog: Catalog = DEFAULT_CATALOG, step: float = 0.01) -> float:
+    """The lowest clear height, a whole number of ``step``, that every class of ``catalog``
+    fits upright in with :data:`HEADROOM` to spare, metres."""
+    tallest = max(max(c.height(s) for s in c.scales) for c in catalog.classes)
+    return float(np.ceil((tallest + HEADROOM) / step - 1e-9) * step)
+
+
+def _class_weights(catalog: Catalog, config: SamplerConfig,
+                   clear_height: float = TALL_CLEAR_HEIGHT) -> np.ndarray:
+    """Each class's weight; 0 for a class too tall for the compartment."""
+    weights = np.array([config.class_weights.get(c.name, 1.0) if fits_upright(c, clear_height)
+                        else 0.0 for c in catalog.classes])
+    if not weights.sum() > 0:
+        raise MsdmError(f"no class of the catalog fits a compartment {clear_height:g} m tall")
+    return weights
+
+
+def _sample_random(rng, n: int, config: SamplerConfig, catalog: Catalog,
+                   clear_height: float) -> list[SceneObject]:
+    weights = _class_weights(catalog, config, clear_height)
     layout = _Layout(config.margin)
     for _ in range(n):
         cls = catalog.classes[rng.choice(len(weights), p=weights / weights.sum())]
@@ -347,9 +371,9 @@ def footprint_cover(scene: Scene, catalog: Catalog = DEFAULT_CATALOG) -> float:
     return area / board_area()
 
 
-def _sample_dense(rng, config: SamplerConfig, catalog: Catalog,
-                  hard: bool) -> list[SceneObject]:
-    weights = _class_weights(catalog, config)
+def _sample_dense(rng, config: SamplerConfig, catalog: Catalog, hard: bool,
+                  clear_height: float) -> list[SceneObject]:
+    weights = _class_weights(catalog, config, clear_height)
     layout = _Layout(config.margin)
     target = rng.uniform(*config.dense_cover) * board_area()
     middle = (WORKSPACE_MIN[1] + WORKSPACE_MAX[1]) / 2
@@ -418,9 +442,9 @@ def _facing_item(rng, cls: ObjectClass, config: SamplerConfig) -> _Posed:
 class _ClassChooser:
     """Draws block classes under rules 1 and 2 of the module docstring."""
 
-    def __init__(self, rng, catalog: Catalog, config: SamplerConfig):
+    def __init__(self, rng, catalog: Catalog, config: SamplerConfig, clear_height: float):
         self.rng, self.catalog, self.config = rng, catalog, config
-        self.base = _class_weights(catalog, config)
+        self.base = _class_weights(catalog, config, clear_height)
         self.used: set[str] = set()
 
     def draw(self, family: str | None) -> ObjectClass:
@@ -439,11 +463,11 @@ class _ClassChooser:
         return cls
 
 
-def _sample_structured(rng, n: int, config: SamplerConfig,
-                       catalog: Catalog) -> list[SceneObject]:
+def _sample_structured(rng, n: int, config: SamplerConfig, catalog: Catalog,
+                       clear_height: float) -> list[SceneObject]:
     gap = config.item_gap
     usable = WORKSPACE_MAX[:2] - WORKSPACE_MIN[:2] - 2 * config.wall_margin
-    chooser = _ClassChooser(rng, catalog, config)
+    chooser = _ClassChooser(rng, catalog, config, clear_height)
     groups = int(rng.integers(min(2, n, config.max_groups), min(config.max_groups, n) + 1))
     sections: list[list[_Block]] = []
     width, remaining, family = 0.0, n, None
@@ -532,11 +556,14 @@ def _place_section(rng, blocks: list[_Block], x0: float, layout: _Layout,
 
 def sample_scene(kind: str | None, seed: int, n_objects: int | None = None,
                  config: SamplerConfig | None = None,
-                 catalog: Catalog = DEFAULT_CATALOG) -> Scene:
+                 catalog: Catalog = DEFAULT_CATALOG,
+                 clear_height: float = TALL_CLEAR_HEIGHT) -> Scene:
     """Samples a scene of ``kind`` (one of :data:`SCENE_KINDS`; None: ``config.kind``).
 
     Args:
         seed: the scene's seed; the same seed, kind, count and config give the same scene.
+        clear_height: the compartment's clear height, m: a class that does not stand in it
+            upright with :data:`HEADROOM` to spare is not drawn.
         config: sampling settings (default: ``SamplerConfig()``).
         n_objects: objects to place (default: uniform in ``[config.min_objects,
             config.max_objects]``); the scene may hold fewer (dropped placements, gaps) but
@@ -553,11 +580,11 @@ def sample_scene(kind: str | None, seed: int, n_objects: int | None = None,
         raise MsdmError(f"unknown scene kind {kind!r} (known: {', '.join(SCENE_KINDS)})")
     rng = np.random.default_rng(seed)
     if kind in DENSE_KINDS:
-        objects = _sample_dense(rng, config, catalog, hard=kind == "hard")
+        objects = _sample_dense(rng, config, catalog, kind == "hard", clear_height)
         return Scene(tuple(objects), f"{kind}_{seed}")
     if n_objects is None:
         n_objects = int(rng.integers(config.min_objects, config.max_objects + 1))
     if not 1 <= n_objects <= MAX_REQUESTED_OBJECTS:
         raise MsdmError(f"n_objects must be in 1..{MAX_REQUESTED_OBJECTS}, got {n_objects}")
     sample = _sample_random if kind == "random" else _sample_structured
-    return Scene(tuple(sample(rng, n_objects, config, catalog)), f"{kind}_{seed}")
+    return Scene(tuple(sample(rng, n_objects, config, catalog, clear_height)), f"{kind}_{seed}")

@@ -12,7 +12,7 @@ from pydrake.systems.framework import DiagramBuilder
 from msdm_drake.errors import MsdmError
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog, ObjectClass
 from msdm_drake.scene.objects import Scene, SceneObject, add_scene_objects, set_object_poses
-from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
+from msdm_drake.scene.shelf import TALL_CLEAR_HEIGHT, WORKSPACE_MIN, workspace_max
 
 #: Slack on the shelf bounds, metres (objects may touch walls and board).
 BOUNDS_TOLERANCE = 0.002
@@ -48,12 +48,15 @@ def object_bounds_S(obj: SceneObject, catalog: Catalog = DEFAULT_CATALOG):
     return p_S.min(axis=0), p_S.max(axis=0)
 
 
-def find_geometry_problems(scene: Scene, catalog: Catalog = DEFAULT_CATALOG) -> list[str]:
-    """Every geometric problem of the scene, one message each (empty when valid)."""
+def find_geometry_problems(scene: Scene, catalog: Catalog = DEFAULT_CATALOG,
+                           clear_height: float = TALL_CLEAR_HEIGHT) -> list[str]:
+    """Every geometric problem of the scene in a compartment ``clear_height`` tall, one
+    message each (empty when valid)."""
     problems = []
+    top = workspace_max(clear_height)
     for i, obj in enumerate(scene.objects):
         lo, hi = object_bounds_S(obj, catalog)
-        below, above = WORKSPACE_MIN - lo, hi - WORKSPACE_MAX
+        below, above = WORKSPACE_MIN - lo, hi - top
         if np.any(below > BOUNDS_TOLERANCE) or np.any(above > BOUNDS_TOLERANCE):
             axis = "xyz"[int(np.argmax(np.maximum(below, above)))]
             problems.append(f"{scene.describe(i)}: outside the shelf along {axis} "
@@ -105,9 +108,22 @@ def drop_interpenetrating(objects: Sequence[SceneObject], gone: dict[int, str],
         gone[higher] = reason(lower, depth)
 
 
-def check_scene_geometry(scene: Scene, catalog: Catalog = DEFAULT_CATALOG, source="scene"):
-    """Raises :class:`MsdmError` with the first geometric problem of the scene."""
-    problems = find_geometry_problems(scene, catalog)
+def check_fits_under(scene: Scene, clear_height: float, catalog: Catalog = DEFAULT_CATALOG,
+                     source="scene") -> None:
+    """Raises :class:`MsdmError` for the first object that reaches above a compartment
+    ``clear_height`` tall (by more than :data:`BOUNDS_TOLERANCE`)."""
+    for i, obj in enumerate(scene.objects):
+        top = object_bounds_S(obj, catalog)[1][2]
+        if top > clear_height + BOUNDS_TOLERANCE:
+            raise MsdmError(f"{source}: {scene.describe(i)} reaches {top:.3f} m, above the "
+                            f"compartment's clear height {clear_height:g} m")
+
+
+def check_scene_geometry(scene: Scene, catalog: Catalog = DEFAULT_CATALOG, source="scene",
+                         clear_height: float = TALL_CLEAR_HEIGHT):
+    """Raises :class:`MsdmError` with the first geometric problem of the scene in a
+    compartment ``clear_height`` tall (:func:`find_geometry_problems`)."""
+    problems = find_geometry_problems(scene, catalog, clear_height)
     if problems:
         more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
         raise MsdmError(f"{source}: {problems[0]}{more}")

@@ -11,7 +11,7 @@ flat-bottomed boxes and cans rock and never come to rest (measured: 0.1-0.5 m/s 
 Then, in order, an object is removed (and reported with the reason) when it
 
 1. fell off the shelf (its origin is more than :data:`FALLEN_DEPTH` below the board's top),
-2. ends outside the shelf's clear interior (``WORKSPACE_MIN``..``WORKSPACE_MAX`` widened by
+2. ends outside the compartment's clear interior (widened by
    ``scene_geometry.BOUNDS_TOLERANCE``),
 3. is still moving when ``max_time`` is up, or
 4. interpenetrates another object by more than ``scene_geometry.PENETRATION_TOLERANCE``
@@ -52,7 +52,7 @@ from msdm_drake.scene.scene_geometry import (
     drop_interpenetrating,
     object_bounds_S,
 )
-from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN, add_shelf
+from msdm_drake.scene.shelf import TALL_CLEAR_HEIGHT, WORKSPACE_MIN, add_shelf, workspace_max
 
 #: An object whose origin is this far below the board's top (z in S) has fallen off, metres.
 FALLEN_DEPTH = 0.02
@@ -125,13 +125,13 @@ def _to_scene_object(obj: SceneObject, X_SO: RigidTransform) -> SceneObject:
                        tuple(float(v) for v in rpy_deg), obj.scale)
 
 
-def _simulate(scene: Scene, config: SettleConfig, catalog: Catalog):
+def _simulate(scene: Scene, config: SettleConfig, catalog: Catalog, clear_height: float):
     """Drops and simulates the objects; returns (settled scene, moving flags, sim time)."""
     builder = DiagramBuilder()
     plant, _ = add_contact_plant(builder, sap_plant_config(config.time_step),
                                  compliant_scene_graph_config(config.hydroelastic_modulus,
                                                               config.resolution_hint))
-    add_shelf(plant, RigidTransform())
+    add_shelf(plant, RigidTransform(), clear_height)
     bodies = add_scene_objects(plant, scene, catalog)
     plant.Finalize()
     simulator = Simulator(builder.Build())
@@ -170,20 +170,23 @@ class ShelfExit(NamedTuple):
     overshoot_m: float = 0.0
 
 
-def shelf_exit(obj: SceneObject, catalog: Catalog = DEFAULT_CATALOG) -> ShelfExit | None:
-    """None while ``obj`` is on the shelf (within ``BOUNDS_TOLERANCE`` of its interior)."""
+def shelf_exit(obj: SceneObject, catalog: Catalog = DEFAULT_CATALOG,
+               clear_height: float = TALL_CLEAR_HEIGHT) -> ShelfExit | None:
+    """None while ``obj`` is on the shelf (within ``BOUNDS_TOLERANCE`` of the interior of a
+    compartment ``clear_height`` tall)."""
     if obj.xyz[2] < -FALLEN_DEPTH:
         return ShelfExit(fallen=True)
     lo, hi = object_bounds_S(obj, catalog)
-    out = np.maximum(WORKSPACE_MIN - lo, hi - WORKSPACE_MAX)
+    out = np.maximum(WORKSPACE_MIN - lo, hi - workspace_max(clear_height))
     if np.any(out > BOUNDS_TOLERANCE):
         return ShelfExit(False, "xyz"[int(np.argmax(out))], float(out.max()))
     return None
 
 
-def _problem(obj: SceneObject, moving: bool, catalog: Catalog, max_time: float) -> str | None:
+def _problem(obj: SceneObject, moving: bool, catalog: Catalog, max_time: float,
+             clear_height: float) -> str | None:
     """Why a settled object must go (rules 1-3 of the module docstring), or None."""
-    left = shelf_exit(obj, catalog)
+    left = shelf_exit(obj, catalog, clear_height)
     if left is not None:
         return "fell off the shelf" if left.fallen else (
             f"ended outside the shelf along {left.axis} by {left.overshoot_m * 1000:.0f} mm")
@@ -193,8 +196,10 @@ def _problem(obj: SceneObject, moving: bool, catalog: Catalog, max_time: float) 
 
 
 def settle_scene(scene: Scene, config: SettleConfig | None = None,
-                 catalog: Catalog = DEFAULT_CATALOG) -> SettleResult:
-    """Settles ``scene`` (poses in S) and removes objects that cannot stay (module docstring).
+                 catalog: Catalog = DEFAULT_CATALOG,
+                 clear_height: float = TALL_CLEAR_HEIGHT) -> SettleResult:
+    """Settles ``scene`` (poses in S) in a compartment ``clear_height`` tall and removes
+    objects that cannot stay (module docstring).
 
     Returns the settled scene (same name) with every removal and its reason. ``config``
     defaults to ``SettleConfig()``.
@@ -205,11 +210,11 @@ def settle_scene(scene: Scene, config: SettleConfig | None = None,
     removed: list[RemovedObject] = []
     sim_time = 0.0
     for _ in range(config.max_rounds):
-        settled, moving, t = _simulate(Scene(tuple(current)), config, catalog)
+        settled, moving, t = _simulate(Scene(tuple(current)), config, catalog, clear_height)
         sim_time += t
         gone = {}
         for k, obj in enumerate(settled.objects):
-            reason = _problem(obj, bool(moving[k]), catalog, config.max_time)
+            reason = _problem(obj, bool(moving[k]), catalog, config.max_time, clear_height)
             if reason is not None:
                 gone[k] = reason
         drop_interpenetrating(settled.objects, gone, lambda lower, depth: (
@@ -228,10 +233,12 @@ def settle_scene(scene: Scene, config: SettleConfig | None = None,
 def sample_settled_scene(kind: str | None, seed: int, n_objects: int | None = None,
                          sampler_config: SamplerConfig | None = None,
                          settle_config: SettleConfig | None = None,
-                         catalog: Catalog = DEFAULT_CATALOG) -> SettleResult:
-    """:func:`~msdm_drake.scene.sampler.sample_scene`, then :func:`settle_scene`."""
-    return settle_scene(sample_scene(kind, seed, n_objects, sampler_config, catalog),
-                        settle_config, catalog)
+                         catalog: Catalog = DEFAULT_CATALOG,
+                         clear_height: float = TALL_CLEAR_HEIGHT) -> SettleResult:
+    """:func:`~msdm_drake.scene.sampler.sample_scene`, then :func:`settle_scene`, for a
+    compartment ``clear_height`` tall."""
+    return settle_scene(sample_scene(kind, seed, n_objects, sampler_config, catalog,
+                                     clear_height), settle_config, catalog, clear_height)
 
 
 def benchmark_sample_and_settle(kind: str = "random", seeds: Iterable[int] = range(5),

@@ -85,7 +85,13 @@ from msdm_drake.scene.objects import (
 )
 from msdm_drake.scene.robot import add_ur5_with_gripper
 from msdm_drake.scene.scene_file import Scene
-from msdm_drake.scene.shelf import ShelfPlacement, add_shelf
+from msdm_drake.scene.scene_geometry import check_fits_under
+from msdm_drake.scene.shelf import (
+    CLEAR_HEIGHT_RANGE,
+    TALL_CLEAR_HEIGHT,
+    ShelfPlacement,
+    add_shelf,
+)
 from msdm_drake.scene.views import CandidateViews, ViewSetConfig, load_views
 
 LABEL_MODES = ("class", "object")
@@ -97,6 +103,10 @@ class StationConfig(PicklesDrakeConfigs):
 
     Attributes:
         shelf_xyz: position of the shelf frame S in W, metres (:class:`ShelfPlacement`).
+        clear_height: the compartment's clear height, metres (board top to the top board's
+            underside; the mapped grid's height). 0.40 is the tall compartment;
+            :func:`~msdm_drake.scene.sampler.lowest_clear_height` the lowest that every
+            catalog object stands upright in.
         camera: the wrist camera, Drake's ``CameraConfig``
             (:func:`~msdm_drake.scene.camera.wrist_camera_config`; what may change:
             :func:`~msdm_drake.scene.camera.check_wrist_camera`).
@@ -117,6 +127,7 @@ class StationConfig(PicklesDrakeConfigs):
     """
 
     shelf_xyz: list[float] = field(default_factory=lambda: list(ShelfPlacement().xyz))
+    clear_height: float = TALL_CLEAR_HEIGHT
     camera: CameraConfig = field(default_factory=wrist_camera_config)
     views: ViewSetConfig = field(default_factory=ViewSetConfig)
     plant: MultibodyPlantConfig = field(default_factory=lambda: sap_plant_config(0.004))
@@ -134,6 +145,10 @@ class StationConfig(PicklesDrakeConfigs):
         self.views.validate()
         proximity = self.scene_graph.default_proximity_properties
         where = "scene_graph.default_proximity_properties"
+        low, high = CLEAR_HEIGHT_RANGE
+        if not (math.isfinite(self.clear_height) and low <= self.clear_height <= high):
+            raise MsdmError(f"station config: clear_height must be between {low} and {high} "
+                            f"m, got {self.clear_height}")
         for name, value in (("plant.time_step", self.plant.time_step),
                             (f"{where}.hydroelastic_modulus", proximity.hydroelastic_modulus),
                             (f"{where}.resolution_hint", proximity.resolution_hint)):
@@ -148,7 +163,8 @@ class StationConfig(PicklesDrakeConfigs):
 
     @property
     def placement(self) -> ShelfPlacement:
-        return ShelfPlacement(tuple(float(v) for v in self.shelf_xyz))
+        return ShelfPlacement(tuple(float(v) for v in self.shelf_xyz),
+                              float(self.clear_height))
 
 
 class FramePoseSystem(LeafSystem):
@@ -226,7 +242,8 @@ class ShelfStation:
         config = self.config
         builder = DiagramBuilder()
         plant, scene_graph = add_contact_plant(builder, config.plant, config.scene_graph)
-        add_shelf(plant, self.X_WS)
+        check_fits_under(scene, config.clear_height, self.catalog, scene.name or "scene")
+        add_shelf(plant, self.X_WS, config.clear_height)
         handles = add_ur5_with_gripper(plant, scene_graph)
         bodies = add_scene_objects(plant, scene, self.catalog)
         if self.label_mode == "object":

@@ -260,7 +260,7 @@ def make_kinematic_model(placement: ShelfPlacement = ShelfPlacement()) -> Kinema
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
     handles = add_ur5_with_gripper(plant, scene_graph)
-    add_shelf(plant, placement.X_WS)
+    add_shelf(plant, placement.X_WS, placement.clear_height)
     plant.Finalize()
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
@@ -333,6 +333,7 @@ def views_key(placement: ShelfPlacement, config: ViewSetConfig) -> str:
     blob = json.dumps({
         "format": _FORMAT,
         "placement": [round(v, 6) for v in placement.xyz],
+        "clear_height": round(placement.clear_height, 6),
         "config": config.key_fields(),
         "X_tool0_C": np.round(X_TOOL0_CAMERA.GetAsMatrix4(), 6).tolist(),
         "q_home": np.round(Q_HOME, 6).tolist(),

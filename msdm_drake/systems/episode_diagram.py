@@ -114,11 +114,14 @@ class EpisodeConfig(PicklesDrakeConfigs):
 
     @property
     def grid(self) -> VoxelGrid:
-        return VoxelGrid(self.voxel_size)
+        """The belief's grid: ``voxel_size`` over the station's compartment."""
+        return VoxelGrid(self.voxel_size, self.station.clear_height)
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the values fit together."""
-        VoxelGrid(self.voxel_size)  # Raises for a size that does not divide the workspace.
+        self.station.validate()
+        self.grid  # Raises for a size that does not divide the compartment.
+        self.policy.push_sampler.validate(self.station.clear_height)
         if not (self.max_sim_time > 0 and self.max_wall_time > 0
                 and self.simulator.target_realtime_rate >= 0):
             raise MsdmError("episode config: max_sim_time and max_wall_time must be > 0 and "
