@@ -124,7 +124,9 @@ def _generate_maps(args) -> None:
     kinds = {} if args.kinds is None else {
         "kinds": tuple(k.strip() for k in args.kinds.split(",") if k.strip())}
     out = generate_maps(MapGenerationJob(out=args.out, scenes=args.scenes, seed=args.seed,
-                                         voxel_size=args.voxel, workers=args.workers, **kinds))
+                                         voxel_size=args.voxel, workers=args.workers,
+                                         station=_episode_config(args).station,
+                                         views_per_scene=args.views_per_scene, **kinds))
     print(f"{out}: {args.scenes} scenes")
 
 
@@ -172,7 +174,8 @@ def _generate_pushes(args) -> None:
     check_output_folder(args.out, "push dataset")
     result = generate_pushes(PushGenerationJob(
         out=args.out, scenes=args.scenes, seed=args.seed, voxel_size=args.voxel,
-        workers=args.workers, views_before=args.views_before, objects=args.objects))
+        workers=args.workers, views_before=args.views_before, objects=args.objects,
+        station=_episode_config(args).station, views_per_scene=args.views_per_scene))
     skipped = f", skipped {result['skipped']} (see skipped.jsonl)" if result["skipped"] else ""
     print(f"{result['out']}: {result['shards']} pushes of {args.scenes} samples{skipped}")
 
@@ -473,6 +476,15 @@ def _add_scenario(p: argparse.ArgumentParser, batch: bool = False) -> None:
                         f"v_o_pushed, ... (default: {name_default})")
 
 
+def _add_world(p: argparse.ArgumentParser) -> None:
+    """The world a dataset is generated in: a scenario's station, and the views a sample
+    observes."""
+    _add_scenario(p)
+    p.add_argument("--views-per-scene", type=_POSITIVE, default=None, dest="views_per_scene",
+                   help="observe each sample from this many candidate views, drawn at random "
+                        "(default: every view)")
+
+
 def _add_meshcat_host(p: argparse.ArgumentParser) -> None:
     p.add_argument("--meshcat-host", dest="meshcat_host", default="localhost",
                    help="interface Meshcat listens on (default localhost; 0.0.0.0 exposes it "
@@ -519,8 +531,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=_SEED, default=0, help="seed of scene 0 (scene i: seed + i)")
     p.add_argument("--voxel", type=_number(), default=0.01, help="voxel size, m")
     p.add_argument("--kinds", help="scene kinds cycled over the scenes, comma-separated: "
-                                   "random, structured, handcrafted, pushed (a scene after one "
-                                   "simulated push) (default: random,structured)")
+                                   "random, structured, dense, hard, handcrafted, pushed (a "
+                                   "scene after one simulated push) (default: "
+                                   "random,structured)")
+    _add_world(p)
     p.set_defaults(func=_generate_maps)
 
     p = generate_sub.add_parser("pushes", help="push-dynamics dataset (msdm-pushes/1)")
@@ -534,6 +548,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--objects", type=_POSITIVE, default=None,
                    help="objects per scene (default: random)")
     p.add_argument("--voxel", type=_number(), default=0.01, help="voxel size, m")
+    _add_world(p)
     p.set_defaults(func=_generate_pushes)
 
     train = sub.add_parser("train", help="train the learned models")

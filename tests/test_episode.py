@@ -561,7 +561,8 @@ def test_msdm_run_prints_the_record_and_saves_the_belief(tmp_path, capsys):
 
 def test_demo_takes_another_agent_and_scene_and_exits(tmp_path, capsys):
     scene, config = _scene_file(tmp_path)
-    config.write_text(config.read_text() + "  policy: {stop: {measure: voxels, threshold: 0.000001}}\n")
+    config.write_text(config.read_text()
+                      + "  policy: {stop: {measure: voxels, threshold: 0.000001}}\n")
     assert main(["demo", "--agent", "random", "--scene", str(scene), "--scenario-file",
                  str(config)]) == 0
     out = capsys.readouterr().out

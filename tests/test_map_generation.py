@@ -5,6 +5,7 @@ import json
 import numpy as np
 import pytest
 
+from msdm_drake.data.dataset_dir import observed_views, world_record
 from msdm_drake.data.generate_maps import MapGenerationJob, generate_maps, generation_record
 from msdm_drake.data.pushed_scenes import PushedScenes
 from msdm_drake.data.scene_kinds import scene_kind
@@ -14,6 +15,8 @@ from msdm_drake.scene.handcrafted import TRAINING_SEEDS, sample_handcrafted
 from msdm_drake.scene.sampler import SCENE_KINDS
 from msdm_drake.scene.scene_geometry import find_geometry_problems
 from msdm_drake.scene.settle import sample_settled_scene
+from msdm_drake.scene.station import StationConfig
+from msdm_drake.systems.episode_diagram import load_episode_config
 
 
 def test_kinds_cycle_over_the_scene_index():
@@ -52,13 +55,14 @@ def test_a_manifest_with_pushed_scenes_records_their_push_settings():
     assert pushed["pushed"]["time_step"] > 0
     assert "realtime_rate" not in pushed["pushed"]["execution"]
     assert generation_record(MapGenerationJob(out="x", scenes=1)) == {
-        "seed": 0, "kinds": ["random", "structured"]}
+        "seed": 0, "kinds": ["random", "structured"],
+        "world": world_record(StationConfig(), None)}
     assert json.loads(json.dumps(pushed)) == pushed   # compares equal once read back
 
 
 def test_unknown_kind_is_a_clear_error(tmp_path):
     with pytest.raises(MsdmError, match="scene kinds must be some of random, structured, "
-                                        "handcrafted, pushed, got bogus"):
+                                        "dense, hard, handcrafted, pushed, got bogus"):
         generate_maps(MapGenerationJob(out=str(tmp_path), scenes=1, kinds=("bogus",)),
                       progress=False)
     with pytest.raises(MsdmError, match="got none"):
@@ -78,7 +82,9 @@ def test_a_handcrafted_shard_holds_its_objects_and_every_view(tmp_path):
 def test_a_rerun_with_other_parameters_is_refused_before_anything_is_written(tmp_path):
     job = MapGenerationJob(out=str(tmp_path), scenes=1, seed=7, kinds=("handcrafted",))
     generate_maps(job, progress=False)
-    assert read_manifest(tmp_path).generation == {"seed": 7, "kinds": ["handcrafted"]}
+    assert read_manifest(tmp_path).generation == {
+        "seed": 7, "kinds": ["handcrafted"],
+        "world": json.loads(json.dumps(world_record(StationConfig(), None)))}
     before = {p.name: p.stat().st_mtime_ns for p in tmp_path.iterdir()}
     for other, named in (({"seed": 8}, "seed 7 there, 8 asked"),
                          ({"kinds": ("random",)}, "kinds ['handcrafted'] there"),
@@ -98,3 +104,22 @@ def test_a_rerun_with_other_parameters_is_refused_before_anything_is_written(tmp
     (tmp_path / "manifest.json").write_text('{"format": "msdm-pushes/1"}')
     with pytest.raises(MsdmError, match="holds no msdm-maps/1 dataset"):
         generate_maps(job, progress=False)
+
+
+def test_a_dataset_of_the_authors_world_observes_a_subset_of_its_array_views(tmp_path):
+    """The low compartment's grid, a few of the 234 array views per scene (drawn per seed),
+    and a rerun in another world refused."""
+    station = load_episode_config(None, "authors").station
+    job = MapGenerationJob(out=str(tmp_path), scenes=1, seed=3, kinds=("hard",),
+                           station=station, views_per_scene=4)
+    generate_maps(job, progress=False)
+    manifest = read_manifest(tmp_path)
+    assert manifest.shape == (80, 40, 31) and manifest.num_views == 4
+    arrays = load_npz(tmp_path / manifest.shards[0], ("hits", "views"), "map shard")
+    assert arrays["hits"].shape == (4, 80, 40, 31)
+    np.testing.assert_array_equal(arrays["views"], observed_views(234, 4, 3))
+    assert len(set(observed_views(234, 4, 3)) ^ set(observed_views(234, 4, 4))) > 0
+    np.testing.assert_array_equal(observed_views(10, None, 3), np.arange(10))
+    with pytest.raises(MsdmError, match="world"):
+        generate_maps(MapGenerationJob(out=str(tmp_path), scenes=2, seed=3, kinds=("hard",)),
+                      progress=False)

@@ -153,10 +153,14 @@ def test_a_rerun_with_another_seed_or_plant_step_is_refused(tmp_path, monkeypatc
     with pytest.raises(MsdmError, match="seed 3 there, 4 asked"):
         gp.generate_pushes(gp.PushGenerationJob(out=str(tmp_path), scenes=2, seed=4),
                            progress=False)
-    monkeypatch.setattr(gp, "StationConfig",
-                        lambda: StationConfig(plant=MultibodyPlantConfig(time_step=0.002)))
+    finer = gp.PushGenerationJob(out=str(tmp_path), scenes=2, seed=3, station=StationConfig(
+        plant=MultibodyPlantConfig(time_step=0.002)))
     with pytest.raises(MsdmError, match="time_step 0.004 there, 0.002 asked"):
-        gp.generate_pushes(job, progress=False)
+        gp.generate_pushes(finer, progress=False)
+    low = gp.PushGenerationJob(out=str(tmp_path), scenes=2, seed=3,
+                               station=StationConfig(clear_height=0.31))
+    with pytest.raises(MsdmError, match="world"):
+        gp.generate_pushes(low, progress=False)
 
 
 def test_a_dataset_from_before_a_sampler_parameter_resumes_at_its_default(tmp_path):
@@ -175,8 +179,9 @@ def test_a_dataset_from_before_a_sampler_parameter_resumes_at_its_default(tmp_pa
 
 def test_a_sample_without_push_is_skipped_and_recorded(tmp_path, monkeypatch):
     class NoPush:
-        def __init__(self, voxel_size):
+        def __init__(self, voxel_size, station):
             self.grid = VoxelGrid(voxel_size)
+            self.world = gp.world_record(station, None)
 
         def attempt(self, job, i, attempt):
             return None, f"no push candidates in the belief (attempt {attempt})"

@@ -19,13 +19,13 @@ size) is refused before anything is written.
 from __future__ import annotations
 
 import multiprocessing
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
-from msdm_drake.data.dataset_dir import open_dataset_dir
+from msdm_drake.data.dataset_dir import observed_views, open_dataset_dir, world_record
 from msdm_drake.data.pushed_scenes import PushedScenes, pushed_generation
 from msdm_drake.data.scene_kinds import DEFAULT_KINDS, KINDS, scene_kind
 from msdm_drake.errors import MsdmError
@@ -37,7 +37,7 @@ from msdm_drake.mapping.naive_update import observation_evidence
 from msdm_drake.scene.handcrafted import sample_handcrafted
 from msdm_drake.scene.scene_file import Scene
 from msdm_drake.scene.settle import sample_settled_scene, settle_scene
-from msdm_drake.scene.station import ShelfStation
+from msdm_drake.scene.station import ShelfStation, StationConfig
 
 
 @dataclass(frozen=True)
@@ -51,6 +51,10 @@ class MapGenerationJob:
         voxel_size: grid voxel size, metres.
         workers: processes (each renders with its own station).
         kinds: the scene kinds, cycled over the scene index (each of :data:`KINDS`).
+        station: the world: the compartment (its clear height), the camera and the
+            candidate views the scenes are observed from.
+        views_per_scene: observe each scene from this many of the candidate views, drawn
+            without replacement (seeded by the scene's seed); None: from every view.
     """
 
     out: str
@@ -59,6 +63,8 @@ class MapGenerationJob:
     voxel_size: float = 0.01
     workers: int = 1
     kinds: tuple[str, ...] = DEFAULT_KINDS
+    station: StationConfig = field(default_factory=StationConfig)
+    views_per_scene: int | None = None
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` on an unknown or missing scene kind."""
@@ -66,6 +72,10 @@ class MapGenerationJob:
         if bad or not self.kinds:
             raise MsdmError(f"generate maps: scene kinds must be some of {', '.join(KINDS)}, "
                             f"got {', '.join(self.kinds) or 'none'}")
+        if self.views_per_scene is not None and self.views_per_scene < 1:
+            raise MsdmError(f"generate maps: views_per_scene must be >= 1, got "
+                            f"{self.views_per_scene}")
+        self.station.validate()
 
 
 def shard_name(i: int) -> str:
@@ -76,43 +86,53 @@ _pushed_scenes: PushedScenes | None = None
 _station: ShelfStation | None = None
 
 
-def _pushed(voxel_size: float) -> PushedScenes:
-    """The process's pushed-scene maker on a ``voxel_size`` grid."""
+def _pushed(voxel_size: float, station: StationConfig) -> PushedScenes:
+    """The process's pushed-scene maker on a ``voxel_size`` grid in ``station``'s world."""
     global _pushed_scenes
-    if _pushed_scenes is None or _pushed_scenes.worker.grid.voxel_size != voxel_size:
-        _pushed_scenes = PushedScenes(voxel_size)
+    if (_pushed_scenes is None or _pushed_scenes.worker.grid.voxel_size != voxel_size
+            or _config_key(_pushed_scenes.worker.station.config) != _config_key(station)):
+        _pushed_scenes = PushedScenes(voxel_size, station)
     return _pushed_scenes
 
 
-def scene_of_kind(kind: str, seed: int, voxel_size: float = 0.01) -> Scene:
-    """The settled scene of ``kind`` (one of :data:`KINDS`) for ``seed`` (``pushed``: pushes
-    sampled on a ``voxel_size`` grid)."""
+def scene_of_kind(kind: str, seed: int, voxel_size: float = 0.01,
+                  station: StationConfig | None = None) -> Scene:
+    """The settled scene of ``kind`` (one of :data:`KINDS`) for ``seed`` in ``station``'s
+    compartment (``pushed``: pushes sampled on a ``voxel_size`` grid)."""
+    station = station or StationConfig()
     if kind == "handcrafted":
-        return settle_scene(sample_handcrafted(seed)).scene
+        return settle_scene(sample_handcrafted(seed), clear_height=station.clear_height).scene
     if kind == "pushed":
-        return _pushed(voxel_size).scene(seed)
-    return sample_settled_scene(kind, seed).scene
+        return _pushed(voxel_size, station).scene(seed)
+    return sample_settled_scene(kind, seed, clear_height=station.clear_height).scene
 
 
-def _rendering_station(kinds: tuple[str, ...], voxel_size: float) -> ShelfStation:
+def _rendering_station(kinds: tuple[str, ...], voxel_size: float,
+                       config: StationConfig) -> ShelfStation:
     """The process's one station for rendering: with ``pushed`` scenes the pushed-scene
     worker's (where the pushes are simulated), otherwise its own."""
     global _station
     if "pushed" in kinds:
-        return _pushed(voxel_size).worker.station
-    if _station is None:
-        _station = ShelfStation()
+        return _pushed(voxel_size, config).worker.station
+    if _station is None or _config_key(_station.config) != _config_key(config):
+        _station = ShelfStation(config=config)
     return _station
 
 
-def _generate_one(args: tuple[int, int, float, str, tuple[str, ...]]) -> str:
-    i, seed, voxel_size, out, kinds = args
-    grid = VoxelGrid(voxel_size)
-    scene = scene_of_kind(scene_kind(i, kinds), seed + i, voxel_size)
-    station = _rendering_station(kinds, voxel_size)
+def _config_key(config: StationConfig) -> str:
+    from pydrake.common.yaml import yaml_dump_typed
+
+    return yaml_dump_typed(config)
+
+
+def _generate_one(args: tuple) -> str:
+    i, seed, voxel_size, out, kinds, config, views_per_scene = args
+    grid = VoxelGrid(voxel_size, config.clear_height)
+    scene = scene_of_kind(scene_kind(i, kinds), seed + i, voxel_size, config)
+    station = _rendering_station(kinds, voxel_size, config)
     station.set_scene(scene)
     gt = ground_truth(scene, grid)
-    views = np.arange(len(station.views))
+    views = observed_views(len(station.views), views_per_scene, seed + i)
     evidence = [observation_evidence(grid, station.renderer.observe(int(k))) for k in views]
     write_map_shard(Path(out) / shard_name(i), gt_occ=gt.occupancy, gt_sem=gt.semantic,
                     hits=np.stack([e.hits for e in evidence]),
@@ -125,7 +145,8 @@ def generation_record(job: MapGenerationJob) -> dict:
     """The parameters every shard of the job's dataset shares (the manifest's
     ``generation``; the number of scenes is not one: a rerun may grow the dataset); with
     ``pushed`` scenes also their push settings (``pushed_scenes.pushed_generation``)."""
-    record = {"seed": job.seed, "kinds": list(job.kinds)}
+    record = {"seed": job.seed, "kinds": list(job.kinds),
+              "world": world_record(job.station, job.views_per_scene)}
     if "pushed" in job.kinds:
         record["pushed"] = pushed_generation()
     return record
@@ -140,14 +161,18 @@ def generate_maps(job: MapGenerationJob, progress: bool = True) -> Path:
     """
     job.validate()
     generation = generation_record(job)
-    out, grid, num_views = open_dataset_dir(job.out, MAPS_FORMAT, job.voxel_size, generation)
+    out, grid, num_views = open_dataset_dir(
+        job.out, MAPS_FORMAT, job.voxel_size, generation,
+        {"world": world_record(StationConfig(), None)}, job.station)
+    stored = min(job.views_per_scene or num_views, num_views)  # Views per shard.
     done = sorted(shard_name(i) for i in range(job.scenes) if (out / shard_name(i)).exists())
-    todo = [(i, job.seed, job.voxel_size, str(out), job.kinds) for i in range(job.scenes)
+    todo = [(i, job.seed, job.voxel_size, str(out), job.kinds, job.station,
+             job.views_per_scene) for i in range(job.scenes)
             if not (out / shard_name(i)).exists()]
 
     def write() -> None:
         write_manifest(out, voxel_size=job.voxel_size, shape=grid.shape,
-                       num_classes=NUM_CLASSES, num_views=num_views, shards=sorted(done),
+                       num_classes=NUM_CLASSES, num_views=stored, shards=sorted(done),
                        generation=generation)
 
     def record(name: str) -> None:

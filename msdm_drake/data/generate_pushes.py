@@ -49,7 +49,7 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from msdm_drake.data.dataset_dir import open_dataset_dir
+from msdm_drake.data.dataset_dir import observed_views, open_dataset_dir, world_record
 from msdm_drake.data.push_execution import ExecutionConfig, PushOutcome, execute_push
 from msdm_drake.data.scene_kinds import DEFAULT_KINDS, scene_kind
 from msdm_drake.errors import MsdmError
@@ -99,6 +99,9 @@ class PushGenerationJob:
         objects: objects per scene (None: the sampler's random count).
         sampler: push sampling parameters.
         execution: push simulation parameters.
+        station: the world (compartment, camera, candidate views).
+        views_per_scene: the candidate views each sample observes (drawn as for the map
+            dataset, ``generate_maps.observed_views``); None: every view.
     """
 
     out: str
@@ -111,6 +114,8 @@ class PushGenerationJob:
     objects: int | None = None
     sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
     execution: ExecutionConfig = field(default_factory=ExecutionConfig)
+    station: StationConfig = field(default_factory=StationConfig)
+    views_per_scene: int | None = None
 
     def validate(self) -> None:
         if self.scenes < 1 or self.workers < 1 or self.views_before < 1 or (
@@ -202,9 +207,12 @@ class PushWorker:
     """One worker's grid, station and push planner (a push dataset's samples, or the
     ``pushed`` scenes of a map dataset, ``pushed_scenes``)."""
 
-    def __init__(self, voxel_size: float):
-        self.grid = VoxelGrid(voxel_size)
-        self.station = ShelfStation()
+    def __init__(self, voxel_size: float, station: StationConfig | None = None):
+        station = station or StationConfig()
+        self.grid = VoxelGrid(voxel_size, station.clear_height)
+        self.station = ShelfStation(config=station)
+        #: The world this worker's station is (``dataset_dir.world_record``).
+        self.world = world_record(station, None)
         self.planner = PushPlanner(make_kinematic_model(self.station.config.placement),
                                    grid=self.grid)
 
@@ -212,13 +220,14 @@ class PushWorker:
         """One try of sample ``i``: ``(arrays, record)`` or ``(None, reason)``."""
         started = time.perf_counter()
         scene_seed = job.seed + i + attempt * RETRY_SEED_STRIDE
-        settled = sample_settled_scene(scene_kind(i), scene_seed, job.objects)
+        settled = sample_settled_scene(scene_kind(i), scene_seed, job.objects,
+                                       clear_height=job.station.clear_height)
         scene = settled.scene
         if not scene.objects:
             return None, "the settled scene is empty"
         station, grid = self.station, self.grid
         station.set_scene(scene)
-        views = np.arange(len(station.views))
+        views = observed_views(len(station.views), job.views_per_scene, scene_seed)
         evidence = [observation_evidence(grid, station.renderer.observe(int(k))) for k in views]
         observed = time.perf_counter()
         rng = np.random.default_rng([job.seed, i, attempt])
@@ -259,8 +268,9 @@ def _generate_one(args: tuple[PushGenerationJob, int]) -> tuple[int, str | None,
     """Sample ``i``: ``(i, shard name, None)`` or ``(i, None, skip record)``."""
     job, i = args
     global _generator
-    if _generator is None or _generator.grid.voxel_size != job.voxel_size:
-        _generator = PushWorker(job.voxel_size)
+    if (_generator is None or _generator.grid.voxel_size != job.voxel_size
+            or _generator.world != world_record(job.station, None)):
+        _generator = PushWorker(job.voxel_size, job.station)
     out = Path(job.out)
     attempts = []
     for attempt in range(job.max_attempts):
@@ -299,7 +309,8 @@ def generation_record(job: PushGenerationJob) -> dict:
     return {"seed": job.seed, "retry_seed_stride": RETRY_SEED_STRIDE,
             "kinds": list(DEFAULT_KINDS), "views_before": job.views_before,
             "max_attempts": job.max_attempts, "objects": job.objects,
-            "time_step": StationConfig().plant.time_step,
+            "time_step": job.station.plant.time_step,
+            "world": world_record(job.station, job.views_per_scene),
             "sampler": {**asdict(job.sampler), "k": DEFAULT_PUSH_CANDIDATES},
             "execution": {k: v for k, v in asdict(job.execution).items()
                           if k != "realtime_rate"}}
@@ -316,9 +327,11 @@ def generate_pushes(job: PushGenerationJob, progress: bool = True) -> dict:
     job.validate()
     generation = generation_record(job)
     defaults = generation_record(replace(job, sampler=PushSamplerConfig(),
-                                         execution=ExecutionConfig()))
+                                         execution=ExecutionConfig(), station=StationConfig(),
+                                         views_per_scene=None))
     out, grid, num_views = open_dataset_dir(job.out, PUSHES_FORMAT, job.voxel_size, generation,
-                                            defaults)
+                                            defaults, job.station)
+    num_views = min(job.views_per_scene or num_views, num_views)  # Views per shard.
     skipped = read_skipped(out)
     done = {i for i in range(job.scenes) if (out / shard_name(i)).exists()}
     todo = [(job, i) for i in range(job.scenes) if i not in done and i not in skipped]

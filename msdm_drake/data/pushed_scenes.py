@@ -53,8 +53,8 @@ class PushedScenes:
     """Makes pushed scenes with one push dataset worker's station and planner (one per
     process)."""
 
-    def __init__(self, voxel_size: float = 0.01):
-        self.worker = PushWorker(voxel_size)
+    def __init__(self, voxel_size: float = 0.01, station: StationConfig | None = None):
+        self.worker = PushWorker(voxel_size, station)
 
     def scene(self, seed: int) -> Scene:
         """The pushed scene of ``seed`` (module docstring).
@@ -72,7 +72,8 @@ class PushedScenes:
         raise MsdmError(f"pushed scene {seed}: no push could be executed ({'; '.join(reasons)})")
 
     def _try(self, seed: int) -> tuple[Scene | None, str]:
-        scene = sample_settled_scene(("random", "structured")[seed % 2], seed).scene
+        scene = sample_settled_scene(("random", "structured")[seed % 2], seed,
+                                     clear_height=self.worker.station.config.clear_height).scene
         if not scene.objects:
             return None, "the settled scene is empty"
         worker = self.worker

@@ -48,7 +48,7 @@ def _scenes(data_dir: str | Path, models: dict[str, str | Path | None], fields: 
     """The dataset's grid, the updaters of ``models`` on it, the number of scenes read (the
     first ``scenes``, all: None) and an iterator of ``(scene index, its arrays fields)``."""
     manifest = read_manifest(data_dir)
-    grid = VoxelGrid(manifest.voxel_size)
+    grid = VoxelGrid.of_shape(manifest.voxel_size, manifest.shape)
     shards = manifest.shards[:scenes]
     runs = ((s, load_npz(manifest.directory / shard, fields, "map shard"))
             for s, shard in enumerate(tqdm(shards, desc="scenes", disable=not progress)))

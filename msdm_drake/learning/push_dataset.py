@@ -210,7 +210,8 @@ class PushDataset(SequenceDataset):
         super().__init__(read_push_manifest(directory), samples, max_views=max_views,
                          seed=seed, augment=augment, what="push", min_views=min_views)
         self.motion = motion
-        self.grid = VoxelGrid(self.manifest.voxel_size) if motion else None
+        self.grid = (VoxelGrid.of_shape(self.manifest.voxel_size, self.manifest.shape)
+                     if motion else None)
 
     def __getitem__(self, i: int) -> PushSequence:
         sample = self.indices[i]

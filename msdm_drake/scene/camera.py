@@ -59,10 +59,11 @@ def check_wrist_camera(camera: CameraConfig) -> None:
     """Raise :class:`MsdmError` for a camera this package cannot use.
 
     The image size, focal length, principal point, depth range, clipping planes and background
-    are free, with square pixels (the information gain's rays assume them). The mounting is not: the candidate views are solved for the ``camera`` frame,
-    so ``X_PB`` must be that frame (``ur5::camera``) with no offset and ``X_BC``, ``X_BD``
-    identity; the camera renders every time step (``output_delay`` 0); the renderer is the
-    VTK one named ``msdm_vtk``. Nothing is published (the station's LCM bus is a null one),
+    are free, with square pixels (the information gain's rays assume them). The mounting is
+    not: the candidate views are solved for the ``camera`` frame, so ``X_PB`` must be that
+    frame (``ur5::camera``) with no offset and ``X_BC``, ``X_BD`` identity; the camera
+    renders every time step (``output_delay`` 0); the renderer is the VTK one named
+    ``msdm_vtk``. Nothing is published (the station's LCM bus is a null one),
     so ``fps``, ``lcm_bus`` and the publishing flags have no effect.
     """
     where = "station.camera"
