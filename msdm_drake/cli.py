@@ -73,6 +73,26 @@ def _scene_sample(args) -> None:
     print(f"{args.out}: {len(result.scene.objects)} objects ({args.kind}, seed {args.seed})")
 
 
+def _scene_sample_set(args) -> None:
+    from tqdm import tqdm
+
+    from msdm_drake.eval.scene_sets import SceneSetJob, sample_scene_set
+
+    check_output_folder(args.out, "scene set")
+    job = SceneSetJob(args.out, args.kind, args.count, args.seed, args.min_hidden,
+                      _episode_config(args).station, args.scenario_name)
+    with tqdm(total=args.count, desc="scenes", unit="scene") as bar:
+        def progress(kept: int, tried: int) -> None:
+            bar.n = kept
+            bar.set_postfix(tried=tried)
+            bar.refresh()
+
+        index = sample_scene_set(job, progress)
+    hidden = [len(s["hidden"]) for s in index["scenes"]]
+    print(f"{args.out}: {len(hidden)} {args.kind} scenes of {index['tried']} tried, "
+          f"{min(hidden)}-{max(hidden)} hidden objects each")
+
+
 def _scene_check(args) -> None:
     from msdm_drake.eval.scene_check import check_scene_file
 
@@ -506,6 +526,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True)
     _add_scenario(p)
     p.set_defaults(func=_scene_sample)
+    p = scene_sub.add_parser("sample-set", help="sample scenes until COUNT of them hide at "
+                             "least MIN_HIDDEN objects from every view; write them to --out")
+    p.add_argument("--kind", choices=SCENE_KINDS, default="hard")
+    p.add_argument("--count", type=_POSITIVE, required=True)
+    p.add_argument("--seed", type=_SEED, required=True, help="the first seed tried")
+    p.add_argument("--min-hidden", type=int, default=4, dest="min_hidden",
+                   help="objects no candidate view sees, at least (default 4)")
+    p.add_argument("--out", required=True, help="the set's folder")
+    _add_scenario(p)
+    p.set_defaults(func=_scene_sample_set)
     p = scene_sub.add_parser("check", help="validate a scene file and report what is visible")
     p.add_argument("file")
     _add_scenario(p)
