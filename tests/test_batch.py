@@ -545,3 +545,36 @@ def test_the_committed_batches_resume_with_nothing_left_to_run(monkeypatch, conf
     batch = load_batch(REPO / "experiments" / f"{config}.yaml")
     summary = run_batch(batch, resume=True, dry_run=True, progress=False)
     assert summary.planned_runs == 0 and summary.skipped_records == batch.episode_count()
+
+
+def test_the_authors_protocol_names_their_world_and_the_hard_set(monkeypatch, tmp_path):
+    """experiments/authors.yaml: 100 dense scenes and the 26 hard ones, each of which hides at
+    least 4 objects from every array view (its index; checked again by rendering for one);
+    while a model of that world is missing, loading the batch names it and how to make it."""
+    from msdm_drake.config_files import load_config
+    from msdm_drake.eval.batch_config import BatchConfig
+    from msdm_drake.eval.hidden_objects import hidden_objects
+    from msdm_drake.scene.scene_file import load_scene
+
+    monkeypatch.chdir(REPO)
+    config = load_config(REPO / "experiments" / "authors.yaml", BatchConfig,
+                         defaults=BatchConfig())
+    assert config.scenario_name == "authors"
+    assert (config.scene_sets[0].random.kind, config.scene_sets[0].random.count) == ("dense",
+                                                                                      100)
+    folder = REPO / config.scene_sets[1].folder
+    index = json.loads((folder / "index.json").read_text())
+    assert len(index["scenes"]) == 26 and index["settings"]["scenario"] == "authors"
+    assert min(len(s["hidden"]) for s in index["scenes"]) >= 4
+    assert sorted(p.name for p in folder.glob("*.yaml")) == sorted(s["file"]
+                                                                   for s in index["scenes"])
+    world = load_episode_config(None, "authors")
+    first = index["scenes"][0]
+    monkeypatch.setenv("MSDM_CACHE_DIR", str(tmp_path))
+    assert list(hidden_objects(load_scene(folder / first["file"]), world.station)) == \
+        first["hidden"]
+    missing = [w for w in (world.completion_weights, world.push_weights)
+               if not (REPO / "msdm_drake" / w).exists()]
+    if missing:
+        with pytest.raises(MsdmError, match=f"{missing[0]} does not exist.*msdm train"):
+            load_batch(REPO / "experiments" / "authors.yaml")
