@@ -50,8 +50,8 @@ default: &default
 # catalog object stands upright in with 1 cm to spare; theirs is ~0.265 m), their three
 # curved camera arrays (234 of the 300 views reachable), their semantic-column stop rule. Its
 # models are trained in this world (`msdm generate maps|pushes --scenario-name authors`, then
-# `msdm train`); until they are, the agents that need them refuse to start with the command
-# that makes them.
+# `msdm train`; experiments/train/authors/). v_o is; v_a is not yet, so msdm and vpp refuse
+# to start here with the command that makes it.
 authors:
   <<: *default
   completion_weights: models/authors/completion.pt
