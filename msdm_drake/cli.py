@@ -195,7 +195,9 @@ def _generate_pushes(args) -> None:
     result = generate_pushes(PushGenerationJob(
         out=args.out, scenes=args.scenes, seed=args.seed, voxel_size=args.voxel,
         workers=args.workers, views_before=args.views_before, objects=args.objects,
-        station=_episode_config(args).station, views_per_scene=args.views_per_scene))
+        station=_episode_config(args).station, views_per_scene=args.views_per_scene,
+        **({} if args.kinds is None else {
+            "kinds": tuple(k.strip() for k in args.kinds.split(",") if k.strip())})))
     skipped = f", skipped {result['skipped']} (see skipped.jsonl)" if result["skipped"] else ""
     print(f"{result['out']}: {result['shards']} pushes of {args.scenes} samples{skipped}")
 
@@ -577,6 +579,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="random views in the belief the pushes are sampled from")
     p.add_argument("--objects", type=_POSITIVE, default=None,
                    help="objects per scene (default: random)")
+    p.add_argument("--kinds", help="scene kinds cycled over the samples, comma-separated: "
+                                   "random, structured, dense, hard (default: "
+                                   "random,structured)")
     p.add_argument("--voxel", type=_number(), default=0.01, help="voxel size, m")
     _add_world(p)
     p.set_defaults(func=_generate_pushes)

@@ -161,6 +161,12 @@ def test_a_rerun_with_another_seed_or_plant_step_is_refused(tmp_path, monkeypatc
                                station=StationConfig(clear_height=0.31))
     with pytest.raises(MsdmError, match="world"):
         gp.generate_pushes(low, progress=False)
+    dense = gp.PushGenerationJob(out=str(tmp_path), scenes=2, seed=3, kinds=("dense", "hard"))
+    with pytest.raises(MsdmError, match=r"kinds \['random', 'structured'\] there"):
+        gp.generate_pushes(dense, progress=False)
+    with pytest.raises(MsdmError, match="scene kinds must be some of"):
+        gp.generate_pushes(gp.PushGenerationJob(out=str(tmp_path), scenes=2, kinds=("odd",)),
+                           progress=False)
 
 
 def test_a_dataset_from_before_a_sampler_parameter_resumes_at_its_default(tmp_path):

@@ -52,6 +52,7 @@ from tqdm import tqdm
 from msdm_drake.data.dataset_dir import observed_views, open_dataset_dir, world_record
 from msdm_drake.data.push_execution import ExecutionConfig, PushOutcome, execute_push
 from msdm_drake.data.scene_kinds import DEFAULT_KINDS, scene_kind
+from msdm_drake.scene.sampled_kinds import SCENE_KINDS
 from msdm_drake.errors import MsdmError
 from msdm_drake.eval.results import write_json_atomic
 from msdm_drake.files import write_text_atomic
@@ -101,7 +102,9 @@ class PushGenerationJob:
         execution: push simulation parameters.
         station: the world (compartment, camera, candidate views).
         views_per_scene: the candidate views each sample observes (drawn as for the map
-            dataset, ``generate_maps.observed_views``); None: every view.
+            dataset, ``dataset_dir.observed_views``); None: every view.
+        kinds: the sampler's scene kinds, cycled over the sample index (random and
+            structured by default; dense and hard for the authors' world).
     """
 
     out: str
@@ -116,6 +119,7 @@ class PushGenerationJob:
     execution: ExecutionConfig = field(default_factory=ExecutionConfig)
     station: StationConfig = field(default_factory=StationConfig)
     views_per_scene: int | None = None
+    kinds: tuple[str, ...] = DEFAULT_KINDS
 
     def validate(self) -> None:
         if self.scenes < 1 or self.workers < 1 or self.views_before < 1 or (
@@ -127,7 +131,11 @@ class PushGenerationJob:
             raise MsdmError(f"generate pushes: seed must be >= 0, got {self.seed}")
         if self.objects is not None and self.objects < 1:
             raise MsdmError(f"generate pushes: objects must be >= 1, got {self.objects}")
-        self.sampler.validate()
+        bad = [k for k in self.kinds if k not in SCENE_KINDS]
+        if bad or not self.kinds:
+            raise MsdmError(f"generate pushes: scene kinds must be some of "
+                            f"{', '.join(SCENE_KINDS)}, got {', '.join(self.kinds) or 'none'}")
+        self.sampler.validate(self.station.clear_height)
 
 
 def shard_name(i: int) -> str:
@@ -220,7 +228,7 @@ class PushWorker:
         """One try of sample ``i``: ``(arrays, record)`` or ``(None, reason)``."""
         started = time.perf_counter()
         scene_seed = job.seed + i + attempt * RETRY_SEED_STRIDE
-        settled = sample_settled_scene(scene_kind(i), scene_seed, job.objects,
+        settled = sample_settled_scene(scene_kind(i, job.kinds), scene_seed, job.objects,
                                        clear_height=job.station.clear_height)
         scene = settled.scene
         if not scene.objects:
@@ -247,7 +255,7 @@ class PushWorker:
                       free=np.stack([e.free for e in evidence]),
                       sem=np.stack([e.sem for e in evidence]), views=views, swept=chosen.swept,
                       start=chosen.start_S, end=chosen.end_S, push_height=chosen.height)
-        record = {"sample": i, "shard": shard_name(i), "kind": scene_kind(i),
+        record = {"sample": i, "shard": shard_name(i), "kind": scene_kind(i, job.kinds),
                   "scene_seed": scene_seed, "attempt": attempt,
                   "settle_removed": [{"index": r.index, "class": r.object.class_name,
                                       "reason": r.reason} for r in settled.removed],
@@ -307,7 +315,7 @@ def generation_record(job: PushGenerationJob) -> dict:
     the station's plant step and the sampling and execution settings (not the number of
     samples: a rerun may grow the dataset; nor the realtime rate, which changes no sample)."""
     return {"seed": job.seed, "retry_seed_stride": RETRY_SEED_STRIDE,
-            "kinds": list(DEFAULT_KINDS), "views_before": job.views_before,
+            "kinds": list(job.kinds), "views_before": job.views_before,
             "max_attempts": job.max_attempts, "objects": job.objects,
             "time_step": job.station.plant.time_step,
             "world": world_record(job.station, job.views_per_scene),
