@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from msdm_drake.files import write_text_atomic
+from msdm_drake.mapping.ground_truth import GroundTruth
 from msdm_drake.scene.cache import cache_root
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
 from msdm_drake.scene.scene_file import Scene, scene_to_dict
@@ -66,7 +67,21 @@ def visible_pixels(scene: Scene, config: StationConfig | None = None,
     return counts
 
 
+def hidden_indices(pixels: np.ndarray) -> list[int]:
+    """Indices of the objects whose :func:`visible_pixels` count is 0."""
+    return [int(i) for i in np.flatnonzero(np.asarray(pixels) == 0)]
+
+
 def hidden_objects(scene: Scene, config: StationConfig | None = None,
                    catalog: Catalog = DEFAULT_CATALOG) -> tuple[int, ...]:
     """Indices of the objects no candidate view sees (:func:`visible_pixels` == 0)."""
-    return tuple(int(i) for i in np.flatnonzero(visible_pixels(scene, config, catalog) == 0))
+    return tuple(hidden_indices(visible_pixels(scene, config, catalog)))
+
+
+def hidden_voxel_share(truth: GroundTruth, hidden) -> float:
+    """Share of ``truth``'s occupied voxels that belong to the objects ``hidden`` (0 for an
+    empty scene)."""
+    occupied = int(truth.occupancy.sum())
+    if not occupied or not len(hidden):
+        return 0.0
+    return int(np.isin(truth.objects, list(hidden)).sum()) / occupied

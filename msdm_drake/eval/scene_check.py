@@ -4,9 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
 
-from msdm_drake.eval.hidden_objects import visible_pixels
+from msdm_drake.eval.hidden_objects import hidden_indices, hidden_voxel_share, visible_pixels
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
 from msdm_drake.scene.scene_file import load_scene
@@ -29,15 +28,13 @@ def check_scene_file(path: str | Path, voxel_size: float = 0.01,
     gt = ground_truth(scene, grid)
     station = ShelfStation(scene, config, label_mode="object")
     pixels = visible_pixels(scene, config, station=station)
-    hidden = [int(i) for i in np.flatnonzero(pixels == 0)]
-    occupied = int(gt.occupancy.sum())
-    in_hidden = int(np.isin(gt.objects, hidden).sum()) if hidden else 0
+    hidden = hidden_indices(pixels)
     return {
         "file": str(path), "name": scene.name, "valid": True, "objects": len(scene.objects),
-        "voxel_size": voxel_size, "occupied_voxels": occupied,
+        "voxel_size": voxel_size, "occupied_voxels": int(gt.occupancy.sum()),
         "views": len(station.views),
         "visible_pixels": [{"index": i, "class": o.class_name, "pixels": int(p)}
                            for i, (o, p) in enumerate(zip(scene.objects, pixels))],
         "hidden_objects": hidden,
-        "hidden_voxel_share": in_hidden / occupied if occupied else 0.0,
+        "hidden_voxel_share": hidden_voxel_share(gt, hidden),
     }

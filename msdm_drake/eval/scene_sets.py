@@ -17,10 +17,9 @@ import json
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 
 from msdm_drake.errors import MsdmError
-from msdm_drake.eval.hidden_objects import visible_pixels
+from msdm_drake.eval.hidden_objects import hidden_indices, hidden_voxel_share, visible_pixels
 from msdm_drake.files import write_text_atomic
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
@@ -106,10 +105,9 @@ def sample_scene_set(job: SceneSetJob, progress=None) -> dict:
         if station is None:
             station = ShelfStation(scene, job.station, label_mode="object")
         pixels = visible_pixels(scene, job.station, station=station)
-        hidden = [int(i) for i in np.flatnonzero(pixels == 0)]
+        hidden = hidden_indices(pixels)
         if len(hidden) >= job.min_hidden:
-            gt = ground_truth(scene, grid)
-            share = float(np.isin(gt.objects, hidden).sum() / max(gt.occupancy.sum(), 1))
+            share = hidden_voxel_share(ground_truth(scene, grid), hidden)
             kept.append({"file": path.name, "seed": seed, "objects": len(scene.objects),
                          "hidden": hidden, "hidden_voxel_share": round(share, 4)})
         else:

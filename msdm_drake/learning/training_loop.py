@@ -118,10 +118,7 @@ def training_data(config: TrainingConfig, read: Callable[[str], MapManifest],
             empty.
     """
     manifest = read(config.data_dir)
-    try:
-        grid = VoxelGrid.of_shape(manifest.voxel_size, manifest.shape)
-    except MsdmError:
-        grid = VoxelGrid(manifest.voxel_size)
+    grid = VoxelGrid(manifest.voxel_size, manifest.shape[2] * manifest.voxel_size)
     if grid.shape != manifest.shape or manifest.num_classes != NUM_CLASSES:
         raise MsdmError(f"{dataset} dataset {config.data_dir}: grid {manifest.shape} with "
                         f"{manifest.num_classes} classes does not match voxel size "
