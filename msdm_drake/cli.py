@@ -80,7 +80,8 @@ def _scene_sample_set(args) -> None:
 
     check_output_folder(args.out, "scene set")
     job = SceneSetJob(args.out, args.kind, args.count, args.seed, args.min_hidden,
-                      _episode_config(args).station, args.scenario_name)
+                      _episode_config(args).station, args.scenario_name,
+                      min_hidden_share=args.min_hidden_share)
     with tqdm(total=args.count, desc="scenes", unit="scene") as bar:
         def progress(kept: int, tried: int) -> None:
             bar.n = kept
@@ -89,8 +90,10 @@ def _scene_sample_set(args) -> None:
 
         index = sample_scene_set(job, progress)
     hidden = [len(s["hidden"]) for s in index["scenes"]]
+    shares = [s["hidden_voxel_share"] for s in index["scenes"]]
     print(f"{args.out}: {len(hidden)} {args.kind} scenes of {index['tried']} tried, "
-          f"{min(hidden)}-{max(hidden)} hidden objects each")
+          f"{min(hidden)}-{max(hidden)} hidden objects each, holding "
+          f"{sum(shares) / len(shares):.1%} of the occupied voxels on average")
 
 
 def _scene_check(args) -> None:
@@ -535,6 +538,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=_SEED, required=True, help="the first seed tried")
     p.add_argument("--min-hidden", type=int, default=4, dest="min_hidden",
                    help="objects no candidate view sees, at least (default 4)")
+    p.add_argument("--min-hidden-share", type=float, default=0.0, dest="min_hidden_share",
+                   help="share of the occupied voxels those objects hold, at least (0 to 1, "
+                        "default 0)")
     p.add_argument("--out", required=True, help="the set's folder")
     _add_scenario(p)
     p.set_defaults(func=_scene_sample_set)

@@ -1,6 +1,7 @@
 """Hidden objects (no candidate view sees them), found by rendering and cached, and the
 episode record's hidden-object recall."""
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,7 @@ from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.scene.camera import wrist_camera_config
 from msdm_drake.scene.scene_file import load_scene
 from msdm_drake.scene.station import StationConfig
+from msdm_drake.scene.views import load_views
 
 WALL = Path(__file__).parents[1] / "experiments" / "scenes" / "handcrafted" / "hc_00_wall.yaml"
 
@@ -34,6 +36,12 @@ def test_a_hidden_object_is_found_once_then_read_from_the_cache(tmp_path, monkey
     assert visibility_key(scene, small) != visibility_key(scene, StationConfig())
     with pytest.raises(AssertionError, match="rendered again"):
         visible_pixels(scene, small)
+    views = load_views()  # Other IK solutions of the same view settings: another key.
+    moved = replace(views, q=views.q + 1e-3)
+    assert visibility_key(scene, StationConfig(), views) != visibility_key(
+        scene, StationConfig(), moved)
+    with pytest.raises(AssertionError, match="rendered again"):
+        visible_pixels(scene, views=moved)
 
 
 def test_the_episode_record_carries_the_authors_metrics(tmp_path, monkeypatch):

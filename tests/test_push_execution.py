@@ -24,6 +24,7 @@ from msdm_drake.learning.push_dataset import (
     write_push_manifest,
 )
 from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.mapping.naive_update import observation_evidence
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_sampler import PushCandidate, PushSamplerConfig
 from msdm_drake.scene.catalog import DEFAULT_CATALOG
@@ -140,6 +141,19 @@ def test_tiny_generation_writes_readable_shards_and_resumes(tmp_path, monkeypatc
             assert (out / name).stat().st_mtime_ns == stamp[name]
 
 
+def test_the_belief_views_are_drawn_from_the_views_a_sample_observed():
+    """A dataset observing a subset of the candidate views (``--views-per-scene``) builds
+    the pre-push belief from that subset."""
+    station, grid = ShelfStation(BOX), VoxelGrid(0.01)
+    observed = (3, 11, 20)
+    evidence = {k: observation_evidence(grid, station.renderer.observe(k)) for k in observed}
+    for seed in range(4):
+        _, chosen, _ = gp.prepare_pushes(station, grid, np.random.default_rng(seed), 2,
+                                         PushSamplerConfig(), evidence)
+        assert len(chosen) == 2 and set(chosen) <= set(observed)
+    np.testing.assert_allclose(station.arm_positions(), station.views.q[chosen[-1]])
+
+
 def test_a_rerun_with_another_seed_or_plant_step_is_refused(tmp_path, monkeypatch):
     job = gp.PushGenerationJob(out=str(tmp_path), scenes=2, seed=3)
     write_push_manifest(tmp_path, voxel_size=job.voxel_size, shape=(80, 40, 40),
@@ -187,7 +201,7 @@ def test_a_sample_without_push_is_skipped_and_recorded(tmp_path, monkeypatch):
     class NoPush:
         def __init__(self, voxel_size, station):
             self.grid = VoxelGrid(voxel_size)
-            self.world = gp.world_record(station, None)
+            self.key = gp.station_key(station)
 
         def attempt(self, job, i, attempt):
             return None, f"no push candidates in the belief (attempt {attempt})"

@@ -61,6 +61,16 @@ def test_invalid_config_is_an_error(belief, change, message):
         sample_pushes(belief, PushSamplerConfig(**change), 0)
 
 
+def test_push_height_is_checked_against_the_compartment_only_when_given():
+    config = PushSamplerConfig(push_height=0.28)
+    config.validate()  # A policy's settings alone do not know the compartment.
+    config.validate(0.40)
+    with pytest.raises(MsdmError, match="shelf's top .clear height 0.31 m"):
+        config.validate(0.31)
+    with pytest.raises(MsdmError, match="shelf's top .clear height 0.31 m"):
+        sample_pushes(box_scene_belief(VoxelGrid(0.01, 0.31), BOX_MIN, BOX_MAX), config, 0)
+
+
 def test_candidates_on_a_box_belief(grid, belief):
     config = PushSamplerConfig()
     candidates = sample_pushes(belief, config, seed=3)

@@ -20,6 +20,14 @@ def world_record(station: StationConfig, views_per_scene: int | None) -> dict:
             "views": station.views.key_fields(), "views_per_scene": views_per_scene}
 
 
+def station_key(station: StationConfig) -> str:
+    """A worker process's key for the station it built: the whole configuration as YAML
+    (a worker rebuilds its station when the next job's key differs)."""
+    from pydrake.common.yaml import yaml_dump_typed
+
+    return yaml_dump_typed(station)
+
+
 def observed_views(num_views: int, views_per_scene: int | None, seed: int) -> np.ndarray:
     """The sorted candidate views a scene of ``seed`` is observed from: all, or
     ``views_per_scene`` of them drawn without replacement."""

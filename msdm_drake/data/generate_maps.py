@@ -25,7 +25,12 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from msdm_drake.data.dataset_dir import observed_views, open_dataset_dir, world_record
+from msdm_drake.data.dataset_dir import (
+    observed_views,
+    open_dataset_dir,
+    station_key,
+    world_record,
+)
 from msdm_drake.data.pushed_scenes import PushedScenes, pushed_generation
 from msdm_drake.data.scene_kinds import DEFAULT_KINDS, KINDS, scene_kind
 from msdm_drake.errors import MsdmError
@@ -90,7 +95,7 @@ def _pushed(voxel_size: float, station: StationConfig) -> PushedScenes:
     """The process's pushed-scene maker on a ``voxel_size`` grid in ``station``'s world."""
     global _pushed_scenes
     if (_pushed_scenes is None or _pushed_scenes.worker.grid.voxel_size != voxel_size
-            or _config_key(_pushed_scenes.worker.station.config) != _config_key(station)):
+            or station_key(_pushed_scenes.worker.station.config) != station_key(station)):
         _pushed_scenes = PushedScenes(voxel_size, station)
     return _pushed_scenes
 
@@ -114,15 +119,9 @@ def _rendering_station(kinds: tuple[str, ...], voxel_size: float,
     global _station
     if "pushed" in kinds:
         return _pushed(voxel_size, config).worker.station
-    if _station is None or _config_key(_station.config) != _config_key(config):
+    if _station is None or station_key(_station.config) != station_key(config):
         _station = ShelfStation(config=config)
     return _station
-
-
-def _config_key(config: StationConfig) -> str:
-    from pydrake.common.yaml import yaml_dump_typed
-
-    return yaml_dump_typed(config)
 
 
 def _generate_one(args: tuple) -> str:

@@ -49,7 +49,12 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from msdm_drake.data.dataset_dir import observed_views, open_dataset_dir, world_record
+from msdm_drake.data.dataset_dir import (
+    observed_views,
+    open_dataset_dir,
+    station_key,
+    world_record,
+)
 from msdm_drake.data.push_execution import ExecutionConfig, PushOutcome, execute_push
 from msdm_drake.data.scene_kinds import DEFAULT_KINDS, scene_kind
 from msdm_drake.scene.sampled_kinds import SCENE_KINDS
@@ -64,7 +69,12 @@ from msdm_drake.learning.push_dataset import (
 from msdm_drake.mapping.belief import NUM_CLASSES, Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.ground_truth import ground_truth
-from msdm_drake.mapping.naive_update import NaiveWeights, apply_evidence, observation_evidence
+from msdm_drake.mapping.naive_update import (
+    Evidence,
+    NaiveWeights,
+    apply_evidence,
+    observation_evidence,
+)
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_sampler import (
     DEFAULT_PUSH_CANDIDATES,
@@ -156,16 +166,19 @@ def belief_from_evidence(grid: VoxelGrid, evidence, weights: NaiveWeights | None
 
 def prepare_pushes(station: ShelfStation, grid: VoxelGrid, rng: np.random.Generator,
                    views_before: int, sampler: PushSamplerConfig,
-                   evidence: list | None = None, k: int = DEFAULT_PUSH_CANDIDATES):
+                   evidence: dict[int, Evidence] | None = None,
+                   k: int = DEFAULT_PUSH_CANDIDATES):
     """Belief from ``views_before`` random views, arm at the last one, and ``k`` push
     candidates.
 
-    ``evidence``: every view's evidence when already computed (else the drawn views are
-    observed now). Returns ``(belief, belief_views, candidates)``; the candidates are not
-    planned. The station's arm is left at the last belief view.
+    ``evidence``: the evidence of the views already observed, by candidate-view index; the
+    belief views are drawn from those (else from every candidate view, observed now).
+    Returns ``(belief, belief_views, candidates)``; the candidates are not planned. The
+    station's arm is left at the last belief view.
     """
     views = station.views
-    chosen = [int(k) for k in rng.choice(len(views), size=min(views_before, len(views)),
+    pool = np.arange(len(views)) if evidence is None else np.array(sorted(evidence))
+    chosen = [int(k) for k in rng.choice(pool, size=min(views_before, len(pool)),
                                          replace=False)]
     if evidence is None:
         used = [observation_evidence(grid, station.renderer.observe(k)) for k in chosen]
@@ -219,8 +232,8 @@ class PushWorker:
         station = station or StationConfig()
         self.grid = VoxelGrid(voxel_size, station.clear_height)
         self.station = ShelfStation(config=station)
-        #: The world this worker's station is (``dataset_dir.world_record``).
-        self.world = world_record(station, None)
+        #: The station this worker built (``dataset_dir.station_key``).
+        self.key = station_key(station)
         self.planner = PushPlanner(make_kinematic_model(self.station.config.placement),
                                    grid=self.grid)
 
@@ -239,8 +252,9 @@ class PushWorker:
         evidence = [observation_evidence(grid, station.renderer.observe(int(k))) for k in views]
         observed = time.perf_counter()
         rng = np.random.default_rng([job.seed, i, attempt])
-        _, belief_views, candidates = prepare_pushes(station, grid, rng, job.views_before,
-                                                     job.sampler, evidence)
+        _, belief_views, candidates = prepare_pushes(
+            station, grid, rng, job.views_before, job.sampler,
+            {int(k): e for k, e in zip(views, evidence)})
         if not candidates:
             return None, "no push candidates in the belief"
         chosen, outcome, failures = execute_first(station, self.planner, candidates,
@@ -277,7 +291,7 @@ def _generate_one(args: tuple[PushGenerationJob, int]) -> tuple[int, str | None,
     job, i = args
     global _generator
     if (_generator is None or _generator.grid.voxel_size != job.voxel_size
-            or _generator.world != world_record(job.station, None)):
+            or _generator.key != station_key(job.station)):
         _generator = PushWorker(job.voxel_size, job.station)
     out = Path(job.out)
     attempts = []

@@ -328,9 +328,9 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
     else:
         policy, completion = agent, None
     policy.reset(seed)
-    hidden = hidden_objects(scene, config.station)
     episode = build_episode_diagram(scene, policy, config, int(budget), meshcat, completion,
                                     kinematic_views=kinematic_views, print_status=print_status)
+    hidden = hidden_objects(scene, config.station, views=episode.station.views)
     simulator = Simulator(episode.diagram)  # The default context is the scene at time 0.
     settings = copy.copy(config.simulator)
     if meshcat is None:

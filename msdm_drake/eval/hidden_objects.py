@@ -3,8 +3,9 @@
 An object is *hidden* when it shows in no pixel of any candidate view's label image, with the
 arm at each view and every object where the scene has it (the episode's start). Rendering
 every view costs ~0.02 s a view, so the per-object pixel counts are cached on disk under
-``$MSDM_CACHE_DIR/visibility/<key>.json``, the key a hash of the scene and of the station
-config (shelf placement, camera, views, ...).
+``$MSDM_CACHE_DIR/visibility/<key>.json``, the key a hash of the scene, of the station
+config (shelf placement, camera, view settings, ...) and, when known, of the views' joint
+configurations (the IK solutions the view settings were solved to).
 """
 
 from __future__ import annotations
@@ -21,16 +22,20 @@ from msdm_drake.scene.cache import cache_root
 from msdm_drake.scene.catalog import DEFAULT_CATALOG, Catalog
 from msdm_drake.scene.scene_file import Scene, scene_to_dict
 from msdm_drake.scene.station import ShelfStation, StationConfig
+from msdm_drake.scene.views import CandidateViews
 
 _FORMAT = 1
 
 
-def visibility_key(scene: Scene, config: StationConfig) -> str:
-    """Hash of everything the rendered pixel counts depend on."""
+def visibility_key(scene: Scene, config: StationConfig,
+                   views: CandidateViews | None = None) -> str:
+    """Hash of everything the rendered pixel counts depend on (``views``: the candidate
+    views the counts are rendered from, when known; their joint positions to 1e-6 rad)."""
     from pydrake.common.yaml import yaml_dump_typed
 
+    q = None if views is None else np.round(views.q, 6).tolist()
     blob = json.dumps({"format": _FORMAT, "scene": scene_to_dict(scene),
-                       "station": yaml_dump_typed(config)}, sort_keys=True)
+                       "station": yaml_dump_typed(config), "views_q": q}, sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:20]
 
 
@@ -40,16 +45,19 @@ def _cache_file(key: str) -> Path:
 
 def visible_pixels(scene: Scene, config: StationConfig | None = None,
                    catalog: Catalog = DEFAULT_CATALOG,
-                   station: ShelfStation | None = None) -> np.ndarray:
+                   station: ShelfStation | None = None,
+                   views: CandidateViews | None = None) -> np.ndarray:
     """[num objects] int, pixels showing each object summed over every candidate view.
 
     Read from the cache when there; else rendered (on ``station`` if given: it must have
-    ``label_mode="object"`` and ``config``; its scene is replaced) and cached.
+    ``label_mode="object"`` and ``config``; its scene is replaced) and cached. ``views``:
+    the candidate views of a station of ``config`` (``station``'s when given), part of the
+    cache key.
     """
     config = config or (station.config if station is not None else StationConfig())
     if not scene.objects:
         return np.zeros(0, dtype=np.int64)
-    key = visibility_key(scene, config)
+    key = visibility_key(scene, config, station.views if station is not None else views)
     path = _cache_file(key)
     try:
         counts = json.loads(path.read_text())["pixels"]
@@ -73,9 +81,10 @@ def hidden_indices(pixels: np.ndarray) -> list[int]:
 
 
 def hidden_objects(scene: Scene, config: StationConfig | None = None,
-                   catalog: Catalog = DEFAULT_CATALOG) -> tuple[int, ...]:
+                   catalog: Catalog = DEFAULT_CATALOG,
+                   views: CandidateViews | None = None) -> tuple[int, ...]:
     """Indices of the objects no candidate view sees (:func:`visible_pixels` == 0)."""
-    return tuple(hidden_indices(visible_pixels(scene, config, catalog)))
+    return tuple(hidden_indices(visible_pixels(scene, config, catalog, views=views)))
 
 
 def hidden_voxel_share(truth: GroundTruth, hidden) -> float:

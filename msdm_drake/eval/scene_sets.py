@@ -1,10 +1,12 @@
 """``msdm scene sample-set``: a committed set of sampled scenes, each with at least
-``min_hidden`` objects that no candidate view sees (the hard evaluation and tuning sets).
+``min_hidden`` objects that no candidate view sees, holding at least ``min_hidden_share`` of
+the scene's occupied voxels (the hard evaluation and tuning sets).
 
 Seeds ``seed, seed + 1, ...`` are sampled and settled in the station's compartment
 (:func:`~msdm_drake.scene.settle.sample_settled_scene`) until ``count`` scenes pass; a
 scene passes when at least ``min_hidden`` of its objects show in no pixel of any candidate
-view (:func:`~msdm_drake.eval.hidden_objects.visible_pixels`, rendered). Each kept scene is
+view (:func:`~msdm_drake.eval.hidden_objects.visible_pixels`, rendered) and those objects
+hold at least ``min_hidden_share`` of its ground-truth occupied voxels. Each kept scene is
 written as ``<kind>_<seed>.yaml`` and ``index.json`` lists them with their hidden objects and
 the share of the occupied voxels those hold, the seeds tried and the settings. A rerun into
 the same folder with the same settings reuses the scene files already there (their rendering
@@ -46,6 +48,8 @@ class SceneSetJob:
         station: the world (compartment, camera, candidate views).
         scenario: the scenario's name, recorded in the index.
         max_tries: seeds tried before giving up (None: ``count * MAX_TRIES_PER_SCENE``).
+        min_hidden_share: least share of the scene's occupied voxels the hidden objects
+            hold (0 to 1).
     """
 
     out: str
@@ -56,9 +60,11 @@ class SceneSetJob:
     station: StationConfig
     scenario: str = ""
     max_tries: int | None = None
+    min_hidden_share: float = 0.0
 
     def settings(self) -> dict:
         return {"kind": self.kind, "seed": self.seed, "min_hidden": self.min_hidden,
+                "min_hidden_share": self.min_hidden_share,
                 "scenario": self.scenario, "clear_height": self.station.clear_height,
                 "views": self.station.views.key_fields()}
 
@@ -78,6 +84,8 @@ def sample_scene_set(job: SceneSetJob, progress=None) -> dict:
     if job.count < 1 or job.min_hidden < 0:
         raise MsdmError(f"scene set: need count >= 1 and min_hidden >= 0, got {job.count} "
                         f"and {job.min_hidden}")
+    if not 0.0 <= job.min_hidden_share < 1.0:
+        raise MsdmError(f"scene set: min_hidden_share {job.min_hidden_share} is not in [0, 1)")
     out = Path(job.out)
     index_path = out / "index.json"
     if index_path.exists():
@@ -106,8 +114,8 @@ def sample_scene_set(job: SceneSetJob, progress=None) -> dict:
             station = ShelfStation(scene, job.station, label_mode="object")
         pixels = visible_pixels(scene, job.station, station=station)
         hidden = hidden_indices(pixels)
-        if len(hidden) >= job.min_hidden:
-            share = hidden_voxel_share(ground_truth(scene, grid), hidden)
+        share = hidden_voxel_share(ground_truth(scene, grid), hidden)
+        if len(hidden) >= job.min_hidden and share >= job.min_hidden_share:
             kept.append({"file": path.name, "seed": seed, "objects": len(scene.objects),
                          "hidden": hidden, "hidden_voxel_share": round(share, 4)})
         else:
@@ -116,8 +124,9 @@ def sample_scene_set(job: SceneSetJob, progress=None) -> dict:
             progress(len(kept), tried)
     if len(kept) < job.count:
         raise MsdmError(f"scene set: only {len(kept)} of {tried} {job.kind} scenes have "
-                        f"{job.min_hidden} hidden objects; lower --min-hidden or use another "
-                        f"kind")
+                        f"{job.min_hidden} hidden objects holding {job.min_hidden_share:g} of "
+                        f"the occupied voxels; lower --min-hidden or --min-hidden-share, or "
+                        f"use another kind")
     index = {"format": INDEX_FORMAT, "settings": job.settings(), "tried": tried,
              "scenes": kept}
     write_text_atomic(index_path, json.dumps(index, indent=1) + "\n")

@@ -58,7 +58,7 @@ from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.swept_volume import Primitive, RobotGeometry, voxelize
 from msdm_drake.scene.robot import X_TOOL0_FINGERTIP, add_ur5_with_gripper
-from msdm_drake.scene.shelf import TALL_CLEAR_HEIGHT, WORKSPACE_MAX, WORKSPACE_MIN
+from msdm_drake.scene.shelf import WORKSPACE_MAX, WORKSPACE_MIN
 
 if TYPE_CHECKING:
     from msdm_drake.learning.object_motion import MotionField
@@ -122,9 +122,10 @@ class PushSamplerConfig:
     standoff: float = 0.05
     wall_clearance: float = 0.01
 
-    def validate(self, clear_height: float = TALL_CLEAR_HEIGHT) -> None:
-        """Raise :class:`MsdmError` unless the parameters are consistent, the gripper fitting
-        under the top of a compartment ``clear_height`` tall (m)."""
+    def validate(self, clear_height: float | None = None) -> None:
+        """Raise :class:`MsdmError` unless the parameters are consistent and, when
+        ``clear_height`` (m) is given, the gripper fits under the top of a compartment that
+        tall (the episode and the data generators check it against their station)."""
         if not 0 < self.min_length <= self.max_length:
             raise MsdmError(f"push sampler: need 0 < min_length <= max_length, got "
                             f"{self.min_length} and {self.max_length}")
@@ -139,7 +140,8 @@ class PushSamplerConfig:
             raise MsdmError(f"push sampler: push_height {self.push_height} m leaves the gripper "
                             f"{self.push_height + lower[2]:.4f} m above the board; it needs "
                             f"wall_clearance {self.wall_clearance} m")
-        if self.push_height + upper[2] > clear_height - self.wall_clearance:
+        if (clear_height is not None
+                and self.push_height + upper[2] > clear_height - self.wall_clearance):
             raise MsdmError(f"push sampler: push_height {self.push_height} m puts the gripper "
                             f"into the shelf's top (clear height {clear_height:g} m)")
 
@@ -332,9 +334,9 @@ def sample_pushes(belief: Belief, config: PushSamplerConfig, seed: int | np.rand
     Returns an empty list, and logs why at INFO level, when no frontier point yields a
     candidate. The same seed gives the same candidates.
     """
-    config.validate()
-    rng = np.random.default_rng(seed)
     grid = belief.grid
+    config.validate(grid.height)
+    rng = np.random.default_rng(seed)
     xs, ys, _ = grid.axis_centres()
     p_occ = belief.p_occupied()
     # blocked[x, y, z]: a confident-occupied voxel lies at some y' <= y in column (x, z). The

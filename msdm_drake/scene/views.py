@@ -318,8 +318,10 @@ def compute_views(
         if len(failed) == len(pending):
             break
         pending = failed
-    for spec in pending:
-        warnings.warn(f"candidate view {spec.name}: no collision-free IK solution; dropped")
+    if pending:
+        names = ", ".join(sorted(s.name for s in pending))
+        warnings.warn(f"{len(pending)} candidate views have no collision-free IK solution and "
+                      f"are dropped: {names}")
     return {n: q for n, q in solved.items() if only is None or n in only}
 
 
@@ -396,7 +398,8 @@ def load_views(
     Looks in ``$MSDM_CACHE_DIR/views/<key>.npz``, then in the package's files
 (:data:`DEFAULT_VIEWS_FILE`, :data:`ARRAY_VIEWS_FILE`); checks
     each cached q with :func:`view_is_reached` and solves views that are missing or fail
-    (then writes the user cache). Views no IK solution reaches are dropped with a warning.
+    (then writes the user cache). Views no IK solution reaches are dropped, with one warning
+    when they are solved (the cache remembers them, and later loads drop them silently).
     ``model``, when given, must be built for ``placement``.
     """
     model = model or make_kinematic_model(placement)
@@ -409,8 +412,6 @@ def load_views(
                  if s.name in cached.solutions
                  and view_is_reached(model, s, cached.solutions[s.name], config)}
     todo = {s.name for s in specs} - set(solutions) - cached.dropped
-    for name in sorted(cached.dropped):
-        warnings.warn(f"candidate view {name}: no collision-free IK solution; dropped")
     if todo:
         solved = compute_views(placement, config, model, only=todo, known=solutions)
         solutions.update(solved)
