@@ -120,24 +120,34 @@ def _scene_show(args) -> None:
 
 
 def _views(args) -> None:
-    from msdm_drake.scene.station import StationConfig
-    from msdm_drake.scene.views import load_views
+    import math
 
-    config = StationConfig()
+    from msdm_drake.scene.views import load_views, view_specs
+
+    config = _episode_config(args).station
     views = load_views(config.placement, config.views)
     records = []
     for k, name in enumerate(views.names):
         X_SC = views.X_SC(k)
+        d = X_SC.rotation().col(2)  # The optical axis in S.
         records.append({"index": k, "name": name, "q": views.q[k].round(6).tolist(),
                         "camera_xyz_S": X_SC.translation().round(4).tolist(),
-                        "view_direction_S": X_SC.rotation().col(2).round(4).tolist()})
+                        "view_direction_S": d.round(4).tolist(),
+                        "pitch_deg": round(math.degrees(math.asin(d[2])), 2),
+                        "yaw_deg": round(math.degrees(math.atan2(d[0], d[1])), 2)})
     if args.json:
         print(json.dumps(records))
         return
     for r in records:
         x, y, z = r["camera_xyz_S"]
-        print(f"view {r['index']:2d} {r['name']:<18s} camera at ({x:+.3f}, {y:+.3f}, {z:+.3f}) m "
-              f"in S, q = {[round(v, 3) for v in r['q']]}")
+        print(f"view {r['index']:3d} {r['name']:<18s} camera at ({x:+.3f}, {y:+.3f}, {z:+.3f}) m "
+              f"in S, pitch {r['pitch_deg']:+6.1f}°, yaw {r['yaw_deg']:+6.1f}°, "
+              f"q = {[round(v, 3) for v in r['q']]}")
+    z = [r["camera_xyz_S"][2] for r in records]
+    pitch, yaw = ([abs(r[k]) for r in records] for k in ("pitch_deg", "yaw_deg"))
+    print(f"{len(records)} of {len(view_specs(config.views))} candidate views reachable; "
+          f"cameras {min(z):.3f}-{max(z):.3f} m above the board, |pitch| <= {max(pitch):.1f}°, "
+          f"|yaw| <= {max(yaw):.1f}°")
 
 
 def _generate_maps(args) -> None:
@@ -556,8 +566,10 @@ def build_parser() -> argparse.ArgumentParser:
     _add_meshcat_host(p)
     p.set_defaults(func=_scene_show)
 
-    p = sub.add_parser("views", help="list the candidate views (camera poses in S, arm q)")
+    p = sub.add_parser("views", help="list the scenario's reachable candidate views (camera "
+                       "poses in S, pitch and yaw, arm q)")
     _switch(p, "--json")
+    _add_scenario(p)
     p.set_defaults(func=_views)
     generate = sub.add_parser("generate", help="generate training data (resumable)")
     generate_sub = generate.add_subparsers(dest="generate_command", required=True,

@@ -48,6 +48,20 @@ def test_views_json(capsys):
     assert all(v["camera_xyz_S"][1] < 0 for v in views)  # in front of the opening
 
 
+def test_the_authors_views_are_within_their_geometry(capsys):
+    """At least 90 of the 300 array views reached, each 5-25 cm above the board (to the IK's
+    position tolerance), level within 15° and turned at most ~55° (the authors' arrays)."""
+    assert main(["views", "--json", "--scenario-name", "authors"]) == 0
+    views = json.loads(capsys.readouterr().out)
+    assert len(views) >= 90
+    for v in views:
+        assert 0.05 - 0.0035 <= v["camera_xyz_S"][2] <= 0.25 + 0.0035
+        assert abs(v["pitch_deg"]) <= 15.0 and abs(v["yaw_deg"]) <= 56.0
+    assert max(abs(v["yaw_deg"]) for v in views) > 45.0
+    assert main(["views", "--scenario-name", "authors"]) == 0
+    assert f"{len(views)} of 300 candidate views reachable" in capsys.readouterr().out
+
+
 @pytest.mark.parametrize("text", ["format: msdm-scene/2\nobjects: []\n",
                                   "format: msdm-scene/1\nobjects:\n  - class: teapot\n"
                                   "    xyz: [0, 0.1, 0]\n",

@@ -123,3 +123,8 @@ def test_a_dataset_of_the_authors_world_observes_a_subset_of_its_array_views(tmp
     with pytest.raises(MsdmError, match="world"):
         generate_maps(MapGenerationJob(out=str(tmp_path), scenes=2, seed=3, kinds=("hard",)),
                       progress=False)
+    narrow = load_episode_config(None, "authors").station  # The same world but the camera.
+    narrow.camera = StationConfig().camera
+    with pytest.raises(MsdmError, match="'focal_x': 577.29"):
+        generate_maps(MapGenerationJob(out=str(tmp_path), scenes=2, seed=3, kinds=("hard",),
+                                       station=narrow, views_per_scene=4), progress=False)

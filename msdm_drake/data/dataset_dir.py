@@ -14,9 +14,15 @@ from msdm_drake.scene.views import load_views
 
 def world_record(station: StationConfig, views_per_scene: int | None) -> dict:
     """The world a dataset was made in, for its manifest's ``generation``: the compartment's
-    clear height, the candidate views' settings and how many of them each sample observes
-    (None: all)."""
+    clear height, the camera's image (size in pixels, focal lengths in pixels, depth range in
+    metres), the candidate views' settings and how many of them each sample observes (None:
+    all)."""
+    camera = station.camera
     return {"clear_height": float(station.clear_height),
+            "camera": {"width": camera.width, "height": camera.height,
+                       "focal_x": round(camera.focal_x(), 6),
+                       "focal_y": round(camera.focal_y(), 6),
+                       "z_near": camera.z_near, "z_far": camera.z_far},
             "views": station.views.key_fields(), "views_per_scene": views_per_scene}
 
 

@@ -47,8 +47,9 @@ default: &default
     wake_distance: 0.02                   # m
 
 # The authors' benchmark world (shelf_gym): a compartment 0.31 m tall (the lowest every
-# catalog object stands upright in with 1 cm to spare; theirs is ~0.265 m), their three
-# curved camera arrays (234 of the 300 views reachable), their semantic-column stop rule. Its
+# catalog object stands upright in with 1 cm to spare; theirs is ~0.265 m), their camera
+# (640 x 480, 58° vertical field of view), their three curved camera arrays (234 of the 300
+# views reachable), their semantic-column stop rule. Its
 # models are trained in this world (`msdm generate maps|pushes --scenario-name authors`, then
 # `msdm train`; experiments/train/authors/). v_o is; v_a is not yet, so msdm and vpp refuse
 # to start here with the command that makes it.
@@ -58,6 +59,8 @@ authors:
   push_weights: models/authors/push.pt
   station:
     clear_height: 0.31
+    camera:
+      focal: !FovDegrees {y: 58}            # their 58° vertical field of view (≈ 73° across)
     views:
       layout: arrays
 

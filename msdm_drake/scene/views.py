@@ -14,7 +14,7 @@ horizontal). Two layouts (:attr:`ViewSetConfig.layout`):
   5-25 cm above the board at the default aim 0.15 m), and
   ``y_S = target_y - 0.45 - 0.1 sin(π i / (n-1)) sin(π j / (n-1))``: 0.45 m before the aim
   point at the sheet's edges, 0.55 m at its middle. The sheets differ only in where their
-  cameras look, so their pitch stays within ±11° and their yaw reaches ≈ 55°.
+  cameras look, so their pitch stays within ±12.5° and their yaw reaches ≈ 55°.
 
 A view is kept when a collision-free UR5 inverse-kinematics solution on
 the home posture branch puts the camera frame C there (:func:`compute_views`); unreachable

@@ -8,8 +8,8 @@
 init_weights: runs/authors/stage1.pt
 data_dir: data/authors_maps
 out_file: runs/authors/stage2.pt
-epochs: 20
-max_minutes: 15
+epochs: 12
+max_minutes: 30
 base_channels: 16
 levels: 3
 batch_size: 8
