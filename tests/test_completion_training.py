@@ -1,6 +1,7 @@
 """Map dataset, training of v_o (loss, files, resume, determinism) and weight-file refusals."""
 
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -170,6 +171,17 @@ def test_resume_continues_at_the_right_epoch_and_is_deterministic(dataset, tmp_p
     assert all(torch.equal(a[k], b[k]) for k in a)
     with pytest.raises(MsdmError, match="checkpoint .* lr"):
         train_completion(_config(dataset, tmp_path / "b.pt", epochs=3, lr=1e-4))
+
+
+def test_a_checkpoint_of_other_data_in_the_same_directory_is_refused(dataset, tmp_path):
+    data = tmp_path / "maps"
+    shutil.copytree(dataset, data)
+    train_completion(_config(data, tmp_path / "c.pt", epochs=1))
+    manifest = json.loads((data / "manifest.json").read_text())
+    manifest["generation"] = {"seed": 12345}  # Regenerated with another seed.
+    (data / "manifest.json").write_text(json.dumps(manifest))
+    with pytest.raises(MsdmError, match="checkpoint .* data_manifest"):
+        train_completion(_config(data, tmp_path / "c.pt", epochs=2))
 
 
 def test_time_limit_stops_after_an_epoch_and_still_writes_weights(dataset, tmp_path):

@@ -10,6 +10,7 @@ the card the run's and the whole chain's training time. The epoch loop that writ
 resumes checkpoints is ``training_loop``.
 """
 
+import hashlib
 import json
 import operator
 from pathlib import Path
@@ -44,9 +45,13 @@ def save_checkpoint(path: Path, *, epoch: int, net: torch.nn.Module,
 
 def resume_fields(config: TrainingConfig, names: tuple[str, ...]) -> dict:
     """The values of the config fields ``names`` that a resume must match, with
-    ``data_dir`` as an absolute path."""
+    ``data_dir`` as an absolute path and ``data_manifest``, the sha256 of the dataset's
+    manifest (a dataset regenerated or grown in the same directory is other data)."""
     fields = {name: getattr(config, name) for name in names}
     fields["data_dir"] = str(Path(config.data_dir).resolve())
+    manifest = Path(config.data_dir) / "manifest.json"
+    fields["data_manifest"] = (hashlib.sha256(manifest.read_bytes()).hexdigest()
+                               if manifest.is_file() else None)
     return fields
 
 
