@@ -549,8 +549,10 @@ def test_the_committed_batches_resume_with_nothing_left_to_run(monkeypatch, conf
 
 def test_the_authors_protocol_names_their_world_and_the_hard_set(monkeypatch, tmp_path):
     """experiments/authors.yaml: 100 dense scenes and the 26 hard ones, each of which hides at
-    least 4 objects from every array view (its index; checked again by rendering for one);
-    while a model of that world is missing, loading the batch names it and how to make it."""
+    least 4 objects from every array view, holding at least 8 % of its occupied voxels and
+    10 % on average (its index; checked again by rendering for one); the tuning set likewise,
+    from other seeds; while a model of that world is missing, loading the batch names it and
+    how to make it."""
     from msdm_drake.config_files import load_config
     from msdm_drake.eval.batch_config import BatchConfig
     from msdm_drake.eval.hidden_objects import hidden_objects
@@ -565,7 +567,13 @@ def test_the_authors_protocol_names_their_world_and_the_hard_set(monkeypatch, tm
     folder = REPO / config.scene_sets[1].folder
     index = json.loads((folder / "index.json").read_text())
     assert len(index["scenes"]) == 26 and index["settings"]["scenario"] == "authors"
-    assert min(len(s["hidden"]) for s in index["scenes"]) >= 4
+    tune = json.loads((REPO / "experiments" / "scenes" / "hard_tune" / "index.json").read_text())
+    assert len(tune["scenes"]) >= 20 and tune["settings"]["scenario"] == "authors"
+    assert not {s["seed"] for s in index["scenes"]} & {s["seed"] for s in tune["scenes"]}
+    for scene_set in (index, tune):
+        shares = [s["hidden_voxel_share"] for s in scene_set["scenes"]]
+        assert min(len(s["hidden"]) for s in scene_set["scenes"]) >= 4
+        assert min(shares) >= 0.08 and sum(shares) / len(shares) >= 0.10
     assert sorted(p.name for p in folder.glob("*.yaml")) == sorted(s["file"]
                                                                    for s in index["scenes"])
     world = load_episode_config(None, "authors")

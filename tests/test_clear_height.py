@@ -1,6 +1,8 @@
 """The compartment's clear height: a station setting that sizes the shelf, the grid, the
 scenes and the views."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -77,8 +79,12 @@ def test_the_station_is_built_to_the_height_and_refuses_what_does_not_fit():
         StationConfig(clear_height=0.9).validate()
 
 
-def test_the_authors_world_has_its_grid_views_and_stop_rule():
+def test_the_authors_world_has_its_grid_camera_views_and_stop_rule():
     config = load_episode_config(None, "authors")
     assert config.grid.shape == (80, 40, 31)
     assert config.station.views.layout == "arrays" and config.policy.stop.measure == "columns"
+    camera = config.station.camera  # 640 x 480 with PyBullet's 58° vertical field of view.
+    assert (camera.width, camera.height) == (640, 480)
+    assert math.degrees(2 * math.atan(240 / camera.focal_y())) == pytest.approx(58.0)
+    assert camera.focal_x() == pytest.approx(camera.focal_y())
     config.validate()
