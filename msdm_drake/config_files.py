@@ -39,6 +39,27 @@ def _tagged_value(loader, _suffix, node):
 _DrakeYamlLoader.add_multi_constructor("!", _tagged_value)
 
 
+class _TagKeepingYamlLoader(yaml.SafeLoader):
+    """PyYAML's safe loader that keeps the tag of a Drake variant mapping as its ``_tag`` key
+    (``focal: !FovDegrees {y: 58}`` -> ``{"_tag": "!FovDegrees", "y": 58}``), a form
+    ``yaml_load_typed`` reads back as the same variant."""
+
+
+def _tag_kept(loader, suffix, node):
+    if isinstance(node, yaml.MappingNode):
+        return {"_tag": f"!{suffix}", **loader.construct_mapping(node, deep=True)}
+    return _tagged_value(loader, suffix, node)
+
+
+_TagKeepingYamlLoader.add_multi_constructor("!", _tag_kept)
+
+
+def plain_yaml_of(text: str):
+    """Plain YAML/JSON values of Drake-written YAML ``text`` (``yaml_dump_typed``), the
+    variants' tags kept as ``_tag`` keys."""
+    return yaml.load(text, Loader=_TagKeepingYamlLoader)  # noqa: S506 - a safe loader
+
+
 def read_yaml_file(path, what: str):
     """``(text, parsed data)`` of a YAML file; :class:`MsdmError` naming the file (a ``what``
     file) and the problem: missing, unreadable, not YAML (with its line), a scalar PyYAML cannot

@@ -1,10 +1,12 @@
 """The compartment's clear height: a station setting that sizes the shelf, the grid, the
 scenes and the views."""
 
+import json
 import math
 
 import numpy as np
 import pytest
+from pydrake.common.yaml import yaml_load_typed
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.mapping.belief import Belief
@@ -21,7 +23,7 @@ from msdm_drake.scene.scene_file import Scene, SceneObject
 from msdm_drake.scene.scene_geometry import find_geometry_problems, object_bounds_S
 from msdm_drake.scene.shelf import shelf_boxes
 from msdm_drake.scene.station import ShelfStation, StationConfig
-from msdm_drake.systems.episode_diagram import load_episode_config
+from msdm_drake.systems.episode_diagram import EpisodeConfig, load_episode_config, scenario_to_dict
 
 
 def test_the_grid_spans_the_clear_height():
@@ -88,3 +90,14 @@ def test_the_authors_world_has_its_grid_camera_views_and_stop_rule():
     assert math.degrees(2 * math.atan(240 / camera.focal_y())) == pytest.approx(58.0)
     assert camera.focal_x() == pytest.approx(camera.focal_y())
     config.validate()
+
+
+def test_the_authors_scenario_as_plain_values_keeps_the_camera_variant():
+    """A batch's meta file keeps the scenario as plain values; the camera's field of view
+    (a Drake variant, ``!FovDegrees``) keeps its tag, and the values read back as the same
+    scenario."""
+    config = load_episode_config(None, "authors")
+    plain = scenario_to_dict(config)
+    assert plain["station"]["camera"]["focal"] == {"_tag": "!FovDegrees", "y": 58.0}
+    back = yaml_load_typed(schema=EpisodeConfig, data=json.dumps(plain))
+    assert scenario_to_dict(back) == plain

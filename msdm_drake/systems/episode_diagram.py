@@ -49,13 +49,12 @@ from dataclasses import dataclass, field
 from importlib.resources import files
 from pathlib import Path
 
-import yaml
 from pydrake.common.value import AbstractValue
 from pydrake.geometry import Meshcat
 from pydrake.systems.analysis import SimulatorConfig
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, EventStatus, LeafSystem
 
-from msdm_drake.config_files import PicklesDrakeConfigs, load_config
+from msdm_drake.config_files import PicklesDrakeConfigs, load_config, plain_yaml_of
 from msdm_drake.errors import MsdmError
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.lifetime import weak_callback
@@ -133,11 +132,12 @@ class EpisodeConfig(PicklesDrakeConfigs):
 
 
 def scenario_to_dict(config: EpisodeConfig) -> dict:
-    """The scenario as plain YAML/JSON values, Drake's config types included (the form a
-    batch's meta file keeps)."""
+    """The scenario as plain YAML/JSON values, Drake's config types included, a variant's
+    tag as its ``_tag`` key (the form a batch's meta file keeps; ``yaml_load_typed`` reads it
+    back)."""
     from pydrake.common.yaml import yaml_dump_typed
 
-    return yaml.safe_load(yaml_dump_typed(config))
+    return plain_yaml_of(yaml_dump_typed(config))
 
 
 #: The package's file of named scenarios.

@@ -1,7 +1,7 @@
 # v_o of the authors' world (models/authors/completion.pt), stage 1 of 2: the recipe of
 # experiments/train/completion.yaml on maps of that world (0.31 m compartment, the camera
 # arrays, 36 of their views per scene, dense and hard scenes from seeds no scene set uses; 36
-# epochs, 45 min on 2 threads beside the hard sets' sampling):
+# epochs: 47 min, most of it on one thread beside the hard sets' sampling):
 #   msdm generate maps --scenes 400 --seed 8000000 --kinds dense,hard --out data/authors_maps \
 #       --workers 2 --scenario-name authors --views-per-scene 36
 #   OMP_NUM_THREADS=2 msdm train completion --data data/authors_maps \
