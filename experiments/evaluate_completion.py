@@ -1,25 +1,25 @@
 """Held-out map-completion figures (issue targets): naive vs v_o vs plain after N views.
 
     python experiments/evaluate_completion.py --data data/maps_test --views 5 \
-        --out experiments/completion_eval.json
+        --out experiments/model_evals/completion_eval.json
 
 With ``--curve``: the map completion (share of confident voxels) view by view for the
 confidence thresholds 0.8 / 0.9 / 0.95, and the share of the objects' voxels called
 confidently free, the figures behind ``belief.CONFIDENT_BELIEF``:
 
     python experiments/evaluate_completion.py --curve --data data/maps_test --views 10 \
-        --scenes 10 --out experiments/completion_curve.json
+        --scenes 10 --out experiments/model_evals/completion_curve.json
 
 (generate the held-out set first: ``msdm generate maps --scenes 40 --seed 500000
 --out data/maps_test``; training used seeds 0-399). A second, larger held-out set:
 ``msdm generate maps --scenes 160 --seed 700000 --out data/maps_test2``, then ``--data
-data/maps_test2 --out experiments/completion_eval_test2.json``. The curve on scenes of the
+data/maps_test2 --out experiments/model_evals/completion_eval_test2.json``. The curve on scenes of the
 handcrafted templates: ``msdm generate maps --scenes 60 --seed 3500000 --kinds handcrafted
 --out data/maps_test_hc``, then ``--curve --data data/maps_test_hc --views 10 --out
-experiments/completion_curve_hc.json``. The candidate v_o trained on pushed scenes too
+experiments/model_evals/completion_curve_hc.json``. The candidate v_o trained on pushed scenes too
 (``models/completion_pushed.pt``) against the shipped v_o on the same 160 scenes, in the
 second slot (its figures under ``plain``): ``--data data/maps_test2 --plain
-models/completion_pushed.pt --out experiments/completion_eval_test2_v_o_pushed.json``.
+models/completion_pushed.pt --out experiments/model_evals/completion_eval_test2_v_o_pushed.json``.
 """
 
 import argparse

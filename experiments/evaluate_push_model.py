@@ -25,11 +25,11 @@ RUN_OF_THE_V_A_BEFORE.json`` (``runs/push_two_speed.pt`` is the file shipped as
     msdm generate pushes --scenes 200 --seed 6000000 --out data/pushes_test --workers 2
     msdm generate pushes --scenes 200 --seed 7000000 --out data/pushes_tune --workers 2
     python experiments/evaluate_push_model.py --all --data data/pushes_fresh4 \
-        --against RUN_OF_THE_V_A_BEFORE.json --out experiments/push_model_eval_fresh4.json
+        --against RUN_OF_THE_V_A_BEFORE.json --out experiments/model_evals/push_model_eval_fresh4.json
     python experiments/evaluate_push_model.py --all --data data/pushes_test \
-        --against RUN_OF_THE_V_A_BEFORE.json --out experiments/push_model_eval_two_speed_test.json
+        --against RUN_OF_THE_V_A_BEFORE.json --out experiments/model_evals/push_model_eval_two_speed_test.json
     python experiments/evaluate_push_model.py --all --data data/pushes_tune \
-        --against RUN_OF_THE_V_A_BEFORE.json --out experiments/push_model_eval_two_speed_tune.json
+        --against RUN_OF_THE_V_A_BEFORE.json --out experiments/model_evals/push_model_eval_two_speed_tune.json
 
 The runs of the earlier v_a generations (``--also-held-out-from``, their ``push_model_eval_*.json``
 outputs and the commands that made them) are kept under the git tag ``archive/research-log``

@@ -40,7 +40,7 @@ NUM_CLASSES = 15
 #: voxels it has not seen, and the rule now reads it: the paper's "improper early termination"
 #: of over-confident completion. With the naive update's default weights five agreeing
 #: observations make a voxel confident (b_free = 20 / 22); see
-#: ``experiments/completion_curve.json`` for the curves of all three updaters.
+#: ``experiments/model_evals/completion_curve.json`` for the curves of all three updaters.
 CONFIDENT_BELIEF = 0.9
 
 #: Smallest admissible Beta / Dirichlet parameter. The evidential models output
