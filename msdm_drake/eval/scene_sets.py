@@ -114,7 +114,8 @@ def sample_scene_set(job: SceneSetJob, progress=None) -> dict:
             station = ShelfStation(scene, job.station, label_mode="object")
         pixels = visible_pixels(scene, job.station, station=station)
         hidden = hidden_indices(pixels)
-        share = hidden_voxel_share(ground_truth(scene, grid), hidden)
+        share = (hidden_voxel_share(ground_truth(scene, grid), hidden)
+                 if len(hidden) >= job.min_hidden else 0.0)  # No voxelisation when too few.
         if len(hidden) >= job.min_hidden and share >= job.min_hidden_share:
             kept.append({"file": path.name, "seed": seed, "objects": len(scene.objects),
                          "hidden": hidden, "hidden_voxel_share": round(share, 4)})
