@@ -157,7 +157,7 @@ def test_weights_config_without_the_residual_field_loads_as_softplus():
         CompletionNetConfig(shape=(8, 4, 4), evidence_residual="relu")
 
 
-def test_semantic_evidence_scale_multiplies_each_update_s_semantic_evidence(tmp_path):
+def test_evidence_scales_multiply_each_update_s_evidence(tmp_path):
     grid = VoxelGrid(0.02)
     torch.manual_seed(0)
     model = CompletionModel.create(grid, base_channels=4, levels=2)
@@ -167,21 +167,34 @@ def test_semantic_evidence_scale_multiplies_each_update_s_semantic_evidence(tmp_
     scaled = model.update(Belief.prior(grid), evidence)
     np.testing.assert_allclose(scaled.sem - 1.0, 2.5 * (plain.sem - 1.0), rtol=1e-5, atol=1e-5)
     np.testing.assert_array_equal(scaled.alpha, plain.alpha)
+    model.semantic_evidence_scale, model.occupancy_evidence_scale = 1.0, 1.25
+    scaled = model.update(Belief.prior(grid), evidence)
+    for name in ("alpha", "beta"):
+        np.testing.assert_allclose(getattr(scaled, name) - 1.0,
+                                   1.25 * (getattr(plain, name) - 1.0), rtol=1e-5, atol=1e-5)
+    np.testing.assert_array_equal(scaled.sem, plain.sem)
     # Saved in the weights config and read back; older files (no calibration) read as 1.
+    model.semantic_evidence_scale = 2.5
     model.save(tmp_path / "v_o.pt", {})
-    assert CompletionModel.load(tmp_path / "v_o.pt").semantic_evidence_scale == 2.5
-    assert CompletionModel(model.net, grid.voxel_size).semantic_evidence_scale == 1.0
+    loaded = CompletionModel.load(tmp_path / "v_o.pt")
+    assert (loaded.semantic_evidence_scale, loaded.occupancy_evidence_scale) == (2.5, 1.25)
+    fresh = CompletionModel(model.net, grid.voxel_size)
+    assert (fresh.semantic_evidence_scale, fresh.occupancy_evidence_scale) == (1.0, 1.0)
 
 
-def test_bad_semantic_evidence_scales_are_refused(tmp_path):
+def test_bad_evidence_scales_are_refused(tmp_path):
     grid = VoxelGrid(0.02)
     model = CompletionModel.create(grid, base_channels=4, levels=2)
     for bad in (0.0, -1.0, float("nan")):
         with pytest.raises(MsdmError, match="semantic_evidence_scale"):
             CompletionModel(model.net, grid.voxel_size, bad)
+        with pytest.raises(MsdmError, match="occupancy_evidence_scale"):
+            CompletionModel(model.net, grid.voxel_size, occupancy_evidence_scale=bad)
     plain = CompletionModel.create(grid, evidential=False, base_channels=4, levels=2)
     with pytest.raises(MsdmError, match="plain"):
         CompletionModel(plain.net, grid.voxel_size, 2.0)
+    with pytest.raises(MsdmError, match="no occupancy evidence"):
+        CompletionModel(plain.net, grid.voxel_size, occupancy_evidence_scale=2.0)
     model.semantic_evidence_scale = -3.0  # Written as is; refused on load, naming the file.
     model.save(tmp_path / "bad.pt", {})
     with pytest.raises(MsdmError, match="bad.pt"):

@@ -9,8 +9,8 @@
 #       --config experiments/train/completion_long.yaml
 # (8 epochs, 19.0 min; 58.2 min with stage 1, the card's total_time_s), then the semantic
 # evidence scale fitted on the validation scenes (1.5), writing the shipped file:
-#   python experiments/fit_semantic_scale.py --weights runs/vo13/stage2.pt \
-#       --out models/completion.pt --scales 1,1.25,1.5,2,2.5,3
+#   python experiments/fit_evidence_scales.py --weights runs/vo13/stage2.pt \
+#       --out models/completion.pt --occupancy-scales 1 --semantic-scales 1,1.25,1.5,2,2.5,3
 init_weights: runs/vo12/stage1.pt
 data_dir: data/maps_mixed
 out_file: runs/vo13/stage2.pt

@@ -7,8 +7,8 @@
 #   OMP_NUM_THREADS=2 msdm train completion --data data/maps_pushed --out runs/vo_pushed/ft.pt \
 #       --config experiments/train/completion_pushed.yaml
 # then the semantic evidence scale fitted on its validation scenes:
-#   python experiments/fit_semantic_scale.py --weights runs/vo_pushed/ft.pt \
-#       --out runs/vo_pushed/completion.pt --scales 1,1.25,1.5,2
+#   python experiments/fit_evidence_scales.py --weights runs/vo_pushed/ft.pt \
+#       --out runs/vo_pushed/completion.pt --occupancy-scales 1 --semantic-scales 1,1.25,1.5,2
 init_weights: models/completion.pt
 data_dir: data/maps_pushed
 out_file: runs/vo_pushed/ft.pt

@@ -4,12 +4,13 @@
 gradients in float32 on the CPU. The object is a plain Python member of a Drake system,
 never part of its state; only the returned ``Belief`` (numpy) goes into state.
 
-An evidential model may carry a post-hoc semantic calibration, ``semantic_evidence_scale``
-s (the weights config's ``calibration``; 1 when absent): every update's semantic evidence is
-multiplied by s, ``sem <- 1 + s (sem - 1)``, before the belief goes out (and hence into the
-next update). The trained semantic head is under-confident (its evidence is held down by the
-KL term on misleading evidence); ``experiments/fit_semantic_scale.py`` fits s on the model's
-validation scenes.
+An evidential model may carry a post-hoc calibration (the weights config's ``calibration``;
+each 1 when absent): ``semantic_evidence_scale`` s multiplies every update's semantic
+evidence, ``sem <- 1 + s (sem - 1)``, and ``occupancy_evidence_scale`` s_o its occupancy
+evidence, ``alpha <- 1 + s_o (alpha - 1)`` and ``beta`` alike, before the belief goes out (and
+hence into the next update). The trained heads are under-confident (their evidence is held
+down by the KL term on misleading evidence); ``experiments/fit_evidence_scales.py`` fits both
+on the model's validation scenes.
 
 The plain twin returns the same ``Belief`` type, its probabilities times fixed pseudo-counts
 (``alpha + beta = networks.PLAIN_OCC_PSEUDO_COUNT = 2``, semantic total ``NUM_CLASSES``), so
@@ -50,23 +51,27 @@ class CompletionModel(NetworkModel):
         net: the torch module (train it directly; ``update`` uses it as it is).
         voxel_size: the grid's voxel edge, metres.
         semantic_evidence_scale: s of the module docstring (1: none).
+        occupancy_evidence_scale: s_o of the module docstring (1: none).
     """
 
     def __init__(self, net: CompletionNet, voxel_size: float,
-                 semantic_evidence_scale: float = 1.0):
+                 semantic_evidence_scale: float = 1.0, occupancy_evidence_scale: float = 1.0):
         grid = VoxelGrid(voxel_size, net.config.shape[2] * voxel_size)
         if grid.shape != net.config.shape:
             raise MsdmError(f"network grid {net.config.shape} does not match voxel size "
                             f"{voxel_size} m (grid {grid.shape})")
-        scale = float(semantic_evidence_scale)
-        if not (np.isfinite(scale) and scale > 0.0):
-            raise MsdmError(f"semantic_evidence_scale must be a positive number, got {scale}")
-        if scale != 1.0 and not net.config.evidential:
-            raise MsdmError("a plain (non-evidential) completion model has no semantic "
-                            "evidence to scale")
+        scales = {"semantic": float(semantic_evidence_scale),
+                  "occupancy": float(occupancy_evidence_scale)}
+        for name, scale in scales.items():
+            if not (np.isfinite(scale) and scale > 0.0):
+                raise MsdmError(f"{name}_evidence_scale must be a positive number, got {scale}")
+            if scale != 1.0 and not net.config.evidential:
+                raise MsdmError(f"a plain (non-evidential) completion model has no {name} "
+                                f"evidence to scale")
         self.net = net
         self.voxel_size = float(voxel_size)
-        self.semantic_evidence_scale = scale
+        self.semantic_evidence_scale = scales["semantic"]
+        self.occupancy_evidence_scale = scales["occupancy"]
 
     @classmethod
     def create(cls, grid: VoxelGrid, *, evidential: bool = True, base_channels: int = 32,
@@ -86,7 +91,8 @@ class CompletionModel(NetworkModel):
         cfg = self.net.config
         return {**network_config(MODEL_KIND, self.voxel_size, cfg, cfg.evidential, ARCHITECTURE,
                                  evidence_residual=cfg.evidence_residual),
-                "calibration": {"semantic_evidence_scale": self.semantic_evidence_scale}}
+                "calibration": {"semantic_evidence_scale": self.semantic_evidence_scale,
+                                "occupancy_evidence_scale": self.occupancy_evidence_scale}}
 
     @classmethod
     def load(cls, path: str | os.PathLike, grid: VoxelGrid | None = None,
@@ -108,21 +114,26 @@ class CompletionModel(NetworkModel):
             want, got = ("evidential", "plain") if evidential else ("plain", "evidential")
             raise MsdmError(f"weights file {path} holds a {got} completion model, not {want}")
         calibration = cfg.get("calibration", {})
-        scale = calibration.get("semantic_evidence_scale", 1.0) \
-            if isinstance(calibration, dict) else None
-        if not isinstance(scale, (int, float)) or isinstance(scale, bool):
-            raise MsdmError(f"weights file {path}: calibration.semantic_evidence_scale must be "
-                            f"a number, got {scale!r}")
+        scales = []
+        for name in ("semantic_evidence_scale", "occupancy_evidence_scale"):
+            scale = calibration.get(name, 1.0) if isinstance(calibration, dict) else None
+            if not isinstance(scale, (int, float)) or isinstance(scale, bool):
+                raise MsdmError(f"weights file {path}: calibration.{name} must be a number, "
+                                f"got {scale!r}")
+            scales.append(scale)
         try:
-            return cls(net, float(cfg["voxel_size"]), scale)
+            return cls(net, float(cfg["voxel_size"]), *scales)
         except MsdmError as e:
             raise MsdmError(f"weights file {path}: {e}") from None
 
-    def scaled_semantics(self, sem: torch.Tensor) -> torch.Tensor:
-        """The network's semantic concentrations with their evidence times
-        ``semantic_evidence_scale``, ``1 + s (sem - 1)`` (``sem`` itself when s = 1)."""
-        s = self.semantic_evidence_scale
-        return sem if s == 1.0 else scaled_evidence(sem, s)
+    def calibrated(self, out: BeliefTensors) -> BeliefTensors:
+        """The network's concentrations with their evidence times the calibration's scales
+        (module docstring); ``out`` itself when both are 1."""
+        s, s_o = self.semantic_evidence_scale, self.occupancy_evidence_scale
+        return BeliefTensors(
+            out.alpha if s_o == 1.0 else scaled_evidence(out.alpha, s_o),
+            out.beta if s_o == 1.0 else scaled_evidence(out.beta, s_o),
+            out.sem if s == 1.0 else scaled_evidence(out.sem, s))
 
     def update(self, belief: Belief, evidence: Evidence) -> Belief:
         """The posterior belief after one observation's evidence (numpy float32 in and out)."""
@@ -158,12 +169,11 @@ class CompletionModel(NetworkModel):
                                      stack(e.free for e in evidences),
                                      stack(e.sem for e in evidences))
         with torch.no_grad():
-            out = self.net(belief_t, evidence_t).belief
-        sem = self.scaled_semantics(out.sem)
+            out = self.calibrated(self.net(belief_t, evidence_t).belief)
 
         def array(t):
             return np.ascontiguousarray(t.numpy(), dtype=np.float32)
 
-        return [Belief(alpha=array(out.alpha[i]), beta=array(out.beta[i]), sem=array(sem[i]),
+        return [Belief(alpha=array(out.alpha[i]), beta=array(out.beta[i]), sem=array(out.sem[i]),
                        voxel_size=self.voxel_size, dogmatic=not self.evidential)
                 for i in range(len(beliefs))]

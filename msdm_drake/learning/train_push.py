@@ -150,7 +150,7 @@ def pre_push_beliefs(v_o: CompletionModel | None, batch: PushBatch) -> BeliefTen
 
     Args:
         v_o: the completion model, applied once per view as ``CompletionModel.update``
-            applies it (its ``semantic_evidence_scale`` included); None for the naive update
+            applies it (its calibration included); None for the naive update
             (``NaiveWeights`` defaults: the prior plus the weighted sums of the evidence).
         batch: the pushes; padded views (``valid`` False) leave the belief unchanged.
 
@@ -167,10 +167,9 @@ def pre_push_beliefs(v_o: CompletionModel | None, batch: PushBatch) -> BeliefTen
     with torch.no_grad():
         for t in range(steps):
             idx = batch.valid[:, t].nonzero().squeeze(1)
-            out = v_o.net(BeliefTensors(*(f[idx] for f in belief)),
-                          EvidenceTensors(batch.hits[idx, t], batch.free[idx, t],
-                                          batch.sem[idx, t])).belief
-            out = out._replace(sem=v_o.scaled_semantics(out.sem))
+            out = v_o.calibrated(v_o.net(BeliefTensors(*(f[idx] for f in belief)),
+                                         EvidenceTensors(batch.hits[idx, t], batch.free[idx, t],
+                                                         batch.sem[idx, t])).belief)
             belief = BeliefTensors(*(f.index_copy(0, idx, new) for f, new in zip(belief, out)))
     return belief
 
