@@ -476,8 +476,10 @@ def _bench(args) -> None:
 
     if args.out:
         check_output_folder(args.out, "bench results")
-    config = BenchConfig(voxel_sizes=args.voxel, view_counts=args.views, device=args.device,
-                         repeats=args.repeats, episode_budget=args.episode_budget)
+    config = BenchConfig(view_counts=args.views, device=args.device, repeats=args.repeats,
+                         episode_budget=args.episode_budget, scenario_file=args.scenario_file,
+                         scenario_name=args.scenario_name)
+    config.voxel_sizes = args.voxel or config.voxel_sizes
     config.headline_voxel = 0.01 if 0.01 in config.voxel_sizes else config.voxel_sizes[0]
     config.headline_views = 30 if 30 in config.view_counts else config.view_counts[0]
     result = run_bench(config, progress=lambda text: print(f"bench: {text}", file=sys.stderr,
@@ -707,8 +709,9 @@ def build_parser() -> argparse.ArgumentParser:
     _switch(p, "--json", "print the result as JSON")
     p.add_argument("--device", choices=["cpu", "cuda"], default="cpu",
                    help="torch device of the information gain (default cpu)")
-    p.add_argument("--voxel", type=_list_of(float, 0.0), default=[0.02, 0.01, 0.005],
-                   help="voxel sizes, m, comma-separated (default 0.02,0.01,0.005)")
+    p.add_argument("--voxel", type=_list_of(float, 0.0),
+                   help="voxel sizes, m, comma-separated, each dividing the scenario's "
+                   "compartment (default 0.01,0.005)")
     p.add_argument("--views", type=_list_of(int, 1), default=[10, 30, 100],
                    help="|V| of the information-gain table, comma-separated (default "
                    "10,30,100)")
@@ -717,6 +720,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--episode-budget", dest="episode_budget", type=_integer(0), default=10,
                    help="actions of the timed msdm episode (0: none; default 10)")
     p.add_argument("--out", help="folder for bench.json, bench.md and bench.png")
+    _add_scenario(p)
     p.set_defaults(func=_bench)
     return parser
 

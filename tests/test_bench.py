@@ -15,13 +15,15 @@ from msdm_drake.eval.episode import locate
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.scene.station import StationConfig
+from msdm_drake.systems.episode_diagram import load_episode_config
 
 GRID = VoxelGrid(0.02)
 
 
 @pytest.fixture(scope="module")
 def recording():
-    return bench.record_frames(bench.WALL_SCENE, 2)
+    return bench.record_frames(bench.WALL_SCENE, 2, StationConfig())
 
 
 def test_record_frames_and_views(recording):
@@ -71,7 +73,8 @@ def test_reference_and_vectorised_information_gain_agree(recording):
 def test_push_execution_figures(recording):
     belief = bench.belief_of(GRID, recording.frames, bench.load_models(GRID, "", "", 0))
     q = recording.views.q[recording.frames[-1].view]
-    result = bench.bench_push_execution(bench.WALL_SCENE, GRID, belief, q, k=6, count=2, seed=0)
+    result = bench.bench_push_execution(bench.WALL_SCENE, StationConfig(), GRID, belief, q, k=6,
+                                         count=2, seed=0)
     assert result["pushes"] == len(result["runs"]) >= 1
     for run in result["runs"]:
         assert run["completed"] and run["sim_s"] > 1.0 and run["wall_s"] > 0
@@ -87,11 +90,19 @@ def test_cuda_without_a_gpu_is_a_clear_error(capsys):
     assert "no CUDA GPU" in err and "Traceback" not in err
 
 
+def test_a_voxel_size_that_does_not_divide_the_scenario_s_compartment_is_a_clear_error(capsys):
+    assert cli.main(["bench", "--scenario-name", "authors", "--voxel", "0.02",
+                     "--episode-budget", "0"]) == 2
+    err = capsys.readouterr().err
+    assert "authors" in err and "0.02" in err and "Traceback" not in err
+
+
 def test_run_bench_writes_the_schema(tmp_path):
     pytest.importorskip("octomap")
     config = bench.BenchConfig(voxel_sizes=[0.02], view_counts=[2], headline_voxel=0.02,
                                headline_views=2, k_pushes=2, repeats=1, slow_repeats=1,
-                               frames=1, reference_pair_views=2, episode_budget=0)
+                               frames=1, reference_pair_views=2, episode_budget=0,
+                               scenario_name="tall_compartment")
     result = bench.run_bench(config)
     files = write_bench(result, tmp_path)
     loaded = json.loads(files["json"].read_text())
@@ -117,8 +128,8 @@ def test_the_timed_episode_runs_on_its_own_scene(tmp_path):
     episode.write_text("default:\n  voxel_size: 0.02\n")
     models = bench.load_models(GRID, "models/completion.pt", "models/push.pt", 0)
     assert bench.BenchConfig().episode_scene == bench.DEMO_SCENE != bench.BenchConfig().scene
-    result = bench.bench_episode(bench.DEMO_SCENE, 1, 0, models, str(episode), "cpu",
-                                 kinematic_views=True)
+    result = bench.bench_episode(bench.DEMO_SCENE, 1, 0, models,
+                                 load_episode_config(str(episode)), "cpu", kinematic_views=True)
     assert result["scene"] == "hc_16_corner" and result["steps"] == 1
     assert result["weights"].startswith("random") and result["wall_s"] > 0
 

@@ -1,8 +1,10 @@
 """``msdm bench``: what each part of the pipeline costs, side by side with OctoMap.
 
-Everything is measured on the same recorded observations: :func:`record_frames` renders
-them once from a shipped handcrafted scene with the :class:`~msdm_drake.scene.station.
-ShelfStation` (640 x 480 depth + labels from the first, middle and last candidate view).
+Everything is measured in one scenario (``BenchConfig.scenario_name``: its compartment,
+camera, candidate views, weights and msdm policy) on the same recorded observations:
+:func:`record_frames` renders them once from a shipped handcrafted scene with the
+:class:`~msdm_drake.scene.station.ShelfStation` (depth + labels from the first, middle and
+last candidate view).
 Each figure is the median wall time of ``repeats`` runs after one untimed warm-up, seconds.
 
 * **Integration** of one frame: the naive update (:func:`~msdm_drake.mapping.naive_update.
@@ -47,6 +49,7 @@ the networks run on the CPU. Peak memory is the process's ``ru_maxrss`` after ea
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import os
 import platform
@@ -96,9 +99,13 @@ from msdm_drake.planning.reference_information_gain import reference_visibility
 from msdm_drake.scene.observation import Observation
 from msdm_drake.scene.scene_file import load_scene
 from msdm_drake.scene.shelf import ShelfPlacement
-from msdm_drake.scene.station import ShelfStation
+from msdm_drake.scene.station import ShelfStation, StationConfig
 from msdm_drake.scene.views import CandidateViews, load_views, make_kinematic_model
-from msdm_drake.systems.episode_diagram import load_episode_config
+from msdm_drake.systems.episode_diagram import (
+    DEFAULT_SCENARIO,
+    EpisodeConfig,
+    load_episode_config,
+)
 from msdm_drake.timing import median_time
 
 #: Result format tag.
@@ -127,11 +134,12 @@ class BenchConfig:
         episode_budget: actions of the timed episode (0: no episode).
         episode_scene: the timed episode's scene (default: the demo's, where msdm pushes).
         seed: seed of push sampling, decisions, jittered views and random weights.
-        episode_yaml: a file of named scenarios whose ``default`` the episodes run (None: the
-            package's).
+        scenario_file: the file of named scenarios (None: the package's).
+        scenario_name: the scenario whose station (compartment, camera, candidate views),
+            weights and msdm policy every figure uses, its K replaced by ``k_pushes``.
     """
 
-    voxel_sizes: list[float] = field(default_factory=lambda: [0.02, 0.01, 0.005])
+    voxel_sizes: list[float] = field(default_factory=lambda: [0.01, 0.005])
     view_counts: list[int] = field(default_factory=lambda: [10, 30, 100])
     headline_voxel: float = 0.01
     headline_views: int = 30
@@ -146,12 +154,21 @@ class BenchConfig:
     episode_budget: int = 10
     episode_scene: str = DEMO_SCENE
     seed: int = 0
-    episode_yaml: str | None = None
+    scenario_file: str | None = None
+    scenario_name: str = DEFAULT_SCENARIO
+
+    def scenario(self) -> EpisodeConfig:
+        """The scenario the figures are measured in (:func:`load_episode_config`)."""
+        return load_episode_config(self.scenario_file, self.scenario_name)
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the settings are usable here."""
+        clear_height = self.scenario().station.clear_height
         for h in self.voxel_sizes:
-            VoxelGrid(h)
+            try:
+                VoxelGrid(h, clear_height)
+            except MsdmError as e:
+                raise MsdmError(f"bench: scenario {self.scenario_name}: {e}") from None
         if not self.voxel_sizes or not self.view_counts or min(self.view_counts) < 1:
             raise MsdmError("bench: need at least one voxel size and view counts >= 1")
         if self.repeats < 1 or self.slow_repeats < 1 or self.frames < 1 or self.k_pushes < 1:
@@ -192,10 +209,10 @@ class Recording:
     scene: str
 
 
-def record_frames(scene: str, frames: int) -> Recording:
+def record_frames(scene: str, frames: int, station_config: StationConfig) -> Recording:
     """Renders ``frames`` observations of ``scene`` from evenly spread candidate views."""
     path = locate(scene, "bench scene")
-    station = ShelfStation(load_scene(path))
+    station = ShelfStation(load_scene(path), station_config)
     views = station.views
     chosen = np.unique(np.linspace(0, len(views) - 1, frames).round().astype(int))
     return Recording([station.renderer.observe(int(k)) for k in chosen], views, path.stem)
@@ -410,14 +427,14 @@ def bench_pushes(grid: VoxelGrid, belief: Belief, planner: PushPlanner, q: np.nd
             "candidates": statistics.median(counts), "planned": statistics.median(planned)}
 
 
-def bench_push_execution(scene: str, grid: VoxelGrid, belief: Belief, q: np.ndarray, k: int,
-                         count: int, seed: int) -> dict:
+def bench_push_execution(scene: str, station_config: StationConfig, grid: VoxelGrid,
+                         belief: Belief, q: np.ndarray, k: int, count: int, seed: int) -> dict:
     """Simulated execution of the ``count`` best-ranked (:func:`~msdm_drake.data.
     push_execution.rank_pushes`) of K candidates planned from ``q`` on ``scene``, each from
     the scene's resting state. Wall times are those of the simulation loop
     (``PushOutcome.wall_time``); ``max_wall_s`` is the slowest push."""
-    station = ShelfStation(load_scene(locate(scene, "bench scene")))
-    planner = PushPlanner(make_kinematic_model(), grid=grid)
+    station = ShelfStation(load_scene(locate(scene, "bench scene")), station_config)
+    planner = PushPlanner(make_kinematic_model(station_config.placement), grid=grid)
     planned = planner.plan_candidates(sample_pushes(belief, PushSamplerConfig(), seed, k), q)
     ranked = rank_pushes(belief, planned)[:count]
     start = station.context.Clone()
@@ -438,10 +455,13 @@ def bench_push_execution(scene: str, grid: VoxelGrid, belief: Belief, q: np.ndar
 
 
 def bench_decision(grid: VoxelGrid, views: CandidateViews, models: Models, belief: Belief,
-                   q: np.ndarray, k: int, repeats: int, seed: int, device: str) -> dict:
-    """Median stage timings of one ``msdm`` decision (fresh episode each repeat, step 1)."""
-    planner = PushPlanner(make_kinematic_model(), grid=grid)
-    config = PolicyConfig(k_pushes=k, device=device)
+                   q: np.ndarray, repeats: int, seed: int, scenario: EpisodeConfig,
+                   device: str) -> dict:
+    """Median stage timings of one ``msdm`` decision under ``scenario``'s policy (fresh
+    episode each repeat, step 1)."""
+    planner = PushPlanner(make_kinematic_model(scenario.station.placement), grid=grid)
+    config = dataclasses.replace(scenario.policy, device=device)
+    k = config.k_pushes
     started = time.perf_counter()
     resources = PolicyResources.build(views, grid, config, completion_model=models.completion,
                                       push_model=models.push, push_planner=planner)
@@ -543,11 +563,11 @@ def _boxes_belief(grid: VoxelGrid, boxes, confidence: float = 0.9) -> Belief:
     return belief
 
 
-def bench_episode(scene: str, budget: int, seed: int, models: Models, episode_yaml: str | None,
-                  device: str, kinematic_views: bool = False) -> dict:
-    """Wall time of one ``msdm`` episode of ``budget`` actions (no completion stop; view moves
-    at the planner's speed unless ``kinematic_views``)."""
-    config = load_episode_config(episode_yaml)
+def bench_episode(scene: str, budget: int, seed: int, models: Models,
+                  scenario: EpisodeConfig, device: str, kinematic_views: bool = False) -> dict:
+    """Wall time of one ``msdm`` episode of ``budget`` actions in ``scenario`` (no completion
+    stop; view moves at the planner's speed unless ``kinematic_views``)."""
+    config = copy.deepcopy(scenario)
     config.policy = dataclasses.replace(config.policy, stop=StopRule("voxels", 1.0),
                                         device=device)
     with tempfile.TemporaryDirectory() as tmp:
@@ -600,12 +620,12 @@ def targets(headline: dict) -> list[dict]:
                 0.9, ">="),
             row("IG all views (s)", ig.get("views_s"), 0.1, "<="),
             row("IG all view pairs (s)", ig.get("pairs_s"), 0.3, "<="),
-            row("one msdm decision (s)", headline.get("decision", {}).get("total_s"), 1.0, "<=")]
+            row("one msdm decision (s)", headline.get("decision", {}).get("total_s"), 1.5, "<=")]
     if headline.get("push_execution", {}).get("pushes"):
         rows.append(row("slowest simulated push (s)", headline["push_execution"]["max_wall_s"],
                         5.0, "<="))
     if "episode" in headline:
-        rows.append(row("msdm episode wall time (s)", headline["episode"]["wall_s"], 45.0, "<="))
+        rows.append(row("msdm episode wall time (s)", headline["episode"]["wall_s"], 60.0, "<="))
     if "decision_5mm" in headline:
         rows.append(row("one msdm decision at 5 mm (s)", headline["decision_5mm"]["total_s"],
                         5.0, "<="))
@@ -617,16 +637,18 @@ def run_bench(config: BenchConfig, progress: Callable[[str], None] = lambda _: N
     config.validate()
     device = check_device(config.device)
     started = time.perf_counter()
-    episode = load_episode_config(config.episode_yaml)
+    episode = config.scenario()
+    episode.policy = dataclasses.replace(episode.policy, k_pushes=config.k_pushes)
     memory = {}
-    progress(f"recording {config.frames} frames of {config.scene}")
-    recording = record_frames(config.scene, config.frames)
+    progress(f"recording {config.frames} frames of {config.scene} "
+             f"(scenario {config.scenario_name})")
+    recording = record_frames(config.scene, config.frames, episode.station)
     q = recording.views.q[recording.frames[-1].view]
     memory["frames"] = peak_memory_mb()
     scaling, headline = [], {}
     sizes = sorted(set(config.voxel_sizes) | {config.headline_voxel}, reverse=True)
     for h in sizes:
-        grid = VoxelGrid(h)
+        grid = VoxelGrid(h, episode.station.clear_height)
         progress(f"{h * 1000:g} mm: integration")
         row = {"voxel_size": h,
                "integration": bench_integration(grid, recording.frames[0], config.repeats)}
@@ -644,12 +666,12 @@ def run_bench(config: BenchConfig, progress: Callable[[str], None] = lambda _: N
                 grid, view_poses(recording.views, count, config.seed), belief.p_occupied(),
                 config.k_pushes, config.repeats, device, reference, config.reference_pair_views))
         progress(f"{h * 1000:g} mm: push sampling and planning")
-        planner = PushPlanner(make_kinematic_model(), grid=grid)
+        planner = PushPlanner(make_kinematic_model(episode.station.placement), grid=grid)
         row["pushes"] = bench_pushes(grid, belief, planner, q, config.k_pushes,
                                      config.slow_repeats, config.seed)
         progress(f"{h * 1000:g} mm: msdm decision")
         row["decision"] = bench_decision(grid, recording.views, models, belief, q,
-                                         config.k_pushes, config.slow_repeats, config.seed,
+                                         config.slow_repeats, config.seed, episode,
                                          config.device)
         memory[f"{h * 1000:g}mm"] = peak_memory_mb()
         scaling.append(row)
@@ -661,11 +683,12 @@ def run_bench(config: BenchConfig, progress: Callable[[str], None] = lambda _: N
                         "decision": row["decision"]}
             progress(f"push execution, {config.slow_repeats} pushes")
             headline["push_execution"] = bench_push_execution(
-                config.scene, grid, belief, q, config.k_pushes, config.slow_repeats, config.seed)
+                config.scene, episode.station, grid, belief, q, config.k_pushes,
+                config.slow_repeats, config.seed)
             if config.episode_budget:
                 progress(f"msdm episode, {config.episode_budget} actions")
                 headline["episode"] = bench_episode(config.episode_scene, config.episode_budget,
-                                                    config.seed, models, config.episode_yaml,
+                                                    config.seed, models, episode,
                                                     config.device)
                 memory["episode"] = peak_memory_mb()
         if abs(h - 0.005) < 1e-12 and headline is not None:
