@@ -80,6 +80,14 @@ class RevealingModel:
             out.append(b)
         return out
 
+    def predict_batch(self, belief, zetas):
+        """``predict_beliefs`` with the change head's probabilities: the wall's voxels change
+        (p = 1), nothing else does."""
+        change = np.zeros(GRID.shape, np.float32)
+        if self.reveal:
+            change[:, 10, :] = 1.0
+        return [(b, change) for b in self.predict_beliefs(belief, zetas)]
+
 
 class FakePlanner:
     """Stand-in for PushPlanner: candidates with an even index in the order planned fail."""
@@ -248,6 +256,26 @@ def test_msdm_pushes_when_only_a_push_reveals_space():
     np.testing.assert_array_equal(again.candidate.end_S, action.candidate.end_S)
 
 
+def test_msdm_blends_v_a_s_prediction_through_the_change_head():
+    """``push_reset.rule: blend``: the push is scored on, and the map after it is, the blend
+    of the belief and v_a's prediction by the change probability: the wall (p = 1) takes the
+    prediction (free), everything else keeps its evidence, nothing is forgotten."""
+    blend = PushResetConfig(rule="blend")
+    policy = make_policy("msdm", resources(push_model=RevealingModel(), push_reset=blend))
+    policy.reset(0)
+    action, info = decide(policy, wall_belief())
+    assert isinstance(action, PushAction)
+    pre = wall_belief()
+    wall = action.predicted
+    assert (wall.alpha[:, 10] == 1.0).all() and (wall.beta[:, 10] == E).all()
+    for field in ("alpha", "beta"):
+        kept = np.ones(GRID.shape[1], bool)
+        kept[10] = False
+        np.testing.assert_array_equal(getattr(action.predicted, field)[:, kept],
+                                      getattr(pre, field)[:, kept])
+    assert info.values["push_gain"] > 0.0
+
+
 @pytest.mark.parametrize("agent", ["msdm", "vpp"])
 @pytest.mark.parametrize("views_after_push", [1, 3])
 def test_no_push_without_views_after_it(agent, views_after_push):
@@ -308,6 +336,25 @@ def test_views_before_push(agent):
     assert kinds == [ViewAction, ViewAction, PushAction, ViewAction, ViewAction, PushAction]
     with pytest.raises(MsdmError, match="views_before_push"):
         PushRules(views_before_push=-1).validate()
+
+
+@pytest.mark.parametrize("agent", ["msdm", "vpp"])
+def test_first_push_step(agent):
+    """With ``first_push_step`` 3 (the authors') no push before the episode's fourth step;
+    with ``views_before_push`` 1 a view follows every push."""
+    policy = make_policy(agent, resources(push_model=RevealingModel(), first_push_step=3,
+                                          views_before_push=1, vpp_max_consecutive_pushes=2))
+    if agent == "vpp":
+        decide(policy, Belief.prior(GRID))  # Sets the reference gain; vpp then pushes.
+    policy.view_memory.reset()
+    kinds = []
+    for step in range(6):
+        action, _ = decide(policy, wall_belief(), Q_AWAY, step)
+        policy.observe(action)
+        kinds.append(type(action))
+    assert kinds == [ViewAction, ViewAction, ViewAction, PushAction, ViewAction, PushAction]
+    with pytest.raises(MsdmError, match="first_push_step"):
+        PushRules(first_push_step=-1).validate()
 
 
 def test_last_push_takes_the_best_push_whatever_the_views_gain():

@@ -24,7 +24,7 @@ from msdm_drake.learning.push_dataset import (
     write_push_manifest,
     write_push_shard,
 )
-from msdm_drake.learning.push_model import PushModel, PushParams
+from msdm_drake.learning.push_model import PushModel, PushParams, change_blend
 from msdm_drake.learning.push_net import ZETA_SIGMA, PushNetConfig, PushTensors, encode_push
 from msdm_drake.learning.push_prior import planar_push_prior, push_prior
 from msdm_drake.learning.train_push import PushTrainConfig, train_push
@@ -168,6 +168,25 @@ def test_beliefs_without_the_change_head_are_the_batch_beliefs_exactly():
         for a, b in ((post.alpha, post_b.alpha), (post.beta, post_b.beta),
                      (post.sem, post_b.sem)):
             np.testing.assert_array_equal(a, b)
+
+
+def test_the_change_blend_mixes_the_beliefs_by_the_change_probability():
+    pre, post = _random_belief(GRID, 1), _random_belief(GRID, 2)
+    p = np.zeros(GRID.shape, np.float32)
+    p[3, :, :] = 1.0  # Column x = 3 changes wholly; in column (5, 0) one voxel half changes.
+    p[5, 0, 2] = 0.5
+    out = change_blend(pre, post, p)
+    np.testing.assert_allclose(out.alpha[3], post.alpha[3])
+    np.testing.assert_allclose(out.beta[0], pre.beta[0])
+    np.testing.assert_allclose(out.alpha[5, 0, 2], 0.5 * (pre.alpha[5, 0, 2] + post.alpha[5, 0, 2]),
+                               rtol=1e-6)
+    np.testing.assert_allclose(out.sem[3], post.sem[3])  # Columns by their largest change.
+    np.testing.assert_allclose(out.sem[5, 0], 0.5 * (pre.sem[5, 0] + post.sem[5, 0]), rtol=1e-6)
+    np.testing.assert_allclose(out.sem[0], pre.sem[0])
+    with pytest.raises(MsdmError, match="within"):
+        change_blend(pre, post, p + 1.0)
+    with pytest.raises(MsdmError, match="one shape"):
+        change_blend(pre, post, p[:, :, :3])
 
 
 def test_predict_refuses_another_grid_or_bad_params():

@@ -70,7 +70,8 @@ def test_reset_forgets_the_region_and_keeps_the_rest():
 
 
 @pytest.mark.parametrize("field, value", [("keep", -0.1), ("keep", 1.5), ("reach", -0.01),
-                                          ("half_width", float("nan")), ("region", "room")])
+                                          ("half_width", float("nan")), ("region", "room"),
+                                          ("rule", "keep")])
 def test_bad_config_is_refused(field, value):
     with pytest.raises(MsdmError, match=f"push_reset.{field}"):
         PushResetConfig(**{field: value}).validate()

@@ -6,6 +6,9 @@ the probability that its occupancy changes. ``predict_batch`` scores K candidate
 belief in a single network pass (what the planner does with its sampled pushes). The object
 is a plain Python member of a Drake system, never part of its state.
 
+``change_blend`` forms the belief after a push from the one before and v_a's prediction
+through the change probability, as the authors' pipeline does (``run_cnabu_pipeline.py``).
+
 ``PushParams`` is zeta as the rest of the package hands it over: planning builds it from its
 push candidate (swept volume of the planned motion, fingertip start and end).
 """
@@ -31,6 +34,32 @@ from msdm_drake.mapping.grid import VoxelGrid
 MODEL_KIND = "push"
 #: Architecture name recorded in the weights config.
 ARCHITECTURE = "unet2d-height-channels-push-prior-ordered-semantics"
+
+
+def change_blend(pre: Belief, post: Belief, change_p: np.ndarray) -> Belief:
+    """The belief after a push as the authors' pipeline forms it: every concentration of the
+    pre-push belief ``pre`` and v_a's prediction ``post`` mixed by the probability that the
+    voxel's occupancy changes, ``(1 - p) pre + p post``; a semantic column by the largest
+    change probability of its voxels.
+
+    Args:
+        pre: the belief before the push.
+        post: v_a's predicted belief after it, on the same grid.
+        change_p: (X, Y, Z) probabilities in [0, 1] (v_a's change head).
+    """
+    p = np.asarray(change_p, np.float32)
+    if p.shape != pre.alpha.shape or post.alpha.shape != pre.alpha.shape:
+        raise MsdmError(f"change blend: belief {pre.alpha.shape}, prediction "
+                        f"{post.alpha.shape} and change {p.shape} must have one shape")
+    if p.size and not (np.all(np.isfinite(p)) and p.min() >= 0.0 and p.max() <= 1.0):
+        raise MsdmError("change blend: change probabilities must lie within [0, 1]")
+    column = p.max(axis=2, initial=0.0)[..., None]
+
+    def mix(a: np.ndarray, b: np.ndarray, w: np.ndarray) -> np.ndarray:
+        return ((1.0 - w) * a + w * b).astype(np.float32)
+
+    return Belief(alpha=mix(pre.alpha, post.alpha, p), beta=mix(pre.beta, post.beta, p),
+                  sem=mix(pre.sem, post.sem, column), voxel_size=pre.voxel_size)
 
 
 @dataclass(frozen=True, eq=False)

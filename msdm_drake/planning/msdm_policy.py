@@ -22,8 +22,9 @@ Each decision, on the current belief Φ_t:
    (:mod:`~msdm_drake.planning.push_reset`; by default the whole map), and
    ``fallback_view = v_t*``). No candidate, or none planned, means the view; so do the
    budget's last ``views_after_push`` steps (steps 2-5 are skipped: after a push the map
-   starts over, and the views after it rebuild it), and likewise before ``views_before_push``
-   views and after ``max_pushes`` pushes (``PolicyBase._may_push``).
+   starts over, and the views after it rebuild it), and likewise before step
+   ``first_push_step``, before ``views_before_push`` views and after ``max_pushes`` pushes
+   (``PolicyBase._may_push``).
 
 :meth:`~msdm_drake.planning.policies.PolicyBase.last_push` runs the same steps with γ = 0 when
 the completion stop comes and the planner asks (``push_before_stop``): the best push, if any,
@@ -56,7 +57,7 @@ import numpy as np
 from scipy import ndimage
 
 from msdm_drake.learning.planar_rollout import belief_objects, rollout_push
-from msdm_drake.learning.push_model import PushParams
+from msdm_drake.learning.push_model import PushParams, change_blend
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.actions import DecisionInfo, PushAction, ViewAction
@@ -177,24 +178,31 @@ class PushBranch:
 
     def predict(self, belief: Belief, candidates: list[PushCandidate],
                 info: DecisionInfo) -> list[Belief]:
-        """v_a's post-push beliefs of ``candidates``, one batch."""
+        """v_a's post-push beliefs of ``candidates``, one batch (blended with ``belief``
+        through the change head under ``push_reset.rule: blend``)."""
         started = time.perf_counter()
-        out = self.resources.push_model.predict_beliefs(belief,
-                                                        [push_params(c) for c in candidates])
+        zetas = [push_params(c) for c in candidates]
+        model = self.resources.push_model
+        out = ([change_blend(belief, post, change)
+                for post, change in model.predict_batch(belief, zetas)]
+               if self.config.push_reset.rule == "blend" else model.predict_beliefs(belief, zetas))
         info.timings["push_prediction"] += time.perf_counter() - started
         return out
 
     def action(self, belief: Belief, candidate: PushCandidate, predicted: Belief,
                fallback_view: int, gain: float) -> PushAction:
-        """The push action from ``belief``: the map takes ``predicted`` (v_a's) with the
-        push's disturbed region forgotten (``push_reset``; by default the whole map), or,
-        should the push be aborted inside the shelf, ``belief`` with that region forgotten."""
-        def forgotten(b: Belief) -> Belief:
-            return reset_disturbed(b, candidate.start_S, candidate.end_S,
-                                   self.resources.config.push_reset)
+        """The push action from ``belief``: the map takes ``predicted`` (v_a's; under
+        ``push_reset.rule: forget`` with the push's disturbed region forgotten, by default
+        the whole map), or, should the push be aborted inside the shelf, ``belief`` with that
+        region forgotten."""
+        reset = self.resources.config.push_reset
 
-        return PushAction(candidate, forgotten(predicted), fallback_view=fallback_view,
-                          gain=gain, aborted=forgotten(belief))
+        def forgotten(b: Belief) -> Belief:
+            return reset_disturbed(b, candidate.start_S, candidate.end_S, reset)
+
+        after = predicted if reset.rule == "blend" else forgotten(predicted)
+        return PushAction(candidate, after, fallback_view=fallback_view, gain=gain,
+                          aborted=forgotten(belief))
 
     def gains(self, beliefs: list[Belief], info: DecisionInfo) -> np.ndarray:
         """(B, V) OIG of every view on every belief, one batched call."""
@@ -232,13 +240,13 @@ class MsdmPolicy(PushingPolicy):
     name = "msdm"
 
     def _decide(self, belief, q, step, info, steps_left):
-        return self._choose(belief, q, info, steps_left, self.config.gamma)
+        return self._choose(belief, q, step, info, steps_left, self.config.gamma)
 
-    def _last_push(self, belief, q, info, steps_left):
-        action = self._choose(belief, q, info, steps_left, 0.0)
+    def _last_push(self, belief, q, step, info, steps_left):
+        action = self._choose(belief, q, step, info, steps_left, 0.0)
         return action if isinstance(action, PushAction) else None
 
-    def _choose(self, belief: Belief, q: np.ndarray, info: DecisionInfo,
+    def _choose(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
                 steps_left: int | None, gamma: float) -> ViewAction | PushAction:
         """Eq. (4) with the discount ``gamma`` (0: the best push, if any, over the view)."""
         seed = int(self.rng.integers(2**63))
@@ -249,7 +257,7 @@ class MsdmPolicy(PushingPolicy):
         view_value = gamma * pair
         info.values.update(gamma=gamma, view_value=view_value)
         view = ViewAction(a, float(gains.single[a]))
-        if not self._may_push(steps_left):
+        if not self._may_push(steps_left, step):
             return view
         push = self._best_push(belief, q, seed, view_value, info)
         if push is None:

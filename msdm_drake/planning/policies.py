@@ -393,21 +393,23 @@ class PolicyBase:
         started = time.perf_counter()
         if self.view_memory.pushes_executed:
             return None
-        action = self._last_push(belief, np.asarray(q, float), info, steps_left)
+        action = self._last_push(belief, np.asarray(q, float), step, info, steps_left)
         info.timings["total"] = time.perf_counter() - started
         return None if action is None else self.view_memory.record(action)
 
-    def _last_push(self, belief, q, info, steps_left):
+    def _last_push(self, belief, q, step, info, steps_left):
         return None
 
-    def _may_push(self, steps_left: int | None) -> bool:
-        """Whether a push may be taken now: ``views_before_push`` views taken since the start
+    def _may_push(self, steps_left: int | None, step: int) -> bool:
+        """Whether a push may be taken now, at ``step`` (steps taken so far): at least
+        ``first_push_step`` steps taken, ``views_before_push`` views taken since the start
         or the last executed push, ``views_after_push`` steps of the budget left after it,
         fewer than ``max_pushes`` pushes executed so far."""
         config = self.config
         memory = self.view_memory
         rules = config.push_rules
-        return (len(memory.spent) >= rules.views_before_push
+        return (step >= rules.first_push_step
+                and len(memory.spent) >= rules.views_before_push
                 and (steps_left is None or steps_left > rules.views_after_push)
                 and (rules.max_pushes == 0 or memory.pushes_executed < rules.max_pushes))
 

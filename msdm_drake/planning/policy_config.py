@@ -46,6 +46,8 @@ class PushRules:
             been taken since the episode's start or the last executed push (0: the paper):
             after one view the belief's objects, and so the rollout's count of the objects a
             push moves, are too rough.
+        first_push_step: the pushing agents push only once this many steps of the episode
+            have been taken (0: from the first; the authors' pipeline: 3).
         max_pushes: the pushing agents push only while fewer than this many pushes have been
             executed in the episode; 0: no limit (the paper).
         push_before_stop: when the map-completion stop (``policy.stop``) would end an
@@ -57,6 +59,7 @@ class PushRules:
     """
 
     views_before_push: int = 0
+    first_push_step: int = 0
     views_after_push: int = 3
     max_pushes: int = 0
     max_moved_objects: int = 1
@@ -71,7 +74,7 @@ class PushRules:
         if not 0.0 <= self.moved_object_margin <= 0.1:
             raise MsdmError(f"policy.push_rules: moved_object_margin must be in [0, 0.1] m, "
                             f"got {self.moved_object_margin}")
-        for name in ("max_moved_objects", "views_before_push", "max_pushes"):
+        for name in ("max_moved_objects", "views_before_push", "first_push_step", "max_pushes"):
             if getattr(self, name) < 0:
                 raise MsdmError(f"policy.push_rules: {name} must be >= 0, got "
                                 f"{getattr(self, name)}")

@@ -1,7 +1,19 @@
 """What the map keeps of v_a's prediction once a push has been executed.
 
-The policies value a push by v_a's predicted belief (Eq. 3). After the push is executed the
-map takes that prediction, except in the *disturbed region*, where the map forgets: there
+Two rules (``rule``):
+
+* ``"blend"``, the authors' (``run_cnabu_pipeline.py``): v_a's prediction and the belief
+  before the push are mixed by v_a's change probability per voxel
+  (:func:`~msdm_drake.learning.push_model.change_blend`), both when the policies score a push
+  (Eq. 3) and as the map after it; what the change head calls unchanged keeps its evidence.
+* ``"forget"`` (below): the prediction as it is, but for a *disturbed region*, forgotten.
+
+An aborted push (stopped inside the shelf) leaves, under either rule, the belief before it
+with the disturbed region forgotten.
+
+The policies value a push by v_a's predicted belief (Eq. 3). Under ``forget``, after the push
+is executed the map takes that prediction, except in the disturbed region, where it forgets:
+there
 every concentration keeps only ``keep`` of its evidence above the uniform prior,
 ``alpha <- 1 + keep (alpha - 1)``, ``beta <- 1 + keep (beta - 1)`` and likewise each
 semantic concentration of the region's columns. With the default ``keep = 0`` the region
@@ -49,6 +61,8 @@ from msdm_drake.mapping.grid import VoxelGrid
 
 #: Values of ``PushResetConfig.region``.
 REGIONS = ("map", "corridor")
+#: Values of ``PushResetConfig.rule``.
+RULES = ("forget", "blend")
 
 
 @dataclass
@@ -56,6 +70,7 @@ class PushResetConfig:
     """The disturbed region of an executed push and what the map keeps there.
 
     Attributes:
+        rule: ``"forget"`` or ``"blend"`` (module docstring).
         keep: share of the evidence above the prior kept in the region, in [0, 1]
             (0: forget it, 1: keep v_a's prediction unchanged).
         region: ``"map"`` (every column) or ``"corridor"`` (the next three lengths).
@@ -64,6 +79,7 @@ class PushResetConfig:
         half_width: the region's half width across the push line, m.
     """
 
+    rule: str = "forget"
     keep: float = 0.0
     region: str = "map"
     behind: float = 0.05
@@ -72,6 +88,9 @@ class PushResetConfig:
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
+        if self.rule not in RULES:
+            raise MsdmError(f"policy: push_reset.rule {self.rule!r} is not one of "
+                            f"{', '.join(RULES)}")
         if not 0.0 <= self.keep <= 1.0:
             raise MsdmError(f"policy: push_reset.keep {self.keep} is not in [0, 1]")
         if self.region not in REGIONS:
