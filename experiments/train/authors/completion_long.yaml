@@ -2,9 +2,10 @@
 # third of the learning rate, KL unannealed (as experiments/train/completion_long.yaml):
 #   OMP_NUM_THREADS=2 msdm train completion --data data/authors_maps \
 #       --out runs/authors/stage2.pt --config experiments/train/authors/completion_long.yaml
-# then the occupancy and semantic evidence scales fitted on the validation scenes (1.25, 1.5):
+# then the semantic evidence scale fitted on the validation scenes (1.5; the occupancy scale
+# stays 1, docs/research/completion.md, "An occupancy evidence scale in the authors' world"):
 #   python experiments/fit_evidence_scales.py --weights runs/authors/stage2.pt \
-#       --out models/authors/completion.pt
+#       --out models/authors/completion.pt --occupancy-scales 1
 init_weights: runs/authors/stage1.pt
 data_dir: data/authors_maps
 out_file: runs/authors/stage2.pt
