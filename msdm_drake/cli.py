@@ -120,8 +120,6 @@ def _scene_show(args) -> None:
 
 
 def _views(args) -> None:
-    import math
-
     from msdm_drake.scene.views import load_views, view_specs
 
     config = _episode_config(args).station
@@ -129,12 +127,11 @@ def _views(args) -> None:
     records = []
     for k, name in enumerate(views.names):
         X_SC = views.X_SC(k)
-        d = X_SC.rotation().col(2)  # The optical axis in S.
+        pitch, yaw = views.pitch_yaw_deg(k)
         records.append({"index": k, "name": name, "q": views.q[k].round(6).tolist(),
                         "camera_xyz_S": X_SC.translation().round(4).tolist(),
-                        "view_direction_S": d.round(4).tolist(),
-                        "pitch_deg": round(math.degrees(math.asin(d[2])), 2),
-                        "yaw_deg": round(math.degrees(math.atan2(d[0], d[1])), 2)})
+                        "view_direction_S": X_SC.rotation().col(2).round(4).tolist(),
+                        "pitch_deg": round(pitch, 2), "yaw_deg": round(yaw, 2)})
     if args.json:
         print(json.dumps(records))
         return

@@ -8,6 +8,7 @@ import numpy as np
 
 from msdm_drake.learning.map_dataset import check_generation
 from msdm_drake.mapping.grid import VoxelGrid
+from msdm_drake.scene.camera import camera_info
 from msdm_drake.scene.station import StationConfig
 from msdm_drake.scene.views import load_views
 
@@ -17,11 +18,11 @@ def world_record(station: StationConfig, views_per_scene: int | None) -> dict:
     clear height, the camera's image (size in pixels, focal lengths in pixels, depth range in
     metres), the candidate views' settings and how many of them each sample observes (None:
     all)."""
-    camera = station.camera
+    camera, info = station.camera, camera_info(station.camera)
     return {"clear_height": float(station.clear_height),
-            "camera": {"width": camera.width, "height": camera.height,
-                       "focal_x": round(camera.focal_x(), 6),
-                       "focal_y": round(camera.focal_y(), 6),
+            "camera": {"width": info.width(), "height": info.height(),
+                       "focal_x": round(info.focal_x(), 6),
+                       "focal_y": round(info.focal_y(), 6),
                        "z_near": camera.z_near, "z_far": camera.z_far},
             "views": station.views.key_fields(), "views_per_scene": views_per_scene}
 

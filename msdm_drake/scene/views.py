@@ -33,6 +33,7 @@ again.
 
 import hashlib
 import json
+import math
 import os
 import tempfile
 import warnings
@@ -168,6 +169,13 @@ class CandidateViews:
     def X_SC(self, k: int) -> RigidTransform:
         """Camera pose of view ``k`` in the shelf frame S."""
         return self.X_WS.inverse().multiply(self.X_WC[k])
+
+    def pitch_yaw_deg(self, k: int) -> tuple[float, float]:
+        """View ``k``'s optical axis z_C in S as pitch (above the board's plane, + up) and
+        yaw (from +y_S, into the shelf, towards +x_S), degrees."""
+        d = self.X_SC(k).rotation().col(2)
+        return (math.degrees(math.asin(np.clip(d[2], -1.0, 1.0))),
+                math.degrees(math.atan2(d[0], d[1])))
 
 
 def look_at(p_S, target_S) -> RigidTransform:
