@@ -18,6 +18,7 @@ from msdm_drake.planning.push_sampler import (
     band_layers,
     box_scene_belief,
     encode_push,
+    front_face_mask,
     frontier_mask,
     frontier_points,
     gripper_footprint,
@@ -55,6 +56,8 @@ frontier_radius: 0.05
     ({"min_length": 0.2}, "min_length"),
     ({"confidence": 0.4}, "confidence"),
     ({"min_push_angle_deg": 100.0}, "min_push_angle_deg"),
+    ({"start_points": "corners"}, "start_points"),
+    ({"front_gap": -0.01}, "front_gap"),
 ])
 def test_invalid_config_is_an_error(belief, change, message):
     with pytest.raises(MsdmError, match=message):
@@ -104,6 +107,25 @@ def test_candidates_on_a_box_belief(grid, belief):
         assert c.direction[1] >= -1e-9  # Within 90 degrees of +y_S.
         assert np.all(c.end_S[:2] >= lower - 1e-9) and np.all(c.end_S[:2] <= upper + 1e-9)
         assert c.plan_ok is None and c.swept is None
+
+
+def test_front_face_starts_lie_just_before_the_box_and_push_it(grid, belief):
+    """``start_points: front_faces``: one start per x in front of the box's face (the first
+    occupied column from the opening), ``front_gap`` before it; each push aims at the box
+    within ``target_radius``."""
+    config = PushSamplerConfig(start_points="front_faces", target_radius=0.06)
+    mask = front_face_mask(belief, config)
+    xs, ys, _ = grid.axis_centres()
+    i, j = np.nonzero(mask)
+    assert set(i) == set(np.flatnonzero((xs >= BOX_MIN[0]) & (xs <= BOX_MAX[0])))
+    assert np.allclose(ys[j], ys[j][0]) and BOX_MIN[1] - 0.04 < ys[j][0] < BOX_MIN[1] - 0.02
+    candidates = sample_pushes(belief, config, seed=3, k=30)
+    assert candidates
+    for c in candidates:
+        (ci, cj, _), _ = grid.index_of(c.start_S)
+        assert mask[ci, cj]
+        assert np.linalg.norm(c.target_S[:2] - c.start_S[:2]) <= 0.06 + 1e-9
+        assert np.all((c.target_S[:2] >= BOX_MIN[:2]) & (c.target_S[:2] <= BOX_MAX[:2]))
 
 
 def test_min_push_angle_keeps_only_oblique_pushes(grid):

@@ -21,11 +21,19 @@ object's shadow can pass the gripper collision test below; with a one-voxel radi
 gripper would overlap the object that casts the shadow. Frontier points also keep the
 gripper clear of the side and back walls (:meth:`PushSamplerConfig.push_area`).
 
-**Sampling.** Frontier points are visited in a seeded random order (uniform sampling
-without replacement) until ``k`` candidates are found. A start point is kept when the
-gripper's collision geometry (body cylinder, fingers, camera housing) posed there,
-voxelized exactly on voxel centres (:func:`gripper_footprint`), and extruded along -y_S back
-to the opening (the corridor the gripper enters through) covers no confident-occupied voxel.
+**Front faces, the authors' start points** (``start_points: front_faces``, after
+``shelf_gym``'s push sampler). A column is a start point when it lies ``front_gap`` in front
+(along -y_S) of the first occupied band column met from the opening in its x, inside the
+push area: the gripper starts just before the face of confidently occupied space that the
+entry sees, and pushes it (with ``target_radius`` 0.06 m, at an occupied column within 6 cm,
+as the authors aim theirs).
+
+**Sampling.** Start points (frontier points by default) are visited in a seeded random
+order (uniform sampling without replacement) until ``k`` candidates are found. A start
+point is kept when the gripper's collision geometry (body cylinder, fingers, camera
+housing) posed there, voxelized exactly on voxel centres (:func:`gripper_footprint`), and
+extruded along -y_S back to the opening (the corridor the gripper enters through) covers no
+confident-occupied voxel.
 The arm behind the gripper is left to the motion planner and the swept volume. Its target is a
 likely-occupied column (band max p(occ) > ``likely_occupied``) within ``target_radius`` of
 the start in the xy plane, in a direction between ``min_push_angle_deg`` and
@@ -73,6 +81,8 @@ R_SF_PUSH = RotationMatrix(np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.
 
 #: Push candidates a sampling call draws unless told otherwise (the agents: ``k_pushes``).
 DEFAULT_PUSH_CANDIDATES = 10
+#: Values of ``PushSamplerConfig.start_points``.
+START_POINTS = ("frontier", "front_faces")
 
 
 @dataclass
@@ -105,6 +115,8 @@ class PushSamplerConfig:
             across the line of sight rather than deeper along it).
         standoff: the pre-push fingertip position lies this far in front of the opening,
             at y_S = -standoff, metres.
+        start_points: ``"frontier"`` (default) or ``"front_faces"`` (module docstring).
+        front_gap: with ``front_faces``, how far in front of the face the fingertip starts, m.
         wall_clearance: smallest gap between the gripper and the board, walls and top at
             the start and end of a push, metres.
     """
@@ -120,6 +132,8 @@ class PushSamplerConfig:
     max_push_angle_deg: float = 90.0
     min_push_angle_deg: float = 0.0
     standoff: float = 0.05
+    start_points: str = "frontier"
+    front_gap: float = 0.02
     wall_clearance: float = 0.01
 
     def validate(self, clear_height: float | None = None) -> None:
@@ -135,6 +149,12 @@ class PushSamplerConfig:
                             f"{self.max_push_angle_deg}")
         if not 0.5 < self.confidence < 1.0:
             raise MsdmError(f"push sampler: confidence {self.confidence} is not in (0.5, 1)")
+        if self.start_points not in START_POINTS:
+            raise MsdmError(f"push sampler: start_points {self.start_points!r} is not one of "
+                            f"{', '.join(START_POINTS)}")
+        if not (np.isfinite(self.front_gap) and self.front_gap >= 0.0):
+            raise MsdmError(f"push sampler: front_gap must be a finite length >= 0 m, got "
+                            f"{self.front_gap}")
         lower, upper = gripper_extent_S()
         if self.push_height + lower[2] < self.wall_clearance:
             raise MsdmError(f"push sampler: push_height {self.push_height} m leaves the gripper "
@@ -309,6 +329,29 @@ def frontier_mask(belief: Belief, config: PushSamplerConfig) -> np.ndarray:
     return free & near_unknown & reachable & inside
 
 
+def front_face_mask(belief: Belief, config: PushSamplerConfig) -> np.ndarray:
+    """Bool [x, y] map of the start points ``front_gap`` in front of the first occupied band
+    column seen from the opening in each x (module docstring, "Front faces")."""
+    grid = belief.grid
+    p = belief.p_occupied()[:, :, band_layers(grid, config)]
+    occupied = np.any(p >= config.confidence, axis=2)
+    has_face = occupied.any(axis=1)
+    face = np.argmax(occupied, axis=1)  # First occupied y index per x.
+    start = face - int(round(config.front_gap / grid.voxel_size)) - 1
+    xs, ys, _ = grid.axis_centres()
+    lower, upper = config.push_area()
+    mask = np.zeros(grid.shape[:2], bool)
+    rows = np.flatnonzero(has_face & (start >= 0) & (xs >= lower[0]) & (xs <= upper[0]))
+    mask[rows, start[rows]] = True
+    return mask & ((ys >= lower[1]) & (ys <= upper[1]))[None, :]
+
+
+def start_mask(belief: Belief, config: PushSamplerConfig) -> np.ndarray:
+    """Bool [x, y] map of the push start points of ``config.start_points``."""
+    return (front_face_mask if config.start_points == "front_faces" else frontier_mask)(
+        belief, config)
+
+
 def frontier_points(belief: Belief, config: PushSamplerConfig) -> np.ndarray:
     """(N, 3) frontier points at the push height, metres, in S."""
     xs, ys, _ = belief.grid.axis_centres()
@@ -349,7 +392,7 @@ def sample_pushes(belief: Belief, config: PushSamplerConfig, seed: int | np.rand
     lower, upper = config.push_area()
     cos_max = np.cos(np.radians(config.max_push_angle_deg))
     cos_min = np.cos(np.radians(config.min_push_angle_deg))
-    fi, fj = np.nonzero(frontier_mask(belief, config))
+    fi, fj = np.nonzero(start_mask(belief, config))
     rejected = {"gripper hits confident-occupied voxels": 0, "no likely-occupied target": 0,
                 "too short after clipping to the shelf": 0}
     candidates = []
@@ -380,8 +423,8 @@ def sample_pushes(belief: Belief, config: PushSamplerConfig, seed: int | np.rand
                                                 [*targets[m], config.push_height]))
     if not candidates:
         reasons = ", ".join(f"{v} {k}" for k, v in rejected.items() if v)
-        _log.info("no push candidates: %d frontier points at the push height%s", len(fi),
-                  f" ({reasons})" if reasons else "")
+        _log.info("no push candidates: %d %s points at the push height%s", len(fi),
+                  config.start_points, f" ({reasons})" if reasons else "")
     return candidates
 
 
