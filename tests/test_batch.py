@@ -404,6 +404,33 @@ def test_resume_refuses_another_named_scenario(tmp_path, assets):
                  "--scenario-name", "default"]) == 0
 
 
+def test_an_agent_may_run_in_a_scenario_of_its_own(tmp_path, assets):
+    """``scenario_name`` on an agent: it runs in that scenario of the batch's file, the meta
+    file records it, and a resume refuses the agent's scenario changed under it."""
+    scenario = tmp_path / "episode.yaml"
+    scenario.write_text("base: &base\n  voxel_size: 0.02\nother:\n  <<: *base\n"
+                        "  policy: {gamma: 0.9}\n")
+    agents = "  - name: random\n  - {name: random_other, agent: random, scenario_name: other}\n"
+    path = _config(tmp_path, assets, agents, budgets="[1]", repeats=1,
+                   extra=f"scenario_file: {scenario}\nscenario_name: base\n",
+                   scenes=f"  - name: tiny\n    files: [{assets / 'scenes' / 'can.yaml'}]\n")
+    batch = load_batch(path)
+    gammas = {a.name: (a.scenario_name, a.episode_config.policy.gamma) for a in batch.agents}
+    assert gammas == {"random": ("", 1.1), "random_other": ("other", 0.9)}
+    assert run_batch(batch, progress=False).runs == 2
+    meta = json.loads((tmp_path / "results.meta.json").read_text())
+    assert meta["agents"]["random_other"]["scenario_name"] == "other"
+    assert meta["agents"]["random_other"]["episode_config"]["policy"]["gamma"] == 0.9
+    assert "episode_config" not in meta["agents"]["random"]
+    scenario.write_text(scenario.read_text().replace("0.9", "0.8"))
+    with pytest.raises(MsdmError, match="agent random_other ran in another scenario.*"
+                                        "policy.gamma"):
+        run_batch(load_batch(path), resume=True, progress=False)
+    path.write_text(path.read_text().replace("scenario_name: other", "scenario_name: nope"))
+    with pytest.raises(MsdmError, match=r"agents\[1\] \(random_other\): scenario: .*nope"):
+        load_batch(path)
+
+
 def test_changed_weights_are_refused_or_rerun_and_the_new_records_win(tmp_path, assets):
     import torch
 

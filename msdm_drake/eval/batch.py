@@ -472,9 +472,16 @@ def make_backend(backend: str, workers: int | None, address: str | None):
 
 
 def _meta_agents(batch: Batch) -> dict:
-    return {a.name: {"policy": a.policy, "models": {k: v.get("sha256") for k, v in
-                                                     a.models.items()}}
-            for a in batch.agents}
+    """Per agent: its policy, its models' sha256 and, for an agent in a scenario of its own,
+    that scenario's name and contents (``episode_config``, as the batch's)."""
+    out = {}
+    for a in batch.agents:
+        out[a.name] = {"policy": a.policy, "models": {k: v.get("sha256") for k, v in
+                                                      a.models.items()}}
+        if a.scenario_name:
+            out[a.name].update(scenario_name=a.scenario_name,
+                               episode_config=scenario_to_dict(a.episode_config))
+    return out
 
 
 def current_records(records: list[dict], batch: Batch) -> list[dict]:
@@ -521,6 +528,13 @@ def _check_resume(meta: dict, batch: Batch, episode_config: dict,
         if before.get("policy") != now["policy"]:
             raise MsdmError(f"{batch.results}: agent {name} ran {before.get('policy')} in "
                             f"these results, now {now['policy']}; rename the agent")
+        own = (before.get("episode_config"), now.get("episode_config"))
+        changed = ([] if own == (None, None) else ["the scenario"] if None in own
+                   else scenario_differences(*own))
+        if changed:
+            raise MsdmError(f"{batch.results}: agent {name} ran in another scenario in these "
+                            f"results (differs in {', '.join(changed)}; see {where.name}); "
+                            f"rename the agent or write to another results file")
         for kind, sha in now["models"].items():
             old = before.get("models", {}).get(kind)
             if old and sha and old != sha and not rerun_changed:

@@ -25,6 +25,9 @@ through :func:`~msdm_drake.config_files.load_config`; every key but ``scene_sets
       - name: msm_plain                             # a variant: another name, overrides
         agent: msm
         completion_weights: models/completion_plain.pt
+      - name: msdm_blend                            # a variant in another scenario
+        agent: msdm
+        scenario_name: my_blend_variant
 
 **Scene sets.** ``random``: scenes sampled by :func:`~msdm_drake.scene.settle.
 sample_settled_scene` of ``kind`` (``random`` or ``structured``) for the seeds
@@ -37,6 +40,8 @@ the sets (an episode is identified by scene name, agent name, budget and seed).
 
 **Agents.** ``name`` is what the results and the report call the agent; ``agent`` the policy
 it runs (``random``, ``rmc``, ``msm``, ``msdm``, ``vpp``; default: ``name``);
+``scenario_name`` runs it in another scenario of the batch's scenario file (paired with the
+others on the same scenes and seeds: how a study compares settings; default: the batch's);
 ``completion_weights`` / ``push_weights`` replace the scenario's weights files;
 ``repeats`` replaces the batch's repeats (default: ``repeats`` for the stochastic agents
 :data:`STOCHASTIC_AGENTS`, 1 for the others, as in the paper).
@@ -113,6 +118,7 @@ class AgentEntry:
 
     name: str = ""
     agent: str = ""
+    scenario_name: str = ""
     completion_weights: str = ""
     push_weights: str = ""
     repeats: Optional[int] = None
@@ -154,13 +160,15 @@ class SceneRef:
 
 @dataclass
 class ResolvedAgent:
-    """An agent with its episode scenario (weights overrides applied) and its model files."""
+    """An agent with its episode scenario (weights overrides applied) and its model files;
+    ``scenario_name`` is empty when that scenario is the batch's."""
 
     name: str
     policy: str
     repeats: int
     episode_config: EpisodeConfig
     models: dict  # kind -> {"weights": path, "sha256": ..., "evidential": ...}
+    scenario_name: str = ""
 
 
 @dataclass
@@ -262,8 +270,8 @@ def _scene_refs(s: SceneSet, where: str) -> list[SceneRef]:
     return refs
 
 
-def _resolve_agent(entry: AgentEntry, where: str, base: EpisodeConfig,
-                   repeats: int) -> ResolvedAgent:
+def _resolve_agent(entry: AgentEntry, where: str, base: EpisodeConfig, repeats: int,
+                   scenario_of) -> ResolvedAgent:
     from msdm_drake.eval.episode import model_files
 
     if not entry.name or not _NAME.match(entry.name):
@@ -274,6 +282,11 @@ def _resolve_agent(entry: AgentEntry, where: str, base: EpisodeConfig,
                         f"{', '.join(AGENTS)} (or give agent: for a variant)")
     if entry.repeats is not None and not 1 <= entry.repeats <= MAX_REPEATS:
         raise MsdmError(f"{where}: repeats must be in 1..{MAX_REPEATS}, got {entry.repeats}")
+    if entry.scenario_name:
+        try:
+            base = scenario_of(entry.scenario_name)
+        except MsdmError as e:
+            raise MsdmError(f"{where} ({entry.name}): scenario: {e}") from None
     config = dataclasses.replace(base)
     if entry.completion_weights:
         config.completion_weights = entry.completion_weights
@@ -290,7 +303,8 @@ def _resolve_agent(entry: AgentEntry, where: str, base: EpisodeConfig,
     else:
         n = repeats if entry.policy in STOCHASTIC_AGENTS else 1
     return ResolvedAgent(entry.name, entry.policy, n, config,
-                         {kind: _model_info(Path(path)) for kind, path in files.items()})
+                         {kind: _model_info(Path(path)) for kind, path in files.items()},
+                         entry.scenario_name)
 
 
 def load_batch(path: str | Path, results: str | Path | None = None,
@@ -325,17 +339,20 @@ def load_batch(path: str | Path, results: str | Path | None = None,
         config.scenario_file = str(scenario_file)
     if scenario_name:
         config.scenario_name = str(scenario_name)
+    scenario_file = (_locate(config.scenario_file, "scenario file")
+                     if config.scenario_file else None)
+
+    def scenario_of(name: str) -> EpisodeConfig:
+        scenario = load_episode_config(scenario_file, name)
+        if config.voxel_size is not None:
+            scenario.voxel_size = float(config.voxel_size)
+        scenario.validate()
+        return scenario
+
     try:
-        base = load_episode_config(_locate(config.scenario_file, "scenario file")
-                                   if config.scenario_file else None, config.scenario_name)
+        base = scenario_of(config.scenario_name)
     except MsdmError as e:
         raise MsdmError(f"{where}: scenario: {e}") from None
-    if config.voxel_size is not None:
-        base.voxel_size = float(config.voxel_size)
-    try:
-        base.validate()
-    except MsdmError as e:
-        raise MsdmError(f"{where}: {e}") from None
 
     scenes: list[SceneRef] = []
     set_names = set()
@@ -362,7 +379,8 @@ def load_batch(path: str | Path, results: str | Path | None = None,
 
     agents: list[ResolvedAgent] = []
     for i, entry in enumerate(config.agents):
-        agent = _resolve_agent(entry, f"{where}: agents[{i}]", base, config.repeats)
+        agent = _resolve_agent(entry, f"{where}: agents[{i}]", base, config.repeats,
+                               scenario_of)
         if any(a.name == agent.name for a in agents):
             raise MsdmError(f"{where}: agents[{i}]: duplicate agent name {agent.name!r}")
         agents.append(agent)
