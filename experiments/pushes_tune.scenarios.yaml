@@ -1,0 +1,48 @@
+# The push settings tried on the hard tuning set (issue 39; experiments/pushes_tune.yaml).
+# `authors` restates the package's `default` scenario (the authors' world; a file's YAML
+# anchors cannot reach another file), and each variant changes one push setting of it, so
+# that every agent of the batch differs from msdm in what its name says.
+authors: &authors
+  completion_weights: models/authors/completion.pt
+  push_weights: models/authors/push.pt
+  station:
+    clear_height: 0.31
+    camera:
+      focal: !FovDegrees {y: 58}
+    views:
+      layout: arrays
+  policy: &policy
+    push_rules: &rules {}
+
+# The map after a push: v_a's prediction blended with the belief by its change head.
+blend:
+  <<: *authors
+  policy:
+    <<: *policy
+    push_reset: {rule: blend}
+
+# Pushes from step 3 on, a view after each (the authors' rule).
+step3:
+  <<: *authors
+  policy:
+    <<: *policy
+    push_rules: {first_push_step: 3, views_before_push: 1}
+
+# The authors' start points: just before the front faces the opening sees, aimed at an
+# occupied column within 6 cm.
+front_faces:
+  <<: *authors
+  policy:
+    <<: *policy
+    push_sampler: {start_points: front_faces, target_radius: 0.06}
+
+# All of the authors' push method at once, with their 80 candidates a decision and every
+# candidate kept.
+authors_pushes:
+  <<: *authors
+  policy:
+    <<: *policy
+    k_pushes: 80
+    push_reset: {rule: blend}
+    push_rules: {first_push_step: 3, views_before_push: 1, max_moved_objects: 0}
+    push_sampler: {start_points: front_faces, target_radius: 0.06}
