@@ -101,7 +101,7 @@ def per_push_metrics(weights: str, completion: str, data: str, pushes: list[int]
     """``{f"{source}_{metric}"}`` for every push, sources :data:`SOURCES`: the map metrics,
     :func:`error_counts` and :func:`threshold_ious`."""
     manifest = read_push_manifest(data)
-    grid = VoxelGrid(manifest.voxel_size)
+    grid = VoxelGrid(manifest.voxel_size, manifest.shape[2] * manifest.voxel_size)
     v_o = CompletionModel.load(completion, grid)
     v_o.net.eval()
     net = PushModel.load(weights, grid).net

@@ -2,10 +2,10 @@
 # in one stage from a seeded initialisation (planar-rollout prior, KL weight annealed to the
 # 1/3 the shipped fine-tune ends at), on pushes in that world: dense and hard scenes of the
 # 0.31 m compartment, the belief built from random views of 36 array views drawn per scene,
-# seeds 5000000 + i (apart from every scene set and map dataset). The generation was stopped
-# at the sample count the model card's `data.num_pushes` records (it resumes: the same command
-# grows the dataset):
-#   OMP_NUM_THREADS=1 msdm generate pushes --scenes 2000 --seed 5000000 --kinds dense,hard \
+# seeds 5000000 + i (apart from every scene set and map dataset): 1099 pushes, about 100 min
+# on 2 workers over two sessions (4-6 s a push when the machine is not shared), then 26
+# epochs in the 45 min limit (card: 2817 s):
+#   OMP_NUM_THREADS=1 msdm generate pushes --scenes 1099 --seed 5000000 --kinds dense,hard \
 #       --scenario-name authors --views-per-scene 36 --workers 2 --out data/authors_pushes
 #   OMP_NUM_THREADS=2 msdm train push --data data/authors_pushes \
 #       --out models/authors/push.pt --config experiments/train/authors/push.yaml
