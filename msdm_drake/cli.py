@@ -56,6 +56,9 @@ def _number(low: float = 0.0):
 _SEED = _integer(0, MAX_SEED)
 #: Actions of the ``msdm demo`` episode.
 DEMO_BUDGET = 10
+#: ``msdm demo``'s scenario: the tall compartment, where msdm pushes on the demo scene (in
+#: the authors' world today's push method takes views only there; issue 39).
+DEMO_SCENARIO = "tall_compartment"
 _POSITIVE = _integer(1)
 
 
@@ -498,14 +501,16 @@ def _switch(p: argparse.ArgumentParser, flag: str, help: str | None = None) -> N
     p.add_argument(flag, action="store_true", help=help)
 
 
-def _add_scenario(p: argparse.ArgumentParser, batch: bool = False) -> None:
-    """``--scenario-file`` and ``--scenario-name`` (for a batch: overriding its config's)."""
+def _add_scenario(p: argparse.ArgumentParser, batch: bool = False,
+                  name: str = "default") -> None:
+    """``--scenario-file`` and ``--scenario-name`` (for a batch: overriding its config's;
+    else ``name`` by default)."""
     file_default, name_default = (("the batch config's", "the batch config's") if batch
-                                  else ("the package's scenarios", "default"))
+                                  else ("the package's scenarios", name))
     p.add_argument("--scenario-file", dest="scenario_file", metavar="FILE",
                    help=f"YAML file of named episode scenarios (default: {file_default})")
     p.add_argument("--scenario-name", dest="scenario_name", metavar="NAME",
-                   default=None if batch else "default",
+                   default=None if batch else name,
                    help=f"the scenario of that file: default, cautious_pushes, paper_pushes, "
                         f"v_o_pushed, ... (default: {name_default})")
 
@@ -659,13 +664,15 @@ def build_parser() -> argparse.ArgumentParser:
     _add_scenario(p)
     _add_meshcat_host(p)
     p.set_defaults(func=_run)
-    p = sub.add_parser("demo", help="the full msdm agent on a built-in handcrafted scene")
+    p = sub.add_parser("demo", help="the full msdm agent on a built-in handcrafted scene, in "
+                       "the tall compartment, where it pushes (--scenario-name default: the "
+                       "authors' world)")
     _switch(p, "--meshcat", "animate it in Meshcat (localhost)")
     p.add_argument("--scene", help="another scene file")
     p.add_argument("--agent", default="msdm", choices=AGENTS,
                    help="another agent (default msdm; vpp pushes, e.g. on "
                         "experiments/scenes/handcrafted/hc_12_wall.yaml)")
-    _add_scenario(p)
+    _add_scenario(p, name=DEMO_SCENARIO)
     _add_meshcat_host(p)
     p.set_defaults(func=_demo)
     p = sub.add_parser("diagram", help="render the episode Diagram's system graph (Graphviz)")

@@ -33,7 +33,11 @@ from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.planning.policy_config import PushRules
 from msdm_drake.scene.scene_file import Scene, SceneObject, save_scene
-from msdm_drake.systems.episode_diagram import EpisodeConfig, load_episode_config
+from msdm_drake.systems.episode_diagram import (
+    EpisodeConfig,
+    load_episode_config,
+    scenario_to_dict,
+)
 
 GRID = VoxelGrid(0.02)
 SCENES = {
@@ -61,7 +65,10 @@ def assets(tmp_path_factory):
 
 def _config(tmp_path, assets, agents="  - name: random\n", budgets="[1, 2]", repeats=2,
             scenes=None, extra="") -> Path:
+    """A batch on the 2 cm grid of the tall compartment (unless ``extra`` names a scenario)."""
     scenes = scenes or f"  - name: tiny\n    folder: {assets / 'scenes'}\n"
+    if "scenario_name" not in extra:
+        extra = f"scenario_name: tall_compartment\n{extra}"
     text = (f"results: {tmp_path / 'results.jsonl'}\nvoxel_size: 0.02\nkinematic_views: true\n"
             f"budgets: {budgets}\nrepeats: {repeats}\n{extra}scene_sets:\n{scenes}"
             f"agents:\n{agents}")
@@ -401,7 +408,7 @@ def test_resume_refuses_another_named_scenario(tmp_path, assets):
     with pytest.raises(MsdmError, match="differs in policy.push_rules.max_moved_objects"):
         run_batch(load_batch(path, scenario_name="paper_pushes"), resume=True, progress=False)
     assert main(["evaluate", "--config", str(path), "--resume", "--no-progress",
-                 "--scenario-name", "default"]) == 0
+                 "--scenario-name", "tall_compartment"]) == 0
 
 
 def test_an_agent_may_run_in_a_scenario_of_its_own(tmp_path, assets):
@@ -564,7 +571,7 @@ def test_the_seed_batches_run_msdm_at_five_seeds_in_their_scenarios(monkeypatch)
 
 @pytest.mark.parametrize("config", ["fig3", "table1", "small", "cautious_pushes",
                                     "hc_v_o_pushed", "seeds/default_hc", "seeds/cautious_hc",
-                                    "seeds/cautious_k20_hc"])
+                                    "seeds/cautious_k20_hc", "authors_tune"])
 def test_the_committed_batches_resume_with_nothing_left_to_run(monkeypatch, config):
     """Their meta files name the scenario they ran (same settings, same weights): a resumed
     batch would run nothing and refuse nothing."""
@@ -613,3 +620,30 @@ def test_the_authors_protocol_names_their_world_and_the_hard_set(monkeypatch, tm
     if missing:
         with pytest.raises(MsdmError, match=f"{missing[0]} does not exist.*msdm train"):
             load_batch(REPO / "experiments" / "authors.yaml")
+    else:
+        batch = load_batch(REPO / "experiments" / "authors.yaml")
+        assert len(batch.scenes) == 126
+        assert [a.name for a in batch.agents] == ["random", "rmc", "msm", "msdm", "vpp"]
+
+
+def test_the_push_tuning_batch_changes_one_push_setting_per_agent(monkeypatch):
+    """experiments/pushes_tune.yaml: its `authors` scenario is the package's `default`, and
+    each msdm variant differs from msdm only in the push settings its name says."""
+    monkeypatch.chdir(REPO)
+    batch = load_batch(REPO / "experiments" / "pushes_tune.yaml")
+    assert scenario_to_dict(batch.episode_config) == scenario_to_dict(load_episode_config())
+    assert {s.scene_set for s in batch.scenes} == {"hard_tune"} and len(batch.scenes) >= 20
+    agents = {a.name: a for a in batch.agents}
+    base = agents["msdm"].episode_config.policy
+    changed = {
+        "msdm_blend": {"push_reset.rule"},
+        "msdm_step3": {"push_rules.first_push_step", "push_rules.views_before_push"},
+        "msdm_front_faces": {"push_sampler.start_points", "push_sampler.target_radius"},
+        "msdm_authors": {"k_pushes", "push_reset.rule", "push_rules.first_push_step",
+                         "push_rules.views_before_push", "push_rules.max_moved_objects",
+                         "push_sampler.start_points", "push_sampler.target_radius"}}
+    for name, settings in changed.items():
+        policy = agents[name].episode_config.policy
+        assert agents[name].policy == "msdm"
+        assert set(scenario_differences(dataclasses.asdict(base),
+                                        dataclasses.asdict(policy))) == settings, name

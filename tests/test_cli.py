@@ -35,9 +35,9 @@ def test_sample_then_check_json(tmp_path, capsys):
 def test_scene_check_names_the_hidden_objects(capsys):
     wall = str(Path(__file__).parents[1] / "experiments" / "scenes" / "handcrafted"
                / "hc_00_wall.yaml")
-    assert main(["scene", "check", wall]) == 0
+    assert main(["scene", "check", wall, "--scenario-name", "tall_compartment"]) == 0
     out = capsys.readouterr().out
-    assert "hidden from every view: 1 objects [0]" in out
+    assert "hidden from every view: 1 objects [0]" in out  # Its 36 views.
     assert main(["scene", "check", wall, "--json", "--scenario-name", "nope"]) == 2
 
 

@@ -504,9 +504,19 @@ def test_completion_agent_integrates_with_v_o(tmp_path):
 # Configuration and command line.
 
 
-def test_the_default_scenario_holds_the_defaults():
-    assert scenario_to_dict(load_episode_config(SCENARIO_FILE, "default")) == \
-        scenario_to_dict(EpisodeConfig())
+def test_the_default_scenario_is_the_authors_world_on_the_code_defaults():
+    """``default`` changes only the station and the weights of ``EpisodeConfig()`` (the
+    tall compartment's code defaults), and ``authors`` is ``default`` by another name."""
+    default = load_episode_config(SCENARIO_FILE, "default")
+    assert scenario_to_dict(default) == scenario_to_dict(load_episode_config(None, "authors"))
+    assert (default.station.clear_height, default.station.views.layout) == (0.31, "arrays")
+    assert default.station.camera.focal.y == 58.0
+    assert default.completion_weights == "models/authors/completion.pt"
+    assert default.push_weights == "models/authors/push.pt"
+    code = EpisodeConfig()
+    for name in ("station", "completion_weights", "push_weights"):
+        setattr(default, name, getattr(code, name))
+    assert scenario_to_dict(default) == scenario_to_dict(code)
 
 
 def test_an_unknown_scenario_name_lists_the_names(capsys):
@@ -564,9 +574,13 @@ def test_demo_takes_another_agent_and_scene_and_exits(tmp_path, capsys):
     config.write_text(config.read_text()
                       + "  policy: {stop: {measure: voxels, threshold: 0.000001}}\n")
     assert main(["demo", "--agent", "random", "--scene", str(scene), "--scenario-file",
-                 str(config)]) == 0
+                 str(config), "--scenario-name", "default"]) == 0
     out = capsys.readouterr().out
     assert "can_and_box: agent random, budget 10, seed 0" in out and "stop: completion" in out
+    # Without --scenario-name the demo asks the file for its own scenario, the tall one.
+    assert main(["demo", "--agent", "random", "--scene", str(scene), "--scenario-file",
+                 str(config)]) == 2
+    assert "no scenario named 'tall_compartment'" in capsys.readouterr().err
 
 
 def test_missing_weights_are_named_with_a_hint(tmp_path, capsys):
@@ -621,11 +635,11 @@ def test_unknown_agent_is_refused():
 
 
 def test_the_shipped_scenarios_change_only_what_their_names_say():
-    default = load_episode_config(None)
     tall = load_episode_config(None, "tall_compartment")
-    assert (default.policy.stop.measure, tall.policy.stop.measure) == ("columns", "voxels")
+    assert (EpisodeConfig().policy.stop.measure, tall.policy.stop.measure) == ("columns",
+                                                                                "voxels")
     tall.policy.stop.measure = "columns"
-    assert scenario_to_dict(tall) == scenario_to_dict(default)
+    assert scenario_to_dict(tall) == scenario_to_dict(EpisodeConfig())
     tall = load_episode_config(None, "tall_compartment")
     paper = load_episode_config(None, "paper_pushes")
     assert tall.policy.push_rules.max_moved_objects == 1

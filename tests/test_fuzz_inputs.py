@@ -224,8 +224,8 @@ def valid_batch(tmp_path_factory):
     root = tmp_path_factory.mktemp("batch")
     scene = _write(root / "can.yaml", {"format": "msdm-scene/1", "objects": [
         {"class": "master_chef_can", "xyz": [0.0, 0.14, 0.0]}]})
-    return {"results": str(root / "results.jsonl"), "voxel_size": 0.02, "budgets": [1],
-            "repeats": 1, "seed": 0, "kinematic_views": True,
+    return {"results": str(root / "results.jsonl"), "scenario_name": "tall_compartment",
+            "voxel_size": 0.02, "budgets": [1], "repeats": 1, "seed": 0, "kinematic_views": True,
             "scene_sets": [{"name": "tiny", "files": [str(scene)]}],
             "agents": [{"name": "random"}]}
 

@@ -339,8 +339,11 @@ def load_batch(path: str | Path, results: str | Path | None = None,
         config.scenario_file = str(scenario_file)
     if scenario_name:
         config.scenario_name = str(scenario_name)
-    scenario_file = (_locate(config.scenario_file, "scenario file")
-                     if config.scenario_file else None)
+    try:
+        scenario_file = (_locate(config.scenario_file, "scenario file")
+                         if config.scenario_file else None)
+    except MsdmError as e:
+        raise MsdmError(f"{where}: scenario: {e}") from None
 
     def scenario_of(name: str) -> EpisodeConfig:
         scenario = load_episode_config(scenario_file, name)

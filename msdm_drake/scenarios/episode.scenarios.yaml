@@ -1,17 +1,29 @@
-# The named episode scenarios of `msdm run|demo|diagram|evaluate` (each an
+# The named episode scenarios of `msdm run|demo|diagram|evaluate|bench` (each an
 # msdm_drake.systems.episode_diagram.EpisodeConfig). Pick one with `--scenario-name NAME`
 # (default: `default`); pass a file of your own with `--scenario-file FILE`. A variant merges
-# another (YAML `<<:`) and changes only what differs; a key left out keeps its default.
-# `default` is moving to the authors' benchmark conditions (so far: their stop rule; `authors`
-# is the whole of them); `tall_compartment` is the world of the committed results, and the
-# research variants below build on it.
+# another (YAML `<<:`) and changes only what differs; a key left out keeps its default (the
+# merge is shallow: a variant that gives `station:` gives all of it, and what it leaves out
+# takes EpisodeConfig's code defaults, which are the tall compartment's).
+# `default` is the authors' benchmark world (docs/authors_world.md); `tall_compartment` is
+# the world of the first committed results, and the research variants below build on it.
 # The budget, fast view moves (`--kinematic-views`), Meshcat (`--meshcat`) and status
 # printing are options of the command that runs the episode, not scenario settings.
 
+# The authors' benchmark world (shelf_gym): a compartment 0.31 m tall (the lowest every
+# catalog object stands upright in with 1 cm to spare; theirs is ~0.265 m), their camera
+# (640 x 480, 58° vertical field of view), their three curved camera arrays (234 of the 300
+# views reachable), their semantic-column stop rule, and models trained in this world
+# (`msdm generate maps|pushes`, then `msdm train`; experiments/train/authors/).
 default: &default
-  voxel_size: 0.01                        # m (1 cm: 80 x 40 x 40 voxels)
-  completion_weights: models/completion.pt  # v_o (rmc, msm, msdm, vpp)
-  push_weights: models/push.pt            # v_a (msdm, vpp)
+  voxel_size: 0.01                        # m (1 cm: 80 x 40 x 31 voxels)
+  completion_weights: models/authors/completion.pt  # v_o (rmc, msm, msdm, vpp)
+  push_weights: models/authors/push.pt    # v_a (msdm, vpp)
+  station:
+    clear_height: 0.31                    # m, board top to the top board's underside
+    camera:
+      focal: !FovDegrees {y: 58}          # their 58° vertical field of view (≈ 73° across)
+    views:
+      layout: arrays                      # three curved 10 x 10 arrays aimed at x = -0.3, 0, 0.3 m
   simulator:                              # Drake's SimulatorConfig
     target_realtime_rate: 1.0             # with Meshcat (without, as fast as possible)
   max_sim_time: 600.0                     # s; an episode still running is stopped with an error
@@ -34,40 +46,35 @@ default: &default
       median_filter: 5                    # columns; over the top class probabilities first
     push_rules: &default_push_rules       # when msdm and vpp may push at all
       views_before_push: 0                # views since the start or the last push before a push (0: the paper)
+      first_push_step: 0                  # steps taken before the first push (the authors' code: 3)
       views_after_push: 3                 # push only while 3 more steps of the budget remain
       max_pushes: 0                       # pushes per episode (0: no limit, the paper)
       max_moved_objects: 1                # drop pushes whose planar rollout moves more objects (0: the paper, all)
       moved_object_margin: 0.0            # m; objects this near a moved one count as moved too
       push_before_stop: false             # msdm: push once instead of a completion stop, if it has not pushed
-    push_reset:                           # what the map forgets after an executed push
+    push_reset:                           # the map after an executed push
+      rule: forget                        # forget the region below; blend: the map and v_a's prediction mixed by its change head (the authors')
       region: map                         # map: all of it; corridor: the columns along the push
       keep: 0.0                           # share of the evidence kept there (1: v_a's prediction as is)
   sleep:                                  # resting objects asleep until the arm or a moving object comes near
     enabled: true
     wake_distance: 0.02                   # m
 
-# The authors' benchmark world (shelf_gym): a compartment 0.31 m tall (the lowest every
-# catalog object stands upright in with 1 cm to spare; theirs is ~0.265 m), their camera
-# (640 x 480, 58° vertical field of view), their three curved camera arrays (234 of the 300
-# views reachable), their semantic-column stop rule. Its
-# models are trained in this world (`msdm generate maps|pushes --scenario-name authors`, then
-# `msdm train`; experiments/train/authors/). v_o is; v_a is not yet, so msdm and vpp refuse
-# to start here with the command that makes it.
+# `default` under the name the results of that world were made with.
 authors:
   <<: *default
-  completion_weights: models/authors/completion.pt
-  push_weights: models/authors/push.pt
-  station:
-    clear_height: 0.31
-    camera:
-      focal: !FovDegrees {y: 58}            # their 58° vertical field of view (≈ 73° across)
-    views:
-      layout: arrays
 
-# The benchmark world the committed results were made in (experiments/): the 0.40 m
-# compartment with its 36 views, stopping on the share of confident 3D voxels.
+# The benchmark world the first committed results were made in (experiments/): the 0.40 m
+# compartment, the camera's 58° across, its 36 views on a grid, the models trained there,
+# stopping on the share of confident 3D voxels.
 tall_compartment: &tall_compartment
   <<: *default
+  completion_weights: models/completion.pt
+  push_weights: models/push.pt
+  station:                                # the camera left out: the code default, 58° across
+    clear_height: 0.40
+    views:
+      layout: grid
   policy: &tall_policy
     <<: *default_policy
     stop:
