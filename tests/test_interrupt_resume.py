@@ -129,7 +129,8 @@ def _dataset_is_consistent(directory: Path) -> None:
 def maps(tmp_path_factory, trials):
     """A map dataset made under kill -9 and resumed, and one made straight."""
     root = tmp_path_factory.mktemp("maps")
-    args = ["generate", "maps", "--scenes", str(SCENES), "--voxel", "0.02", "--seed", "3"]
+    args = ["generate", "maps", "--scenes", str(SCENES), "--voxel", "0.02", "--seed", "3",
+            "--scenario-name", "tall_compartment"]
     killed = root / "killed"
     _kill_trials("generate maps", [*args, "--out", str(killed)], root,
                  lambda: len(_shards(killed)), lambda: _dataset_is_consistent(killed),
@@ -199,7 +200,8 @@ def test_evaluate_survives_kill_9(tmp_path, trials):
                tmp_path / "can.yaml")
     results = tmp_path / "results.jsonl"
     config = tmp_path / "batch.yaml"
-    config.write_text(f"results: {results}\nvoxel_size: 0.02\nkinematic_views: true\n"
+    config.write_text(f"results: {results}\nscenario_name: tall_compartment\nvoxel_size: 0.02\n"
+                      f"kinematic_views: true\n"
                       f"budgets: [1, 2]\nrepeats: {REPEATS}\nscene_sets:\n  - name: tiny\n"
                       f"    files: [{tmp_path / 'can.yaml'}]\nagents:\n  - name: random\n")
     expected = expected_keys(load_batch(config))

@@ -109,7 +109,8 @@ def test_meshcat_listens_on_loopback_only(scene):
 
 def test_evaluate_with_worker_processes_opens_no_socket(scene):
     config = scene / "batch.yaml"
-    config.write_text(f"results: {scene / 'results.jsonl'}\nvoxel_size: 0.02\nbudgets: [1]\n"
+    config.write_text(f"results: {scene / 'results.jsonl'}\nscenario_name: tall_compartment\n"
+                      f"voxel_size: 0.02\nbudgets: [1]\n"
                       f"repeats: 2\nscene_sets:\n  - name: one\n    files: [{scene / 'can.yaml'}]\n"
                       "agents:\n  - name: random\n")
     assert _watch(["evaluate", "--config", str(config), "--workers", "2", "--no-progress"],
