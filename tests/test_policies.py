@@ -319,20 +319,27 @@ def test_max_pushes_limits_the_executed_pushes(agent, max_pushes, after_a_push):
         PushRules(max_pushes=-1).validate()
 
 
-@pytest.mark.parametrize("agent", ["msdm", "vpp"])
-def test_views_before_push(agent):
-    """With ``views_before_push`` 2 the agents look twice before a push, since the start and
-    since the last executed push."""
-    policy = make_policy(agent, resources(push_model=RevealingModel(), views_before_push=2,
-                                          vpp_max_consecutive_pushes=2))
+def _action_kinds(agent: str, steps, **rules) -> list[type]:
+    """The action types ``agent`` (with push ``rules``) takes on the wall belief at
+    ``steps``, each action executed."""
+    policy = make_policy(agent, resources(push_model=RevealingModel(),
+                                          vpp_max_consecutive_pushes=2, **rules))
     if agent == "vpp":
         decide(policy, Belief.prior(GRID))  # Sets the reference gain; vpp then pushes.
     policy.view_memory.reset()
     kinds = []
-    for step in range(1, 7):
+    for step in steps:
         action, _ = decide(policy, wall_belief(), Q_AWAY, step)
         policy.observe(action)
         kinds.append(type(action))
+    return kinds
+
+
+@pytest.mark.parametrize("agent", ["msdm", "vpp"])
+def test_views_before_push(agent):
+    """With ``views_before_push`` 2 the agents look twice before a push, since the start and
+    since the last executed push."""
+    kinds = _action_kinds(agent, range(1, 7), views_before_push=2)
     assert kinds == [ViewAction, ViewAction, PushAction, ViewAction, ViewAction, PushAction]
     with pytest.raises(MsdmError, match="views_before_push"):
         PushRules(views_before_push=-1).validate()
@@ -342,16 +349,7 @@ def test_views_before_push(agent):
 def test_first_push_step(agent):
     """With ``first_push_step`` 3 (the authors') no push before the episode's fourth step;
     with ``views_before_push`` 1 a view follows every push."""
-    policy = make_policy(agent, resources(push_model=RevealingModel(), first_push_step=3,
-                                          views_before_push=1, vpp_max_consecutive_pushes=2))
-    if agent == "vpp":
-        decide(policy, Belief.prior(GRID))  # Sets the reference gain; vpp then pushes.
-    policy.view_memory.reset()
-    kinds = []
-    for step in range(6):
-        action, _ = decide(policy, wall_belief(), Q_AWAY, step)
-        policy.observe(action)
-        kinds.append(type(action))
+    kinds = _action_kinds(agent, range(6), first_push_step=3, views_before_push=1)
     assert kinds == [ViewAction, ViewAction, ViewAction, PushAction, ViewAction, PushAction]
     with pytest.raises(MsdmError, match="first_push_step"):
         PushRules(first_push_step=-1).validate()
