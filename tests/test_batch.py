@@ -623,7 +623,8 @@ def test_the_authors_protocol_names_their_world_and_the_hard_set(monkeypatch, tm
     else:
         batch = load_batch(REPO / "experiments" / "authors.yaml")
         assert len(batch.scenes) == 126
-        assert [a.name for a in batch.agents] == ["random", "rmc", "msm", "msdm", "vpp"]
+        assert [a.name for a in batch.agents] == ["random", "rmc", "msm", "msdm", "vpp",
+                                                  "msm_plain"]
 
 
 def test_the_push_tuning_batch_changes_one_push_setting_per_agent(monkeypatch):
