@@ -36,6 +36,14 @@ front_faces:
     <<: *policy
     push_sampler: {start_points: front_faces, target_radius: 0.06}
 
+# The push score pruned: every view ranked with 24 px rays on each predicted belief, the
+# best 32 evaluated with the 8 px ones (experiments/push_score_screen.py).
+screen:
+  <<: *authors
+  policy:
+    <<: *policy
+    push_ig: {screen_stride: 24, views: 32}
+
 # All of the authors' push method at once, with their 80 candidates a decision and every
 # candidate kept.
 authors_pushes:
@@ -43,6 +51,7 @@ authors_pushes:
   policy:
     <<: *policy
     k_pushes: 80
+    push_ig: {screen_stride: 24, views: 32}
     push_reset: {rule: blend}
     push_rules: {first_push_step: 3, views_before_push: 1, max_moved_objects: 0}
     push_sampler: {start_points: front_faces, target_radius: 0.06}

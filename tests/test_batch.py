@@ -640,7 +640,9 @@ def test_the_push_tuning_batch_changes_one_push_setting_per_agent(monkeypatch):
         "msdm_blend": {"push_reset.rule"},
         "msdm_step3": {"push_rules.first_push_step", "push_rules.views_before_push"},
         "msdm_front_faces": {"push_sampler.start_points", "push_sampler.target_radius"},
-        "msdm_authors": {"k_pushes", "push_reset.rule", "push_rules.first_push_step",
+        "msdm_screen": {"push_ig.screen_stride", "push_ig.views"},
+        "msdm_authors": {"k_pushes", "push_ig.screen_stride", "push_ig.views",
+                         "push_reset.rule", "push_rules.first_push_step",
                          "push_rules.views_before_push", "push_rules.max_moved_objects",
                          "push_sampler.start_points", "push_sampler.target_radius"}}
     for name, settings in changed.items():

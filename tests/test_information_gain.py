@@ -183,6 +183,20 @@ def test_batch_equals_loop(coarse, monkeypatch):
     torch.testing.assert_close(rays.information_gain_batch(torch.from_numpy(p)), loop)
 
 
+def test_gain_of_chosen_views_equals_the_batch_entries(coarse):
+    """``information_gain_of``: each belief's own views, in its order, as in the batch."""
+    grid, rays = coarse
+    p = np.stack([random_p(grid, s) for s in range(3)])
+    views = np.array([[5, 0], [2, 2], [1, 4]])
+    full = rays.information_gain_batch(p)
+    torch.testing.assert_close(rays.information_gain_of(p, views),
+                               torch.gather(full, 1, torch.from_numpy(views)))
+    with pytest.raises(MsdmError, match="do not match 3 beliefs"):
+        rays.information_gain_of(p, views[:2])
+    with pytest.raises(MsdmError, match=r"view indices must be in 0\.\.5"):
+        rays.information_gain_of(p, views + 1)
+
+
 def test_known_belief_has_no_gain(coarse):
     grid, rays = coarse
     occupied = np.random.default_rng(8).random(grid.shape) < 0.3

@@ -13,7 +13,7 @@ from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.map_completion import StopRule
 from msdm_drake.planning.actions import DecisionInfo, PolicyMemory, PushAction, ViewAction
 from msdm_drake.planning.agents import AGENTS, make_policy
-from msdm_drake.planning.msdm_policy import few_moved, straight_line_sweep
+from msdm_drake.planning.msdm_policy import PushBranch, few_moved, straight_line_sweep
 from msdm_drake.planning.policies import (
     PolicyConfig,
     PolicyResources,
@@ -21,7 +21,7 @@ from msdm_drake.planning.policies import (
     ViewMemory,
     stop_reason,
 )
-from msdm_drake.planning.policy_config import PushRules
+from msdm_drake.planning.policy_config import PushGainConfig, PushRules
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.planning.push_reset import PushResetConfig, disturbed_columns
 from msdm_drake.planning.push_sampler import PushCandidate
@@ -274,6 +274,36 @@ def test_msdm_blends_v_a_s_prediction_through_the_change_head():
         np.testing.assert_array_equal(getattr(action.predicted, field)[:, kept],
                                       getattr(pre, field)[:, kept])
     assert info.values["push_gain"] > 0.0
+
+
+def test_the_push_score_screen_keeps_the_best_views():
+    """``policy.push_ig``: with a coarse-ray screen, each predicted belief's score is the
+    best of its screened views at the full stride, never above the full enumeration's; on
+    these small cases (six views, random beliefs) three screened views give the full
+    enumeration's scores, and with ``views`` >= V it is the full one."""
+    rng = np.random.default_rng(3)
+    beliefs = []
+    for _ in range(6):
+        b = Belief.prior(GRID)
+        b.alpha[:] = rng.uniform(0.2, 5.0, GRID.shape)
+        b.beta[:] = rng.uniform(0.2, 5.0, GRID.shape)
+        beliefs.append(b)
+    full = PushBranch(resources()).gains(beliefs, DecisionInfo(timings={"push_ig": 0.0}))
+    for views in (2, 3, 6):
+        branch = PushBranch(resources(push_ig=PushGainConfig(screen_stride=32, views=views)))
+        info = DecisionInfo(timings={"push_ig": 0.0})
+        screened = branch.gains(beliefs, info)
+        assert (np.isfinite(screened).sum(axis=1) == min(views, 6)).all()
+        kept = np.isfinite(screened)
+        np.testing.assert_allclose(screened[kept], full[kept], rtol=1e-6)
+        assert (screened.max(axis=1) <= full.max(axis=1) * (1 + 1e-6)).all()
+        if views >= 3:
+            np.testing.assert_allclose(screened.max(axis=1), full.max(axis=1), rtol=1e-6)
+        assert np.argmax(screened) == np.argmax(full) and info.timings["push_ig"] > 0
+    with pytest.raises(MsdmError, match="screen_stride must be 0 or a multiple"):
+        resources(push_ig=PushGainConfig(screen_stride=20))
+    with pytest.raises(MsdmError, match="views must be >= 1"):
+        resources(push_ig=PushGainConfig(screen_stride=32, views=0))
 
 
 @pytest.mark.parametrize("agent", ["msdm", "vpp"])

@@ -180,3 +180,27 @@ def test_the_report_pools_the_authors_figures(tmp_path):
     assert row["hidden_objects"] == 1.0
     text = (tmp_path / "report" / "report.md").read_text()
     assert "## The authors' figures" in text and "| hard | msm | 1 | 2 | 0.817 |" in text
+
+
+def test_the_pushes_table_gives_the_push_rate_and_the_iou_around_each_push(tmp_path, results):
+    """One of msdm's two random-set episodes pushes at step 4: push rate 0.5, and the IoU
+    change across the push and across the push and the view after it."""
+    lines = []
+    for line in results.read_text().splitlines():
+        r = json.loads(line)
+        if (r.get("agent"), r.get("scene"), r.get("budget")) == ("msdm", "random_1", 10):
+            r["steps"][3]["action"] = "push"
+            r["steps"][3]["occ_iou"] = r["steps"][2]["occ_iou"] - 0.10
+            r["steps"][4]["occ_iou"] = r["steps"][2]["occ_iou"] + 0.05
+            expected = (-0.10, 0.05)
+        lines.append(json.dumps(r))
+    results.write_text("\n".join(lines) + "\n")
+    summary = make_report([results], tmp_path / "r")
+    row = summary["pushes"]["random"]["msdm"][10]
+    assert (row["episodes"], row["pushes"], row["push_rate"]) == (2, 1, 0.5)
+    assert row["iou_change_push"]["mean"] == pytest.approx(expected[0])
+    assert row["iou_change_push_and_next"]["mean"] == pytest.approx(expected[1])
+    none = summary["pushes"]["handcrafted"]["vpp"][10]
+    assert none["push_rate"] == 0.0 and none["iou_change_push"]["n"] == 0
+    assert "msm" not in summary["pushes"]["random"]  # Not a pushing agent, never pushed.
+    assert "## Pushes" in (tmp_path / "r" / "report.md").read_text()

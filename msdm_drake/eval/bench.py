@@ -63,6 +63,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from pydrake.systems.sensors import CameraConfig
 
 from msdm_drake.allocator import malloc_settings
 from msdm_drake.data.push_execution import execute_push, rank_pushes
@@ -325,7 +326,7 @@ def bench_integration(grid: VoxelGrid, obs: Observation, repeats: int,
 
 
 def _reference_gains(grid: VoxelGrid, poses: Sequence[np.ndarray], p: np.ndarray,
-                     stride: int, pair_views: int) -> dict:
+                     stride: int, pair_views: int, camera: CameraConfig | None) -> dict:
     """The per-ray Python reference: single gains of all views, pair gains of the first
     ``pair_views`` views (from the per-view visibilities, one loop over voxels per pair)."""
     from pydrake.math import RigidTransform
@@ -333,7 +334,8 @@ def _reference_gains(grid: VoxelGrid, poses: Sequence[np.ndarray], p: np.ndarray
     flat = np.asarray(p, float).ravel()
     entropy = binary_entropy(torch.from_numpy(flat)).numpy().tolist()
     started = time.perf_counter()
-    visible = [reference_visibility(grid, RigidTransform(T), p, stride=stride) for T in poses]
+    visible = [reference_visibility(grid, RigidTransform(T), p, camera, stride=stride)
+               for T in poses]
     singles = [sum(entropy[k] * v for k, v in vis.items()) for vis in visible]
     views_s = time.perf_counter() - started
     started = time.perf_counter()
@@ -349,12 +351,13 @@ def _reference_gains(grid: VoxelGrid, poses: Sequence[np.ndarray], p: np.ndarray
 
 def bench_information_gain(grid: VoxelGrid, poses: Sequence[np.ndarray], p: np.ndarray,
                            k: int, repeats: int, device: torch.device, reference: bool = False,
-                           reference_pair_views: int = 10) -> dict:
-    """ViewRays precomputation and evaluators (module docstring), optionally against the
-    reference."""
+                           reference_pair_views: int = 10,
+                           camera: CameraConfig | None = None) -> dict:
+    """ViewRays precomputation and evaluators (module docstring) with ``camera`` (None: the
+    wrist camera), optionally against the reference."""
     sync = torch.cuda.synchronize if device.type == "cuda" else (lambda: None)
     started = time.perf_counter()
-    rays = ViewRays.build(grid, poses, device=device)
+    rays = ViewRays.build(grid, poses, camera, device=device)
     build_s = time.perf_counter() - started
     p_t = torch.as_tensor(p, dtype=torch.float32, device=device)
     batch = p_t.expand(k, *p_t.shape).contiguous()
@@ -364,7 +367,7 @@ def bench_information_gain(grid: VoxelGrid, poses: Sequence[np.ndarray], p: np.n
               "batch_k": k,
               "batch_s": median_time(lambda: rays.information_gain_batch(batch), repeats, sync)}
     if reference:
-        ref = _reference_gains(grid, poses, p, rays.stride, reference_pair_views)
+        ref = _reference_gains(grid, poses, p, rays.stride, reference_pair_views, camera)
         singles = rays.information_gain(p_t).double().cpu().numpy()
         pairs = rays.pair_information_gain(p_t).double().cpu().numpy()
         rel = [abs(singles[a] - g) / max(abs(g), 1e-12) for a, g in enumerate(ref["singles"])]
@@ -463,7 +466,8 @@ def bench_decision(grid: VoxelGrid, views: CandidateViews, models: Models, belie
     config = dataclasses.replace(scenario.policy, device=device)
     k = config.k_pushes
     started = time.perf_counter()
-    resources = PolicyResources.build(views, grid, config, completion_model=models.completion,
+    resources = PolicyResources.build(views, grid, config, camera=scenario.station.camera,
+                                      completion_model=models.completion,
                                       push_model=models.push, push_planner=planner)
     setup_s = time.perf_counter() - started
     policy = make_policy("msdm", resources)
@@ -664,7 +668,8 @@ def run_bench(config: BenchConfig, progress: Callable[[str], None] = lambda _: N
                 count == config.headline_views)
             row["information_gain"].append(bench_information_gain(
                 grid, view_poses(recording.views, count, config.seed), belief.p_occupied(),
-                config.k_pushes, config.repeats, device, reference, config.reference_pair_views))
+                config.k_pushes, config.repeats, device, reference, config.reference_pair_views,
+                episode.station.camera))
         progress(f"{h * 1000:g} mm: push sampling and planning")
         planner = PushPlanner(make_kinematic_model(episode.station.placement), grid=grid)
         row["pushes"] = bench_pushes(grid, belief, planner, q, config.k_pushes,

@@ -23,6 +23,8 @@ wins, failed records are listed, not averaged) and writes to ``DIR``:
   metric the mean over the scenes of the per-scene difference with its 95 % bootstrap
   interval and the scenes won / lost, which says whether a difference between two agents'
   means is more than the scenes' noise;
+* a table of the pushes (:func:`push_effects`): per pushing agent the share of episodes
+  with a push, pushes per episode and the occupancy IoU before and after each push;
 * ``summary.json``: every number of the tables.
 
 The paper's Fig. 3 is a plot whose values are not in its text; the report sets beside ours
@@ -153,6 +155,39 @@ def authors_metrics(records: list[dict]) -> dict:
     return out
 
 
+def push_effects(records: list[dict]) -> dict:
+    """``{scene_set: {agent: {budget: {...}}}}`` of the pushing agents (policy msdm or vpp, or
+    any episode with a push): ``episodes``, ``push_rate`` (the share of episodes with at
+    least one push), ``pushes_per_episode``, ``pushes`` (n), and over the pushes the mean
+    occupancy IoU change across the push's step (``iou_change_push``: the map after the push
+    minus the map before it) and across the push and the step after it
+    (``iou_change_push_and_next``), each ``{"mean", "std", "n"}``."""
+    groups = defaultdict(list)
+    for r in records:
+        pushes = [i for i, st in enumerate(r["steps"]) if st.get("action") == "push"]
+        if pushes or r.get("policy", r["agent"]) in ("msdm", "vpp"):
+            groups[(r.get("scene_set", "all"), r["agent"], int(r["budget"]))].append(
+                (r, pushes))
+    out: dict = {}
+    for (s, a, b), rs in sorted(groups.items()):
+        one, two = [], []
+        for r, pushes in rs:
+            iou = [st.get("occ_iou") for st in r["steps"]]
+            for i in pushes:
+                before = iou[i - 1] if i > 0 else None
+                if before is None or iou[i] is None:
+                    continue
+                one.append(iou[i] - before)
+                if i + 1 < len(iou) and iou[i + 1] is not None:
+                    two.append(iou[i + 1] - before)
+        counts = [len(p) for _, p in rs]
+        out.setdefault(s, {}).setdefault(a, {})[b] = {
+            "episodes": len(rs), "push_rate": float(np.mean([c > 0 for c in counts])),
+            "pushes_per_episode": float(np.mean(counts)), "pushes": int(sum(counts)),
+            "iou_change_push": _stats(one), "iou_change_push_and_next": _stats(two)}
+    return out
+
+
 def _fmt(stat: dict | None, digits: int = 3) -> str:
     if not stat or stat.get("mean") is None:
         return "–"
@@ -216,7 +251,7 @@ def paper_comparison(summary: dict, t1: dict) -> list[dict]:
         out.append({"target": target, "status": "n/a" if ok is None else
                     ("met" if ok else "MISSED"), "detail": detail})
 
-    for s in ("random", "handcrafted"):
+    for s in summary:
         chain = ("msdm", "msm", "rmc", "random")
         values = [_mean(summary, s, a, 10, "occ_iou") for a in chain]
         target = f"{s}, budget 10: occ IoU msdm ≥ msm > rmc > random"
@@ -225,14 +260,15 @@ def paper_comparison(summary: dict, t1: dict) -> list[dict]:
         else:
             ok = values[0] >= values[1] > values[2] > values[3]
             add(target, ok, ", ".join(f"{a} {v:.3f}" for a, v in zip(chain, values)))
-    a, b = _mean(summary, "handcrafted", "msdm", 10, "occ_iou"), \
-        _mean(summary, "handcrafted", "vpp", 10, "occ_iou")
-    add("handcrafted, budget 10: occ IoU msdm ≥ vpp", None if None in (a, b) else a >= b,
-        "no data" if None in (a, b) else f"msdm {a:.3f}, vpp {b:.3f}")
-    v = _mean(summary, "random", "msdm", 5, "occ_iou")
-    add(f"random, budget 5: msdm occ IoU ≥ {PAPER_MSDM_IOU_AT_5:.2f} (paper's claim)",
-        None if v is None else v >= PAPER_MSDM_IOU_AT_5,
-        "no data" if v is None else f"msdm {v:.3f}")
+    for s in summary:
+        a, b = _mean(summary, s, "msdm", 10, "occ_iou"), _mean(summary, s, "vpp", 10, "occ_iou")
+        if None not in (a, b):
+            add(f"{s}, budget 10: occ IoU msdm ≥ vpp", a >= b, f"msdm {a:.3f}, vpp {b:.3f}")
+    for s in summary:
+        v = _mean(summary, s, "msdm", 5, "occ_iou")
+        if v is not None:
+            add(f"{s}, budget 5: msdm occ IoU ≥ {PAPER_MSDM_IOU_AT_5:.2f} (paper's claim)",
+                v >= PAPER_MSDM_IOU_AT_5, f"msdm {v:.3f}")
     rows = t1["rows"]
     for b in sorted({b for _, b in rows}):
         e, p = rows.get(("evidential", b)), rows.get(("plain", b))
@@ -561,6 +597,7 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
     rel = reliability(ok)
     curves = {m: step_curves(ok, m) for m in ("occ_iou", "sem_miou")}
     cost = _cost(ok)
+    pushes = push_effects(ok)
 
     figures = {}
     if ok:
@@ -578,7 +615,7 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
             figures["steps"] = "steps.png"
 
     md = _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel, cost,
-                   figures, authors)
+                   figures, authors, pushes)
     (out / "report.md").write_text(md, encoding="utf-8")
     result = {"results": [str(p) for p in paths], "records": len(ok),
               "failed": len(data["failed"]), "scene_sets": sets, "agents": agents,
@@ -588,13 +625,13 @@ def make_report(paths: list[str | Path], out: str | Path) -> dict:
                          "paper": {f"{k}_{b}": dict(zip(METRICS, v))
                                    for (k, b), v in PAPER_TABLE1.items()}},
               "paper_comparison": goals, "paired": pairs, "reliability": rel, "steps": curves,
-              "cost": cost, "figures": figures}
+              "pushes": pushes, "cost": cost, "figures": figures}
     write_json_atomic(out / "summary.json", result)
     return result
 
 
 def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel, cost,
-              figures, authors) -> str:
+              figures, authors, pushes) -> str:
     ok, bad = data["ok"], data["failed"]
     lines = ["# Evaluation report", ""]
     lines.append(f"Results: {', '.join(f'`{p}`' for p in paths)}: {len(ok)} episode records "
@@ -715,6 +752,29 @@ def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel
         lines.append("")
     else:
         lines += ["No two compared agents ran the same scenes.", ""]
+
+    lines += ["## Pushes", ""]
+    if pushes:
+        lines += ["The pushing agents' episodes: the share with at least one push, pushes per "
+                  "episode, and over the pushes the occupancy IoU change across the push's "
+                  "step (after minus before) and across the push and the step after it "
+                  "(mean ± std, n pushes).", "",
+                  "| scene set | agent | budget | episodes | push rate | pushes / episode | "
+                  "ΔIoU push | ΔIoU push + next | n |", "|---|---|---|---|---|---|---|---|---|"]
+        for s in sets:
+            for a in agents:
+                for b in budgets:
+                    row = pushes.get(s, {}).get(a, {}).get(b)
+                    if row:
+                        lines.append(f"| {s} | {a} | {b} | {row['episodes']} | "
+                                     f"{row['push_rate']:.2f} | "
+                                     f"{row['pushes_per_episode']:.2f} | "
+                                     f"{_fmt(row['iou_change_push'])} | "
+                                     f"{_fmt(row['iou_change_push_and_next'])} | "
+                                     f"{row['pushes']} |")
+        lines.append("")
+    else:
+        lines += ["No pushing agent.", ""]
 
     lines += ["## Reliability diagrams", ""]
     if rel:

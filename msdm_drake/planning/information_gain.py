@@ -439,8 +439,10 @@ class ViewRays:
                 raise MsdmError("p_occ must lie in [0, 1]")
         return p.reshape(-1 if batched else 1, self.num_voxels)
 
-    def _evaluate(self, p: torch.Tensor, dense: bool) -> tuple[torch.Tensor, torch.Tensor | None]:
-        """Gains (B, V) float64 and, with ``dense``, visibility (B, V, N) for (B, N) p_occ.
+    def _evaluate(self, p: torch.Tensor, dense: bool, views: np.ndarray | None = None
+                  ) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """Gains (B, V) float64 and, with ``dense``, visibility (B, V, N) for (B, N) p_occ;
+        with ``views`` ((B, n) view indices) only those views of each belief: gains (B, n).
 
         Per belief and view: the visibility of every step (one gather, a cumulative product
         per ray), the per-voxel maximum (one gather of the tables, a max over each table's
@@ -448,7 +450,9 @@ class ViewRays:
         at or below :data:`_TINY` count 0. One belief at a time in buffers allocated once per
         call: a view's working set stays in the CPU cache.
         """
-        gains = p.new_zeros(p.shape[0], self.num_views, dtype=torch.float64)
+        if views is None:
+            views = np.broadcast_to(np.arange(self.num_views), (p.shape[0], self.num_views))
+        gains = p.new_zeros(views.shape, dtype=torch.float64)
         vis_all = p.new_zeros(p.shape[0], self.num_views, self.num_voxels) if dense else None
         layout = self.layout
         reach = p.new_zeros(1 + max((v.steps for v in layout), default=0))  # [0]: zero slot
@@ -457,7 +461,8 @@ class ViewRays:
         for i, p_i in enumerate(p):
             free = torch.cat([1.0 - p_i, p_i.new_ones(1)])
             entropy = binary_entropy(p_i)
-            for v, view in enumerate(layout):
+            for j, v in enumerate(views[i].tolist()):
+                view = layout[v]
                 torch.index_select(free, 0, self.before[view.before:view.before + view.steps],
                                    out=reach[1:1 + view.steps])
                 at = 1
@@ -474,7 +479,7 @@ class ViewRays:
                     at, row = at + n, row + rows * n
                 seen = torch.nn.functional.threshold_(vis[:at], _TINY, 0.0)
                 voxels = self.voxels[view.voxels:view.voxels + at]
-                gains[i, v] = (seen * entropy.index_select(0, voxels)).sum(dtype=torch.float64)
+                gains[i, j] = (seen * entropy.index_select(0, voxels)).sum(dtype=torch.float64)
                 if dense:
                     vis_all[i, v].index_copy_(0, voxels.long(), seen)
         return gains, vis_all
@@ -505,6 +510,19 @@ class ViewRays:
         predicted post-push beliefs of equation (3).
         """
         return self._gains(self._p_occ(p_occ, batched=True))
+
+    def information_gain_of(self, p_occ, views) -> torch.Tensor:
+        """(B, n) float32 OIG, nats, of the views ``views[b]`` ((B, n) indices) on belief b of
+        ``p_occ`` ((B, X, Y, Z)): the entries of :meth:`information_gain_batch` there, each
+        view evaluated alone (the push score's refinement, :class:`~msdm_drake.planning.
+        msdm_policy.PushBranch`)."""
+        p = self._p_occ(p_occ, batched=True)
+        views = np.asarray(views, dtype=np.int64)
+        if views.ndim != 2 or views.shape[0] != p.shape[0]:
+            raise MsdmError(f"views of shape {views.shape} do not match {p.shape[0]} beliefs")
+        if views.size and not (views.min() >= 0 and views.max() < self.num_views):
+            raise MsdmError(f"view indices must be in 0..{self.num_views - 1}")
+        return self._evaluate(p, dense=False, views=views)[0].float()
 
     def _gains(self, p: torch.Tensor) -> torch.Tensor:
         """(B, V) float32 OIG of every view for (B, N) p_occ, in chunks of beliefs."""

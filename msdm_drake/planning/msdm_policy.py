@@ -14,8 +14,11 @@ Each decision, on the current belief Φ_t:
    form ζ (Sec. II-E).
 4. **Push prediction** (``push_prediction``): v_a predicts the post-push belief Φ̃_θ of every
    planned candidate, all in one batch.
-5. **Push IG** (``push_ig``): the OIG of every view on every predicted belief in one batched
-   call; ``θ*, v_θ* = argmax_θ max_v IG(v | Φ̃_θ)`` (Eq. 3). After a push every view may be
+5. **Push IG** (``push_ig``): the OIG of the views on every predicted belief in one batched
+   call; ``θ*, v_θ* = argmax_θ max_v IG(v | Φ̃_θ)`` (Eq. 3). With ``policy.push_ig``'s
+   screen, a coarse-ray OIG of every view ranks the views of each predicted belief and only
+   the best few are evaluated at the full ray stride (:class:`~msdm_drake.planning.
+   policy_config.PushGainConfig`). After a push every view may be
    taken (the camera has left the views; see "Views visited").
 6. **Decision** (Eq. 4): the view ``v_t*`` if ``γ IG(v_t*, v_t+1*) > IG(v_θ* | Φ̃_θ*)``, else
    the push θ* (a :class:`PushAction` carrying Φ̃_θ*, its disturbed region forgotten
@@ -205,10 +208,21 @@ class PushBranch:
                           aborted=forgotten(belief))
 
     def gains(self, beliefs: list[Belief], info: DecisionInfo) -> np.ndarray:
-        """(B, V) OIG of every view on every belief, one batched call."""
+        """(B, V) OIG of the views on every belief (``policy.push_ig``): every view, or with
+        a screen each belief's best ``views`` of the screen's ranking (ties: the lower view)
+        at ``ray_stride`` and ``-inf`` for the others, so that the row maximum is the
+        push's score either way."""
         started = time.perf_counter()
         p = np.stack([b.p_occupied() for b in beliefs])
-        out = self.resources.rays.information_gain_batch(p).double().cpu().numpy()
+        rays, screen = self.resources.rays, self.resources.screen_rays()
+        if screen is None or self.config.push_ig.views >= rays.num_views:
+            out = rays.information_gain_batch(p).double().cpu().numpy()
+        else:
+            ranked = screen.information_gain_batch(p).double().cpu().numpy()
+            top = np.argsort(-ranked, axis=1, kind="stable")[:, :self.config.push_ig.views]
+            out = np.full(ranked.shape, -np.inf)
+            np.put_along_axis(out, top, rays.information_gain_of(p, top).double().cpu()
+                              .numpy(), axis=1)
         info.timings["push_ig"] += time.perf_counter() - started
         return out
 

@@ -106,6 +106,8 @@ class PolicyResources:
         push_planner: motion planner of the pushes of ``msdm`` and ``vpp``. None (tests and
             decision benchmarks only): pushes are not planned; each gets the straight-line
             gripper swept volume and no plan, and a system cannot execute it.
+        camera: the camera the rays are cast with (None: the wrist camera); the push
+            score's screen rays (:meth:`screen_rays`) use it too.
     """
 
     grid: VoxelGrid
@@ -115,6 +117,7 @@ class PolicyResources:
     completion_model: CompletionModel | None = None
     push_model: PushModel | None = None
     push_planner: PushPlanner | None = None
+    camera: CameraConfig | None = None
 
     @classmethod
     def build(cls, views: CandidateViews, grid: VoxelGrid = VoxelGrid(),
@@ -127,7 +130,15 @@ class PolicyResources:
         config = config or PolicyConfig()
         config.validate()
         rays = view_rays_for(grid, views, config.ray_stride, camera, config.device)
-        return cls(grid, views, rays, config, completion_model, push_model, push_planner)
+        return cls(grid, views, rays, config, completion_model, push_model, push_planner,
+                   camera)
+
+    def screen_rays(self) -> ViewRays | None:
+        """The (cached) rays of ``views`` at ``config.push_ig.screen_stride``, None without a
+        screen (built on first use: only the pushing agents score pushes)."""
+        stride = self.config.push_ig.screen_stride
+        return (view_rays_for(self.grid, self.views, stride, self.camera, self.config.device)
+                if stride else None)
 
     @property
     def plans_pushes(self) -> bool:

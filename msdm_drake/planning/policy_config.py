@@ -81,6 +81,38 @@ class PushRules:
 
 
 @dataclass
+class PushGainConfig:
+    """How a push's score, Eq. (3) ``max_v IG(v | predicted belief)``, is evaluated for the K
+    candidates (:meth:`~msdm_drake.planning.msdm_policy.PushBranch.gains`). Every view on
+    every predicted belief at ``ray_stride`` costs V x K view evaluations (234 x 10: 1.0 s at
+    1 cm on one core); instead a screen ranks every view on every predicted belief with the
+    rays of a coarser stride, and only each belief's best ``views`` of that ranking are
+    evaluated at ``ray_stride``, the push's score being the best of those (the authors' push
+    score uses coarser rays too: 16 px against their views' 8, on every 5th view).
+
+    Attributes:
+        screen_stride: ray stride of the screen, pixels (a multiple of ``ray_stride``, the
+            coarser the cheaper: x2 is 1/4 of the rays); 0: no screen, every view is
+            evaluated at ``ray_stride`` (the full enumeration).
+        views: the views per predicted belief kept by the screen (the score is exact
+            whenever the best view at ``ray_stride`` ranks among them on the screen; with
+            ``views`` >= V it always is).
+    """
+
+    screen_stride: int = 0
+    views: int = 8
+
+    def validate(self, ray_stride: int) -> None:
+        """Raise :class:`MsdmError` unless the screen is coarser than ``ray_stride`` rays."""
+        if self.screen_stride and (self.screen_stride <= ray_stride
+                                   or self.screen_stride % ray_stride):
+            raise MsdmError(f"policy.push_ig: screen_stride must be 0 or a multiple of "
+                            f"ray_stride ({ray_stride} px) above it, got {self.screen_stride}")
+        if self.views < 1:
+            raise MsdmError(f"policy.push_ig: views must be >= 1, got {self.views}")
+
+
+@dataclass
 class PolicyConfig:
     """How the agents decide (the agent names: :data:`~msdm_drake.planning.agents.AGENTS`).
 
@@ -112,6 +144,7 @@ class PolicyConfig:
             whole map).
         push_rules: when the pushing agents (msdm, vpp) may push at all
             (:class:`PushRules`).
+        push_ig: how the push score of Eq. (3) is evaluated (:class:`PushGainConfig`).
     """
 
     gamma: float = 1.1
@@ -125,6 +158,7 @@ class PolicyConfig:
     push_sampler: PushSamplerConfig = field(default_factory=PushSamplerConfig)
     push_reset: PushResetConfig = field(default_factory=PushResetConfig)
     push_rules: PushRules = field(default_factory=PushRules)
+    push_ig: PushGainConfig = field(default_factory=PushGainConfig)
 
     def validate(self) -> None:
         """Raise :class:`MsdmError` unless the parameters are consistent."""
@@ -143,3 +177,4 @@ class PolicyConfig:
         self.push_rules.validate()
         self.push_sampler.validate()
         self.push_reset.validate()
+        self.push_ig.validate(self.ray_stride)
