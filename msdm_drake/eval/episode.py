@@ -308,100 +308,186 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
         kinematic_views: the batch speed-up: fast view moves (pushes stay simulated).
         print_status: print each new planner status line to stdout.
     """
-    started = time.perf_counter()
     if save_belief is not None:
         save_belief = check_output_file(save_belief, "belief file (save_belief)")
     if save_scene_to is not None:
         save_scene_to = check_output_file(save_scene_to, "scene file (save_scene_to)")
-    if budget < 0:
-        raise MsdmError(f"budget must be >= 0, got {budget}")
-    config = config or EpisodeConfig()
-    config.validate()
-    if isinstance(scene, Scene):
-        scene_name = scene.name or "scene"
-    else:
-        path = Path(scene)
-        scene = load_scene(path)
-        scene_name = scene.name or path.stem
     if isinstance(agent, str):
+        config = config or EpisodeConfig()
+        config.validate()
         policy, completion = make_agent(agent, config)
     else:
         policy, completion = agent, None
-    policy.reset(seed)
-    episode = build_episode_diagram(scene, policy, config, int(budget), meshcat, completion,
-                                    kinematic_views=kinematic_views, print_status=print_status)
-    hidden = hidden_objects(scene, config.station, views=episode.station.views)
-    simulator = Simulator(episode.diagram)  # The default context is the scene at time 0.
-    settings = copy.copy(config.simulator)
-    if meshcat is None:
-        settings.target_realtime_rate = 0.0
-    ApplySimulatorConfig(settings, simulator)
-    context = simulator.get_mutable_context()
-    planner_context = episode.planner.GetMyContextFromRoot(context)
-    belief_context = episode.belief_system.GetMyContextFromRoot(context)
-    tracker = _SceneTracker(episode)
-    steps: list[dict] = []
+    runner = EpisodeRunner(scene, policy, budget, seed, config, meshcat, completion, observer,
+                           kinematic_views=kinematic_views, print_status=print_status)
+    try:
+        runner.advance()
+        return runner.finish(save_belief, save_scene_to)
+    finally:
+        runner.close()
 
-    def monitor(root_context) -> EventStatus:
-        state = episode.planner.get_state(planner_context)
-        for record in state.records[len(steps):]:
-            truth, moved = tracker.update(root_context)
-            belief = episode.belief_system.get_belief(belief_context)
-            if observer is not None:
-                observer(len(steps), belief, truth)
-            steps.append(_step_entry(record, _metrics(belief, truth,
-                                                      tracker.now_indices(hidden)), moved))
+
+class EpisodeRunner:
+    """One episode of the Diagram, simulated in parts: what :func:`run_episode` does, for
+    callers that act between the steps (the Gymnasium environment, :mod:`msdm_drake.gym`).
+
+    Build it (the Diagram, the simulator at time 0, the hidden objects), :meth:`advance` the
+    simulation (until the planner is done, or until a condition holds: it is checked after
+    every simulator step), read ``steps`` (the records of the steps taken so far, as in the
+    episode record), :meth:`finish` for the record, and :meth:`close` to free the Diagram.
+
+    Args:
+        scene: a scene file or a :class:`Scene`.
+        policy: the agent, ready (its ``reset(seed)`` is called here).
+        budget, seed, config, meshcat, observer, kinematic_views, print_status: as
+            :func:`run_episode`'s.
+        completion: v_o, for a policy whose ``uses_completion`` is True (else None).
+    """
+
+    def __init__(self, scene: str | Path | Scene, policy: Policy, budget: int, seed: int,
+                 config: EpisodeConfig | None = None, meshcat=None,
+                 completion: CompletionModel | None = None,
+                 observer: EpisodeObserver | None = None, *, kinematic_views: bool = False,
+                 print_status: bool = False):
+        self._started = time.perf_counter()
+        if budget < 0:
+            raise MsdmError(f"budget must be >= 0, got {budget}")
+        config = config or EpisodeConfig()
+        config.validate()
+        if isinstance(scene, Scene):
+            self.scene_name = scene.name or "scene"
+        else:
+            path = Path(scene)
+            scene = load_scene(path)
+            self.scene_name = scene.name or path.stem
+        self.config, self.policy, self.budget, self.seed = config, policy, int(budget), int(seed)
+        self._observer = observer
+        policy.reset(seed)
+        episode = build_episode_diagram(scene, policy, config, int(budget), meshcat, completion,
+                                        kinematic_views=kinematic_views,
+                                        print_status=print_status)
+        self.episode = episode
+        self.hidden = hidden_objects(scene, config.station, views=episode.station.views)
+        self.simulator = Simulator(episode.diagram)  # The default context: the scene at t = 0.
+        settings = copy.copy(config.simulator)
+        if meshcat is None:
+            settings.target_realtime_rate = 0.0
+        ApplySimulatorConfig(settings, self.simulator)
+        self.context = self.simulator.get_mutable_context()
+        self._planner_context = episode.planner.GetMyContextFromRoot(self.context)
+        self._belief_context = episode.belief_system.GetMyContextFromRoot(self.context)
+        self.tracker = _SceneTracker(episode)
+        self.steps: list[dict] = []
+        self._until: Callable[[], bool] | None = None
+        self.error = ""
+        self.simulator.set_monitor(self._monitor)
+        self.simulator.Initialize()
+        self._sleepers = SleepingObjects(episode.station, self.context, config.sleep)
+        self._sleepers.fall_asleep()
+
+    def _monitor(self, root_context) -> EventStatus:
+        state = self.episode.planner.get_state(self._planner_context)
+        for record in state.records[len(self.steps):]:
+            truth, moved = self.tracker.update(root_context)
+            belief = self.belief()
+            if self._observer is not None:
+                self._observer(len(self.steps), belief, truth)
+            self.steps.append(_step_entry(record, _metrics(belief, truth,
+                                                           self.tracker.now_indices(self.hidden)),
+                                          moved))
         if state.phase == "done":
-            return EventStatus.ReachedTermination(episode.planner, "episode done")
+            return EventStatus.ReachedTermination(self.episode.planner, "episode done")
+        if self._until is not None and self._until():
+            return EventStatus.ReachedTermination(self.episode.planner, "caller's condition")
         return EventStatus.Succeeded()
 
-    simulator.set_monitor(monitor)
-    simulator.Initialize()
-    sleepers = SleepingObjects(episode.station, context, config.sleep)
-    sleepers.fall_asleep()
-    error = ""
-    try:
-        while episode.planner.get_state(planner_context).phase != "done":
-            if context.get_time() >= config.max_sim_time:
-                error = (f"error: still running at the simulated-time limit "
-                         f"{config.max_sim_time} s")
-                break
-            if time.perf_counter() - started >= config.max_wall_time:
-                error = f"error: still running at the wall-clock limit {config.max_wall_time} s"
-                break
-            simulator.AdvanceTo(min(context.get_time() + config.sleep.check_interval,
-                                    config.max_sim_time))
-            sleepers.check()
-    finally:
-        sleepers.release()
-    episode.diagram.ForcedPublish(context)  # Displays show the final belief and status.
-    state = episode.planner.get_state(planner_context)
-    belief = episode.belief_system.get_belief(belief_context)
-    truth, _ = tracker.update(context)
-    if observer is not None:
-        observer(None, belief, truth)
-    final = _metrics(belief, truth, tracker.now_indices(hidden))
-    final.update({
-        "hidden_objects": list(hidden),
-        "pushes": len(executed_pushes(steps)),
-        "steps": len(steps),
-        "failed_pushes": sum("failed_push" in s for s in steps),
-        "stop": error or state.stop,
-        "objects_off_shelf": [{"index": i, "class": episode.station.scene.objects[i].class_name}
-                              for i in tracker.off_shelf],
-        "sim_time": round(context.get_time(), 4),
-        "wall_s": time.perf_counter() - started,
-    })
-    if final["stop"].startswith("error"):
-        final["error"] = final["stop"]
-    if save_belief is not None:
-        with atomic_write(save_belief, "wb") as f:
-            np.savez_compressed(f, occ_alpha=belief.alpha, occ_beta=belief.beta,
-                                sem_alpha=belief.sem, gt_occ=truth.occupancy,
-                                gt_sem=truth.semantic)
-    if save_scene_to is not None:
-        save_scene(tracker.scene, save_scene_to)
-    del simulator
-    release_diagram(episode.diagram)  # Else it stays in memory for good (msdm_drake.lifetime).
-    return {"scene": scene_name, "agent": policy.name, "budget": int(budget), "seed": int(seed),
-            "steps": steps, "final": final}
+    @property
+    def done(self) -> bool:
+        """Whether the episode has ended (the planner is done, or a time limit was hit)."""
+        return bool(self.error) or self.planner_state().phase == "done"
+
+    def planner_state(self):
+        """The planner's :class:`~msdm_drake.systems.planner_system.PlannerState` now."""
+        return self.episode.planner.get_state(self._planner_context)
+
+    def belief(self) -> Belief:
+        """The belief system's belief now (read-only)."""
+        return self.episode.belief_system.get_belief(self._belief_context)
+
+    def arm_positions(self) -> np.ndarray:
+        """The UR5's six joint positions now, rad."""
+        return np.asarray(self.episode.planner.GetInputPort("ur5.state").Eval(
+            self._planner_context))[:6].copy()
+
+    def metrics_now(self) -> dict:
+        """The step metrics (:func:`_metrics`) of the belief now against the ground truth."""
+        truth, _ = self.tracker.update(self.context)
+        return _metrics(self.belief(), truth, self.tracker.now_indices(self.hidden))
+
+    def advance(self, until: Callable[[], bool] | None = None) -> None:
+        """Simulates until the episode is done or ``until()`` is True (checked after every
+        simulator step), or a time limit of the config is reached (``error`` set)."""
+        config = self.config
+        self._until = until
+        try:
+            while not self.done and not (until is not None and until()):
+                if self.context.get_time() >= config.max_sim_time:
+                    self.error = (f"error: still running at the simulated-time limit "
+                                  f"{config.max_sim_time} s")
+                    break
+                if time.perf_counter() - self._started >= config.max_wall_time:
+                    self.error = (f"error: still running at the wall-clock limit "
+                                  f"{config.max_wall_time} s")
+                    break
+                self.simulator.AdvanceTo(min(self.context.get_time()
+                                             + config.sleep.check_interval,
+                                             config.max_sim_time))
+                self._sleepers.check()
+        finally:
+            self._until = None
+
+    def finish(self, save_belief: Path | None = None, save_scene_to: Path | None = None) -> dict:
+        """The episode record as it stands (``final`` of the belief now), after writing the
+        belief and the scene where asked (paths already checked)."""
+        episode, context, tracker = self.episode, self.context, self.tracker
+        self._sleepers.release()
+        episode.diagram.ForcedPublish(context)  # Displays show the final belief and status.
+        state = self.planner_state()
+        belief = self.belief()
+        truth, _ = tracker.update(context)
+        if self._observer is not None:
+            self._observer(None, belief, truth)
+        steps = self.steps
+        final = _metrics(belief, truth, tracker.now_indices(self.hidden))
+        final.update({
+            "hidden_objects": list(self.hidden),
+            "pushes": len(executed_pushes(steps)),
+            "steps": len(steps),
+            "failed_pushes": sum("failed_push" in s for s in steps),
+            "stop": self.error or state.stop,
+            "objects_off_shelf": [{"index": i,
+                                   "class": episode.station.scene.objects[i].class_name}
+                                  for i in tracker.off_shelf],
+            "sim_time": round(context.get_time(), 4),
+            "wall_s": time.perf_counter() - self._started,
+        })
+        if final["stop"].startswith("error"):
+            final["error"] = final["stop"]
+        if save_belief is not None:
+            with atomic_write(save_belief, "wb") as f:
+                np.savez_compressed(f, occ_alpha=belief.alpha, occ_beta=belief.beta,
+                                    sem_alpha=belief.sem, gt_occ=truth.occupancy,
+                                    gt_sem=truth.semantic)
+        if save_scene_to is not None:
+            save_scene(tracker.scene, save_scene_to)
+        return {"scene": self.scene_name, "agent": self.policy.name, "budget": self.budget,
+                "seed": self.seed, "steps": steps, "final": final}
+
+    def close(self) -> None:
+        """Frees the Diagram (else it stays in memory for good: :mod:`msdm_drake.lifetime`);
+        the runner cannot be used after."""
+        if self.simulator is None:
+            return
+        self._sleepers.release()
+        self.simulator = None
+        release_diagram(self.episode.diagram)

@@ -36,6 +36,14 @@ class ViewAction:
     gain: float = float("nan")
 
 
+@dataclass(frozen=True)
+class AwaitAction:
+    """No action yet: ``PlannerSystem`` stays in its decide phase (the arm holding still) and
+    asks again at its next update. What a policy driven from outside the Diagram returns
+    until it has been given its action (:class:`~msdm_drake.planning.external_policy.
+    ExternalPolicy`, the Gymnasium environment's)."""
+
+
 @dataclass(eq=False)
 class PushAction:
     """Execute a planned push.
@@ -121,11 +129,12 @@ class Policy(Protocol):
         """Starts an episode; all randomness of the episode derives from ``seed``."""
 
     def decide(self, belief: Belief, q: np.ndarray, step: int, info: DecisionInfo,
-               steps_left: int | None = None) -> ViewAction | PushAction:
+               steps_left: int | None = None) -> ViewAction | PushAction | AwaitAction:
         """The next action given the belief, the arm configuration q (rad) and the 0-based
         step; fills ``info``. ``steps_left`` counts the actions the budget still allows,
         this one included (None: unbounded); a push is scored with the view after it
-        (Eq. 3), so no push is chosen when it is 1."""
+        (Eq. 3), so no push is chosen when it is 1. :class:`AwaitAction`: ask again later
+        (a policy acting from outside the Diagram)."""
 
     def observe(self, executed: ViewAction | PushAction) -> None:
         """What the last step executed: the view taken (a push's ``fallback_view`` where the

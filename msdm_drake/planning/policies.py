@@ -54,7 +54,13 @@ from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.learning.push_model import PushModel
 from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
-from msdm_drake.planning.actions import DecisionInfo, PolicyMemory, PushAction, ViewAction
+from msdm_drake.planning.actions import (
+    AwaitAction,
+    DecisionInfo,
+    PolicyMemory,
+    PushAction,
+    ViewAction,
+)
 from msdm_drake.planning.information_gain import ViewRays, binary_entropy
 from msdm_drake.planning.policy_config import PolicyConfig
 from msdm_drake.planning.push_motion import PushPlanner
@@ -383,6 +389,8 @@ class PolicyBase:
         started = time.perf_counter()
         action = self._decide(belief, np.asarray(q, float), step, info, steps_left)
         info.timings["total"] = time.perf_counter() - started
+        if isinstance(action, AwaitAction):
+            return action
         if isinstance(action, ViewAction):
             info.values["view"] = float(action.view)
         return self.view_memory.record(action)

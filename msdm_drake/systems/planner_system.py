@@ -13,8 +13,10 @@ original would:
     (``budget`` actions taken, or the belief's completion reached ``policy.stop``'s threshold; with
     ``push_before_stop`` a completion stop first asks ``policy.last_push`` for a push, and
     stops only if it gives none). Otherwise call ``policy.decide(belief, q, step, info,
-    steps_left)`` (``steps_left`` = budget - step; wall time = the step's ``decision_s``) and
-    plan the action's *legs*, trajectories followed one after the other:
+    steps_left)`` (``steps_left`` = budget - step; wall time = the step's ``decision_s``;
+    an :class:`~msdm_drake.planning.actions.AwaitAction` leaves the state as it is, to ask
+    again at the next update) and plan the action's *legs*, trajectories followed one after
+    the other:
 
     * :class:`ViewAction` → one ``move`` leg to the view (:mod:`~msdm_drake.systems.
       arm_motion`).
@@ -76,6 +78,7 @@ from msdm_drake.mapping.belief import Belief
 from msdm_drake.mapping.grid import VoxelGrid
 from msdm_drake.mapping.map_completion import StopRule
 from msdm_drake.planning.actions import (
+    AwaitAction,
     DecisionInfo,
     Policy,
     PolicyMemory,
@@ -397,6 +400,7 @@ class PlannerSystem(LeafSystem):
         return q
 
     def _decide(self, s: PlannerState, t: float, q: np.ndarray, belief: Belief) -> PlannerState:
+        before = s
         after_push = bool(s.records) and s.records[-1].action == "push"
         reason = stop_reason(belief, s.step, self._budget, self._stop_config, after_push)
         last_chance = reason == "completion" and self._push_before_stop
@@ -407,6 +411,8 @@ class PlannerSystem(LeafSystem):
         self.policy.restore(s.memory)
         decide = self.policy.last_push if last_chance else self.policy.decide
         action = decide(belief, q.copy(), s.step, info, steps_left=self._budget - s.step)
+        if isinstance(action, AwaitAction):  # Ask again at the next update.
+            return before
         s = dataclasses.replace(s, memory=self.policy.memory())
         if action is None:
             return dataclasses.replace(s, phase="done", stop=reason)
