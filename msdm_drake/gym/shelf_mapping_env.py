@@ -64,13 +64,12 @@ from msdm_drake.planning.information_gain import binary_entropy
 from msdm_drake.planning.msdm_policy import PUSH_STAGES
 from msdm_drake.planning.policies import PolicyResources
 from msdm_drake.planning.push_motion import PushPlanner
+from msdm_drake.scene.sampled_kinds import SCENE_KINDS
 from msdm_drake.scene.scene_file import Scene, load_scene
 from msdm_drake.scene.settle import sample_settled_scene
 from msdm_drake.scene.views import load_views, make_kinematic_model
 from msdm_drake.systems.episode_diagram import load_episode_config
 
-#: Scene kinds ``scenes`` may name instead of a folder (generated from the reset's seed).
-SCENE_KINDS = ("random", "dense", "hard", "structured")
 REWARDS = ("iou", "entropy")
 _POSITION_BOUND = 2.0  # m
 _JOINT_BOUND = 2 * math.pi
