@@ -1,6 +1,8 @@
 """The Gymnasium environment ``msdm/ShelfMapping-v0`` (msdm_drake.gym): spaces, Gymnasium's
 checker, determinism, masking, invalid actions, a vector env, and a push through it."""
 
+from pathlib import Path
+
 import gymnasium
 import numpy as np
 import pytest
@@ -16,6 +18,7 @@ from msdm_drake.mapping.grid import VoxelGrid
 
 GRID = VoxelGrid(0.02)
 HANDCRAFTED = "experiments/scenes/handcrafted"
+WALL_SCENE_FILE = "experiments/scenes/handcrafted/hc_00_wall.yaml"
 V = 36  # the tall compartment's views (the code default station)
 
 
@@ -148,3 +151,59 @@ def test_a_push_through_the_environment(monkeypatch, request):
         assert env.observation_space.contains(obs)
     finally:
         env.close()
+
+
+POLICY_FILE = '''
+import numpy as np
+
+def load_policy(argument=""):
+    """The first valid action (a view: no pushes are offered with untrained models)."""
+    def act(observation, action_mask):
+        assert observation["occupancy"].dtype == np.float32
+        return int(np.flatnonzero(action_mask)[int(argument or 0)])
+    return act
+
+def not_a_policy():
+    return 3
+'''
+
+
+def test_msdm_evaluate_runs_a_learned_policy_as_an_agent(tmp_path, scenario_file,
+                                                         monkeypatch, request):
+    """A batch agent from a callable (observation, action_mask) -> action: its episodes
+    follow it (the second valid action is the second view not yet visited), and bad specs
+    are config errors naming the problem."""
+    from msdm_drake.eval.batch import run_batch
+    from msdm_drake.eval.batch_config import load_batch
+    from msdm_drake.eval.results import read_results
+
+    monkeypatch.chdir(request.config.rootpath)
+    (tmp_path / "policy.py").write_text(POLICY_FILE)
+    folder = Path(scenario_file).parent
+    weights = (f"completion_weights: {folder / 'c.pt'}, push_weights: {folder / 'p.pt'}")
+    batch_file = tmp_path / "batch.yaml"
+
+    def write(learned: str) -> None:
+        batch_file.write_text(
+            f"results: {tmp_path / 'results.jsonl'}\nscenario_name: tall_compartment\n"
+            f"voxel_size: 0.02\nbudgets: [2]\nscene_sets:\n"
+            f"  - {{name: tiny, files: [{WALL_SCENE_FILE}]}}\nagents:\n"
+            f"  - {{name: first_valid, {learned}, {weights}}}\n")
+
+    write(f"learned_policy: {tmp_path / 'policy.py'}:load_policy, "
+          f"learned_policy_argument: '1'")
+    summary = run_batch(load_batch(batch_file), progress=False)
+    assert summary.failed_runs == 0
+    (record,) = read_results(tmp_path / "results.jsonl").records
+    assert (record["agent"], record["policy"]) == ("first_valid", "learned")
+    assert [s["view"] for s in record["steps"]] == [1, 2]
+    for learned, message in (
+            (f"learned_policy: {tmp_path / 'none.py'}:load_policy", "does not exist"),
+            (f"learned_policy: {tmp_path / 'policy.py'}:missing", "has no function missing"),
+            (f"learned_policy: {tmp_path / 'policy.py'}:not_a_policy", "not a callable"),
+            ("learned_policy: no_colon", "expected FILE.py:FUNCTION"),
+            (f"agent: msm, learned_policy: {tmp_path / 'policy.py'}:load_policy",
+             "agent or learned_policy, not both")):
+        write(learned)
+        with pytest.raises(MsdmError, match=message):
+            load_batch(batch_file)

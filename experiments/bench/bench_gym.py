@@ -60,7 +60,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     timed(BeliefSystem, "observation", "rendering")
     timed(CompletionModel, "update", "v_o")
-    timed(ShelfMappingEnv, "_offer", "push_offer")
+    timed(ShelfMappingEnv, "_make_offer", "push_offer")
     timed(ShelfMappingEnv, "_observation", "observation")
     try:
         started = time.perf_counter()

@@ -115,6 +115,7 @@ class EpisodeTask:
     belief_dir: str | None = None
     crashes: int = 0
     kinematic_views: bool = True
+    learned_policy: tuple[str, str] | None = None
 
     def keys(self) -> list[tuple[str, str, int, int]]:
         return [(self.scene.name, self.agent, b, self.seed) for b in self.budgets]
@@ -147,7 +148,8 @@ def plan_tasks(batch: Batch, done: set[tuple] = frozenset()) -> list[EpisodeTask
                     tasks.append(EpisodeTask(scene, agent.name, agent.policy, seed,
                                              max(budgets), budgets, agent.episode_config,
                                              agent.models, scene_cache, belief_dir,
-                                             kinematic_views=batch.config.kinematic_views))
+                                             kinematic_views=batch.config.kinematic_views,
+                                             learned_policy=agent.learned_policy))
     return tasks
 
 
@@ -279,9 +281,16 @@ def _run_record(task: EpisodeTask, budget: int) -> dict:
             reliability.update(reliability_summary(belief.alpha, belief.beta, belief.sem,
                                                    truth.occupancy, truth.semantic))
 
-    record = run_episode(scene, task.policy, budget, task.seed, task.episode_config,
+    agent, completion = task.policy, None
+    if task.learned_policy is not None:
+        from msdm_drake.gym.learned_policy import make_learned_agent
+
+        agent, completion = make_learned_agent(*task.learned_policy, task.episode_config,
+                                               task.run_budget)
+        agent.name = task.agent
+    record = run_episode(scene, agent, budget, task.seed, task.episode_config,
                          save_belief=belief_path, observer=observe_final,
-                         kinematic_views=task.kinematic_views)
+                         kinematic_views=task.kinematic_views, completion=completion)
     record["final"]["reliability"] = reliability
     return {"scene": task.scene.name, "agent": task.agent, "budget": record["budget"],
             "seed": record["seed"], "steps": record["steps"], "final": record["final"],

@@ -28,6 +28,9 @@ through :func:`~msdm_drake.config_files.load_config`; every key but ``scene_sets
       - name: msdm_blend                            # a variant in another scenario
         agent: msdm
         scenario_name: my_blend_variant
+      - name: ppo                                   # a learned policy (docs/gym.md)
+        learned_policy: examples/train_ppo.py:load_policy
+        learned_policy_argument: runs/ppo/policy.zip
 
 **Scene sets.** ``random``: scenes sampled by :func:`~msdm_drake.scene.settle.
 sample_settled_scene` of ``kind`` (``random`` or ``structured``) for the seeds
@@ -44,7 +47,11 @@ it runs (``random``, ``rmc``, ``msm``, ``msdm``, ``vpp``; default: ``name``);
 others on the same scenes and seeds: how a study compares settings; default: the batch's);
 ``completion_weights`` / ``push_weights`` replace the scenario's weights files;
 ``repeats`` replaces the batch's repeats (default: ``repeats`` for the stochastic agents
-:data:`STOCHASTIC_AGENTS`, 1 for the others, as in the paper).
+:data:`STOCHASTIC_AGENTS`, 1 for the others, as in the paper). ``learned_policy``
+(``FILE.py:FUNCTION`` or ``module:FUNCTION``, with ``learned_policy_argument``) runs a policy
+learned in the Gymnasium environment instead (its policy is ``learned``: the environment's
+observations and actions, msdm's models; :mod:`msdm_drake.gym.learned_policy`; needs the
+``gym`` extra).
 
 **Budgets.** With ``derive_budgets`` (default) each (scene, agent, seed) runs once at the
 largest budget and every smaller budget's record is read from that episode's first steps
@@ -122,10 +129,12 @@ class AgentEntry:
     completion_weights: str = ""
     push_weights: str = ""
     repeats: Optional[int] = None
+    learned_policy: str = ""
+    learned_policy_argument: str = ""
 
     @property
     def policy(self) -> str:
-        return self.agent or self.name
+        return "learned" if self.learned_policy else (self.agent or self.name)
 
 
 @dataclass
@@ -169,6 +178,7 @@ class ResolvedAgent:
     episode_config: EpisodeConfig
     models: dict  # kind -> {"weights": path, "sha256": ..., "evidential": ...}
     scenario_name: str = ""
+    learned_policy: tuple[str, str] | None = None  # (spec, argument) of a learned policy
 
 
 @dataclass
@@ -277,7 +287,9 @@ def _resolve_agent(entry: AgentEntry, where: str, base: EpisodeConfig, repeats: 
     if not entry.name or not _NAME.match(entry.name):
         raise MsdmError(f"{where}: name must be letters, digits, '_', '.' or '-', got "
                         f"{entry.name!r}")
-    if entry.policy not in AGENTS:
+    if entry.learned_policy and entry.agent:
+        raise MsdmError(f"{where} ({entry.name}): give agent or learned_policy, not both")
+    if entry.policy not in AGENTS and not entry.learned_policy:
         raise MsdmError(f"{where}: unknown agent {entry.policy!r}; expected one of "
                         f"{', '.join(AGENTS)} (or give agent: for a variant)")
     if entry.repeats is not None and not 1 <= entry.repeats <= MAX_REPEATS:
@@ -292,8 +304,9 @@ def _resolve_agent(entry: AgentEntry, where: str, base: EpisodeConfig, repeats: 
         config.completion_weights = entry.completion_weights
     if entry.push_weights:
         config.push_weights = entry.push_weights
-    try:
-        files = model_files(entry.policy, config)  # Missing weights: fail before any episode.
+    try:  # Missing weights or a bad learned policy: fail before any episode.
+        files = model_files("msdm" if entry.learned_policy else entry.policy, config)
+        learned = _learned(entry)
     except MsdmError as e:
         raise MsdmError(f"{where} ({entry.name}): {e}") from None
     config.completion_weights = str(files.get("completion", config.completion_weights))
@@ -302,9 +315,26 @@ def _resolve_agent(entry: AgentEntry, where: str, base: EpisodeConfig, repeats: 
         n = entry.repeats
     else:
         n = repeats if entry.policy in STOCHASTIC_AGENTS else 1
-    return ResolvedAgent(entry.name, entry.policy, n, config,
-                         {kind: _model_info(Path(path)) for kind, path in files.items()},
-                         entry.scenario_name)
+    models = {kind: _model_info(Path(path)) for kind, path in files.items()}
+    if learned is not None:
+        from msdm_drake.gym.learned_policy import learned_policy_info
+
+        models["learned"] = learned_policy_info(*learned)
+    return ResolvedAgent(entry.name, entry.policy, n, config, models, entry.scenario_name,
+                         learned)
+
+
+def _learned(entry: AgentEntry) -> tuple[str, str] | None:
+    """``(spec, argument)`` of the entry's learned policy, loaded once to check it."""
+    if not entry.learned_policy:
+        return None
+    try:
+        from msdm_drake.gym.learned_policy import load_act
+    except ImportError as error:
+        raise MsdmError(f"learned_policy needs the gym extra (pip install -e \".[gym]\"): "
+                        f"{error}") from None
+    load_act(entry.learned_policy, entry.learned_policy_argument)
+    return entry.learned_policy, entry.learned_policy_argument
 
 
 def load_batch(path: str | Path, results: str | Path | None = None,

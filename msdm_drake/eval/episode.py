@@ -283,14 +283,15 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
                 save_belief: str | Path | None = None,
                 save_scene_to: str | Path | None = None,
                 observer: EpisodeObserver | None = None, *, kinematic_views: bool = False,
-                print_status: bool = False) -> dict:
+                print_status: bool = False,
+                completion: CompletionModel | None = None) -> dict:
     """Runs one episode and returns its record (module docstring).
 
     Args:
         scene: a scene file or a :class:`Scene`.
         agent: an agent name (``random``, ``rmc``, ``msm``, ``msdm``, ``vpp``; its models
-            are loaded from the config's weight paths) or a ready :class:`Policy` (which then
-            gets no completion model: its ``uses_completion`` must be False).
+            are loaded from the config's weight paths) or a ready :class:`Policy` (with
+            ``completion``, v_o, when its ``uses_completion`` is True).
         budget: actions (views and pushes).
         seed: the episode's seed (``policy.reset(seed)``).
         config: the scenario (defaults: :class:`EpisodeConfig`).
@@ -307,6 +308,7 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
             (module docstring).
         kinematic_views: the batch speed-up: fast view moves (pushes stay simulated).
         print_status: print each new planner status line to stdout.
+        completion: v_o for a ready ``agent`` (an agent name loads its own).
     """
     if save_belief is not None:
         save_belief = check_output_file(save_belief, "belief file (save_belief)")
@@ -317,7 +319,7 @@ def run_episode(scene: str | Path | Scene, agent: str | Policy, budget: int, see
         config.validate()
         policy, completion = make_agent(agent, config)
     else:
-        policy, completion = agent, None
+        policy = agent
     runner = EpisodeRunner(scene, policy, budget, seed, config, meshcat, completion, observer,
                            kinematic_views=kinematic_views, print_status=print_status)
     try:

@@ -47,7 +47,6 @@ observations and rewards.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import gymnasium
@@ -57,29 +56,44 @@ from gymnasium import spaces
 
 from msdm_drake.errors import MsdmError
 from msdm_drake.eval.episode import EpisodeRunner, load_models, locate
-from msdm_drake.mapping.belief import NUM_CLASSES, Belief
-from msdm_drake.planning.actions import DecisionInfo, PushAction, ViewAction
+from msdm_drake.gym.observations import (
+    InvalidActionError,
+    ObservationLayout,
+    Offer,
+    action_of,
+    check_action,
+    offer_actions,
+)
+from msdm_drake.mapping.belief import Belief
 from msdm_drake.planning.external_policy import ExternalPolicy
 from msdm_drake.planning.information_gain import binary_entropy
-from msdm_drake.planning.msdm_policy import PUSH_STAGES
 from msdm_drake.planning.policies import PolicyResources
 from msdm_drake.planning.push_motion import PushPlanner
 from msdm_drake.scene.sampled_kinds import SCENE_KINDS
 from msdm_drake.scene.scene_file import Scene, load_scene
 from msdm_drake.scene.settle import sample_settled_scene
 from msdm_drake.scene.views import load_views, make_kinematic_model
-from msdm_drake.systems.episode_diagram import load_episode_config
+from msdm_drake.systems.episode_diagram import EpisodeConfig, load_episode_config
+
+__all__ = ["InvalidActionError", "ShelfMappingEnv", "REWARDS", "policy_resources"]
 
 REWARDS = ("iou", "entropy")
-_POSITION_BOUND = 2.0  # m
-_JOINT_BOUND = 2 * math.pi
 #: The wall-clock parts of a step's record entry, left out of ``info["metrics"]`` (the same
 #: seed gives the same info).
 _TIMED = ("decision_s", "decision")
 
 
-class InvalidActionError(MsdmError, ValueError):
-    """An action outside the action space, or one ``info["action_mask"]`` marks invalid."""
+def policy_resources(config: EpisodeConfig) -> PolicyResources:
+    """The resources of an agent that offers pushes (v_o, v_a, the push planner, the
+    scenario's views and policy settings), as ``msdm``'s."""
+    models = load_models("msdm", config)
+    placement = config.station.placement
+    views = load_views(placement, config.station.views)
+    planner = PushPlanner(make_kinematic_model(placement), grid=config.grid)
+    return PolicyResources.build(views, config.grid, config.policy,
+                                 camera=config.station.camera,
+                                 completion_model=models["completion"],
+                                 push_model=models["push"], push_planner=planner)
 
 
 class ShelfMappingEnv(gymnasium.Env):
@@ -114,43 +128,16 @@ class ShelfMappingEnv(gymnasium.Env):
         self.config, self.budget, self.reward_kind = config, int(budget), reward
         self.kinematic_views = bool(kinematic_views)
         self._scene_files, self._scene_kind = self._scene_source(scenes)
-        grid = config.grid
-        if not 1 <= height_bins <= grid.shape[2]:
-            raise MsdmError(f"height_bins must be in 1..{grid.shape[2]}, got {height_bins}")
-        self._bins = np.array_split(np.arange(grid.shape[2]), height_bins)
-        models = load_models("msdm", config)
-        placement = config.station.placement
-        self.views = load_views(placement, config.station.views)
-        planner = PushPlanner(make_kinematic_model(placement), grid=grid)
-        resources = PolicyResources.build(self.views, grid, config.policy,
-                                          camera=config.station.camera,
-                                          completion_model=models["completion"],
-                                          push_model=models["push"], push_planner=planner)
+        resources = policy_resources(config)
         self.policy = ExternalPolicy(resources)
-        self._completion = models["completion"]
-        v, k = len(self.views), config.policy.k_pushes
-        self.num_views, self.num_pushes = v, k
-        self.action_space = spaces.Discrete(v + k)
-        x, y, _ = grid.shape
-        unit = {"low": 0.0, "high": 1.0, "dtype": np.float32}
-        self.observation_space = spaces.Dict({
-            "occupancy": spaces.Box(shape=(height_bins, x, y), **unit),
-            "uncertainty": spaces.Box(shape=(height_bins, x, y), **unit),
-            "semantics": spaces.Box(shape=(NUM_CLASSES, x, y), **unit),
-            "views": spaces.Box(np.tile(np.array([-_POSITION_BOUND] * 3 + [-180.0] * 2,
-                                                 np.float32), (v, 1)),
-                                np.tile(np.array([_POSITION_BOUND] * 3 + [180.0] * 2,
-                                                 np.float32), (v, 1)), dtype=np.float32),
-            "pushes": spaces.Box(-_POSITION_BOUND, _POSITION_BOUND, (k, 6), np.float32),
-            "joints": spaces.Box(-_JOINT_BOUND, _JOINT_BOUND, (6,), np.float32),
-            "step": spaces.Box(0.0, float(budget), (1,), np.float32),
-        })
-        self._views_obs = np.array(
-            [[*self.views.X_SC(i).translation(), *self.views.pitch_yaw_deg(i)]
-             for i in range(v)], np.float32)
+        self.views = resources.views
+        self.layout = ObservationLayout(config.grid, self.views, config.policy.k_pushes,
+                                        self.budget, height_bins)
+        self.num_views, self.num_pushes = self.layout.num_views, self.layout.num_pushes
+        self.action_space = spaces.Discrete(self.layout.num_actions)
+        self.observation_space = self.layout.space()
         self._runner: EpisodeRunner | None = None
-        self._candidates: list = []
-        self._mask = np.zeros(v + k, bool)
+        self._offer = Offer(np.zeros(self.layout.num_actions, bool), [])
         self._last: dict = {}
 
     @staticmethod
@@ -183,54 +170,45 @@ class ShelfMappingEnv(gymnasium.Env):
         rng = self.np_random
         scene = self._draw_scene(rng)
         self._runner = EpisodeRunner(scene, self.policy, self.budget, int(rng.integers(2**31)),
-                                     self.config, completion=self._completion,
+                                     self.config,
+                                     completion=self.policy.resources.completion_model,
                                      kinematic_views=self.kinematic_views)
         self._runner.advance(until=lambda: self.policy.waiting)
         self._last = self._runner.metrics_now()
-        self._offer(rng)
+        self._make_offer()
         return self._observation(), self._info()
 
     def step(self, action):
         runner = self._runner
         if runner is None or runner.done:
             raise MsdmError("step() called without a running episode: call reset() first")
-        try:
-            a = int(action)
-        except (TypeError, ValueError):
-            raise InvalidActionError(f"action {action!r} is not an integer") from None
-        if not 0 <= a < self.action_space.n:
-            raise InvalidActionError(f"action {a} is outside 0..{self.action_space.n - 1}")
-        if not self._mask[a]:
-            raise InvalidActionError(f"action {a} is not valid now ({self._describe(a)}); "
-                                     f"see info['action_mask']")
+        a = check_action(self._offer, self.layout, action)
         belief = runner.belief()
         before = self._last
-        self.policy.set_action(self._action(a, belief))
+        self.policy.set_action(action_of(self.policy, self.layout, self._offer, a, belief))
         steps = len(runner.steps)
         runner.advance(until=lambda: self.policy.waiting and len(runner.steps) > steps)
-        entry = runner.steps[-1] if len(runner.steps) > steps else None
-        self._last = runner.metrics_now() if entry is None else entry
+        self._last = runner.steps[-1] if len(runner.steps) > steps else runner.metrics_now()
         reward = self._reward(before, self._last, belief, runner.belief())
         terminated = truncated = False
         info_extra: dict = {}
         if runner.done:
             record = runner.finish()
-            stop = record["final"]["stop"]
-            truncated = stop == "budget"
+            truncated = record["final"]["stop"] == "budget"
             terminated = not truncated
             info_extra["record"] = record
             if "error" in record["final"]:
                 info_extra["error"] = record["final"]["error"]
-            self._candidates, self._mask = [], np.zeros(self.action_space.n, bool)
+            self._offer = Offer(np.zeros(self.layout.num_actions, bool), [])
         else:
-            self._offer(self.np_random)
+            self._make_offer()
         info = self._info()
         info.update(info_extra)
         return self._observation(), float(reward), terminated, truncated, info
 
     def action_masks(self) -> np.ndarray:
         """The valid actions now ((V + K,) bool), as ``info["action_mask"]``."""
-        return self._mask.copy()
+        return self._offer.mask.copy()
 
     def close(self) -> None:
         if self._runner is not None:
@@ -239,40 +217,12 @@ class ShelfMappingEnv(gymnasium.Env):
 
     # The parts.
 
-    def _offer(self, rng: np.random.Generator) -> None:
-        """The valid views and the planned push candidates for the next action."""
-        runner, policy = self._runner, self.policy
+    def _make_offer(self) -> None:
+        runner = self._runner
         step = len(runner.steps)
-        mask = np.zeros(self.action_space.n, bool)
-        mask[:self.num_views] = policy.available_views()
-        self._candidates = []
-        if self.num_pushes and policy.may_push(self.budget - step, step):
-            info = DecisionInfo(timings=dict.fromkeys(PUSH_STAGES, 0.0))
-            belief = runner.belief()
-            sampled = policy.branch.sample(belief, int(rng.integers(2**63)), info)
-            ok = policy.branch.plan(sampled, list(range(len(sampled))), runner.arm_positions(),
-                                    info) if sampled else []
-            self._candidates = sampled
-            mask[self.num_views:self.num_views + len(sampled)] = ok
-        self._mask = mask
-
-    def _action(self, a: int, belief: Belief) -> ViewAction | PushAction:
-        if a < self.num_views:
-            return ViewAction(a)
-        candidate = self._candidates[a - self.num_views]
-        info = DecisionInfo(timings=dict.fromkeys(PUSH_STAGES, 0.0))
-        branch = self.policy.branch
-        predicted = branch.predict(belief, [candidate], info)[0]
-        fallback = int(np.flatnonzero(self._mask[:self.num_views])[0])
-        return branch.action(belief, candidate, predicted, fallback, float("nan"))
-
-    def _describe(self, a: int) -> str:
-        if a < self.num_views:
-            return f"view {a} was visited since the start or the last push"
-        j = a - self.num_views
-        if j >= len(self._candidates):
-            return f"push candidate {j} does not exist now ({len(self._candidates)} offered)"
-        return f"push candidate {j} has no motion plan ({self._candidates[j].reason})"
+        self._offer = offer_actions(self.policy, self.layout, runner.belief(),
+                                    runner.arm_positions(), step, self.budget - step,
+                                    int(self.np_random.integers(2**63)))
 
     def _reward(self, before: dict, after: dict, belief_before: Belief,
                 belief_after: Belief) -> float:
@@ -282,30 +232,12 @@ class ShelfMappingEnv(gymnasium.Env):
 
     def _observation(self) -> dict:
         runner = self._runner
-        belief = runner.belief()
-        p = belief.p_occupied()
-        a, b = belief.alpha, belief.beta
-        n = a + b
-        variance = np.clip(12.0 * a * b / (n * n * (n + 1.0)), 0.0, 1.0)
-        pushes = np.zeros((self.num_pushes, 6), np.float32)
-        for j, c in enumerate(self._candidates):
-            pushes[j] = np.clip(np.r_[c.start_S, c.end_S], -_POSITION_BOUND, _POSITION_BOUND)
-        return {
-            "occupancy": np.stack([p[:, :, z].mean(axis=2) for z in self._bins]).astype(
-                np.float32),
-            "uncertainty": np.stack([variance[:, :, z].mean(axis=2) for z in self._bins]
-                                    ).astype(np.float32),
-            "semantics": np.moveaxis(belief.sem_probs(), -1, 0).astype(np.float32),
-            "views": self._views_obs.copy(),
-            "pushes": pushes,
-            "joints": np.clip(runner.arm_positions(), -_JOINT_BOUND, _JOINT_BOUND).astype(
-                np.float32),
-            "step": np.array([len(runner.steps)], np.float32),
-        }
+        return self.layout.observe(runner.belief(), self._offer.candidates,
+                                   runner.arm_positions(), len(runner.steps))
 
     def _info(self) -> dict:
         metrics = {k: v for k, v in self._last.items() if k not in _TIMED}
-        return {"action_mask": self._mask.copy(), "metrics": metrics}
+        return {"action_mask": self._offer.mask.copy(), "metrics": metrics}
 
 
 def _mean_entropy(belief: Belief) -> float:

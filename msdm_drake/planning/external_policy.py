@@ -5,9 +5,9 @@ The Gymnasium environment (:mod:`msdm_drake.gym`) hands the agent its next actio
 decision the policy returns that action, or :class:`~msdm_drake.planning.actions.
 AwaitAction` while it has none (the planner then asks again at its next update and
 ``waiting`` says the Diagram is ready for the next action). It keeps the view memory of every
-agent (views visited since the start or the last executed push), so the views it may take
-are :meth:`available_views`, and the push branch of ``msdm`` (sampling, planning, v_a) for
-the pushes the environment offers.
+agent (views visited since the start or the last executed push) and the push branch of
+``msdm`` (sampling, planning, v_a) for the actions the environment offers
+(:func:`~msdm_drake.gym.observations.offer_actions`).
 """
 
 from __future__ import annotations
@@ -40,15 +40,6 @@ class ExternalPolicy(PushingPolicy):
     def set_action(self, action: ViewAction | PushAction) -> None:
         """The action of the next decision."""
         self._pending, self.waiting = action, False
-
-    def available_views(self):
-        """(V,) bool: the views the next action may take (:meth:`ViewMemory.available`)."""
-        return self.view_memory.available()
-
-    def may_push(self, steps_left: int | None, step: int) -> bool:
-        """Whether the scenario's push rules allow a push as the next action (after
-        ``step`` steps, ``steps_left`` of the budget left: :meth:`PolicyBase._may_push`)."""
-        return self._may_push(steps_left, step)
 
     def _decide(self, belief, q, step, info, steps_left):
         if self._pending is None:
