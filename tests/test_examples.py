@@ -2,6 +2,7 @@
 your own policy"). 2 cm grid, fast view moves, budget 2."""
 
 import importlib.util
+import json
 import math
 from pathlib import Path
 
@@ -70,3 +71,33 @@ def test_example_episode_record(example, views, capsys):
         assert math.isfinite(final[key]), key
     assert 0.0 <= final["occ_iou"] <= 1.0 and 0.0 <= final["occ_ece"] <= 1.0
     assert final["occ_iou"] > 0.0  # Two views of the demo scene see some of its objects.
+
+
+def test_the_ppo_example_trains_plots_and_evaluates(tmp_path, monkeypatch, request):
+    """examples/train_ppo.py end to end on the 2 cm grid with small untrained models: a few
+    PPO steps, the learning curve, the saved policy evaluated beside random and msm."""
+    pytest.importorskip("sb3_contrib", reason="the rl extra is not installed")
+    from msdm_drake.learning.completion_model import CompletionModel
+    from msdm_drake.learning.push_model import PushModel
+    from msdm_drake.mapping.grid import VoxelGrid
+
+    grid = VoxelGrid(0.02)
+    CompletionModel.create(grid, base_channels=4, levels=2).save(tmp_path / "c.pt", {})
+    PushModel.create(grid).save(tmp_path / "p.pt", {})
+    scenarios = tmp_path / "scenarios.yaml"
+    scenarios.write_text(f"default:\n  voxel_size: 0.02\n  completion_weights: {tmp_path}/c.pt"
+                         f"\n  push_weights: {tmp_path}/p.pt\n")
+    monkeypatch.chdir(request.config.rootpath)
+    spec = importlib.util.spec_from_file_location("train_ppo_example",
+                                                  EXAMPLE.with_name("train_ppo.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    out = tmp_path / "ppo"
+    assert module.main(["--scenario-file", str(scenarios), "--timesteps", "16", "--budget",
+                        "2", "--eval-scenes", "1", "--train-scenes",
+                        "experiments/scenes/handcrafted", "--out", str(out)]) == 0
+    assert (out / "policy.zip").is_file()
+    assert (out / "learning_curve.png").read_bytes()[:4] == b"\x89PNG"
+    result = json.loads((out / "training.json").read_text())
+    assert result["episodes"] == 8 and set(result["occ_iou_at_budget"]) == {"random", "msm",
+                                                                             "ppo"}
