@@ -1,5 +1,6 @@
-"""examples/own_policy.py: a policy of one's own runs through run_episode (README, "Writing
-your own policy"). 2 cm grid, fast view moves, budget 2."""
+"""The examples: own_policy.py (a policy of one's own runs through run_episode; README,
+"Writing your own policy") and train_ppo.py (PPO in the Gymnasium environment, then
+evaluated as a learned agent). 2 cm grid, fast view moves, small budgets."""
 
 import importlib.util
 import json
