@@ -686,16 +686,10 @@ def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel
                   "objects).", "",
                   "| scene set | agent | budget | n | occ. IoU (pooled) | hidden objects | "
                   "hidden occ. recall | hidden sem. recall |", "|---|---|---|---|---|---|---|---|"]
-        for s in sets:
-            for a in agents:
-                for b in budgets:
-                    row = authors.get(s, {}).get(a, {}).get(b)
-                    if row:
-                        lines.append(f"| {s} | {a} | {b} | {row['n']} | "
-                                     f"{row['occ_iou_pooled']:.3f} | "
-                                     f"{row['hidden_objects']:.1f} | "
-                                     f"{_fmt(row['hidden_occ_recall'])} | "
-                                     f"{_fmt(row['hidden_sem_recall'])} |")
+        for s, a, b, row in _cells(authors, sets, agents, budgets):
+            lines.append(f"| {s} | {a} | {b} | {row['n']} | {row['occ_iou_pooled']:.3f} | "
+                         f"{row['hidden_objects']:.1f} | {_fmt(row['hidden_occ_recall'])} | "
+                         f"{_fmt(row['hidden_sem_recall'])} |")
         lines.append("")
     else:
         lines += ["No records with the authors' figures (records made before they were "
@@ -761,17 +755,10 @@ def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel
                   "(mean ± std, n pushes).", "",
                   "| scene set | agent | budget | episodes | push rate | pushes / episode | "
                   "ΔIoU push | ΔIoU push + next | n |", "|---|---|---|---|---|---|---|---|---|"]
-        for s in sets:
-            for a in agents:
-                for b in budgets:
-                    row = pushes.get(s, {}).get(a, {}).get(b)
-                    if row:
-                        lines.append(f"| {s} | {a} | {b} | {row['episodes']} | "
-                                     f"{row['push_rate']:.2f} | "
-                                     f"{row['pushes_per_episode']:.2f} | "
-                                     f"{_fmt(row['iou_change_push'])} | "
-                                     f"{_fmt(row['iou_change_push_and_next'])} | "
-                                     f"{row['pushes']} |")
+        for s, a, b, row in _cells(pushes, sets, agents, budgets):
+            lines.append(f"| {s} | {a} | {b} | {row['episodes']} | {row['push_rate']:.2f} | "
+                         f"{row['pushes_per_episode']:.2f} | {_fmt(row['iou_change_push'])} | "
+                         f"{_fmt(row['iou_change_push_and_next'])} | {row['pushes']} |")
         lines.append("")
     else:
         lines += ["No pushing agent.", ""]
@@ -817,6 +804,17 @@ def _markdown(paths, data, sets, agents, budgets, summary, t1, goals, pairs, rel
             lines.append(f"- … and {len(bad) - 50} more")
         lines.append("")
     return "\n".join(lines)
+
+
+def _cells(table: dict, sets, agents, budgets):
+    """``(scene_set, agent, budget, row)`` of a ``{set: {agent: {budget: row}}}`` table, in
+    the report's order, the missing ones left out."""
+    for s in sets:
+        for a in agents:
+            for b in budgets:
+                row = table.get(s, {}).get(a, {}).get(b)
+                if row:
+                    yield s, a, b, row
 
 
 def _duration(seconds) -> str:
