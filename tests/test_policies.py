@@ -133,8 +133,18 @@ def test_make_policy_agents_and_errors():
         make_policy("msdm", resources())
     # Without a push planner the pushes are not motion-planned (tests, decision benchmarks).
     assert not res.plans_pushes and resources(planner=FakePlanner()).plans_pushes
-    with pytest.raises(MsdmError, match="stride"):
-        PolicyResources(GRID, VIEWS, res.rays, PolicyConfig(ray_stride=8)).validate("msm")
+
+
+
+def test_rays_are_cast_now_or_on_first_use():
+    """The rays are those of the resources' views at the config's stride; ``cast_rays=False``
+    (the Gymnasium environment) defers them to first use."""
+    eager = resources()
+    assert "rays" in vars(eager)
+    lazy = PolicyResources.build(VIEWS, GRID, PolicyConfig(ray_stride=12), cast_rays=False)
+    assert "rays" not in vars(lazy)
+    assert (lazy.rays.num_views, lazy.rays.stride, lazy.rays.grid) == (len(VIEWS), 12, GRID)
+    assert "rays" in vars(lazy)
 
 
 def test_config_from_yaml_and_stop_reason(tmp_path):

@@ -113,12 +113,12 @@ class Offer:
 def offer_actions(policy: PushingPolicy, layout: ObservationLayout, belief: Belief,
                   q: np.ndarray, step: int, steps_left: int, seed: int) -> Offer:
     """The views ``policy`` may take now and, while its push rules allow a push
-    (``PolicyBase._may_push``), up to K push candidates sampled from ``belief`` (seeded by
+    (``PolicyBase.may_push``), up to K push candidates sampled from ``belief`` (seeded by
     ``seed``) and motion-planned from ``q``: a push index is valid when its plan was found."""
     mask = np.zeros(layout.num_actions, bool)
     mask[:layout.num_views] = policy.view_memory.available()
     candidates: list[PushCandidate] = []
-    if layout.num_pushes and policy._may_push(steps_left, step):
+    if layout.num_pushes and policy.may_push(steps_left, step):
         info = DecisionInfo(timings=dict.fromkeys(PUSH_STAGES, 0.0))
         candidates = policy.branch.sample(belief, seed, info)[:layout.num_pushes]
         if candidates:

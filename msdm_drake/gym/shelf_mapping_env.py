@@ -85,7 +85,8 @@ _TIMED = ("decision_s", "decision")
 
 def policy_resources(config: EpisodeConfig) -> PolicyResources:
     """The resources of an agent that offers pushes (v_o, v_a, the push planner, the
-    scenario's views and policy settings), as ``msdm``'s."""
+    scenario's views and policy settings), as ``msdm``'s, without the information-gain rays
+    (the environment scores no view; they are cast if a caller asks for them)."""
     models = load_models("msdm", config)
     placement = config.station.placement
     views = load_views(placement, config.station.views)
@@ -93,7 +94,8 @@ def policy_resources(config: EpisodeConfig) -> PolicyResources:
     return PolicyResources.build(views, config.grid, config.policy,
                                  camera=config.station.camera,
                                  completion_model=models["completion"],
-                                 push_model=models["push"], push_planner=planner)
+                                 push_model=models["push"], push_planner=planner,
+                                 cast_rays=False)
 
 
 class ShelfMappingEnv(gymnasium.Env):

@@ -27,7 +27,7 @@ Each decision, on the current belief Φ_t:
    budget's last ``views_after_push`` steps (steps 2-5 are skipped: after a push the map
    starts over, and the views after it rebuild it), and likewise before step
    ``first_push_step``, before ``views_before_push`` views and after ``max_pushes`` pushes
-   (``PolicyBase._may_push``).
+   (``PolicyBase.may_push``).
 
 :meth:`~msdm_drake.planning.policies.PolicyBase.last_push` runs the same steps with γ = 0 when
 the completion stop comes and the planner asks (``push_before_stop``): the best push, if any,
@@ -271,7 +271,7 @@ class MsdmPolicy(PushingPolicy):
         view_value = gamma * pair
         info.values.update(gamma=gamma, view_value=view_value)
         view = ViewAction(a, float(gains.single[a]))
-        if not self._may_push(steps_left, step):
+        if not self.may_push(steps_left, step):
             return view
         push = self._best_push(belief, q, seed, view_value, info)
         if push is None:

@@ -44,6 +44,7 @@ import copy
 import time
 from collections import OrderedDict
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 import torch
@@ -104,7 +105,6 @@ class PolicyResources:
     Attributes:
         grid: the voxel grid (frame S).
         views: the candidate views V (index k = view k).
-        rays: the precomputed information-gain rays of ``views`` (see :func:`view_rays_for`).
         config: decision parameters.
         completion_model: v_o; the belief system uses it for the agents whose
             ``uses_completion`` is True (the policies themselves never call it).
@@ -118,7 +118,6 @@ class PolicyResources:
 
     grid: VoxelGrid
     views: CandidateViews
-    rays: ViewRays
     config: PolicyConfig = field(default_factory=PolicyConfig)
     completion_model: CompletionModel | None = None
     push_model: PushModel | None = None
@@ -131,13 +130,25 @@ class PolicyResources:
               camera: CameraConfig | None = None,
               completion_model: CompletionModel | None = None,
               push_model: PushModel | None = None,
-              push_planner: PushPlanner | None = None) -> PolicyResources:
-        """Resources with the (cached) rays of ``views`` at ``config.ray_stride``."""
+              push_planner: PushPlanner | None = None,
+              cast_rays: bool = True) -> PolicyResources:
+        """Resources for ``views`` over ``grid``; ``cast_rays``: build their :attr:`rays`
+        now (about 15 s at 1 cm for the authors' 300 views, once per process) rather than on
+        first use (for a caller that scores no view, such as the Gymnasium environment)."""
         config = config or PolicyConfig()
         config.validate()
-        rays = view_rays_for(grid, views, config.ray_stride, camera, config.device)
-        return cls(grid, views, rays, config, completion_model, push_model, push_planner,
-                   camera)
+        resources = cls(grid, views, config, completion_model, push_model, push_planner,
+                        camera)
+        if cast_rays:
+            _ = resources.rays  # built now, so that no decision's time includes it
+        return resources
+
+    @cached_property
+    def rays(self) -> ViewRays:
+        """The information-gain rays of ``views`` at ``config.ray_stride``, cast with
+        ``camera`` (built on first use, shared per process: :func:`view_rays_for`)."""
+        return view_rays_for(self.grid, self.views, self.config.ray_stride, self.camera,
+                             self.config.device)
 
     def screen_rays(self) -> ViewRays | None:
         """The (cached) rays of ``views`` at ``config.push_ig.screen_stride``, None without a
@@ -156,15 +167,6 @@ class PolicyResources:
         self.config.validate()
         if len(self.views) == 0:
             raise MsdmError("policy: no candidate views")
-        if self.rays.num_views != len(self.views):
-            raise MsdmError(f"policy: the rays hold {self.rays.num_views} views, the view set "
-                            f"{len(self.views)}")
-        if self.rays.grid != self.grid:
-            raise MsdmError(f"policy: rays built for voxel size {self.rays.grid.voxel_size} m, "
-                            f"grid is {self.grid.voxel_size} m")
-        if self.rays.stride != self.config.ray_stride:
-            raise MsdmError(f"policy: rays built with stride {self.rays.stride} px, config "
-                            f"asks for {self.config.ray_stride} px")
         for name, model in (("completion", self.completion_model), ("push", self.push_model)):
             if model is not None and abs(model.voxel_size - self.grid.voxel_size) > 1e-9:
                 raise MsdmError(f"policy: {name} model is for voxel size {model.voxel_size} m, "
@@ -419,7 +421,7 @@ class PolicyBase:
     def _last_push(self, belief, q, step, info, steps_left):
         return None
 
-    def _may_push(self, steps_left: int | None, step: int) -> bool:
+    def may_push(self, steps_left: int | None, step: int) -> bool:
         """Whether a push may be taken now, at ``step`` (steps taken so far): at least
         ``first_push_step`` steps taken, ``views_before_push`` views taken since the start
         or the last executed push, ``views_after_push`` steps of the budget left after it,

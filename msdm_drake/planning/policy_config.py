@@ -52,7 +52,7 @@ class PushRules:
             executed in the episode; 0: no limit (the paper).
         push_before_stop: when the map-completion stop (``policy.stop``) would end an
             episode in which no push was executed, ``msdm`` pushes once instead, if a push
-            may be taken (``_may_push``'s rules) and one is planned: its best push by
+            may be taken (``may_push``'s rules) and one is planned: its best push by
             Eq. (3), whatever the view pair's gain
             (:meth:`~msdm_drake.planning.policies.PolicyBase.last_push`);
             the episode then goes on and stops on completion again. False: the paper.

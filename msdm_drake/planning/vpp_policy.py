@@ -99,7 +99,7 @@ class VppPolicy(PushingPolicy):
         view = ViewAction(a, g)
         if (g >= c.vpp_threshold * self.reference_gain
                 or self.view_memory.pushes_in_a_row >= c.vpp_max_consecutive_pushes
-                or not self._may_push(steps_left, step)):
+                or not self.may_push(steps_left, step)):
             return view
         for stage in PUSH_STAGES:
             info.timings.setdefault(stage, 0.0)
