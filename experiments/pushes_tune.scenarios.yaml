@@ -46,12 +46,33 @@ screen:
 
 # All of the authors' push method at once, with their 80 candidates a decision and every
 # candidate kept.
-authors_pushes:
+authors_pushes: &authors_pushes
   <<: *authors
-  policy:
+  policy: &authors_policy
     <<: *policy
     k_pushes: 80
     push_ig: {screen_stride: 24, views: 32}
     push_reset: {rule: blend}
     push_rules: {first_push_step: 3, views_before_push: 1, max_moved_objects: 0}
     push_sampler: {start_points: front_faces, target_radius: 0.06}
+
+# The authors' push method with one setting changed back (the second round, once
+# `authors_pushes` was the only variant that pushed): the map forgotten after a push, a
+# stronger preference for views (γ = 2), the moved-object filter on (at most 1 object moved).
+authors_forget:
+  <<: *authors_pushes
+  policy:
+    <<: *authors_policy
+    push_reset: {rule: forget}
+
+authors_gamma2:
+  <<: *authors_pushes
+  policy:
+    <<: *authors_policy
+    gamma: 2.0
+
+authors_moved1:
+  <<: *authors_pushes
+  policy:
+    <<: *authors_policy
+    push_rules: {first_push_step: 3, views_before_push: 1, max_moved_objects: 1}

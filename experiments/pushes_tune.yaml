@@ -25,3 +25,6 @@ agents:
   - {name: msdm_front_faces, agent: msdm, scenario_name: front_faces}
   - {name: msdm_screen, agent: msdm, scenario_name: screen}
   - {name: msdm_authors, agent: msdm, scenario_name: authors_pushes}
+  - {name: msdm_authors_forget, agent: msdm, scenario_name: authors_forget}
+  - {name: msdm_authors_gamma2, agent: msdm, scenario_name: authors_gamma2}
+  - {name: msdm_authors_moved1, agent: msdm, scenario_name: authors_moved1}
