@@ -1,9 +1,9 @@
 # Issue 39's push settings on the hard tuning set of the authors' world (20 scenes that the
 # evaluation never uses), budget 10 (budget 5 read off the same episodes), seed 0: msm, msdm
 # as it is, and msdm with one push setting changed at a time (blend, step3, front_faces, the
-# push score's screen) or all of the authors' at once with K = 80 and the screen
-# (experiments/pushes_tune.scenarios.yaml). Every agent runs on the same scenes and seed, so
-# `msdm report` pairs them per scene.
+# push score's screen) or all of the authors' at once with K = 80 and the screen, and then
+# that with one setting changed back (experiments/pushes_tune.scenarios.yaml). Every agent
+# runs on the same scenes and seed, so `msdm report` pairs them per scene.
 #
 #   msdm evaluate --config experiments/pushes_tune.yaml --workers 2 --resume
 results: experiments/results/pushes_tune.jsonl

@@ -35,34 +35,54 @@ default: &default
       speed_factor: 0.5                   # share of the joint velocity limits
       acceleration_limit: 8.0             # rad/s², every joint (trapezoidal velocity profile)
       min_clearance: 0.005                # m, robot vs shelf and robot vs itself
-  policy: &default_policy
+  policy: &default_policy               # the authors' push method, our moved-object filter (docs/research/authors_pushes.md)
     gamma: 1.1                            # Eq. (4): a view pair's IG is weighed by gamma against a push's
-    k_pushes: 10                          # K push candidates per decision
+    k_pushes: 80                          # K push candidates per decision (the authors' 80)
     lazy_planning: true                   # plan pushes best first, only while one could win
     stop:                                 # map completion (paper Sec. II-G): stop once it reaches the threshold
       measure: columns                    # semantic columns mapped (the authors'); voxels: confident 3D voxels
       threshold: 0.95                     # share (paper: 95 %)
       column_confidence: 0.85             # a column is mapped once its top class probability exceeds this
       median_filter: 5                    # columns; over the top class probabilities first
+    push_sampler:                         # where push candidates start and what they aim at
+      start_points: front_faces           # before the front faces the opening sees (the authors'); frontier: at frontiers
+      target_radius: 0.06                 # m; aimed at a likely occupied column this near
+    push_ig:                              # the push score max_v IG(v | predicted belief), pruned
+      screen_stride: 24                   # px; every view ranked with rays this coarse (0: no screen)
+      views: 32                           # then the best 32 scored with the policy's rays
     push_rules: &default_push_rules       # when msdm and vpp may push at all
-      views_before_push: 0                # views since the start or the last push before a push (0: the paper)
-      first_push_step: 0                  # steps taken before the first push (the authors' code: 3)
+      views_before_push: 1                # views since the start or the last push before a push (0: the paper)
+      first_push_step: 3                  # steps taken before the first push (the authors' code: 3)
       views_after_push: 3                 # push only while 3 more steps of the budget remain
       max_pushes: 0                       # pushes per episode (0: no limit, the paper)
-      max_moved_objects: 1                # drop pushes whose planar rollout moves more objects (0: the paper, all)
+      max_moved_objects: 1                # drop pushes whose planar rollout moves more objects (0: keep all, the paper)
       moved_object_margin: 0.0            # m; objects this near a moved one count as moved too
       push_before_stop: false             # msdm: push once instead of a completion stop, if it has not pushed
     push_reset:                           # the map after an executed push
-      rule: forget                        # forget the region below; blend: the map and v_a's prediction mixed by its change head (the authors')
+      rule: blend                         # the map and v_a's prediction mixed by its change head (the authors'); forget: the region below forgotten
       region: map                         # map: all of it; corridor: the columns along the push
-      keep: 0.0                           # share of the evidence kept there (1: v_a's prediction as is)
+      keep: 0.0                           # forget: share of the evidence kept there
   sleep:                                  # resting objects asleep until the arm or a moving object comes near
     enabled: true
     wake_distance: 0.02                   # m
 
 # `default` under the name the results of that world were made with.
+# The authors' world with the push method its first results were made with
+# (experiments/results/authors.jsonl): 10 candidates from frontiers, every view scored for
+# each, pushes from the first step, at most one object moved, the map forgotten after a push.
 authors:
   <<: *default
+  policy: &first_push_policy
+    <<: *default_policy
+    k_pushes: 10
+    push_sampler: {}                      # the code defaults: frontier starts, targets within 0.15 m
+    push_ig: {screen_stride: 0}           # no screen: every view scored on every predicted belief
+    push_rules: &first_push_rules
+      <<: *default_push_rules
+      views_before_push: 0
+      first_push_step: 0
+      max_moved_objects: 1
+    push_reset: {rule: forget, region: map, keep: 0.0}
 
 # The benchmark world the first committed results were made in (experiments/): the 0.40 m
 # compartment, the camera's 58° across, its 36 views on a grid, the models trained there,
@@ -76,7 +96,7 @@ tall_compartment: &tall_compartment
     views:
       layout: grid
   policy: &tall_policy
-    <<: *default_policy
+    <<: *first_push_policy
     stop:
       measure: voxels
 
@@ -89,7 +109,7 @@ cautious_pushes:
     <<: *tall_policy
     gamma: 0.9
     push_rules: &cautious_push_rules
-      <<: *default_push_rules
+      <<: *first_push_rules
       views_before_push: 2
       max_pushes: 1
       moved_object_margin: 0.01
@@ -102,7 +122,7 @@ paper_pushes:
   policy:
     <<: *tall_policy
     push_rules:
-      <<: *default_push_rules
+      <<: *first_push_rules
       max_moved_objects: 0
 
 # The candidate v_o trained on scenes after pushes as well (models/completion_pushed.pt), with
@@ -113,7 +133,7 @@ v_o_pushed:
   policy:
     <<: *tall_policy
     push_rules:
-      <<: *default_push_rules
+      <<: *first_push_rules
       max_moved_objects: 0
 
 # The cautious pushes with K = 20 candidates a decision (the seeds study,
