@@ -1,7 +1,8 @@
 # The push settings tried on the hard tuning set (issue 39; experiments/pushes_tune.yaml).
-# `authors` restates the package's `default` scenario (the authors' world; a file's YAML
-# anchors cannot reach another file), and each variant changes one push setting of it, so
-# that every agent of the batch differs from msdm in what its name says.
+# `authors` restates the package's `authors` scenario (the authors' world with the first push
+# method; a file's YAML anchors cannot reach another file), and each variant changes one push
+# setting of it, so that every agent of the batch differs from msdm in what its name says.
+# `authors_moved1` is the package's `default` now (docs/research/authors_pushes.md).
 authors: &authors
   completion_weights: models/authors/completion.pt
   push_weights: models/authors/push.pt

@@ -571,7 +571,8 @@ def test_the_seed_batches_run_msdm_at_five_seeds_in_their_scenarios(monkeypatch)
 
 @pytest.mark.parametrize("config", ["fig3", "table1", "small", "cautious_pushes",
                                     "hc_v_o_pushed", "seeds/default_hc", "seeds/cautious_hc",
-                                    "seeds/cautious_k20_hc", "authors_tune"])
+                                    "seeds/cautious_k20_hc", "authors_tune", "authors",
+                                    "pushes_tune"])
 def test_the_committed_batches_resume_with_nothing_left_to_run(monkeypatch, config):
     """Their meta files name the scenario they ran (same settings, same weights): a resumed
     batch would run nothing and refuse nothing."""
@@ -628,11 +629,13 @@ def test_the_authors_protocol_names_their_world_and_the_hard_set(monkeypatch, tm
 
 
 def test_the_push_tuning_batch_changes_one_push_setting_per_agent(monkeypatch):
-    """experiments/pushes_tune.yaml: its `authors` scenario is the package's `default`, and
-    each msdm variant differs from msdm only in the push settings its name says."""
+    """experiments/pushes_tune.yaml: its `authors` scenario is the package's `authors` (the
+    first push method), each msdm variant differs from msdm only in the push settings its
+    name says, and the chosen one is the package's `default`."""
     monkeypatch.chdir(REPO)
     batch = load_batch(REPO / "experiments" / "pushes_tune.yaml")
-    assert scenario_to_dict(batch.episode_config) == scenario_to_dict(load_episode_config())
+    assert scenario_to_dict(batch.episode_config) == scenario_to_dict(
+        load_episode_config(None, "authors"))
     assert {s.scene_set for s in batch.scenes} == {"hard_tune"} and len(batch.scenes) >= 20
     agents = {a.name: a for a in batch.agents}
     base = agents["msdm"].episode_config.policy
@@ -645,6 +648,12 @@ def test_the_push_tuning_batch_changes_one_push_setting_per_agent(monkeypatch):
                          "push_reset.rule", "push_rules.first_push_step",
                          "push_rules.views_before_push", "push_rules.max_moved_objects",
                          "push_sampler.start_points", "push_sampler.target_radius"}}
+    authors = changed["msdm_authors"]
+    changed.update(msdm_authors_forget=authors - {"push_reset.rule"},
+                   msdm_authors_gamma2=authors | {"gamma"},
+                   msdm_authors_moved1=authors - {"push_rules.max_moved_objects"})
+    assert scenario_to_dict(agents["msdm_authors_moved1"].episode_config) == scenario_to_dict(
+        load_episode_config())
     for name, settings in changed.items():
         policy = agents[name].episode_config.policy
         assert agents[name].policy == "msdm"

@@ -15,6 +15,7 @@ from records import untimed
 
 from msdm_drake.cli import main
 from msdm_drake.errors import MsdmError
+from msdm_drake.eval.batch import scenario_differences
 from msdm_drake.eval.episode import WALL_SCENE, locate, make_agent, run_episode
 from msdm_drake.learning.completion_model import CompletionModel
 from msdm_drake.mapping.belief import Belief
@@ -504,19 +505,34 @@ def test_completion_agent_integrates_with_v_o(tmp_path):
 # Configuration and command line.
 
 
-def test_the_default_scenario_is_the_authors_world_on_the_code_defaults():
-    """``default`` changes only the station and the weights of ``EpisodeConfig()`` (the
-    tall compartment's code defaults), and ``authors`` is ``default`` by another name."""
+#: The push settings of the authors' method that ``default`` takes and ``authors`` pins back.
+AUTHORS_PUSH_SETTINGS = {
+    "policy.k_pushes", "policy.push_ig.screen_stride", "policy.push_ig.views",
+    "policy.push_reset.rule", "policy.push_rules.first_push_step",
+    "policy.push_rules.views_before_push", "policy.push_sampler.start_points",
+    "policy.push_sampler.target_radius"}
+
+
+def test_the_default_scenario_is_the_authors_world_and_push_method_on_the_code_defaults():
+    """``default`` changes the station, the weights and the push method of
+    ``EpisodeConfig()`` (the tall compartment's code defaults); ``authors`` is ``default``
+    with the code defaults' push method, the one its results were made with."""
     default = load_episode_config(SCENARIO_FILE, "default")
-    assert scenario_to_dict(default) == scenario_to_dict(load_episode_config(None, "authors"))
+    authors = load_episode_config(None, "authors")
+    assert set(scenario_differences(scenario_to_dict(authors),
+                                    scenario_to_dict(default))) == AUTHORS_PUSH_SETTINGS
     assert (default.station.clear_height, default.station.views.layout) == (0.31, "arrays")
     assert default.station.camera.focal.y == 58.0
     assert default.completion_weights == "models/authors/completion.pt"
     assert default.push_weights == "models/authors/push.pt"
+    policy = default.policy
+    assert (policy.k_pushes, policy.push_reset.rule, policy.push_sampler.start_points,
+            policy.push_rules.first_push_step, policy.push_rules.max_moved_objects) == (
+        80, "blend", "front_faces", 3, 1)
     code = EpisodeConfig()
     for name in ("station", "completion_weights", "push_weights"):
-        setattr(default, name, getattr(code, name))
-    assert scenario_to_dict(default) == scenario_to_dict(code)
+        setattr(authors, name, getattr(code, name))
+    assert scenario_to_dict(authors) == scenario_to_dict(code)
 
 
 def test_an_unknown_scenario_name_lists_the_names(capsys):
