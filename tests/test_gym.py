@@ -102,6 +102,30 @@ def test_visited_views_are_masked_and_invalid_actions_are_errors(env):
     env.step(8)  # The episode goes on after the refused actions.
 
 
+def test_a_failed_simulation_truncates_the_episode_and_names_it(env, monkeypatch):
+    """A simulation that raises during an action (a push's contact diverging, as SceneGraph's
+    non-finite pose error) ends that episode, truncated, and training can reset."""
+    obs, _ = env.reset(seed=1)
+    runner = env._runner
+
+    def diverge(until=None):
+        raise RuntimeError("SceneGraph encountered a non-finite value (e.g., NaN or infinity)"
+                           " on a pose input port.\nmore")
+
+    monkeypatch.setattr(runner, "advance", diverge)
+    with pytest.warns(RuntimeWarning, match="simulation failed at step 1 of scene"):
+        after, reward, terminated, truncated, info = env.step(3)
+    assert truncated and not terminated and reward == 0.0
+    assert f"episode seed {runner.seed}, action 3" in info["error"]
+    assert "non-finite value" in info["error"] and "more" not in info["error"]
+    assert env.observation_space.contains(after) and not info["action_mask"].any()
+    assert all((after[k] == obs[k]).all() for k in obs)
+    with pytest.raises(MsdmError, match="call reset"):
+        env.step(4)
+    env.reset(seed=1)
+    env.step(4)
+
+
 def test_bad_settings_are_errors(scenario_file):
     with pytest.raises(MsdmError, match="reward must be one of"):
         ShelfMappingEnv(scenario_file=scenario_file, scenes="random", reward="score")

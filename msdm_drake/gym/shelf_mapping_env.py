@@ -36,8 +36,11 @@ of the shelf frame S, B height bins, C = 15 classes):
 ground truth; ``entropy``: the decrease of the belief's mean per-voxel occupancy entropy
 (nats), the belief's own information gain, needing no ground truth. **Terminated** once the
 episode stops on map completion (or on an error: ``info["error"]``), **truncated** at the
-budget. ``info["metrics"]`` holds the step's record entry (occ_iou, sem_miou, ECEs,
-completion, hidden-object recall, ...; its wall times left out); at the end
+budget, or when the simulation fails during an action (a push whose contact diverges:
+reward 0, the observation before it, ``info["error"]`` naming the scene, episode seed and
+step, and a ``RuntimeWarning``; training goes on with the next ``reset``).
+``info["metrics"]`` holds the step's record entry (occ_iou, sem_miou, ECEs, completion,
+hidden-object recall, ...; its wall times left out); at the end
 ``info["record"]`` is the episode record of ``msdm run``.
 
 **Determinism**: ``reset(seed=s)`` draws the scene (from the scene folder, or a generated
@@ -47,6 +50,7 @@ observations and rewards.
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import gymnasium
@@ -141,6 +145,7 @@ class ShelfMappingEnv(gymnasium.Env):
         self._runner: EpisodeRunner | None = None
         self._offer = Offer(np.zeros(self.layout.num_actions, bool), [])
         self._last: dict = {}
+        self._last_observation: dict = {}
 
     @staticmethod
     def _scene_source(scenes: str) -> tuple[list[Path], str]:
@@ -178,7 +183,7 @@ class ShelfMappingEnv(gymnasium.Env):
         self._runner.advance(until=lambda: self.policy.waiting)
         self._last = self._runner.metrics_now()
         self._make_offer()
-        return self._observation(), self._info()
+        return self._observe(), self._info()
 
     def step(self, action):
         runner = self._runner
@@ -189,7 +194,10 @@ class ShelfMappingEnv(gymnasium.Env):
         before = self._last
         self.policy.set_action(action_of(self.policy, self.layout, self._offer, a, belief))
         steps = len(runner.steps)
-        runner.advance(until=lambda: self.policy.waiting and len(runner.steps) > steps)
+        try:
+            runner.advance(until=lambda: self.policy.waiting and len(runner.steps) > steps)
+        except RuntimeError as error:  # The simulation failed (e.g. a push's contact diverged).
+            return self._failed(a, error)
         self._last = runner.steps[-1] if len(runner.steps) > steps else runner.metrics_now()
         reward = self._reward(before, self._last, belief, runner.belief())
         terminated = truncated = False
@@ -206,7 +214,7 @@ class ShelfMappingEnv(gymnasium.Env):
             self._make_offer()
         info = self._info()
         info.update(info_extra)
-        return self._observation(), float(reward), terminated, truncated, info
+        return self._observe(), float(reward), terminated, truncated, info
 
     def action_masks(self) -> np.ndarray:
         """The valid actions now ((V + K,) bool), as ``info["action_mask"]``."""
@@ -232,10 +240,27 @@ class ShelfMappingEnv(gymnasium.Env):
             return float(after["occ_iou"] - before["occ_iou"])
         return float(_mean_entropy(belief_before) - _mean_entropy(belief_after))
 
-    def _observation(self) -> dict:
+    def _observe(self) -> dict:
+        """The observation now (a copy is kept for :meth:`_failed`)."""
         runner = self._runner
-        return self.layout.observe(runner.belief(), self._offer.candidates,
-                                   runner.arm_positions(), len(runner.steps))
+        observation = self.layout.observe(runner.belief(), self._offer.candidates,
+                                          runner.arm_positions(), len(runner.steps))
+        self._last_observation = {k: v.copy() for k, v in observation.items()}
+        return observation
+
+    def _failed(self, action: int, error: RuntimeError):
+        """Ends the episode whose simulation raised ``error`` during ``action``: truncated,
+        reward 0, the observation before the action, ``info["error"]`` naming the scene,
+        the episode seed and the step (also warned); the next call must be :meth:`reset`."""
+        runner = self._runner
+        message = (f"the simulation failed at step {len(runner.steps) + 1} of scene "
+                   f"{runner.scene_name} (episode seed {runner.seed}, action {action}): "
+                   f"{str(error).strip().splitlines()[0] if str(error).strip() else error!r}")
+        warnings.warn(message, RuntimeWarning, stacklevel=3)
+        self.close()
+        self._offer = Offer(np.zeros(self.layout.num_actions, bool), [])
+        info = {"action_mask": self._offer.mask.copy(), "metrics": {}, "error": message}
+        return self._last_observation, 0.0, False, True, info
 
     def _info(self) -> dict:
         metrics = {k: v for k, v in self._last.items() if k not in _TIMED}
