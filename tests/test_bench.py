@@ -2,6 +2,7 @@
 reference information gain against the vectorised one. The OctoMap parts are skipped when
 ``octomap-python`` (the ``bench`` extra) is not installed."""
 
+import dataclasses
 import json
 
 import numpy as np
@@ -80,6 +81,25 @@ def test_push_execution_figures(recording):
         assert run["completed"] and run["sim_s"] > 1.0 and run["wall_s"] > 0
         assert 0 <= run["simulated_objects"] <= run["objects"] == 5  # hc_00_wall
     assert result["max_wall_s"] == max(r["wall_s"] for r in result["runs"])
+
+
+def test_the_decision_is_timed_at_the_scenario_s_first_push_step_with_its_k(recording):
+    """A scenario that pushes from step 3 after a view: the decision is timed there, with the
+    frames' views taken, so its push stages run (K = the scenario's, not the stage tables')."""
+    scenario = load_episode_config(None, "tall_compartment")
+    scenario.voxel_size = GRID.voxel_size
+    rules = dataclasses.replace(scenario.policy.push_rules, first_push_step=3,
+                                views_before_push=1, max_moved_objects=0)
+    scenario.policy = dataclasses.replace(scenario.policy, k_pushes=3, push_rules=rules,
+                                          ray_stride=32)
+    models = bench.load_models(GRID, "", "", 0)
+    belief = bench.belief_of(GRID, recording.frames, models)
+    q = recording.views.q[recording.frames[-1].view]
+    taken = [f.view for f in recording.frames]
+    result = bench.bench_decision(GRID, recording.views, models, belief, q, 1, 0, scenario,
+                                  "cpu", taken)
+    assert (result["k"], result["step"]) == (3, 3)
+    assert result["stages_s"]["push_sampling"] > 0 and result["stages_s"]["push_ig"] >= 0
 
 
 def test_cuda_without_a_gpu_is_a_clear_error(capsys):

@@ -89,7 +89,7 @@ from msdm_drake.mapping.naive_update import (
     integrate,
     observation_evidence,
 )
-from msdm_drake.planning.actions import DecisionInfo, PushAction
+from msdm_drake.planning.actions import DecisionInfo, PushAction, ViewAction
 from msdm_drake.planning.agents import make_policy
 from msdm_drake.planning.information_gain import DEFAULT_RAY_STRIDE, ViewRays, binary_entropy
 from msdm_drake.planning.msdm_policy import push_params, straight_line_sweep
@@ -124,7 +124,9 @@ class BenchConfig:
         view_counts: |V| of the information-gain scaling table.
         headline_voxel: voxel size of the headline figures and the targets, metres.
         headline_views: |V| of the headline information-gain figures.
-        k_pushes: K, push candidates (and predicted beliefs) per decision.
+        k_pushes: K of the stage figures (v_a on K, information gain on K predicted
+            beliefs, push sampling and planning); the msdm decision and episode use the
+            scenario's own K.
         device: torch device of the information gain, ``cpu`` or ``cuda``.
         repeats: timed runs per figure (median reported).
         slow_repeats: timed runs of the slow figures (push planning, decisions).
@@ -137,7 +139,7 @@ class BenchConfig:
         seed: seed of push sampling, decisions, jittered views and random weights.
         scenario_file: the file of named scenarios (None: the package's).
         scenario_name: the scenario whose station (compartment, camera, candidate views),
-            weights and msdm policy every figure uses, its K replaced by ``k_pushes``.
+            weights and msdm policy every figure uses.
     """
 
     voxel_sizes: list[float] = field(default_factory=lambda: [0.01, 0.005])
@@ -459,9 +461,11 @@ def bench_push_execution(scene: str, station_config: StationConfig, grid: VoxelG
 
 def bench_decision(grid: VoxelGrid, views: CandidateViews, models: Models, belief: Belief,
                    q: np.ndarray, repeats: int, seed: int, scenario: EpisodeConfig,
-                   device: str) -> dict:
-    """Median stage timings of one ``msdm`` decision under ``scenario``'s policy (fresh
-    episode each repeat, step 1)."""
+                   device: str, taken: list[int]) -> dict:
+    """Median stage timings of one ``msdm`` decision under ``scenario``'s policy (its K;
+    fresh episode each repeat) at the first step its push rules allow a push (step
+    ``max(1, first_push_step)``, the frames' ``views`` already taken), so that the decision
+    weighs pushes against views."""
     planner = PushPlanner(make_kinematic_model(scenario.station.placement), grid=grid)
     config = dataclasses.replace(scenario.policy, device=device)
     k = config.k_pushes
@@ -473,15 +477,19 @@ def bench_decision(grid: VoxelGrid, views: CandidateViews, models: Models, belie
     policy = make_policy("msdm", resources)
     timings: dict[str, list[float]] = {}
     actions = []
+    step = max(1, config.push_rules.first_push_step)
     for r in range(repeats + 1):  # run 0: warm-up
         policy.reset(seed + r)
+        for view in taken:
+            policy.observe(ViewAction(view))
         info = DecisionInfo()
-        action = policy.decide(belief, q, 1, info)
+        action = policy.decide(belief, q, step, info)
         if r:
             for stage, seconds in info.timings.items():
                 timings.setdefault(stage, []).append(seconds)
             actions.append(type(action).__name__)
-    return {"views": len(views), "k": k, "weights": models.weights, "rays_setup_s": setup_s,
+    return {"views": len(views), "k": k, "step": step, "weights": models.weights,
+            "rays_setup_s": setup_s,
             "stages_s": {s: statistics.median(v) for s, v in timings.items()},
             "total_s": statistics.median(timings["total"]), "actions": actions}
 
@@ -642,7 +650,6 @@ def run_bench(config: BenchConfig, progress: Callable[[str], None] = lambda _: N
     device = check_device(config.device)
     started = time.perf_counter()
     episode = config.scenario()
-    episode.policy = dataclasses.replace(episode.policy, k_pushes=config.k_pushes)
     memory = {}
     progress(f"recording {config.frames} frames of {config.scene} "
              f"(scenario {config.scenario_name})")
@@ -677,7 +684,7 @@ def run_bench(config: BenchConfig, progress: Callable[[str], None] = lambda _: N
         progress(f"{h * 1000:g} mm: msdm decision")
         row["decision"] = bench_decision(grid, recording.views, models, belief, q,
                                          config.slow_repeats, config.seed, episode,
-                                         config.device)
+                                         config.device, [f.view for f in recording.frames])
         memory[f"{h * 1000:g}mm"] = peak_memory_mb()
         scaling.append(row)
         if h == config.headline_voxel:

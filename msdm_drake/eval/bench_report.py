@@ -68,7 +68,8 @@ def markdown(result: dict) -> str:
               f"| push sampling, K = {push['k']} | {_ms(push['sampling_s'])} |",
               (f"| push planning of {push['candidates']:g} candidates ({push['planned']:g} "
               f"planned) | {_ms(push['planning_s'])} |"),
-              f"| one msdm decision ({decision['views']} views) | {_ms(decision['total_s'])} |"]
+              (f"| one msdm decision ({decision['views']} views, K = {decision['k']}, at step "
+               f"{decision.get('step', 1)}) | {_ms(decision['total_s'])} |")]
     for stage, seconds in decision["stages_s"].items():
         if stage != "total":
             lines.append(f"| &nbsp;&nbsp;{stage} | {_ms(seconds)} |")
