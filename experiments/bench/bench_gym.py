@@ -61,7 +61,7 @@ def main(argv: list[str] | None = None) -> int:
     timed(BeliefSystem, "observation", "rendering")
     timed(CompletionModel, "update", "v_o")
     timed(ShelfMappingEnv, "_make_offer", "push_offer")
-    timed(ShelfMappingEnv, "_observation", "observation")
+    timed(ShelfMappingEnv, "_observe", "observation")
     try:
         started = time.perf_counter()
         env = ShelfMappingEnv(scenario_name=args.scenario_name,
@@ -101,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
               "pushes": pushes, "setup_s": setup_s, "median_reset_s": statistics.median(resets),
               "steps_per_s": len(steps) / total, "median_step_s": statistics.median(steps),
               "share_of_step_time": parts,
-              "note": "setup loads the models and builds the views' rays once"}
+              "note": "setup loads the models (no view rays: the environment scores no view)"}
     args.out.write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps(result, indent=2))
     return 0
