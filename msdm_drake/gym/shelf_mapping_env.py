@@ -36,7 +36,7 @@ of the shelf frame S, B height bins, C = 15 classes):
 ground truth; ``entropy``: the decrease of the belief's mean per-voxel occupancy entropy
 (nats), the belief's own information gain, needing no ground truth. **Terminated** once the
 episode stops on map completion (or on an error: ``info["error"]``), **truncated** at the
-budget, or when the simulation fails during an action (a push whose contact diverges:
+budget, or when the simulation fails during an action (a non-finite pose in the plant:
 reward 0, the observation before it, ``info["error"]`` naming the scene, episode seed and
 step, and a ``RuntimeWarning``; training goes on with the next ``reset``).
 ``info["metrics"]`` holds the step's record entry (occ_iou, sem_miou, ECEs, completion,
@@ -196,7 +196,7 @@ class ShelfMappingEnv(gymnasium.Env):
         steps = len(runner.steps)
         try:
             runner.advance(until=lambda: self.policy.waiting and len(runner.steps) > steps)
-        except RuntimeError as error:  # The simulation failed (e.g. a push's contact diverged).
+        except RuntimeError as error:  # The simulation failed (e.g. a non-finite pose).
             return self._failed(a, error)
         self._last = runner.steps[-1] if len(runner.steps) > steps else runner.metrics_now()
         reward = self._reward(before, self._last, belief, runner.belief())
